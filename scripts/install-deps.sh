@@ -2,7 +2,8 @@
 # Installs what Motive needs from Debian 12's packages, only what is missing.
 set -euo pipefail
 packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-filesystem-dev
-          nlohmann-json3-dev libyaml-cpp-dev libtbb-dev googletest libgtest-dev libbenchmark-dev)
+          nlohmann-json3-dev libyaml-cpp-dev libtbb-dev googletest libgtest-dev libbenchmark-dev
+          libfcl-dev libpng-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
