@@ -531,7 +531,9 @@ void SystemImpl::step(double h) {
           slip[e] = lambda[e] > hi[e] ? SlipMode::AtUpper : SlipMode::AtLower;
           changed = true;
         }
-      } else if ((slip[e] == SlipMode::AtUpper && s < 0) || (slip[e] == SlipMode::AtLower && s > 0)) {
+      } else if (hi[e] > lo[e] && ((slip[e] == SlipMode::AtUpper && s < 0) || (slip[e] == SlipMode::AtLower && s > 0))) {
+        // a clutch of zero capacity (an open brake) transmits nothing whichever
+        // way it slips: locking it would only be undone by the next pass
         slip[e] = SlipMode::Locked;
         changed = true;
       }

@@ -44,6 +44,19 @@ DiscGeometry disc_geometry(const TerrainSubsystem* terrain, const Vec3& c_W, con
   return g;
 }
 
+// The bristles' damping sigma1 dz/dt grows with the slip speed without
+// bound while the bristles are still deflecting, and the tire's load acts
+// from the step's start (explicit): at touch-down (0.03 m/s) it drove the
+// open differential's counter-rotation mode of the lane change unstable.
+// The road gives no more than static friction or the steady sliding force
+// (Canudas de Wit et al. 1995: mu_c + sigma2 v_r beyond the Stribeck range),
+// so the force per load is bounded by the larger of the two.
+double bounded_force_per_load(const lugre::Friction& f, double z, double v_r, double v_roll) {
+  const double steady = std::fabs(f.sigma0 * lugre::steady_deflection(f, v_r, v_roll) + f.sigma2 * v_r);
+  const double bound = std::max(f.mu_s, steady);
+  return std::clamp(lugre::force_per_load(f, z, v_r, v_roll), -bound, bound);
+}
+
 }  // namespace
 
 LuGreTire::LuGreTire(const ConfigValue& config, const CreateContext&)
@@ -87,8 +100,8 @@ void LuGreTire::evaluate(double time) {
     disc.vr_y = -v_P.dot(g.R_WK.col(1));
     // the tread's speed through the patch: spin times the contact's radius
     disc.v_roll = std::fabs(b.w_B.y()) * (g.point_W - c_W - (g.point_W - c_W).dot(a_W) * a_W).norm();
-    const double Fx = Fn * lugre::force_per_load(params_.x, disc.z_x, disc.vr_x, disc.v_roll);
-    const double Fy = Fn * lugre::force_per_load(params_.y, disc.z_y, disc.vr_y, disc.v_roll);
+    const double Fx = Fn * bounded_force_per_load(params_.x, disc.z_x, disc.vr_x, disc.v_roll);
+    const double Fy = Fn * bounded_force_per_load(params_.y, disc.z_y, disc.vr_y, disc.v_roll);
     const Vec3 F_i = g.R_WK * Vec3(Fx, Fy, Fn);
     F_W += F_i;
     M_W += (g.point_W - c_W).cross(F_i);

@@ -54,8 +54,14 @@ ForceElementTire::Output Pac89Tire::evaluate(const tire_common::Patch& k, double
 
   // the damper of Pac02Tire (pac02_tire.h), always on; Fx rises with
   // kappa, Fy falls with Motive's alpha
-  const double Fx = f.Fx + kTreadTimeConstant * C_kappa * slips_.kappa_rate();
-  const double Fy = f.Fy - kTreadTimeConstant * C_alpha * slips_.tan_alpha_rate();
+  // kappa_rate grows without bound at stand-still (omega r over sigma) while
+  // the state is held at its sliding bound, so the damper alone could ask
+  // the road for more than friction gives: the tread slides at the peak D
+  // (mu Fz), no more.  Unclamped, the open differential's counter-rotation
+  // mode diverged at touch-down (0.03 m/s) in the lane change.
+  const double Dx = std::fabs(x.D) * in.friction_scale, Dy = std::fabs(y.D) * in.friction_scale;
+  const double Fx = std::clamp(f.Fx + kTreadTimeConstant * C_kappa * slips_.kappa_rate(), -Dx, Dx);
+  const double Fy = std::clamp(f.Fy - kTreadTimeConstant * C_alpha * slips_.tan_alpha_rate(), -Dy, Dy);
   const double My = -std::tanh(k.vx / 0.1) * params_.rolling_resistance * Fz * r0;
   // the stand-still bound of the states, as Pac02Tire: the slip of the peak
   const double w = std::min(1.0, slips_.vx_abs / kVxLow);
