@@ -1,7 +1,8 @@
 // 1-D shafts and their couplings against hand-derived dynamics: reflected
 // inertia through a gear, the torque split of an open differential (Willis
 // equation), a clutch's Coulomb limit and re-lock by momentum conservation,
-// and the equal and opposite torques of a shaft-body coupling.
+// the equal and opposite torques of a shaft-body coupling, and an open
+// (zero-capacity) clutch that transmits nothing.
 #include "motive/kernel/system.h"
 
 #include <gtest/gtest.h>
@@ -112,6 +113,34 @@ TEST(Shafts, ClutchModulationScalesCapacity) {
   }
   EXPECT_NEAR(std::abs(sys.multipliers(clutch)[0]), 10, 1e-12);
   EXPECT_THROW(sys.set_clutch_modulation(clutch, 1.5), ModelError);
+}
+
+// A clutch at zero capacity (an open brake) transmits nothing: a shaft
+// driven by an alternating torque through it reverses its slip every half
+// period, while the other shaft keeps its speed exactly, and the step needs
+// no second active-set pass for a slip reversal (one iteration in fast mode).
+TEST(Shafts, ZeroCapacityClutchTransmitsNothingThroughSlipReversals) {
+  System sys;
+  const ShaftId driven = shaft(sys, "driven", 2, 0), other = shaft(sys, "other", 1, 3);
+  const ConstraintId clutch = sys.add_clutch("clutch", driven, other, 100);
+  sys.set_clutch_modulation(clutch, 0.0);
+  IntegratorSettings settings;
+  settings.fast_mode = true;
+  sys.set_integrator(settings);
+  sys.finalize();
+  int reversals = 0;
+  double previous_slip = sys.shaft(driven).speed - sys.shaft(other).speed;
+  for (int i = 0; i < 4000; ++i) {
+    sys.clear_external_loads();
+    sys.add_shaft_torque(driven, 40 * std::sin(2 * M_PI * 1e-3 * i));  // N m, 1 Hz
+    sys.step(1e-3);
+    EXPECT_EQ(sys.last_iterations(), 1) << "step " << i;
+    const double slip = sys.shaft(driven).speed - sys.shaft(other).speed;
+    reversals += (slip > 0) != (previous_slip > 0);
+    previous_slip = slip;
+  }
+  EXPECT_GE(reversals, 4);
+  EXPECT_NEAR(sys.shaft(other).speed, 3, 1e-12);
 }
 
 // A shaft driving body A against body C about z, with no joint between them:
