@@ -17,6 +17,7 @@ add_library(motive_kernel SHARED
   src/integrator.cpp
   src/contact_shapes.cpp
   src/contact_geometry.cpp
+  src/contact_fcl.cpp
   src/contact_force.cpp
   src/contact_stage.cpp
   src/contact_system.cpp
@@ -27,7 +28,9 @@ target_include_directories(motive_kernel
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # TBB: the contact stage's parallel pair loop (contact_stage.h)
 find_package(TBB REQUIRED)
-target_link_libraries(motive_kernel PUBLIC Eigen3::Eigen PRIVATE TBB::tbb)
+# FCL: the general narrow phase (contact_fcl.cpp only; not in any public header)
+find_package(fcl REQUIRED)
+target_link_libraries(motive_kernel PUBLIC Eigen3::Eigen PRIVATE TBB::tbb fcl)
 # calls inside the library need not go through the PLT
 target_compile_options(motive_kernel PRIVATE -fno-semantic-interposition)
 set_target_properties(motive_kernel PROPERTIES

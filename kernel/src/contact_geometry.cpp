@@ -6,6 +6,8 @@
 // a box; sec. 5.1.2 for the closest point of a segment).
 #include "contact_geometry.h"
 
+#include "contact_fcl.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -333,7 +335,7 @@ double bounding_radius(const ContactShape& s) {
   return kInf;
 }
 
-bool pair_supported(ShapeKind a, ShapeKind c) {
+bool fast_path_pair(ShapeKind a, ShapeKind c) {
   auto one_way = [](ShapeKind x, ShapeKind y) {
     if (y == ShapeKind::Plane || y == ShapeKind::HeightField)
       return x != ShapeKind::Plane && x != ShapeKind::HeightField;
@@ -342,6 +344,25 @@ bool pair_supported(ShapeKind a, ShapeKind c) {
     return false;
   };
   return one_way(a, c) || one_way(c, a);
+}
+
+namespace {
+bool is_surface(ShapeKind k) { return k == ShapeKind::Plane || k == ShapeKind::HeightField; }
+// fast-path pairs that can miss a contact: a polyhedron's or a cylinder's
+// edge across a box's edge or face finds no vertex or rim point inside
+bool fcl_fallback_pair(ShapeKind a, ShapeKind c) {
+  auto one_way = [](ShapeKind x, ShapeKind y) {
+    return y == ShapeKind::Box && (uses_vertices(x) || x == ShapeKind::Cylinder);
+  };
+  return one_way(a, c) || one_way(c, a);
+}
+}  // namespace
+
+bool pair_supported(ShapeKind a, ShapeKind c) { return !(is_surface(a) && is_surface(c)); }
+
+bool needs_fcl(ShapeKind a, ShapeKind c) {
+  if (is_surface(a) || is_surface(c)) return false;
+  return !fast_path_pair(a, c) || fcl_fallback_pair(a, c);
 }
 
 bool bounds_overlap(const PlacedShape& a, double radius_a, const PlacedShape& c, double radius_c) {
@@ -359,6 +380,17 @@ bool bounds_overlap(const PlacedShape& a, double radius_a, const PlacedShape& c,
 }
 
 void collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out) {
+  const ShapeKind ka = a.shape->kind, kc = c.shape->kind;
+  if (!fast_path_pair(ka, kc)) {
+    if (a.fcl && c.fcl) fcl_collide(a, c, out);
+    return;
+  }
+  const std::size_t before = out.size();
+  collide_fast(a, c, out);
+  if (out.size() == before && a.fcl && c.fcl && fcl_fallback_pair(ka, kc)) fcl_collide(a, c, out);
+}
+
+void collide_fast(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out) {
   const ShapeKind ka = a.shape->kind, kc = c.shape->kind;
   // canonical order: the plane second; a box second against a non-box;
   // a sphere first against a capsule

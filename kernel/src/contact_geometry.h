@@ -3,8 +3,8 @@
 // form: any shape against a (bounded) plane or a height field, sphere/capsule pairs, the
 // vertices of a box, hull or mesh inside a box (which covers box stacking and
 // obstacle blocks), and a cylinder (wheel) against a box's faces.  Edge-edge contacts between polyhedra and general
-// mesh-mesh pairs are not handled here (contact_stage.cpp refuses such pairs
-// at finalize); they are meant for a collision library (FCL, issue 5 part 3).
+// pairs (mesh-mesh, hull-hull, round shapes vs meshes and hulls) go to FCL
+// (contact_fcl.h).
 #pragma once
 
 #include "motive/kernel/contact.h"
@@ -13,11 +13,16 @@
 
 namespace motive::detail {
 
-// A shape placed in the world: origin p_WS and axes R_WS.
+struct FclGeometry;  // contact_fcl.h
+
+// A shape placed in the world: origin p_WS and axes R_WS; `fcl`, the shape's
+// collision geometry for the pairs the fast paths do not handle (set by the
+// contact stage for the shapes of such pairs, else null).
 struct PlacedShape {
   const ContactShape* shape = nullptr;
   Vec3 p_WS = Vec3::Zero();
   Mat3 R_WS = Mat3::Identity();
+  const FclGeometry* fcl = nullptr;
 };
 
 // One touching point between shape A and shape C.
@@ -32,11 +37,19 @@ struct RawContact {
 // Radius about the shape's origin that bounds it (infinity for a plane; for
 // a height field, its highest node above its x-y plane).
 double bounding_radius(const ContactShape& s);
-// Whether collide() handles the pair (in either order).
+// Whether collide() handles the pair (in either order): every pair but two
+// static surfaces (plane, height field).
 bool pair_supported(ShapeKind a, ShapeKind c);
+// Whether a hand-written fast path handles the pair; the others (and
+// polyhedron pairs whose fast path finds no point: crossed edges) go to FCL
+// (contact_fcl.h), for which both shapes need their FclGeometry.
+bool fast_path_pair(ShapeKind a, ShapeKind c);
+bool needs_fcl(ShapeKind a, ShapeKind c);
 // Whether the two shapes' bounds overlap (a cheap broad phase).
 bool bounds_overlap(const PlacedShape& a, double radius_a, const PlacedShape& c, double radius_c);
 // Appends the touching points of A and C to `out` (nothing when apart).
 void collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out);
+// The fast paths alone (bench, tests): nothing for a pair they do not handle.
+void collide_fast(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out);
 
 }  // namespace motive::detail

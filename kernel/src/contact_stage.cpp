@@ -1,6 +1,8 @@
 // The contact stage (contact_stage.h): pair list, proxies, the pair loop.
 #include "contact_stage.h"
 
+#include "contact_fcl.h"
+
 #include "system_impl.h"
 
 #include <tbb/blocked_range.h>
@@ -164,6 +166,12 @@ void ContactStage::build(SystemImpl& system) {
       p.material = combine(a->spec.material, c->spec.material);
       pairs_.push_back(p);
     }
+  // FCL geometry, once, for the shapes of pairs beyond the fast paths
+  for (const ContactPair& p : pairs_)
+    if (needs_fcl(shapes[p.shape_A].spec.shape.kind, shapes[p.shape_C].spec.shape.kind))
+      for (int i : {p.shape_A, p.shape_C})
+        if (!shapes[i].fcl)
+          shapes[i].fcl = make_fcl_geometry(shapes[i].spec.shape, "contact shape '" + shapes[i].spec.name + "'");
   blocks_.assign(keys.size(), {});
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const auto [a, c] = keys[k];
@@ -196,8 +204,10 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
   const ContactShapeRecord& sc = shapes[p.shape_C];
   const BodyKinematics& ba = kin.bodies[sa.spec.body.index];
   const BodyKinematics& bc = kin.bodies[sc.spec.body.index];
-  const PlacedShape pa{&sa.spec.shape, ba.p_W + ba.R_WB * sa.spec.shape.p_BS, ba.R_WB * sa.spec.shape.R_BS};
-  const PlacedShape pc{&sc.spec.shape, bc.p_W + bc.R_WB * sc.spec.shape.p_BS, bc.R_WB * sc.spec.shape.R_BS};
+  const PlacedShape pa{&sa.spec.shape, ba.p_W + ba.R_WB * sa.spec.shape.p_BS, ba.R_WB * sa.spec.shape.R_BS,
+                       sa.fcl.get()};
+  const PlacedShape pc{&sc.spec.shape, bc.p_W + bc.R_WB * sc.spec.shape.p_BS, bc.R_WB * sc.spec.shape.R_BS,
+                       sc.fcl.get()};
   if (!bounds_overlap(pa, sa.bound, pc, sc.bound)) return;
   collide(pa, pc, raw);
   if (raw.empty()) return;
@@ -224,13 +234,25 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
     // relative velocity of the point = J v over [A coordinates, C coordinates]
     J.leftCols<6>() = point_jacobian(ba, s_A);
     if (p.body_body) J.rightCols<6>() = -point_jacobian(bc, s_C);
-    r.force.noalias() += J.transpose() * F;
-    const Mat3 nn = n * n.transpose();
     // (the coupling of friction to the normal force, -mu (v_t/s) df_n, is
     // non-symmetric and left to the residual: its symmetric part in the
     // iteration matrix made rigid mesh tires on a vehicle diverge)
-    r.stiffness.noalias() += J.transpose() * (nf.stiffness * nn) * J;
-    r.damping.noalias() += J.transpose() * (nf.damping * nn + ff.damping) * J;
+    const Mat3 D = nf.damping * (n * n.transpose()) + ff.damping;
+    if (p.body_body) {
+      r.force.noalias() += J.transpose() * F;
+      const Eigen::Matrix<double, 12, 1> Jn = J.transpose() * n;
+      r.stiffness.noalias() += nf.stiffness * Jn * Jn.transpose();
+      r.damping.noalias() += J.transpose() * (D * J);
+    } else {
+      // against a static shape only A's 6 x 6 block is nonzero: a rigid mesh
+      // tire has tens of such points a step, and the 12 x 12 products were
+      // most of its contact cost
+      const Eigen::Matrix<double, 3, 6> JA = J.leftCols<6>();
+      r.force.head<6>().noalias() += JA.transpose() * F;
+      const Eigen::Matrix<double, 6, 1> Jn = JA.transpose() * n;
+      r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn * Jn.transpose();
+      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
+    }
     r.energy += nf.energy;
   }
 }

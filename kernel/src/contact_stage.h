@@ -40,6 +40,9 @@ struct ContactShapeRecord {
   ContactShapeSpec spec;
   double bound = 0;  // bounding radius about the shape origin
   bool is_static = false;
+  // FCL collision geometry, built at finalize for shapes in pairs that need
+  // it (contact_fcl.h); null otherwise
+  std::shared_ptr<const FclGeometry> fcl;
 };
 
 struct ContactPair {

@@ -439,18 +439,8 @@ TEST(Contact, BadInputIsRefusedNamingTheShapeOrFile) {
   // a plane must be static
   s.shape = ContactShape::plane();
   EXPECT_THROW(sys.add_contact_shape(s), ModelError);
-  // cylinder vs cylinder has no path: refused at finalize with both names
-  System sys2;
-  const BodyId c1 = add_body(sys2, "c1", 1, Vec3::Constant(0.01), Vec3::Zero());
-  const BodyId c2 = add_body(sys2, "c2", 1, Vec3::Constant(0.01), Vec3(1, 0, 0));
-  shape_on(sys2, "wheel1", c1, ContactShape::cylinder(0.3, 0.1), ContactMaterial{});
-  shape_on(sys2, "wheel2", c2, ContactShape::cylinder(0.3, 0.1), ContactMaterial{});
-  try {
-    sys2.finalize();
-    FAIL() << "an unsupported pair was accepted";
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("'wheel1' (cylinder) and 'wheel2' (cylinder)"), std::string::npos) << e.what();
-  }
+  // (every pair of body shapes has a path now, FCL's for those without a
+  // closed form: test_contact_fcl.cpp; what it still refuses is tested there)
 }
 
 }  // namespace
