@@ -125,7 +125,8 @@ std::vector<double> channel_row(const RunAssembly& a, const VehicleState& state,
   return row;
 }
 
-void print_profile(const Profile& p, const KernelTimings& k, double wall, double simulated, long steps) {
+void print_profile(const Profile& p, const KernelTimings& k, const SolverStatistics& solver, double wall,
+                   double simulated, long steps) {
   std::printf("where the time went (%ld steps, %.3f s wall):\n", steps, wall);
   double accounted = 0;
   for (int i = 0; i < Profile::kCount; ++i) {
@@ -134,7 +135,8 @@ void print_profile(const Profile& p, const KernelTimings& k, double wall, double
                 100 * p.seconds[i] / wall, 1e6 * p.seconds[i] / std::max(steps, 1L), p.seconds[i] / simulated);
   }
   std::printf("  %-20s %8.3f s  %5.1f %%\n", "rest of the loop", wall - accounted, 100 * (wall - accounted) / wall);
-  std::printf("inside the kernel step:\n");
+  std::printf("inside the kernel step (KKT matrix %d x %d, %ld nonzeros in L):\n", solver.kkt_size, solver.kkt_size,
+              solver.factor_nonzeros);
   const std::pair<const char*, double> phases[] = {{"force elements", k.forces},     {"constraints", k.constraints},
                                                    {"matrix assembly", k.assembly}, {"factorization", k.factorization},
                                                    {"solves", k.solves}};
@@ -269,7 +271,7 @@ int run_run(const Args& args) {
   std::printf("simulated %.3f s in %.3f s wall: real-time factor %.4f, %.2f iterations a step; results in %s\n",
               a.system.time(), wall, wall / simulated, static_cast<double>(iterations) / std::max(steps, 1L),
               settings.output.c_str());
-  if (args.profile) print_profile(profile, a.system.kernel_timings(), wall, simulated, steps);
+  if (args.profile) print_profile(profile, a.system.kernel_timings(), a.system.solver_statistics(), wall, simulated, steps);
   return status;
 }
 

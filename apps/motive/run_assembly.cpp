@@ -167,6 +167,11 @@ void build_system(RunAssembly& a, const RunSettings& s) {
     BuildContext tc(system);
     tc.attach_to = a.spindles[k];
     check(tire->initialize(tc), tire->name());
+    // the tire's mass and inertia ride on the spindle, as Chrono adds a
+    // tire's (ChTire::GetAddedMass) to it: without them the HMMWV's wheels
+    // had a tenth of their spin inertia (0.69 of 7.4 kg m^2) and 150 kg
+    // of unsprung mass went missing
+    system.add_body_mass(a.spindles[k], tire->mass(), tire->inertia().asDiagonal());
     tire->set_terrain(terrain);
     tire->set_step(s.tire_step);
   }

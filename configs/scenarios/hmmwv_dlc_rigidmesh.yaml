@@ -22,11 +22,7 @@ Aerodynamic Drag:
   Air Density [kg/m3]: 1.2
 
 Duration [s]: 20
-# 1 ms, not the 2 ms of the other variants: the ~20 vertex contacts a wheel
-# carries slide in and out of the patch, and the friction's dependence on
-# their normal force is not in the kernel's iteration matrix (non-symmetric);
-# at 2 ms the 4WD's open differentials let that drive the wheels unstable.
-Vehicle Step [s]: 1.0e-3
+Vehicle Step [s]: 2.0e-3
 Tire Step [s]: 1.0e-3   # substeps inside each vehicle step
 
 Output:

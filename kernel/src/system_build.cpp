@@ -337,6 +337,25 @@ void System::set_body_velocity(BodyId b, const Vec3& v_W, const Vec3& w_B) {
   s.bodies[b.index].w_B = w_B;
 }
 
+void System::add_body_mass(BodyId b, double mass, const Mat3& inertia_B) {
+  auto& s = *impl_;
+  s.require_not_finalized("add_body_mass");
+  s.check_body(b, "add_body_mass");
+  BodyModel& model = s.body_models[b.index];
+  const std::string label = "body '" + model.name + "'";
+  if (model.fixed) throw ModelError(label + ": a fixed body carries no added mass");
+  if (!(mass >= 0) || !std::isfinite(mass))
+    throw ModelError(label + ": added mass must be a finite number >= 0 kg, got " + fmt(mass));
+  if (!inertia_B.allFinite() || (inertia_B - inertia_B.transpose()).norm() > 1e-9 * (1 + inertia_B.norm()))
+    throw ModelError(label + ": added inertia must be a finite symmetric matrix");
+  const double smallest = Eigen::SelfAdjointEigenSolver<Mat3>(inertia_B).eigenvalues().minCoeff();
+  if (smallest < -1e-12 * (1 + inertia_B.norm()))
+    throw ModelError(label + ": added inertia must be positive semidefinite (smallest principal moment " +
+                     fmt(smallest) + " kg m^2)");
+  model.mass += mass;
+  model.inertia += inertia_B;
+}
+
 void System::set_shaft_speed(ShaftId id, double speed) {
   auto& s = *impl_;
   s.require_not_finalized("set_shaft_speed");

@@ -49,7 +49,8 @@ void check_grows(const LoadedConfig& config) {
   ctx.attach_to = spindle;
   const Status st = s->initialize(ctx);
   ASSERT_TRUE(st.ok) << st.message;
-  EXPECT_EQ(s->built().bodies, 1);
+  EXPECT_EQ(s->built().bodies, 0);  // it rides on the spindle
+  EXPECT_EQ(s->built().joints, 0);
   const Mat3 R = sys.body(spindle).R_WB;
   const Vec3 F(120, -40, 30), tau_B(2, 5, -1);
   sys.add_external_force(spindle, F, sys.body(spindle).p_W);

@@ -85,7 +85,7 @@ if(EXISTS ${CORPUS}/hmmwv/chassis/HMMWV_Chassis.json)
   check(0 stdout "total: 1 of 1 subsystems built, 1 body"
         ${M} validate hmmwv/chassis/HMMWV_Chassis.json --data-root ${CORPUS})
   # the whole HMMWV from Chrono's files, assembled and checked by the kernel
-  check(0 stdout "total: 13 of 13 subsystems built, 23 bodies"
+  check(0 stdout "total: 13 of 13 subsystems built, 19 bodies"
         ${M} validate hmmwv/vehicle/HMMWV_Vehicle_4WD.json --data-root ${CORPUS})
   # a vehicle whose templates are not all there names what is missing
   check(1 stderr "no plugin provides "

@@ -29,7 +29,8 @@ const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
 
 // A scenario on a 1 km square of flat ground driven by a DataDriver playing
 // `inputs` ("time steering throttle braking" lines), in a fresh folder.
-fs::path write_scenario(const std::string& name, const std::string& inputs, double duration) {
+fs::path write_scenario(const std::string& name, const std::string& inputs, double duration,
+                        const std::string& tire = "vehicles/hmmwv/HMMWV_TMeasyTire.yaml") {
   const fs::path dir = fs::path(test_support::process_temp_dir()) / ("hmmwv_" + name);
   fs::create_directories(dir);
   std::ofstream(dir / "inputs.txt") << inputs;
@@ -40,7 +41,7 @@ fs::path write_scenario(const std::string& name, const std::string& inputs, doub
                  "Contact Material": { "Coefficient of Friction": 0.9, "Coefficient of Restitution": 0.01 } } ] })";
   std::ofstream(dir / "scenario.yaml") << "Name: " << name << R"(
 Vehicle Input File: vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml
-Tire Input File: vehicles/hmmwv/HMMWV_TMeasyTire.yaml
+Tire Input File: )" << tire << R"(
 Engine Input File: vehicles/hmmwv/HMMWV_EngineShafts.yaml
 Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml
 Terrain Input File: terrain.json
@@ -79,6 +80,36 @@ TEST(HmmwvManeuvers, FullyBrakedItStaysPut) {
   const double moved = std::hypot(b[X] - a[X], b[Y] - a[Y]);
   EXPECT_LT(moved, 1e-3) << "moved " << moved << " m in 10 s";
   std::printf("braked HMMWV: moved %.3g m in 10 s\n", moved);
+}
+
+// The tires' mass rides on the spindles (as Chrono adds a tire's to its
+// spindle): 100 kg more in the tire file puts 4 x 100 kg x g more on the
+// ground when parked (statics; the tire model and the rest of the vehicle
+// are the same in both runs).
+TEST(HmmwvManeuvers, TheTiresMassIsCarriedByTheVehicle) {
+  const std::string tmeasy = test::slurp(kConfigs / "vehicles/hmmwv/HMMWV_TMeasyTire.yaml");
+  const std::string::size_type at_mass = tmeasy.find("Mass [kg]: 37.6");
+  ASSERT_NE(at_mass, std::string::npos);
+  std::string heavy = tmeasy;
+  heavy.replace(at_mass, 15, "Mass [kg]: 137.6");
+  const fs::path heavy_file = fs::path(test_support::process_temp_dir()) / "HMMWV_TMeasyTire_heavy.yaml";
+  std::ofstream(heavy_file) << heavy;
+  auto ground_load = [](const test::Csv& c) {
+    // mean over the last second of the four tires' normal loads
+    const int T = c.column("t");
+    double sum = 0;
+    int n = 0;
+    for (const auto& r : c.rows) {
+      if (r[T] < 2 - 1e-9) continue;
+      for (const char* w : {"Fz_0L", "Fz_0R", "Fz_1L", "Fz_1R"}) sum += r[c.column(w)];
+      ++n;
+    }
+    return sum / std::max(n, 1);
+  };
+  const double standard = ground_load(run(write_scenario("tire_mass", "0 0 0 1\n100 0 0 1\n", 3)));
+  const double heavier = ground_load(run(write_scenario("tire_mass_heavy", "0 0 0 1\n100 0 0 1\n", 3, heavy_file.string())));
+  EXPECT_NEAR(heavier - standard, 4 * 100 * 9.81, 0.005 * 4 * 100 * 9.81)
+      << "parked: " << standard << " N, with 100 kg heavier tires " << heavier << " N";
 }
 
 TEST(HmmwvManeuvers, FullThrottleSpeedRisesGearsShiftUpInOrderAndItKeepsItsLine) {

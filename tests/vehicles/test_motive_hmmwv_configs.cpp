@@ -144,10 +144,11 @@ struct Hmmwv {
   }
 };
 
-// Counts of `motive validate` on Chrono's HMMWV_Vehicle_4WD.json (23 bodies,
-// 11 shafts), plus the ground, the engine's 2 shafts and the transmission's 4.
+// Counts of `motive validate` on Chrono's HMMWV_Vehicle_4WD.json (19 bodies:
+// the wheels ride on the spindles; 11 shafts), plus the ground, the engine's 2
+// shafts and the transmission's 4.
 void expect_hmmwv_counts(const System& s) {
-  EXPECT_EQ(s.num_bodies(), 1 + 23);
+  EXPECT_EQ(s.num_bodies(), 1 + 19);
   EXPECT_EQ(s.num_shafts(), 11 + 2 + 4);
   EXPECT_LT(s.position_violation(), 1e-9);
   double mass = 0;

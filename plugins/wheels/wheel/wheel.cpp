@@ -1,17 +1,10 @@
 // Wheel Wheel: Chrono::Vehicle's wheel, a mass and inertia carried by the
 // spindle, read from Chrono's files as they are ("Mass", "Inertia": principal
 // moments in the spindle's axes, y the spin axis; "Visualization" is for
-// display and ignored).
-//
-// Why a body locked to the spindle rather than merged into it: the kernel's
-// mass matrix is fixed when a body is added (System has no call to add mass
-// to an existing body before finalize()), and the wheel is built after the
-// suspension that owns the spindle.  So initialize() adds a body with the
-// wheel's mass and inertia at the spindle's centre and orientation
-// (BuildContext::attach_to), welded to it by a lock joint: the spindle's
-// effective mass and inertia grow by the wheel's, at the price of six
-// constraint equations.  Chrono instead adds the wheel's mass to the
-// spindle body itself.
+// display and ignored).  initialize() adds them to the spindle body
+// (System::add_body_mass), as Chrono's ChWheel does: no body of its own, no
+// lock joint (which had cost six coordinates and six constraint equations a
+// wheel, a sixth of the HMMWV's iteration matrix).
 #include "motive/plugin_api/plugin_api.h"
 
 namespace motive::plugins {
@@ -47,24 +40,8 @@ class Wheel final : public WheelSubsystem {
       if (ctx.attach_to.index <= kGround.index || ctx.attach_to.index >= ctx.system.num_bodies())
         throw std::runtime_error("[Wheel Wheel] '" + name_ +
                                  "' needs a spindle to attach to (BuildContext::attach_to)");
-      System& sys = ctx.system;
+      ctx.system.add_body_mass(ctx.attach_to, p_.mass, p_.inertia.asDiagonal());
       summary_ = {};
-      const BodyKinematics spindle = sys.body(ctx.attach_to);  // a copy: add_body may move the bodies
-      BodySpec b;
-      b.name = name_ + "_wheel";
-      b.mass = p_.mass;
-      b.inertia_B = p_.inertia.asDiagonal();
-      b.position_W = spindle.p_W;
-      b.orientation_WB = spindle.q_WB;
-      b.velocity_W = spindle.v_W;
-      b.angular_velocity_B = spindle.w_B;
-      body_ = sys.add_body(b);
-      Frame f;
-      f.origin_W = spindle.p_W;
-      f.R_WF = spindle.R_WB;
-      sys.add_lock(name_ + "_lock", ctx.attach_to, body_, f);
-      summary_.bodies = 1;
-      summary_.joints = 1;
     });
   }
   Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
@@ -75,7 +52,6 @@ class Wheel final : public WheelSubsystem {
 
  private:
   Params p_;
-  BodyId body_{-1};
   BuildSummary summary_;
 };
 

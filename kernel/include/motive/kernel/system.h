@@ -153,6 +153,12 @@ class System {
   // the constraints.  Refused for fixed bodies and shafts.
   void set_body_velocity(BodyId b, const Vec3& v_W, const Vec3& w_B);
   void set_shaft_speed(ShaftId s, double speed);
+  // Adds a rigidly attached part's mass and inertia (about the body's centre
+  // of mass, body axes; the part's own centre of mass there too) to a free
+  // body before finalize(): a wheel or tire carried by its spindle, with no
+  // extra body and lock joint (Chrono's ChWheel and ChTire add theirs to the
+  // spindle the same way).  mass >= 0, inertia symmetric positive semidefinite.
+  void add_body_mass(BodyId b, double mass, const Mat3& inertia_B);
 
   // Joints (position-level constraints) between body A and body C.
   ConstraintId add_lock(const std::string& name, BodyId a, BodyId c, const JointFrames& f);
