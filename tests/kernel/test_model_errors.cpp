@@ -48,6 +48,30 @@ TEST(ModelErrors, InertiaMustBePositiveDefiniteAndSymmetric) {
   EXPECT_NE(message_of<ModelError>([&] { sys.add_body(b); }).find("symmetric"), std::string::npos);
 }
 
+// Added mass (a wheel or tire on its spindle): only on a free body, only
+// before finalize(), never negative; the body's mass and inertia are the sums.
+TEST(ModelErrors, AddedMassIsCheckedAndSummed) {
+  System sys;
+  BodySpec b;
+  b.name = "spindle";
+  b.mass = 14.7;
+  b.inertia_B = Vec3(0.04, 0.07, 0.04).asDiagonal();
+  const BodyId spindle = sys.add_body(b);
+  sys.add_body_mass(spindle, 18.8, Vec3(0.46, 0.62, 0.46).asDiagonal());
+  EXPECT_DOUBLE_EQ(sys.body_mass(spindle), 14.7 + 18.8);
+  EXPECT_DOUBLE_EQ(sys.body_inertia(spindle)(1, 1), 0.07 + 0.62);
+  const std::string negative = message_of<ModelError>([&] { sys.add_body_mass(spindle, -1, Mat3::Zero()); });
+  EXPECT_NE(negative.find("body 'spindle'"), std::string::npos) << negative;
+  EXPECT_NE(message_of<ModelError>([&] { sys.add_body_mass(spindle, 1, Vec3(1, -1, 1).asDiagonal()); })
+                .find("positive semidefinite"),
+            std::string::npos);
+  EXPECT_THROW(sys.add_body_mass(kGround, 1, Mat3::Zero()), ModelError);
+  EXPECT_THROW(sys.add_body_mass(BodyId{7}, 1, Mat3::Zero()), ModelError);
+  sys.finalize();
+  EXPECT_NE(message_of<ModelError>([&] { sys.add_body_mass(spindle, 1, Mat3::Zero()); }).find("finalize"),
+            std::string::npos);
+}
+
 TEST(ModelErrors, JointOnPointsThatDoNotCoincideNamesTheJoint) {
   System sys;
   BodySpec b;
