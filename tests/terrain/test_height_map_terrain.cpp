@@ -296,15 +296,32 @@ TEST(RigidShapes, BallRollsDownAHeightMapSlopeAtFiveSeventhsGSinTheta) {
   EXPECT_LT(r.slip, 0.01);
 }
 
+// On the mesh's own triangles (the default "Mesh Contact") and on the height
+// field resampled from them.
 TEST(RigidShapes, BallRollsDownAMeshSlopeAtFiveSeventhsGSinTheta) {
   const double theta = 10 * std::numbers::pi / 180;
   write_slope_obj(dir() / "slope.obj", std::tan(theta), -20, 20, -2, 2, 20);
-  const Loaded l = load_inline(terrain(mesh("[0, 0, 0]", "slope.obj", 0.9)));
-  ASSERT_NE(l.terrain(), nullptr) << l.messages;
-  const Roll r = roll_ball(*l.terrain(), theta, 8);
-  const double expected = 5.0 / 7.0 * kG * std::sin(theta);
-  EXPECT_NEAR(r.a, expected, 0.01 * expected);
-  EXPECT_LT(r.slip, 0.01);
+  for (const std::string contact : {"", R"(, "Mesh Contact": "mesh")", R"(, "Mesh Contact": "height field")"}) {
+    SCOPED_TRACE(contact);
+    std::string json = terrain(mesh("[0, 0, 0]", "slope.obj", 0.9));
+    json.insert(json.rfind('}'), contact);
+    const Loaded l = load_inline(json);
+    ASSERT_NE(l.terrain(), nullptr) << l.messages;
+    const Roll r = roll_ball(*l.terrain(), theta, 8);
+    const double expected = 5.0 / 7.0 * kG * std::sin(theta);
+    EXPECT_NEAR(r.a, expected, 0.01 * expected);
+    EXPECT_LT(r.slip, 0.01);
+  }
+}
+
+TEST(RigidShapes, UnknownMeshContactIsRefusedNamingTheKey) {
+  write_slope_obj(dir() / "flat.obj", 0, -2, 2, -2, 2, 2);
+  std::string json = terrain(mesh("[0, 0, 0]", "flat.obj", 0.9));
+  json.insert(json.rfind('}'), R"(, "Mesh Contact": "voxels")");
+  const Loaded l = load_inline(json);
+  EXPECT_EQ(l.terrain(), nullptr);
+  EXPECT_NE(l.messages.find("/Mesh Contact"), std::string::npos) << l.messages;
+  EXPECT_NE(l.messages.find("height field"), std::string::npos) << l.messages;
 }
 
 }  // namespace

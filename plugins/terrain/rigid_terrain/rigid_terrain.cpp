@@ -40,6 +40,9 @@ constexpr motive_param kPatch[] = {
 
 constexpr motive_param kParams[] = {
     array("Patches", kPatch, "the terrain's patches (any number, at least one)"),
+    string("Mesh Contact", "what contact-based tires and bodies touch on a mesh patch: \"mesh\" (its triangles, "
+           "exact) or \"height field\" (resampled at half the mean edge: cheaper for mesh tires)")
+        .optional("mesh"),
 };
 
 struct Problem {
@@ -242,7 +245,10 @@ double resampling_spacing(const terrain::MeshPatch& m) {
 
 // Each patch becomes static contact geometry on the ground: a box's top face
 // as a plane bounded to the face and to the box's thickness below it, a height
-// map as the kernel's height field, a mesh as a height field resampled from it
+// map as the kernel's height field, a mesh as the kernel's mesh (its
+// triangles, through FCL's bounding volumes: a wheel cylinder costs 0.3-3 us
+// a query on 2 to 20 000 triangles, a 1586-vertex mesh tire 70-300 us) or,
+// with "Mesh Contact": "height field", as a height field resampled from it
 // (mesh_patch.h).  Only bodies with contact shapes (a RigidTire) touch it;
 // with none, the kernel builds no contact pair and the shapes cost nothing.
 Status RigidTerrain::initialize(const BuildContext& ctx) noexcept {
@@ -257,8 +263,11 @@ Status RigidTerrain::initialize(const BuildContext& ctx) noexcept {
     }
     for (std::size_t i = 0; i < params_.meshes.size(); ++i) {
       const terrain::MeshPatch& p = params_.meshes[i];
-      ctx.system.add_contact_shape(ground_spec(name_ + " patch " + std::to_string(params_.mesh_index[i]), p,
-                                               terrain::mesh_as_height_field(p, resampling_spacing(p))));
+      const std::string label = name_ + " patch " + std::to_string(params_.mesh_index[i]);
+      if (params_.mesh_as_height_field)
+        ctx.system.add_contact_shape(ground_spec(label, p, terrain::mesh_as_height_field(p, resampling_spacing(p))));
+      else
+        ctx.system.add_contact_shape(ground_spec(label, p, ContactShape::mesh(p.vertices_W, p.triangles)));
     }
     for (std::size_t i = 0; i < params_.height_maps.size(); ++i) {
       const terrain::HeightMapPatch& p = params_.height_maps[i];
@@ -286,6 +295,12 @@ RigidTerrain::RigidTerrain(const ConfigValue& config, const CreateContext& conte
       message += problems[i].message;
     }
     throw ConfigError(problems.front().where, message);
+  }
+  if (const ConfigValue* contact = config.find("Mesh Contact")) {
+    const std::string kind = contact->is_string() ? contact->string : std::string{};
+    if (kind != "mesh" && kind != "height field")
+      throw ConfigError(contact->where, "expected \"mesh\" or \"height field\", got " + contact->describe());
+    params_.mesh_as_height_field = kind == "height field";
   }
 }
 

@@ -54,6 +54,8 @@ class RigidTerrain final : public TerrainSubsystem {
     std::vector<terrain::HeightMapPatch> height_maps;
     // each patch's position in "Patches", per kind (SurfacePoint::patch)
     std::vector<int> patch_index, mesh_index, height_map_index;
+    // "Mesh Contact": mesh patches as resampled height fields for contact
+    bool mesh_as_height_field = false;
   };
 
   RigidTerrain(const ConfigValue& config, const CreateContext& context);
