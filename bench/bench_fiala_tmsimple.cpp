@@ -1,7 +1,8 @@
 // Cost of one force evaluation of the Fiala (plugins/tires/fiala/fiala_model.h)
 // and TMsimple (plugins/tires/tmsimple/tmsimple_model.h) models, as the
 // plugins' evaluate() does it once per tire and vehicle step: vertical load,
-// friction, the steady forces at the relaxed slips, and one relaxation step
+// friction, the steady forces at the relaxed slips (TMsimple: and the
+// aligning moment of its estimated pneumatic trail), and one relaxation step
 // of the two slip states (with the slope ratio); over a sweep of loads, slips and slip angles so
 // that no branch is favoured.  HMMWV data (the corpus's files).
 #include "fiala_model.h"
@@ -76,6 +77,9 @@ void BM_TMsimpleEvaluate(benchmark::State& state) {
     const Shape kx = shape(curve_at(c, c.x, Fz, 0.8));
     const Shape ky = shape(curve_at(c, c.y, Fz, 0.8));
     const Forces f = combined(kx, ky, q.kappa, -q.tan_alpha);
+    const double Mz = -trail_over_length(estimated_trail(c, ky, Fz), -q.tan_alpha) *
+                      contact_length(0.4699, q.deflection) * f.Fy;
+    benchmark::DoNotOptimize(Mz);
     const double sc = std::hypot(q.kappa, q.tan_alpha);
     const auto slope = [sc](const Shape& k) {
       const double e = std::exp(-sc / k.A);

@@ -1,8 +1,9 @@
 // Cost of one Magic Formula force evaluation: PAC2002 (plugins/tires/pac02,
 // combined and pure slip) and the 1989 formula (plugins/tires/pac89), at the
 // HMMWV coefficient sets of Motive's configs, over a sweep of loads, slips,
-// slip angles and camber so that no branch is favoured.  Target: under 1 us
-// per tire per call.
+// slip angles and camber so that no branch is favoured (Pac02: every other
+// call mirrored, as for a tire on the other side than its data; some loads
+// beyond the file's FZMIN).  Target: under 1 us per tire per call.
 #include "pac02_model.h"
 #include "pac02_params.h"
 #include "pac89_model.h"
@@ -24,7 +25,7 @@ std::vector<Sample> sweep() {
   std::vector<Sample> s;
   for (int i = 0; i < 1024; ++i) {
     const double t = i / 1024.0;
-    s.push_back({3000 + 6000 * t, 0.6 * std::sin(17 * t), 0.4 * std::sin(29 * t + 1), 0.02 * std::cos(7 * t)});
+    s.push_back({1000 + 8000 * t, 0.6 * std::sin(17 * t), 0.4 * std::sin(29 * t + 1), 0.02 * std::cos(7 * t)});
   }
   return s;
 }
@@ -43,6 +44,7 @@ void BM_Pac02Evaluate(benchmark::State& state) {
     pac02::Inputs in;
     in.Fz = q.Fz, in.kappa = q.kappa, in.alpha = q.alpha, in.gamma = q.gamma, in.vx = 12;
     in.combined = combined;
+    in.mirrored = (i & 1) != 0;
     const pac02::Forces f = pac02::evaluate(c, in);
     benchmark::DoNotOptimize(f);
   }

@@ -166,6 +166,7 @@ void build_system(RunAssembly& a, const RunSettings& s) {
     auto* tire = static_cast<TireSubsystem*>(a.tires[k].get());
     BuildContext tc(system);
     tc.attach_to = a.spindles[k];
+    tc.X_WV = vc.X_WR();  // the vehicle frame: a tire learns its side from it (Pac02Tire's TYRESIDE)
     check(tire->initialize(tc), tire->name());
     // the tire's mass and inertia ride on the spindle, as Chrono adds a
     // tire's (ChTire::GetAddedMass) to it: without them the HMMWV's wheels

@@ -18,3 +18,10 @@ target_compile_definitions(test_fiala_tmsimple_tire PRIVATE
   MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins"
   MOTIVE_CHRONO_DATA="${_ft_chrono_data}")
 add_dependencies(test_fiala_tmsimple_tire motive_fiala_tire motive_tmsimple_tire)
+
+# TMsimpleTire's aligning moment: the pneumatic trail and its estimate, and
+# the plugin on a rolling wheel
+motive_add_test(test_tmsimple_trail tires/test_tmsimple_trail.cpp)
+target_link_libraries(test_tmsimple_trail PRIVATE motive_tmsimple_model motive_registry)
+target_compile_definitions(test_tmsimple_trail PRIVATE MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_tmsimple_trail motive_tmsimple_tire)

@@ -7,7 +7,11 @@
 //    PAC2002 example);
 //  - the closed forms of the slip and cornering stiffness at zero slip;
 //  - the peak D = mu Fz, reached where the shape factor C > 1 allows it;
-//  - odd symmetry of the curves without shifts and asymmetry terms.
+//  - odd symmetry of the curves without shifts and asymmetry terms;
+//  - the mirror image for a tire mounted on the other side than it was
+//    measured on (MF-Tyre's TYRESIDE convention), against the reference at
+//    -alpha, -gamma;
+//  - the validity ranges: inputs limited to them, linear below FZMIN.
 #include "pac02_model.h"
 #include "pac02_params.h"
 
@@ -53,7 +57,7 @@ double get(const Coeffs& c, const std::string& k) {
 }
 
 struct Ref {
-  double Fx, Fy, Mz;
+  double Fx, Fy, Mz, Mx;
 };
 
 // PAC2002 steady state, combined slip, ISO-W sign (alpha = atan(vy/|vx|)).
@@ -134,7 +138,9 @@ Ref reference(const Coeffs& p, double Fz, double kappa, double alpha, double gam
   const double Mzr = Dr * std::cos(std::atan(Br * ar_eq)) * std::cos(alpha);
   const double s = R0 * (q("SSZ1") + q("SSZ2") * (Fy / Fz0) + (q("SSZ3") + q("SSZ4") * dfz) * gz) * q("LS");
   const double Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
-  return {Fx, Fy, Mz};
+  // overturning couple (PAC2002 manual)
+  const double Mx = R0 * Fz * (q("QSX1") * q("LVMX") - q("QSX2") * gamma + q("QSX3") * Fy / Fz0) * q("LMX");
+  return {Fx, Fy, Mz, Mx};
 }
 
 fs::path own_hmmwv() { return fs::path(MOTIVE_SOURCE_DIR) / "configs/vehicles/hmmwv/HMMWV_Pac02Tire.tir"; }
@@ -282,6 +288,169 @@ TEST(Pac02Model, RelaxationLengthsAreThePac2002Forms) {
   const pac02::Relaxation r = pac02::relaxation_lengths(c, Fz, 0);
   EXPECT_NEAR(r.sigma_kappa, Fz * (1.5 + 1.4 * dfz) * std::exp(-1.0 * dfz) * 0.4699 / Fz0, 1e-12);
   EXPECT_NEAR(r.sigma_alpha, 1.2 * std::sin(2 * std::atan(Fz / (2.5 * Fz0))) * 0.4699 * 0.580904846, 1e-12);
+}
+
+// ---- mounting side: the mirror image of the measured tire ----
+
+pac02::Forces at_full(const pac02::Coefficients& c, double Fz, double kappa, double alpha, double gamma,
+                      bool mirrored) {
+  pac02::Inputs in;
+  in.Fz = Fz, in.kappa = kappa, in.alpha = alpha, in.gamma = gamma, in.mirrored = mirrored;
+  return pac02::evaluate(c, in);
+}
+
+TEST(Pac02Model, LeftDataOnTheRightIsTheMirrorImageOfTheMeasuredTire) {
+  // the HMMWV file: TYRESIDE 'LEFT', asymmetric (ply steer, conicity, shifts)
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  const Coeffs p = load_plain(own_hmmwv());
+  double largest_change = 0;
+  for (double Fz : {6000.0, 20000.0})
+    for (double kappa : {-0.2, 0.0, 0.05})
+      for (double alpha : {-0.1, -0.01, 0.0, 0.02, 0.2})
+        for (double gamma : {-0.03, 0.0, 0.05}) {
+          SCOPED_TRACE("Fz " + std::to_string(Fz) + " kappa " + std::to_string(kappa) + " alpha " +
+                       std::to_string(alpha) + " gamma " + std::to_string(gamma));
+          const pac02::Forces f = at_full(c, Fz, kappa, alpha, gamma, true);
+          // Fy(alpha, gamma) = -Fy_left(-alpha, -gamma), likewise Mz and Mx; Fx as it is there
+          const Ref left = reference(p, Fz, kappa, -alpha, -gamma);
+          EXPECT_NEAR(f.Fy, -left.Fy, 1e-9 * Fz);
+          EXPECT_NEAR(f.Mz, -left.Mz, 1e-9 * Fz);
+          EXPECT_NEAR(f.Mx, -left.Mx, 1e-9 * Fz);
+          EXPECT_NEAR(f.Fx, left.Fx, 1e-9 * Fz);
+          largest_change = std::max(largest_change, std::fabs(f.Fy - at_full(c, Fz, kappa, alpha, gamma, false).Fy));
+        }
+  // the file's asymmetry is not negligible: mirroring matters for it
+  EXPECT_GT(largest_change, 100.0);
+}
+
+TEST(Pac02Model, WithoutAsymmetricTermsMirroringChangesNothing) {
+  pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  // the terms that make a tire differ from its mirror image: force and
+  // moment at zero slip and camber (shifts, residual torque, QSX1), and the
+  // sign-dependent curvatures and factors (PEY3, QEZ4, QBZ4, QDZ3, RBY3);
+  // the camber terms (PHY3, PVY3, PVY4, QHZ3, QHZ4, ...) are odd in the mirror
+  // and stay
+  c.PHY1 = c.PHY2 = c.PVY1 = c.PVY2 = c.PEY3 = 0;
+  c.QHZ1 = c.QHZ2 = c.QBZ4 = c.QDZ3 = c.QEZ4 = c.QDZ6 = c.QDZ7 = c.SSZ1 = c.QSX1 = 0;
+  c.RHX1 = c.RBY3 = c.RVY1 = c.RVY2 = 0;
+  ASSERT_NE(c.PHY3, 0);
+  ASSERT_NE(c.PVY3, 0);
+  for (double kappa : {-0.1, 0.0, 0.04})
+    for (double alpha : {-0.15, -0.02, 0.0, 0.03, 0.3})
+      for (double gamma : {-0.04, 0.0, 0.06}) {
+        const pac02::Forces m = at_full(c, 9000, kappa, alpha, gamma, true);
+        const pac02::Forces u = at_full(c, 9000, kappa, alpha, gamma, false);
+        EXPECT_NEAR(m.Fx, u.Fx, 1e-9 * 9000);
+        EXPECT_NEAR(m.Fy, u.Fy, 1e-9 * 9000);
+        EXPECT_NEAR(m.Mz, u.Mz, 1e-9 * 9000);
+        EXPECT_NEAR(m.Mx, u.Mx, 1e-9 * 9000);
+        EXPECT_NEAR(m.My, u.My, 1e-9 * 9000);
+      }
+}
+
+// ---- validity ranges ----
+
+TEST(Pac02Model, RangesAreTheFilesKeys) {
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  const Coeffs p = load_plain(own_hmmwv());
+  EXPECT_EQ(c.KPUMIN, get(p, "KPUMIN"));
+  EXPECT_EQ(c.KPUMAX, get(p, "KPUMAX"));
+  EXPECT_EQ(c.ALPMIN, get(p, "ALPMIN"));
+  EXPECT_EQ(c.ALPMAX, get(p, "ALPMAX"));
+  EXPECT_EQ(c.CAMMIN, get(p, "CAMMIN"));
+  EXPECT_EQ(c.CAMMAX, get(p, "CAMMAX"));
+  EXPECT_EQ(c.FZMIN, 1750);
+  EXPECT_EQ(c.FZMAX, 78750);
+}
+
+TEST(Pac02Model, LoadAboveFzmaxGivesTheForcesAtFzmax) {
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  const Coeffs p = load_plain(own_hmmwv());
+  for (double alpha : {-0.1, 0.05})
+    for (double kappa : {-0.05, 0.1}) {
+      const Ref r = reference(p, c.FZMAX, kappa, alpha, 0.02);
+      for (double over : {1.0001, 1.3, 2.0}) {
+        const pac02::Forces f = at_full(c, over * c.FZMAX, kappa, alpha, 0.02, false);
+        EXPECT_NEAR(f.Fx, r.Fx, 1e-9 * c.FZMAX);
+        EXPECT_NEAR(f.Fy, r.Fy, 1e-9 * c.FZMAX);
+        EXPECT_NEAR(f.Mz, r.Mz, 1e-9 * c.FZMAX);
+        EXPECT_NEAR(f.Mx, r.Mx, 1e-9 * c.FZMAX);
+      }
+    }
+  // just below FZMAX the formula is unlimited (and differs from its value at FZMAX)
+  EXPECT_NEAR(at_full(c, 0.9 * c.FZMAX, 0.1, 0.05, 0.02, false).Fy, reference(p, 0.9 * c.FZMAX, 0.1, 0.05, 0.02).Fy,
+              1e-9 * c.FZMAX);
+  EXPECT_GT(std::fabs(at_full(c, 0.9 * c.FZMAX, 0.1, 0.05, 0.02, false).Fy - reference(p, c.FZMAX, 0.1, 0.05, 0.02).Fy),
+            100);
+}
+
+TEST(Pac02Model, BelowFzminForcesFallLinearlyToZero) {
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  const Coeffs p = load_plain(own_hmmwv());
+  const Ref r = reference(p, c.FZMIN, 0.08, -0.06, 0.01);
+  for (double w : {0.999, 0.5, 0.1}) {
+    const pac02::Forces f = at_full(c, w * c.FZMIN, 0.08, -0.06, 0.01, false);
+    EXPECT_NEAR(f.Fx, w * r.Fx, 1e-9 * c.FZMIN);
+    EXPECT_NEAR(f.Fy, w * r.Fy, 1e-9 * c.FZMIN);
+    EXPECT_NEAR(f.Mz, w * r.Mz, 1e-9 * c.FZMIN);
+    EXPECT_NEAR(f.Mx, w * r.Mx, 1e-9 * c.FZMIN);
+  }
+  // the slip stiffnesses (the plugin's tread damper uses them) scale alike
+  pac02::Inputs in;
+  in.Fz = c.FZMIN;
+  pac02::Detail at_min, at_half;
+  pac02::evaluate(c, in, &at_min);
+  in.Fz = 0.5 * c.FZMIN;
+  pac02::evaluate(c, in, &at_half);
+  EXPECT_NEAR(at_half.Kx, 0.5 * at_min.Kx, 1e-9 * std::fabs(at_min.Kx));
+  EXPECT_NEAR(at_half.Ky, 0.5 * at_min.Ky, 1e-9 * std::fabs(at_min.Ky));
+}
+
+TEST(Pac02Model, SlipsAndCamberBeyondTheirRangesGiveTheForcesAtTheBounds) {
+  pac02::Coefficients c = plugins::pac02_tire::read_tir(own_hmmwv().string()).coefficients;
+  // narrower ranges than the file's, so that the bounds lie on the curves' slopes
+  c.KPUMIN = -0.3, c.KPUMAX = 0.05;
+  c.ALPMIN = -0.12, c.ALPMAX = 0.04;
+  c.CAMMIN = -0.05, c.CAMMAX = 0.02;
+  const Coeffs p = load_plain(own_hmmwv());
+  const double Fz = 15000;
+  const auto expect_reference = [&](double kappa, double alpha, double gamma, double k_ref, double a_ref,
+                                    double g_ref) {
+    SCOPED_TRACE("kappa " + std::to_string(kappa) + " alpha " + std::to_string(alpha) + " gamma " +
+                 std::to_string(gamma));
+    const pac02::Forces f = at_full(c, Fz, kappa, alpha, gamma, false);
+    const Ref r = reference(p, Fz, k_ref, a_ref, g_ref);
+    EXPECT_NEAR(f.Fx, r.Fx, 1e-9 * Fz);
+    EXPECT_NEAR(f.Fy, r.Fy, 1e-9 * Fz);
+    EXPECT_NEAR(f.Mz, r.Mz, 1e-9 * Fz);
+    EXPECT_NEAR(f.Mx, r.Mx, 1e-9 * Fz);
+  };
+  expect_reference(0.02, 0.01, 0.01, 0.02, 0.01, 0.01);   // inside: as it is
+  expect_reference(0.4, 0.01, 0.01, 0.05, 0.01, 0.01);    // kappa > KPUMAX
+  expect_reference(-0.9, 0.01, 0.01, -0.3, 0.01, 0.01);   // kappa < KPUMIN
+  expect_reference(0.02, 0.5, 0.01, 0.02, 0.04, 0.01);    // alpha > ALPMAX
+  expect_reference(0.02, -0.5, 0.01, 0.02, -0.12, 0.01);  // alpha < ALPMIN
+  expect_reference(0.02, 0.01, 0.2, 0.02, 0.01, 0.02);    // gamma > CAMMAX
+  expect_reference(0.02, 0.01, -0.2, 0.02, 0.01, -0.05);  // gamma < CAMMIN
+  // mirrored: the measured tire's ranges apply to the mirrored inputs
+  // (alpha = -0.1 on the right is +0.1 on the measured left tire, beyond ALPMAX)
+  const pac02::Forces m = at_full(c, Fz, 0.02, -0.1, 0.0, true);
+  EXPECT_NEAR(m.Fy, -reference(p, Fz, 0.02, 0.04, 0.0).Fy, 1e-9 * Fz);
+}
+
+TEST(Pac02Model, OneSidedSlipRangeIsWidenedWithAWarning) {
+  const fs::path file = fs::path(MOTIVE_CHRONO_DATA) / "feda/tires/335_65R22_5_G275MSA_60psi.tir";
+  if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
+  const plugins::pac02_tire::Params params = plugins::pac02_tire::read_tir(file.string());
+  const Coeffs p = load_plain(file);
+  ASSERT_EQ(get(p, "KPUMAX"), 0);  // a braking-only fit
+  EXPECT_EQ(params.coefficients.KPUMIN, get(p, "KPUMIN"));
+  EXPECT_EQ(params.coefficients.KPUMAX, -get(p, "KPUMIN"));
+  bool warned = false;
+  for (const std::string& w : params.warnings) warned = warned || w.find("KPUMIN .. KPUMAX") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // so a driven wheel still has a drive force
+  EXPECT_GT(at_full(params.coefficients, params.coefficients.Fz0, 0.05, 0, 0, false).Fx, 0);
 }
 
 }  // namespace

@@ -170,7 +170,7 @@ TEST(Pac02Params, FileInMillimetresKilonewtonsAndDegreesReadsAsSi) {
   EXPECT_DOUBLE_EQ(p.coefficients.Fz0, 4000);
   EXPECT_NEAR(p.vertical.stiffness(), 2e5, 1e-6);
   EXPECT_NEAR(p.vertical.damping(), 50, 1e-9);
-  EXPECT_NEAR(p.alpha_max, M_PI / 4, 1e-15);
+  EXPECT_NEAR(p.coefficients.ALPMAX, M_PI / 4, 1e-15);
   EXPECT_DOUBLE_EQ(p.coefficients.PKY1, -15);  // dimensionless: as written
 }
 
@@ -231,6 +231,65 @@ TEST(Pac02Params, JsonErrorsNameTheJsonFileAndTheProperty) {
     EXPECT_NE(m.find("PKY1"), std::string::npos) << m;
     EXPECT_NE(m.find("Nominal Wheel Load"), std::string::npos) << m;
   }
+}
+
+// ---- TYRESIDE ----
+
+TEST(Pac02Params, TyresideIsReadFromTheModelSection) {
+  EXPECT_EQ(read_tir((kOwn / "vehicles/hmmwv/HMMWV_Pac02Tire.tir").string()).measured_side, TireSide::Left);
+  // absent: LEFT, MF-Tyre's default
+  EXPECT_EQ(read_tir(write("none.tir", kTir).string()).measured_side, TireSide::Left);
+  EXPECT_EQ(read_tir(write("r.tir", "[MODEL]\nTYRESIDE = 'RIGHT'\n" + kTir).string()).measured_side, TireSide::Right);
+  EXPECT_EQ(read_tir(write("l.tir", "[MODEL]\nTYRESIDE = 'Left'\n" + kTir).string()).measured_side, TireSide::Left);
+  EXPECT_EQ(read_tir(write("u.tir", "[MODEL]\nTYRESIDE = 'UNKNOWN'\n" + kTir).string()).measured_side,
+            TireSide::Unknown);
+}
+
+TEST(Pac02Params, CorpusTyresidesAreRead) {
+  const fs::path feda = kCorpus / "feda/tires/335_65R22_5_G275MSA_60psi.tir";
+  const fs::path sedan = kCorpus / "sedan/tire/Sedan_Pac02Tire.tir";
+  if (!fs::is_regular_file(feda) || !fs::is_regular_file(sedan)) GTEST_SKIP() << "no corpus files";
+  EXPECT_EQ(read_tir(feda.string()).measured_side, TireSide::Unknown);
+  EXPECT_EQ(read_tir(sedan.string()).measured_side, TireSide::Left);
+}
+
+TEST(Pac02Params, BadTyresideNamesFileLineAndKey) {
+  const std::string m = error_of("[MODEL]\nTYRESIDE = 'MIDDLE'\n" + kTir);
+  EXPECT_NE(m.find("t.tir:2"), std::string::npos) << m;
+  EXPECT_NE(m.find("TYRESIDE"), std::string::npos) << m;
+  EXPECT_NE(m.find("MIDDLE"), std::string::npos) << m;
+}
+
+TEST(Pac02Params, JsonTyresideOverridesTheFilesAndIsChecked) {
+  const fs::path tir = write("side.tir", kTir);
+  const std::string head = R"({"Mass": 10, "Inertia": [1, 2, 1], "TIR Specification File": ")" + tir.string() + "\"";
+  EXPECT_EQ(read_params(parse(head + "}"), {}).measured_side, TireSide::Left);
+  EXPECT_EQ(read_params(parse(head + R"(, "TYRESIDE": "RIGHT"})"), {}).measured_side, TireSide::Right);
+  try {
+    read_params(parse(head + R"(, "TYRESIDE": 3})", "side.json"), {});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("side.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("LEFT"), std::string::npos) << m;
+  }
+}
+
+TEST(Pac02Params, TurnSlipCoefficientsAreWarnedAboutAsNotUsed) {
+  const Params p = read_tir(write("turn.tir", kTir + "PDYP1 = 0.4\nPKYP1 = 1\n").string());
+  bool found = false;
+  for (const std::string& w : p.warnings)
+    found = found || (w.find("turn-slip") != std::string::npos && w.find("PDYP1 (line 21)") != std::string::npos &&
+                      w.find("PKYP1") != std::string::npos);
+  EXPECT_TRUE(found) << (p.warnings.empty() ? "no warnings" : p.warnings.back());
+}
+
+TEST(Pac02Params, BadRangeNamesTheKeys) {
+  const std::string m = error_of(kTir + "[LONG_SLIP_RANGE]\nKPUMIN = 0.5\nKPUMAX = 0.2\n");
+  EXPECT_NE(m.find("KPUMAX"), std::string::npos) << m;
+  EXPECT_NE(m.find("t.tir:23"), std::string::npos) << m;
+  const std::string f = error_of(kTir + "[VERTICAL_FORCE_RANGE]\nFZMIN = 5000\nFZMAX = 100\n");
+  EXPECT_NE(f.find("FZMAX"), std::string::npos) << f;
 }
 
 }  // namespace

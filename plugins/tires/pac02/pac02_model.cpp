@@ -18,9 +18,15 @@ double mf_angle(double B, double C, double E, double x) {
   return C * std::atan(Bx - E * (Bx - std::atan(Bx)));
 }
 
-}  // namespace
+// Exact identities that save a transcendental call each in the hot path:
+// cos(atan(x)) = 1 / sqrt(1 + x^2), sin(2 atan(x)) = 2 x / (1 + x^2).
+double cos_atan(double x) { return 1 / std::sqrt(1 + x * x); }
+double sin_2atan(double x) { return 2 * x / (1 + x * x); }
 
-Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
+// The equations on the measured tire, inputs within the ranges.  Turn slip:
+// the no-turn-slip limit, every zeta_i = 1 (pac02_model.h); the comments
+// "zeta_i" mark where Pacejka 2006, sec. 4.3.3, would multiply them in.
+Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail) {
   Forces f;
   const double Fz = in.Fz;
   const double kappa = in.kappa, alpha = in.alpha;
@@ -34,7 +40,7 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   const double kx = kappa + SHx;
   const double Cx = c.PCX1 * c.LCX;
   const double mux = (c.PDX1 + c.PDX2 * dfz) * (1 - c.PDX3 * gx * gx) * LMUX;
-  const double Dx = mux * Fz;
+  const double Dx = mux * Fz;  // zeta_1 = 1
   const double Ex = std::min(1.0, (c.PEX1 + c.PEX2 * dfz + c.PEX3 * dfz * dfz) * (1 - c.PEX4 * sgn(kx)) * c.LEX);
   const double Kx = Fz * (c.PKX1 + c.PKX2 * dfz) * std::exp(c.PKX3 * dfz) * c.LKX;
   const double Bx = std::fabs(Cx * Dx) > kEps ? Kx / (Cx * Dx) : 0;
@@ -42,14 +48,14 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   const double Fx0 = Dx * std::sin(mf_angle(Bx, Cx, Ex, kx)) + SVx;
 
   // pure lateral slip, 4.E19-4.E30
-  const double SHy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy;
+  const double SHy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy;  // zeta_0 = zeta_4 = 1
   const double ay = alpha + SHy;
   const double Cy = c.PCY1 * c.LCY;
   const double muy = (c.PDY1 + c.PDY2 * dfz) * (1 - c.PDY3 * gy * gy) * LMUY;
   const double Dy = muy * Fz;
   const double Ey = std::min(1.0, (c.PEY1 + c.PEY2 * dfz) * (1 - (c.PEY3 + c.PEY4 * gy) * sgn(ay)) * c.LEY);
-  const double Ky = c.PKY1 * c.Fz0 * std::sin(2 * std::atan(Fz / (c.PKY2 * Fz0s))) * (1 - c.PKY3 * std::fabs(gy)) *
-                    c.LFZO * c.LKY;
+  const double Ky = c.PKY1 * c.Fz0 * sin_2atan(Fz / (c.PKY2 * Fz0s)) * (1 - c.PKY3 * std::fabs(gy)) * c.LFZO *
+                    c.LKY;  // zeta_3 = 1; Dy: zeta_2 = 1
   const double By = std::fabs(Cy * Dy) > kEps ? Ky / (Cy * Dy) : 0;
   const double SVy = Fz * ((c.PVY1 + c.PVY2 * dfz) * c.LVY + (c.PVY3 + c.PVY4 * dfz) * gy) * LMUY;
   const double Fy0 = Dy * std::sin(mf_angle(By, Cy, Ey, ay)) + SVy;
@@ -58,15 +64,15 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   double Fx = Fx0, Fy = Fy0, SVyk = 0;
   if (in.combined) {
     const double SHxa = c.RHX1;
-    const double Bxa = c.RBX1 * std::cos(std::atan(c.RBX2 * kappa)) * c.LXAL;
+    const double Bxa = c.RBX1 * cos_atan(c.RBX2 * kappa) * c.LXAL;
     const double Exa = std::min(1.0, c.REX1 + c.REX2 * dfz);
     const double Gxa = std::cos(mf_angle(Bxa, c.RCX1, Exa, alpha + SHxa)) / std::cos(mf_angle(Bxa, c.RCX1, Exa, SHxa));
     Fx = Gxa * Fx0;
 
-    const double DVyk = muy * Fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gy) * std::cos(std::atan(c.RVY4 * alpha));
+    const double DVyk = muy * Fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gy) * cos_atan(c.RVY4 * alpha);
     SVyk = DVyk * std::sin(c.RVY5 * std::atan(c.RVY6 * kappa)) * c.LVYKA;
     const double SHyk = c.RHY1 + c.RHY2 * dfz;
-    const double Byk = c.RBY1 * std::cos(std::atan(c.RBY2 * (alpha - c.RBY3))) * c.LYKA;
+    const double Byk = c.RBY1 * cos_atan(c.RBY2 * (alpha - c.RBY3)) * c.LYKA;
     const double Eyk = std::min(1.0, c.REY1 + c.REY2 * dfz);
     const double Gyk = std::cos(mf_angle(Byk, c.RCY1, Eyk, kappa + SHyk)) / std::cos(mf_angle(Byk, c.RCY1, Eyk, SHyk));
     Fy = Gyk * Fy0 + SVyk;
@@ -86,6 +92,7 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   const double Et = std::min(
       1.0, (c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) * (1 + (c.QEZ4 + c.QEZ5 * gz) * (2 / M_PI) * std::atan(Bt * Ct * at)));
   const double Br = c.QBZ9 * c.LKY / c.LMUY + c.QBZ10 * By * Cy;
+  // Dr: + zeta_8 - 1 = 0
   const double Dr = Fz * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES + (c.QDZ8 + c.QDZ9 * dfz) * gz) * c.R0 * LMUY;
   double at_eq = at, ar_eq = ar;
   if (in.combined) {
@@ -94,8 +101,8 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
     ar_eq = std::atan(std::sqrt(std::tan(ar) * std::tan(ar) + k2)) * sgn(ar);
   }
   const double cos_a = std::cos(alpha);
-  const double t = Dt * std::cos(mf_angle(Bt, Ct, Et, at_eq)) * cos_a;
-  const double Mzr = Dr * std::cos(std::atan(Br * ar_eq)) * cos_a;
+  const double t = Dt * std::cos(mf_angle(Bt, Ct, Et, at_eq)) * cos_a;  // Dt: zeta_5 = 1
+  const double Mzr = Dr * cos_atan(Br * ar_eq) * cos_a;  // zeta_6 = zeta_7 = 1 (Br, Cr)
   if (in.combined) {
     const double s = c.R0 * (c.SSZ1 + c.SSZ2 * (Fy / Fz0s) + (c.SSZ3 + c.SSZ4 * dfz) * gz) * c.LS;
     f.Mz = -t * (Fy - SVyk) + Mzr + s * Fx;
@@ -116,13 +123,35 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   return f;
 }
 
+}  // namespace
+
+Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
+  // the measured tire's inputs: mirrored when mounted on the other side,
+  // then limited to the fit's ranges (pac02_model.h)
+  Inputs m = in;
+  if (in.mirrored) m.alpha = -in.alpha, m.gamma = -in.gamma;
+  m.kappa = std::clamp(m.kappa, c.KPUMIN, c.KPUMAX);
+  m.alpha = std::clamp(m.alpha, c.ALPMIN, c.ALPMAX);
+  m.gamma = std::clamp(m.gamma, c.CAMMIN, c.CAMMAX);
+  m.Fz = std::clamp(in.Fz, c.FZMIN, c.FZMAX);
+  Forces f = evaluate_measured(c, m, detail);
+  // below FZMIN: linear in the load down to zero
+  if (in.Fz < c.FZMIN) {
+    const double w = in.Fz / c.FZMIN;
+    f.Fx *= w, f.Fy *= w, f.Mx *= w, f.My *= w, f.Mz *= w;
+    if (detail) detail->Kx *= w, detail->Ky *= w;
+  }
+  if (in.mirrored) f.Fy = -f.Fy, f.Mx = -f.Mx, f.Mz = -f.Mz;
+  return f;
+}
+
 Relaxation relaxation_lengths(const Coefficients& c, double Fz, double gamma) {
   const double Fz0s = c.Fz0 * c.LFZO;
   const double dfz = (Fz - Fz0s) / Fz0s;
   Relaxation r;
   r.sigma_kappa = Fz * (c.PTX1 + c.PTX2 * dfz) * std::exp(-c.PTX3 * dfz) * (c.R0 / Fz0s) * c.LSGKP;
-  r.sigma_alpha = c.PTY1 * std::sin(2 * std::atan(Fz / (c.PTY2 * Fz0s))) * (1 - c.PKY3 * std::fabs(gamma * c.LGAY)) *
-                  c.R0 * c.LFZO * c.LSGAL;
+  r.sigma_alpha = c.PTY1 * sin_2atan(Fz / (c.PTY2 * Fz0s)) * (1 - c.PKY3 * std::fabs(gamma * c.LGAY)) * c.R0 *
+                  c.LFZO * c.LSGAL;
   return r;
 }
 

@@ -4,8 +4,38 @@
 // Equations: H.B. Pacejka, "Tire and Vehicle Dynamics", 2nd ed. (2006),
 // sec. 4.3.2 (eqs. 4.E1-4.E78, the MF 5.2 / PAC2002 set), and MSC ADAMS/Tire
 // "Using the PAC2002 Tire Model" (pure slip Fx0, Fy0, Mz0; combined slip
-// weighting functions Gxa, Gyk; Mx, My).  Turn slip, inflation pressure and
-// the MF 6.x extensions are not modelled.
+// weighting functions Gxa, Gyk; Mx, My).  Inflation pressure and the MF 6.x
+// extensions are not modelled.
+//
+// Turn slip: Pacejka's turn-slip factors zeta_0..zeta_8 (2006, sec. 4.3.3)
+// need the PDXP, PKYP, PDYP, PHYP, PECP, QDTP, QCRP, QBRP, QDRP coefficients,
+// which none of the corpus's PAC2002 property files give (only Chrono's
+// MF 6.1/6.2 JSON sets do, which Pac02Tire does not read).  So this is the
+// no-turn-slip limit of the equations, every zeta = 1 (the book's choice for
+// steady-state evaluation without path curvature): each factor is simply
+// left out (pac02_model.cpp marks where they would enter).  A file that gives
+// turn-slip coefficients gets a warning that they are not used.
+//
+// Validity ranges ([LONG_SLIP_RANGE], [SLIP_ANGLE_RANGE],
+// [INCLINATION_ANGLE_RANGE], [VERTICAL_FORCE_RANGE]): the inputs are limited
+// to them before the formula is evaluated, as the MF-Tyre/PAC2002 manuals
+// state the ranges are used ("bounds for the effective slip / camber / wheel
+// load as used in the MF 2002 equations"), so the forces beyond a range are
+// those at its bound, with one exception at low load: below FZMIN the
+// formula is evaluated at FZMIN and every force and moment is scaled by
+// Fz / FZMIN, so that they vanish linearly with the load instead of staying
+// at the value at FZMIN (I. Besselink's MF5ss_eval, TU Eindhoven 2015, does
+// the same).  A slip range that does not reach past 0 on both sides (a
+// braking-only fit, KPUMAX = 0, the corpus's FEDA files) would remove the
+// other direction's force altogether; such a range is widened to the
+// symmetric one of its larger bound (pac02_params.cpp warns).
+//
+// Mounting side ("TYRESIDE"): a tire measured as LEFT and mounted on the
+// right is the mirror image of the measured one about the wheel's x-z plane
+// (the MF-Tyre convention): Fy, Mx and Mz change sign and are evaluated at
+// -alpha and -gamma, Fx and My are those at -alpha and -gamma
+// (Inputs::mirrored).  The ranges are the measured tire's, applied to the
+// mirrored inputs.
 //
 // Sign convention: ISO-W as in the TNO/ADAMS .tir files (x forward, y left,
 // z up).  The slip angle is tan(alpha) = vy / |vx| (positive when the wheel
@@ -14,6 +44,8 @@
 // (tire_contact.h), so no sign change is needed at the boundary; the book's
 // adapted-SAE alpha has the opposite sign and positive PKY1.
 #pragma once
+
+#include <cmath>
 
 namespace motive::pac02 {
 
@@ -54,6 +86,12 @@ struct Coefficients {
   // [OVERTURNING_COEFFICIENTS], [ROLLING_COEFFICIENTS]
   double QSX1 = 0, QSX2 = 0, QSX3 = 0;
   double QSY1 = 0, QSY2 = 0, QSY3 = 0, QSY4 = 0;
+
+  // validity ranges, the inputs are limited to (see above); absent: no limit
+  double KPUMIN = -HUGE_VAL, KPUMAX = HUGE_VAL;  // [LONG_SLIP_RANGE], -
+  double ALPMIN = -HUGE_VAL, ALPMAX = HUGE_VAL;  // [SLIP_ANGLE_RANGE], rad
+  double CAMMIN = -HUGE_VAL, CAMMAX = HUGE_VAL;  // [INCLINATION_ANGLE_RANGE], rad
+  double FZMIN = 0, FZMAX = HUGE_VAL;            // [VERTICAL_FORCE_RANGE], N
 };
 
 struct Inputs {
@@ -65,6 +103,9 @@ struct Inputs {
   // road friction over the friction the file was measured on: multiplies LMUX, LMUY
   double friction_scale = 1;
   bool combined = true;  // false: pure-slip forces only (USE_MODE 3)
+  // mounted on the other side than the data were measured on: the mirror
+  // image of the measured tire (see above)
+  bool mirrored = false;
 };
 
 struct Forces {
@@ -72,7 +113,9 @@ struct Forces {
   double Mx = 0, My = 0, Mz = 0;  // N m
 };
 
-// Quantities of the evaluation the tire plugin and the tests use.
+// Quantities of the evaluation the tire plugin and the tests use, at the
+// limited inputs (below FZMIN the stiffnesses scale with Fz / FZMIN as the
+// forces do; mirroring leaves them unchanged).
 struct Detail {
   double Kx = 0;  // longitudinal slip stiffness dFx0/dkappa at zero slip, N
   double Ky = 0;  // cornering stiffness dFy0/dalpha at zero slip, N/rad (ISO-W: < 0)

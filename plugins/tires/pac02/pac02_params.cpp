@@ -4,6 +4,8 @@
 
 #include "motive/plugin_api/params.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -31,6 +33,8 @@ constexpr motive_param kParams[] = {
     string("TIR Specification File", "TNO/ADAMS PAC2002 property file (.tir), relative to the data path")
         .optional(),
     integer("Use Mode", "PAC2002 USE_MODE: 3 uncombined, 4 combined slip").optional("4"),
+    string("TYRESIDE", "side the coefficients were measured on: LEFT, RIGHT or UNKNOWN (overrides the file's)")
+        .optional("LEFT"),
     any("Dimension", "inline form: Unloaded Radius, Width, Aspect Ratio, Rim Radius, Rim Width (m)").optional(),
     any("Vertical", "inline form: Vertical Stiffness (N/m), Vertical Damping (N s/m), Nominal Wheel Load (N)")
         .optional(),
@@ -113,6 +117,48 @@ struct Problems {
   }
 };
 
+// The validity ranges ([LONG_SLIP_RANGE] ... [VERTICAL_FORCE_RANGE]) into
+// the coefficients, which limit the inputs to them (pac02_model.h).  Absent:
+// no limit.  A slip or camber range that does not reach past 0 on both sides
+// (a braking-only fit, KPUMAX = 0) is widened to the symmetric range of its
+// larger bound, with a warning: limited as it is, it would remove all force
+// in the other direction.
+void read_ranges(const Source& s, Params& out, Problems& p) {
+  pac02::Coefficients& c = out.coefficients;
+  const auto range = [&](const char* lo_key, const char* hi_key, Dimension d, double& lo, double& hi) {
+    lo = s.get(lo_key, d).value_or(-HUGE_VAL);
+    hi = s.get(hi_key, d).value_or(HUGE_VAL);
+    if (!(lo < hi)) {
+      p.add(s.where(hi_key) + ": " + hi_key + ": expected a bound > " + lo_key + " " + std::to_string(lo) + ", got " +
+            std::to_string(hi));
+      return;
+    }
+    if (lo < 0 && hi > 0) return;
+    const double m = std::max(std::fabs(lo), std::fabs(hi));
+    out.warnings.push_back(s.where(hi_key) + ": the range " + lo_key + " .. " + hi_key + " = " + std::to_string(lo) +
+                           " .. " + std::to_string(hi) + " does not contain both signs; Pac02Tire uses -" +
+                           std::to_string(m) + " .. " + std::to_string(m));
+    lo = -m, hi = m;
+  };
+  range("KPUMIN", "KPUMAX", dim::none, c.KPUMIN, c.KPUMAX);
+  range("ALPMIN", "ALPMAX", dim::angle, c.ALPMIN, c.ALPMAX);
+  range("CAMMIN", "CAMMAX", dim::angle, c.CAMMIN, c.CAMMAX);
+  c.FZMIN = s.get("FZMIN", dim::force).value_or(0);
+  c.FZMAX = s.get("FZMAX", dim::force).value_or(HUGE_VAL);
+  if (!(c.FZMIN >= 0) || !(c.FZMAX > c.FZMIN))
+    p.add(s.where("FZMAX") + ": FZMIN, FZMAX: expected 0 <= FZMIN < FZMAX, got " + std::to_string(c.FZMIN) + ", " +
+          std::to_string(c.FZMAX));
+}
+
+// "LEFT", "RIGHT" or "UNKNOWN", in any case; nullopt otherwise.
+std::optional<TireSide> side_named(std::string text) {
+  for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  if (text == "LEFT") return TireSide::Left;
+  if (text == "RIGHT") return TireSide::Right;
+  if (text == "UNKNOWN") return TireSide::Unknown;
+  return std::nullopt;
+}
+
 void read_from(const Source& s, Params& out, Problems& p) {
   pac02::Coefficients& c = out.coefficients;
   for (const char* key : kRequired)
@@ -127,11 +173,17 @@ void read_from(const Source& s, Params& out, Problems& p) {
   out.width = s.get("WIDTH", dim::length).value_or(0.25 * c.R0);
   out.rim_radius = s.get("RIM_RADIUS", dim::length).value_or(0);
   out.vx_low = s.get("VXLOW", dim::speed).value_or(1.0);
-  out.kappa_min = s.get("KPUMIN", dim::none).value_or(-1.5);
-  out.kappa_max = s.get("KPUMAX", dim::none).value_or(1.5);
-  out.alpha_min = s.get("ALPMIN", dim::angle).value_or(-M_PI / 2);
-  out.alpha_max = s.get("ALPMAX", dim::angle).value_or(M_PI / 2);
-  if (const auto mode = s.get("USE_MODE", dim::none)) out.combined = std::abs(static_cast<int>(*mode)) % 10 != 3;
+  read_ranges(s, out, p);
+  if (const auto mode = s.get("USE_MODE", dim::none)) {
+    out.combined = std::abs(static_cast<int>(*mode)) % 10 != 3;
+    // ADAMS's "*-1: mirroring of tyre characteristics": Pac02Tire mirrors by
+    // TYRESIDE and the side the tire is mounted on instead
+    if (*mode < 0)
+      out.warnings.push_back(s.where("USE_MODE") + ": USE_MODE " + std::to_string(static_cast<int>(*mode)) +
+                             " < 0 (mirrored characteristics) is read as " +
+                             std::to_string(std::abs(static_cast<int>(*mode))) +
+                             ": Pac02Tire mirrors by TYRESIDE and the side it is mounted on");
+  }
 
   const auto check = [&](const char* key, bool ok, const std::string& expected) {
     if (!ok) {
@@ -241,7 +293,7 @@ Source json_source(const ConfigValue& node) {
 bool known_but_not_modelled(const std::string& key) {
   static const char* kKeys[] = {
       "ASPECT_RATIO", "RIM_WIDTH", "BOTTOMING_RADIUS", "BREFF", "DREFF", "FREFF", "DYNAMIC_STIFFNESS",
-      "DYNAMIC_DAMPING", "CAMMIN", "CAMMAX", "FZMIN", "FZMAX", "IP", "IP_NOM", "INFLATION_PRESSURE", "LGYR", "LIP",
+      "DYNAMIC_DAMPING", "IP", "IP_NOM", "INFLATION_PRESSURE", "LGYR", "LIP",
       "LKG", "LKYG", "MBELT", "QTZ1", "PPX1", "PPX2", "PPX3", "PPX4", "PPY1", "PPY2", "PPY3", "PPY4", "QPX1", "QPZ1",
       "QPZ2", "PTX4", "PTY3", "QSX4", "QSX5", "QSX6", "QSX7", "QSX8", "QSX9", "QSX10", "QSX11", "QSY5", "QSY6",
       "QSY7", "QSY8"};
@@ -250,20 +302,35 @@ bool known_but_not_modelled(const std::string& key) {
   return false;
 }
 
+// Turn-slip coefficients of MF-Tyre (PDXP1, PKYP1, PHYP1, PECP1, QDTP1,
+// QCRP1, QBRP1, QDRP1, ...): two letters after P or Q, then P and a digit.
+bool turn_slip_key(const std::string& k) {
+  return k.size() >= 5 && (k[0] == 'P' || k[0] == 'Q') && std::isupper(static_cast<unsigned char>(k[1])) &&
+         std::isupper(static_cast<unsigned char>(k[2])) && k[3] == 'P' && std::isdigit(static_cast<unsigned char>(k[4]));
+}
+
 // Warnings for what the property file gives and neither Pac02Tire nor the
-// format knows: kept, listed per section with their lines.
+// format knows: kept, listed per section with their lines (turn slip apart).
 void collect_unused(const TirFile& f, Params& out) {
   for (const std::string& r : f.remarks()) out.warnings.push_back(r);
   std::map<std::string, std::string> by_section;
+  std::string turn_slip;
   for (const tire_common::TirEntry* e : f.unused()) {
     // file identification and model switches Motive does not need
     if (e->section == "MDI_HEADER" || e->section == "GOODYEAR" || e->section == "MODEL") continue;
     if (known_but_not_modelled(e->key)) continue;
+    if (turn_slip_key(e->key)) {
+      turn_slip += (turn_slip.empty() ? "" : ", ") + e->key + " (line " + std::to_string(e->line) + ")";
+      continue;
+    }
     std::string& list = by_section[e->section];
     list += (list.empty() ? "" : ", ") + e->key + " (line " + std::to_string(e->line) + ")";
   }
   for (const auto& [section, list] : by_section)
     out.warnings.push_back(f.file() + ": [" + section + "] unknown keys, kept but not used by Pac02Tire: " + list);
+  if (!turn_slip.empty())
+    out.warnings.push_back(f.file() + ": turn-slip coefficients not used (Pac02Tire evaluates the no-turn-slip "
+                                      "limit, every zeta = 1): " + turn_slip);
   for (const tire_common::TirTable* t : f.unused_tables())
     // the cross-section shape and the rim's bottoming matter only to 3-D contact
     if (t->section != "SHAPE" && t->section != "BOTTOMING_CURVE")
@@ -276,6 +343,13 @@ Params from_tir(const TirFile& f, const SourceLocation* where) {
   Problems p;
   try {
     read_from(tir_source(f), out, p);
+    if (const tire_common::TirEntry* e = f.find("TYRESIDE")) {
+      const std::optional<TireSide> side = e->is_text ? side_named(e->text) : std::nullopt;
+      if (side) out.measured_side = *side;
+      else
+        p.add(f.where(*e) + ": [" + e->section + "] TYRESIDE: expected 'LEFT', 'RIGHT' or 'UNKNOWN', got " +
+              (e->is_text ? "'" + e->text + "'" : std::to_string(e->number)));
+    }
     // a measured deflection-load table replaces the linear spring
     if (const auto rows = f.table("DEFLECTION_LOAD_CURVE", {dim::length, dim::force}); rows && p.lines.empty()) {
       std::vector<std::pair<double, double>> curve;
@@ -342,6 +416,11 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
     read_from(json_source(node), out, p);
     p.throw_if_any(&node.where);
     out.source = "inline coefficients";
+  }
+  if (const ConfigValue* side = node.find("TYRESIDE")) {
+    const std::optional<TireSide> named = side->is_string() ? side_named(side->string) : std::nullopt;
+    if (!named) throw ConfigError(side->where, "expected \"LEFT\", \"RIGHT\" or \"UNKNOWN\", got " + side->describe());
+    out.measured_side = *named;
   }
   if (const ConfigValue* m = node.find("Use Mode")) {
     if (!m->is_number()) throw ConfigError(m->where, "expected 3 or 4, got " + m->describe());

@@ -20,6 +20,9 @@
 
 namespace motive::plugins::pac02_tire {
 
+// The side of the vehicle a tire was measured on (TYRESIDE) or is mounted on.
+enum class TireSide { Unknown, Left, Right };
+
 struct Params {
   double mass = 0;              // kg
   Vec3 inertia = Vec3::Zero();  // kg m^2, spindle axes
@@ -34,10 +37,12 @@ struct Params {
   // slip states (pac02_tire.h): the file's PTX/PTY or fixed lengths
   bool file_relaxation = false;
   double sigma_kappa_fixed = 0, sigma_alpha_fixed = 0;  // m, when the file has none
-  // the fit's validity ranges, kept for messages and tools (not enforced: pac02_tire.cpp)
-  double kappa_min = -1.5, kappa_max = 1.5;             // KPUMIN, KPUMAX
-  double alpha_min = -M_PI / 2, alpha_max = M_PI / 2;   // ALPMIN, ALPMAX, rad
-  double vx_low = 1;                                    // VXLOW, m/s
+  double vx_low = 1;  // VXLOW, m/s
+  // TYRESIDE of the property file (or the inline form's "TYRESIDE"): the
+  // side the data were measured on, LEFT when not given (MF-Tyre's
+  // default); UNKNOWN: never mirrored.  The validity ranges are in
+  // coefficients (KPUMIN ... FZMAX).
+  TireSide measured_side = TireSide::Left;
 
   std::string source;                 // the property file, or "inline coefficients"
   std::vector<std::string> warnings;  // keys kept but not used, repeated keys

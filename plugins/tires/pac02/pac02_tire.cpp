@@ -14,8 +14,7 @@ namespace {
 // 10 ms TMeasyTire uses, tmeasy_tire.cpp explains it).
 constexpr double kTreadTimeConstant = 10e-3;  // s
 // Bounds of the slip states.  Not the file's validity ranges (KPUMIN..ALPMAX):
-// those are where the fit was measured, and some are one-sided (a braking-only
-// fit has KPUMAX = 0) or narrow; the Magic Formula extrapolates beyond them.
+// those limit the Magic Formula's inputs (pac02_model.h), not the states.
 constexpr double kMaxKappa = 1.5;
 // The force is held over a vehicle step h while the wheel spins up against
 // it: with the small spin inertia of a wheel that explicit coupling rings (a
@@ -38,6 +37,22 @@ Pac02Tire::Pac02Tire(const ConfigValue& config, const CreateContext& context)
                  read_contact_method(config));
   // no warning channel in the plugin API yet: once per tire, on stderr
   for (const std::string& w : params_.warnings) std::cerr << "warning: " << w << " [Tire Pac02Tire]\n";
+}
+
+Status Pac02Tire::initialize(const BuildContext& ctx) noexcept {
+  const Status base = ForceElementTire::initialize(ctx);
+  if (!base.ok) return base;
+  return guarded([&] {
+    using pac02_tire::TireSide;
+    mirrored_ = false;
+    if (ctx.attach_to.index <= 0 || params_.measured_side == TireSide::Unknown) return;
+    // the wheel centre in the vehicle frame: y > 0 on the left (ISO 8855)
+    const double y_V = (ctx.X_WV.inverse() * ctx.system.body(ctx.attach_to).p_W).y();
+    constexpr double kCentreLine = 1e-3;  // m
+    if (std::fabs(y_V) < kCentreLine) return;
+    const TireSide mounted = y_V > 0 ? TireSide::Left : TireSide::Right;
+    mirrored_ = mounted != params_.measured_side;
+  });
 }
 
 ForceElementTire::Output Pac02Tire::evaluate(const tire_common::Patch& k, double) {
@@ -69,6 +84,7 @@ ForceElementTire::Output Pac02Tire::evaluate(const tire_common::Patch& k, double
   in.vx = k.vx;
   in.friction_scale = k.mu / params_.mu0;
   in.combined = params_.combined;
+  in.mirrored = mirrored_;
   pac02::Detail d;
   const pac02::Forces f = pac02::evaluate(c, in, &d);
 

@@ -17,6 +17,13 @@
 // steady state.  The states are bounded by |kappa'| <= 1.5 and
 // |alpha'| <= 1.5 rad, and at stand-still by the slip of the force's peak,
 // where the tread slides rather than winding up.
+//
+// Mounting side: initialize() takes the side of the wheel centre in the
+// vehicle frame the assembler passes (BuildContext::X_WV; y > 0 left,
+// ISO 8855), because the plugin API gives a tire no side of its own.  Within
+// 1 mm of the centre line (a tire rig) the side is unknown and the data are
+// used as measured.  On the other side than TYRESIDE the characteristics
+// are mirrored (pac02_model.h).
 #pragma once
 
 #include "force_element_tire.h"
@@ -44,6 +51,9 @@ class Pac02Tire final : public ForceElementTire {
 
   const Params& params() const noexcept { return params_; }
 
+  // Keeps the wheel (ForceElementTire) and finds the side it is mounted on.
+  Status initialize(const BuildContext& ctx) noexcept override;
+
  private:
   Output evaluate(const tire_common::Patch& patch, double time) override;
   void integrate(const tire_common::Patch& patch, double h) override;
@@ -53,6 +63,8 @@ class Pac02Tire final : public ForceElementTire {
   // (evaluate() sets the lengths and bounds; the longitudinal length is
   // bounded by the vehicle step, vehicle_step_)
   tire_common::TransientSlips slips_;
+  // mounted on the other side than TYRESIDE (initialize())
+  bool mirrored_ = false;
 };
 
 }  // namespace motive::plugins

@@ -45,4 +45,33 @@ Forces combined(const Shape& x, const Shape& y, double sx, double sy) {
   return f;
 }
 
+Trail estimated_trail(const Coefficients& c, const Shape& y, double Fz) {
+  Trail t;
+  const double q = std::clamp(Fz, 0.0, c.Fz_max) / c.Fz_nom;
+  t.n0_L = 0.178 + (0.19 - 0.178) * (q - 1);
+  if (!(y.A > 0)) return t;
+  t.syE = 4.6 * y.A;
+  const double ratio = std::numbers::pi / (2 * y.B);  // < 1 when the curve has a maximum
+  const double sM = ratio < 1 ? -y.A * std::log(1 - ratio) : HUGE_VAL;
+  t.sy0 = std::min(1.1 * sM, 0.8 * t.syE);
+  return t;
+}
+
+double trail_over_length(const Trail& t, double sy) {
+  const double a = std::fabs(sy);
+  if (!(t.sy0 > 0) || !(t.syE > t.sy0)) return t.n0_L;  // no characteristic: the zero-slip trail
+  const double w = t.sy0 / t.syE;
+  if (a <= t.sy0) {
+    const double s = a / t.sy0;
+    return t.n0_L * ((1 - w) * (1 - s) + w * (1 - (3 - 2 * s) * s * s));
+  }
+  if (a <= t.syE) {
+    const double z = (t.syE - a) / (t.syE - t.sy0);
+    return -t.n0_L * (1 - w) * (a - t.sy0) / t.sy0 * z * z;
+  }
+  return 0;
+}
+
+double contact_length(double r0, double dz) { return dz > 0 ? 2 * std::sqrt(r0 * dz) : 0; }
+
 }  // namespace motive::tmsimple

@@ -24,6 +24,17 @@
 //
 // Slips here: sx = kappa (> 0 drives), sy in Pacejka's sign (sy > 0 gives
 // Fy > 0, i.e. sy = -tan(alpha) with Motive's alpha).
+//
+// Aligning moment: TMsimple has none of its own (nor have Chrono's TMsimple
+// files data for one).  Motive gives it TMeasy's pneumatic trail, Mz = -n Fy
+// (Rill, "Road Vehicle Dynamics", sec. 3.3.3), n = (n/L)(sy) L with the
+// contact length L = 2 sqrt(r0 dz) (Rill sec. 3.2) and
+//   n/L = n0/L [(1 - w)(1 - s) + w (1 - (3 - 2 s) s^2)]        |sy| <= sy0,
+//   n/L = -n0/L (1 - w) (|sy| - sy0) / sy0 z^2                  sy0 < |sy| <= syE,
+//   n/L = 0                                                      |sy| > syE,
+// s = |sy| / sy0, w = sy0 / syE, z = (syE - |sy|) / (syE - sy0): n0/L at zero
+// slip, falling to 0 at sy0, negative beyond (the moment turns over), 0 once
+// the patch slides.  The three numbers are estimated (estimated_trail()).
 #pragma once
 
 namespace motive::tmsimple {
@@ -60,5 +71,29 @@ struct Forces {
 };
 // Combined forces at slips sx, sy (Pacejka's sign).
 Forces combined(const Shape& x, const Shape& y, double sx, double sy);
+
+// The pneumatic trail's parameters at one load (see above).
+struct Trail {
+  double n0_L = 0;  // trail at zero slip over the contact length, -
+  double sy0 = 0;   // lateral slip where the trail changes sign
+  double syE = 0;   // lateral slip from which the trail is zero, > sy0
+};
+
+// Estimate from the lateral characteristic y at load Fz (no data in the
+// files).  From Rill's "engineer's guess" TMeasy patterns (tmsimple_estimate.h
+// cites it), which give for car and truck tires alike n0/L = 0.178 at the
+// nominal load and 0.19 at its double (linear in the load, capped at Fz_max;
+// 1/6 at zero load, the brush model's trail a/3 of the half length a,
+// Pacejka 2006, sec. 3.2), and place the sign change at 1.1 times the slip
+// of the lateral force's maximum and the end where the force is the sliding
+// force:
+//   sy0 = 1.1 sM, sM = -A ln(1 - pi / (2 B))   (where B (1 - exp(-s/A)) = pi/2)
+//   syE = 4.6 A                                 (exp(-s/A) = 1 %: within 1 % of FS)
+// with sy0 at most 0.8 syE (FS -> FM has no finite maximum).
+Trail estimated_trail(const Coefficients& c, const Shape& y, double Fz);
+// n/L at lateral slip sy.
+double trail_over_length(const Trail& t, double sy);
+// Contact length of a tire of radius r0 deflected by dz, m.
+double contact_length(double r0, double dz);
 
 }  // namespace motive::tmsimple

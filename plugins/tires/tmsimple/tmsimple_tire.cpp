@@ -59,6 +59,13 @@ ForceElementTire::Output TMsimpleTire::evaluate(const tire_common::Patch& k, dou
   sx_limit_ = kSlidingSlipOverA * kx.A;
   sy_limit_ = kSlidingSlipOverA * ky.A;
   tmsimple::Forces f = tmsimple::combined(kx, ky, sx, -tan_alpha);
+  // aligning moment from the pneumatic trail (tmsimple_model.h), on the
+  // characteristic's Fy: the dampers below are no force of the patch's
+  // pressure distribution
+  const tmsimple::Trail trail = tmsimple::estimated_trail(c, ky, Fz);
+  const double n = tmsimple::trail_over_length(trail, -tan_alpha) *
+                   tmsimple::contact_length(params_.unloaded_radius, k.deflection);
+  const double Mz = -n * f.Fy;
 
   const double r_e = tire_common::effective_rolling_radius(params_.unloaded_radius, k.deflection);
   // dampers (explicit in the vehicle step, so capped by the wheel's mass
@@ -78,7 +85,7 @@ ForceElementTire::Output TMsimpleTire::evaluate(const tire_common::Patch& k, dou
   const double roll = std::clamp(r_e * k.omega / kRollingSpeedBlend, -1.0, 1.0);
   const double My = -c.rolling_resistance * Fz * r_e * roll;
   out.force_K = Vec3(f.Fx, f.Fy, Fz);
-  out.moment_K = Vec3(0, My, 0);  // TMsimple has no aligning moment
+  out.moment_K = Vec3(0, My, Mz);
   return out;
 }
 

@@ -9,7 +9,9 @@
 // two slip states (num_states() == 2) with the patch found after the
 // vehicle's step (find_contact_after_step_, force_element_tire.h explains
 // why).  The report gives the relaxed slips kappa' and alpha' (Motive's
-// sign), the ones the forces come from.  The dampers (low-speed, and a
+// sign), the ones the forces come from.  The aligning moment is the
+// pneumatic trail's, Mz = -n Fy, with the trail estimated from the lateral
+// characteristic (tmsimple_model.h).  The dampers (low-speed, and a
 // longitudinal carcass damper against wheel-spin ringing) are explained in
 // tmsimple_tire.cpp.
 #pragma once
