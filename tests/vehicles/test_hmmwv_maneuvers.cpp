@@ -131,12 +131,10 @@ TEST(HmmwvManeuvers, FullThrottleSpeedRisesGearsShiftUpInOrderAndItKeepsItsLine)
   for (std::size_t i = 1; i < gears.size(); ++i) EXPECT_EQ(gears[i], gears[i - 1] + 1) << "gear sequence";
   EXPECT_GE(gears.size(), 3u);
   EXPECT_GT(c.rows.back()[V], 15.0);
-  // Issue 4 asks for 0.05 m.  The vehicle symmetric, with zero steering, what
-  // remains is the chassis' roll from the instantaneous gear changes (the
-  // turbine's angular momentum about x goes to the chassis within a step)
-  // acting on the front wheels' toe-in at ride height (1.2 deg): 0.17 m in
-  // 16 s.  The bound is set at what the model gives, not at the issue's.
-  EXPECT_LT(worst_y, 0.25) << "left its line by " << worst_y << " m";
+  // issue 4's bound: the vehicle is symmetric and the steering at zero (0.18 m
+  // before the tires' mass and inertia rode on the spindles and the open
+  // brakes stopped locking in the active set)
+  EXPECT_LT(worst_y, 0.05) << "left its line by " << worst_y << " m";
   std::printf("full throttle: %zu gears, %.2f m/s at 16 s, worst lateral offset %.3f m\n", gears.size(),
               c.rows.back()[V], worst_y);
 }
