@@ -1,12 +1,20 @@
 // Cost of the SCM soil (plugins/terrain/scm/scm_soil.h).
 //
-// BM_ScmSoilUpdate/<spacing mm>/<threads>: one soil update (ray casts,
-// pressures, shears, node write-back) under four wheels of the HMMWV's size
-// (radius 0.467 m, width 0.254 m, track 1.8 m, wheelbase 3.4 m) rolling at
-// 5 m/s, 6 cm deep, over a 50 m x 50 m patch; "nodes" is the nodes visited a
-// step, "soil_rtf" the update's wall time over the 2 ms step it stands for.
-// BM_ScmSoilUpdateParallel: the same with the parallel loops forced on
-// whatever the domain size (the default runs small domains serially).
+// BM_ScmSoilUpdate/<spacing mm>/<threads>: one soil update (footprints, ray
+// casts, pressures, shears, node write-back) under four wheels of the
+// HMMWV's size (radius 0.467 m, width 0.254 m, track 1.8 m, wheelbase 3.4 m)
+// rolling along x at 5 m/s, 6 cm deep, over a 50 m x 50 m patch: how the
+// cost grows with the grid resolution.  "nodes" is the nodes visited a step,
+// "soil_rtf" the update's wall time over the 2 ms step it stands for.
+// BM_ScmSoilUpdateYawed: the same wheels heading 45 degrees off the grid's
+// axes (as the hmmwv_scm scenario starts), where a wheel's footprint
+// covers a quarter of its world bounding box.
+// BM_ScmSoilUpdateParallel: the first case with the parallel loops forced
+// on whatever the domain size (the default runs small domains serially).
+// BM_ScmSoilPlate/<side mm>/<threads>: a square plate 2 cm deep at 5 cm
+// spacing, side 0.25 to 4 m (25 to 6400 nodes in contact, all of them
+// visited): how the cost grows with the number of active nodes ("per_node"
+// is the wall time per visited node).
 // BM_ScmReducedVehicle/<threads>: a 2400 kg box chassis on four rigid wheels
 // (revolute joints), driven by 800 N m each, 2 s on 5 cm soil in a System
 // (kernel step included); "rtf" is wall time over simulated time.
@@ -37,30 +45,31 @@ Params soil(double spacing) {
   return p;
 }
 
-void run_update(benchmark::State& state, bool force_parallel) {
+void run_update(benchmark::State& state, bool force_parallel, double heading = 0) {
   const double spacing = state.range(0) * 1e-3;
   SoilGrid grid(soil(spacing));
   grid.set_threads(static_cast<int>(state.range(1)));
   if (force_parallel) grid.set_parallel_min_nodes(0);
   const ContactShape wheel = ContactShape::cylinder(0.467, 0.127);
-  const Mat3 R_axle = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  const Mat3 R_heading = Eigen::AngleAxisd(heading, Vec3::UnitZ()).toRotationMatrix();
+  const Mat3 R_axle = R_heading * Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
   const double dt = 2e-3, v = 5;
   std::vector<SoilContactBody> bodies(4);
-  double x = -20;
+  double s = -20;  // m, along the heading
   for (auto _ : state) {
     for (int k = 0; k < 4; ++k) {
       SoilContactBody& b = bodies[k];
       b.body = BodyId{k + 1};
       b.shape = &wheel;
       b.X_WS.linear() = R_axle;
-      b.X_WS.translation() = Vec3(x + (k < 2 ? 1.7 : -1.7), k % 2 ? 0.9 : -0.9, 0.467 - 0.06);
+      b.X_WS.translation() = R_heading * Vec3(s + (k < 2 ? 1.7 : -1.7), k % 2 ? 0.9 : -0.9, 0.467 - 0.06);
       b.p_W = b.X_WS.translation();
-      b.v_W = Vec3(v, 0, 0);
-      b.w_W = Vec3(0, v / 0.467, 0);
+      b.v_W = R_heading * Vec3(v, 0, 0);
+      b.w_W = R_heading * Vec3(0, v / 0.467, 0);
     }
     benchmark::DoNotOptimize(grid.update(bodies, dt));
-    x += v * dt;
-    if (x > 20) x = -20;
+    s += v * dt;
+    if (s > 15) s = -15;
   }
   state.counters["nodes"] = static_cast<double>(grid.last_visited());
   state.counters["stored"] = static_cast<double>(grid.num_stored_nodes());
@@ -69,15 +78,48 @@ void run_update(benchmark::State& state, bool force_parallel) {
 }
 
 void BM_ScmSoilUpdate(benchmark::State& state) { run_update(state, false); }
+void BM_ScmSoilUpdateYawed(benchmark::State& state) { run_update(state, false, kPi / 4); }
 void BM_ScmSoilUpdateParallel(benchmark::State& state) { run_update(state, true); }
 
 BENCHMARK(BM_ScmSoilUpdate)
     ->ArgsProduct({{100, 50, 25, 10}, {1, 2}})
     ->ArgNames({"spacing_mm", "threads"})
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScmSoilUpdateYawed)
+    ->ArgsProduct({{100, 50, 25, 10}, {1, 2}})
+    ->ArgNames({"spacing_mm", "threads"})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ScmSoilUpdateParallel)
     ->ArgsProduct({{50, 25, 10}, {1, 2}})
     ->ArgNames({"spacing_mm", "threads"})
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_ScmSoilPlate(benchmark::State& state) {
+  const double side = state.range(0) * 1e-3, dt = 2e-3, v = 1;
+  SoilGrid grid(soil(0.05));
+  grid.set_threads(static_cast<int>(state.range(1)));
+  // (side / 5 cm)^2 nodes, give or take a row as it slides 2 mm a step
+  const ContactShape plate = ContactShape::box(Vec3(side / 2, side / 2, 0.05));
+  SoilContactBody b;
+  b.body = BodyId{1};
+  b.shape = &plate;
+  double x = -20;
+  for (auto _ : state) {
+    b.X_WS.translation() = Vec3(x + 0.0125, 0.0125, 0.05 - 0.02);
+    b.p_W = b.X_WS.translation();
+    b.v_W = Vec3(v, 0, 0);
+    benchmark::DoNotOptimize(grid.update({&b, 1}, dt));
+    x += v * dt;
+    if (x > 20) x = -20;
+  }
+  state.counters["nodes"] = static_cast<double>(grid.last_visited());
+  state.counters["per_node"] = benchmark::Counter(static_cast<double>(grid.last_visited()),
+                                                  benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ScmSoilPlate)
+    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {1, 2}})
+    ->ArgNames({"side_mm", "threads"})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_ScmReducedVehicle(benchmark::State& state) {

@@ -24,5 +24,6 @@ Soil parameters:
 Threads: 0
 
 Output:
-  Sinkage File: out/hmmwv_scm_sinkage.csv   # relative to the working folder
-  Sinkage Image: out/hmmwv_scm_sinkage.pgm
+  # relative to the working folder: out/hmmwv_scm_sinkage.csv (the grid), _sinkage,
+  # _height, _pressure and _footprint .png and the .svg overviews with colour bars
+  Prefix: out/hmmwv_scm

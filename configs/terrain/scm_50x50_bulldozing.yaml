@@ -30,5 +30,6 @@ Bulldozing:
   Erosion Iterations: 3
 
 Output:
-  Sinkage File: out/hmmwv_scm_bulldozing_sinkage.csv   # relative to the working folder
-  Sinkage Image: out/hmmwv_scm_bulldozing_sinkage.pgm
+  # relative to the working folder: out/hmmwv_scm_bulldozing_sinkage.csv (the grid), _sinkage,
+  # _height, _pressure and _footprint .png and the .svg overviews with colour bars
+  Prefix: out/hmmwv_scm_bulldozing

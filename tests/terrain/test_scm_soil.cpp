@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <numbers>
 
 namespace motive::plugins::scm {
@@ -163,6 +164,86 @@ TEST(ScmVerticalRay, WorldHalfExtentsBoundTheShapes) {
       }
     for (int k = 0; k < 3; ++k) EXPECT_GT(reach[k], 0.99 * e[k]) << static_cast<int>(s.kind) << " axis " << k;
   }
+}
+
+// The row caster gives, node for node, the heights of lowest_entry_height
+// (the per-ray reference) for every kind it handles, tilted and turned.
+TEST(ScmVerticalRay, RowCasterMatchesTheSingleRays) {
+  const ContactShape shapes[] = {ContactShape::box(Vec3(0.5, 0.3, 0.1)), ContactShape::cylinder(0.467, 0.127),
+                                 ContactShape::capsule(0.2, 0.4), ContactShape::sphere(0.3)};
+  const Mat3 rotations[] = {Mat3::Identity(), Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix(),
+                            (Eigen::AngleAxisd(0.8, Vec3::UnitZ()) * Eigen::AngleAxisd(-1.4, Vec3::UnitX()))
+                                .toRotationMatrix()};
+  const double x_min = -1.0, dx = 0.013;
+  int hits = 0;
+  for (const ContactShape& s : shapes)
+    for (const Mat3& R : rotations) {
+      // off the grid's lines, so that no ray grazes a side (where round-off decides)
+      const Eigen::Isometry3d X = at(Vec3(0.1037, -0.0513, 0.2), R);
+      RowRayCaster caster;
+      caster.prepare(s, X);
+      for (double y = -0.7; y <= 0.7; y += 0.031) {
+        std::vector<double> z(160);
+        caster.cast_row(y, x_min, dx, 0, 160, z.data());
+        for (int k = 0; k < 160; ++k) {
+          const auto ref = lowest_entry_height(s, X, x_min + k * dx, y);
+          ASSERT_EQ(ref.has_value(), z[k] < std::numeric_limits<double>::infinity())
+              << static_cast<int>(s.kind) << " " << k << ", " << y << " " << (ref ? *ref : 0.0);
+          if (ref) {
+            EXPECT_NEAR(z[k], *ref, 1e-12);
+            ++hits;
+          }
+        }
+      }
+    }
+  EXPECT_GT(hits, 5000);
+}
+
+// Every node whose ray enters a shape below z_top lies in the footprint's
+// rows (brute force over a grid around the shape's whole bounding box), for
+// wheels steered, cambered and sunk to various depths, tilted boxes,
+// capsules and spheres; and the footprint of a level wheel is the contact
+// rectangle (chord 2 sqrt(2 r d) by the width), much smaller than its side view.
+TEST(ScmFootprint, HoldsEveryNodeTheShapeReachesBelowTheTop) {
+  const ContactShape shapes[] = {ContactShape::cylinder(0.467, 0.127), ContactShape::box(Vec3(0.5, 0.3, 0.1)),
+                                 ContactShape::capsule(0.2, 0.4), ContactShape::sphere(0.3)};
+  const double dx = 0.01, z_top = 0.0;
+  int inside = 0;
+  for (const ContactShape& s : shapes)
+    for (double yaw : {0.0, 0.4, kPi / 4, 1.3})
+      for (double tilt : {0.0, 0.1, 0.7, kPi / 2})
+        for (double depth : {0.001, 0.03, 0.2}) {
+          const Mat3 R = (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(tilt, Vec3::UnitX()) *
+                          Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()))
+                             .toRotationMatrix();
+          const Vec3 e = world_half_extents(s, R);
+          const Eigen::Isometry3d X = at(Vec3(0.0031, -0.0017, z_top + e.z() - depth), R);
+          Footprint fp;
+          ASSERT_TRUE(fp.prepare(s, X, z_top));
+          for (double y = -e.y() - 2 * dx; y <= e.y() + 2 * dx; y += dx)
+            for (double x = -e.x() - 2 * dx; x <= e.x() + 2 * dx; x += dx) {
+              const auto z = lowest_entry_height(s, X, x, y);
+              if (!z || !(*z < z_top)) continue;
+              double lo = 0, hi = 0;
+              ASSERT_TRUE(fp.x_range(y, lo, hi)) << "yaw " << yaw << " tilt " << tilt << " depth " << depth;
+              EXPECT_LE(lo, x + 1e-12) << "yaw " << yaw << " tilt " << tilt << " depth " << depth << " y " << y;
+              EXPECT_GE(hi, x - 1e-12) << "yaw " << yaw << " tilt " << tilt << " depth " << depth << " y " << y;
+              ++inside;
+            }
+          const Eigen::Isometry3d above = at(Vec3(0, 0, z_top + e.z() + 0.01), R);
+          EXPECT_FALSE(fp.prepare(s, above, z_top));
+        }
+  EXPECT_GT(inside, 10000);
+  // a level wheel 2 cm deep, axis along y: a rectangle 2 sqrt(2 r d - d^2) long, 2 h wide
+  const double r = 0.467, h = 0.127, d = 0.02, chord = std::sqrt(2 * r * d - d * d);
+  Footprint fp;
+  ASSERT_TRUE(fp.prepare(ContactShape::cylinder(r, h), at(Vec3(0, 0, r - d), Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix()), 0.0));
+  EXPECT_NEAR(fp.y_min(), -h, 1e-12);
+  EXPECT_NEAR(fp.y_max(), h, 1e-12);
+  double lo = 0, hi = 0;
+  ASSERT_TRUE(fp.x_range(0.05, lo, hi));
+  EXPECT_NEAR(lo, -chord, 1e-12);
+  EXPECT_NEAR(hi, chord, 1e-12);
 }
 
 // ---- plate pressed into the soil -------------------------------------------
@@ -365,12 +446,15 @@ TEST(ScmGrid, StoresOnlyTheTouchedNodes) {
 }
 
 // A deterministic scene: three wheels and a sphere moving over the soil.
-std::vector<double> run_scene(int threads, long parallel_min_nodes = 0) {
+std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double bekker_kc = 2e4,
+                              std::size_t min_task_nodes = SoilGrid::kMinTaskNodes) {
   Params s = soil_params();
   s.spacing = 0.02;
+  s.bekker_kc = bekker_kc;
   SoilGrid soil(s);
   soil.set_threads(threads);
   soil.set_parallel_min_nodes(parallel_min_nodes);  // 0: parallel loops whatever the domains' size
+  soil.set_min_task_nodes(min_task_nodes);          // 1: every body cut into rows, each with its halo
   const ContactShape wheel = ContactShape::cylinder(0.45, 0.12);
   const ContactShape ball = ContactShape::sphere(0.3);
   const Mat3 R_axle = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
@@ -395,7 +479,7 @@ std::vector<double> run_scene(int threads, long parallel_min_nodes = 0) {
     bodies[3].v_W = Vec3(-1, 0.3, 0);
     for (const SoilLoad& l : soil.update(bodies, 2e-3)) {
       out.insert(out.end(), {l.force_W.x(), l.force_W.y(), l.force_W.z(), l.torque_W.x(), l.torque_W.y(),
-                             l.torque_W.z(), static_cast<double>(l.nodes)});
+                             l.torque_W.z(), static_cast<double>(l.nodes), l.b});
     }
   }
   for (int i = 0; i <= soil.nx(); i += 7)
@@ -414,6 +498,89 @@ TEST(ScmGrid, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   EXPECT_EQ(std::memcmp(two.data(), again.data(), two.size() * sizeof(double)), 0);
   ASSERT_EQ(serial.size(), one.size());
   EXPECT_EQ(std::memcmp(one.data(), serial.data(), one.size() * sizeof(double)), 0);
+}
+
+// With k_c = 0 Bekker's b leaves the pressure alone and the update counts the
+// patch and evaluates the forces in one pass: still one result for 1, 2 and
+// 3 threads and the serial loops (and a different one from k_c > 0's, so
+// that the scene does take that path).
+TEST(ScmGrid, OnePassPathGivesBitwiseIdenticalResultsToo) {
+  const std::vector<double> one = run_scene(1, 0, 0.0), two = run_scene(2, 0, 0.0), three = run_scene(3, 0, 0.0);
+  const std::vector<double> serial = run_scene(2, 1L << 40, 0.0), with_kc = run_scene(2, 0, 2e4);
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_EQ(one.size(), three.size());
+  ASSERT_EQ(one.size(), serial.size());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), three.data(), one.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), serial.data(), one.size() * sizeof(double)), 0);
+  ASSERT_EQ(one.size(), with_kc.size());
+  EXPECT_NE(std::memcmp(one.data(), with_kc.data(), one.size() * sizeof(double)), 0);
+}
+
+// Two balls whose contact patches overlap (their new states meet on the
+// shared nodes, written back in body order) next to a wheel alone: one
+// result for 1 and 2 threads and the serial loops.
+std::vector<double> run_overlap(int threads, long parallel_min_nodes) {
+  Params s = soil_params();
+  s.spacing = 0.02;
+  SoilGrid soil(s);
+  soil.set_threads(threads);
+  soil.set_parallel_min_nodes(parallel_min_nodes);
+  const ContactShape ball = ContactShape::sphere(0.3), wheel = ContactShape::cylinder(0.45, 0.12);
+  std::vector<double> out;
+  for (int k = 0; k < 100; ++k) {
+    std::vector<SoilContactBody> bodies(3);
+    bodies[0].shape = bodies[1].shape = &ball;
+    bodies[0].X_WS = at(Vec3(-0.5 + 0.004 * k, 0.0, 0.27));  // deeper, in the second ball's rut
+    bodies[1].X_WS = at(Vec3(-0.42 + 0.004 * k, 0.05, 0.28));
+    bodies[2].shape = &wheel;
+    bodies[2].X_WS = at(Vec3(0.0 + 0.004 * k, -1.0, 0.44), Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix());
+    for (int b = 0; b < 3; ++b) {
+      bodies[b].body = BodyId{b + 1};
+      bodies[b].p_W = bodies[b].X_WS.translation();
+      bodies[b].v_W = Vec3(2, 0, -0.01 * b);
+    }
+    for (const SoilLoad& l : soil.update(bodies, 2e-3))
+      out.insert(out.end(), {l.force_W.x(), l.force_W.z(), l.torque_W.y(), static_cast<double>(l.nodes)});
+  }
+  // the balls' nodes in contact, counted once each (fewer than the two
+  // patches' sizes when they share nodes)
+  long shared_patch = 0;
+  soil.for_each_node([&](int, int j, const SoilNode& n) { shared_patch += n.in_contact && soil.y_of(j) > -0.5; });
+  out.push_back(static_cast<double>(shared_patch));
+  for (int i = 0; i <= soil.nx(); i += 3)
+    for (int j = 0; j <= soil.ny(); j += 3) out.push_back(soil.height(soil.x_of(i) + 0.003, soil.y_of(j) + 0.007));
+  return out;
+}
+
+TEST(ScmGrid, OverlappingFootprintsGiveBitwiseIdenticalResults) {
+  const std::vector<double> one = run_overlap(1, 0), two = run_overlap(2, 0), serial = run_overlap(2, 1L << 40);
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_EQ(one.size(), serial.size());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), serial.data(), one.size() * sizeof(double)), 0);
+  // both balls and the wheel touch the soil at the end, and the balls share nodes
+  const std::size_t last = 4 * 3 * 99;
+  EXPECT_GT(one[last + 3], 0);
+  EXPECT_GT(one[last + 7], 0);
+  EXPECT_GT(one[last + 11], 0);
+  EXPECT_LT(one[last + 12], one[last + 3] + one[last + 7]);
+}
+
+// Bodies cut into pieces (down to a row each, every piece casting its
+// neighbour rows again for the patch's perimeter; with k_c > 0 a second pass
+// after the whole patch's b) give the result of whole bodies on one thread.
+TEST(ScmGrid, CuttingBodiesIntoPiecesChangesNoBit) {
+  for (double kc : {0.0, 2e4}) {
+    const std::vector<double> whole = run_scene(1, 1L << 40, kc);
+    for (std::size_t piece : {std::size_t{1}, std::size_t{7}, std::size_t{60}})
+      for (int threads : {1, 2}) {
+        const std::vector<double> cut = run_scene(threads, 0, kc, piece);
+        ASSERT_EQ(cut.size(), whole.size());
+        EXPECT_EQ(std::memcmp(cut.data(), whole.data(), whole.size() * sizeof(double)), 0)
+            << "k_c " << kc << ", pieces of " << piece << " nodes, " << threads << " threads";
+      }
+  }
 }
 
 }  // namespace

@@ -12,3 +12,8 @@ set_target_properties(motive_scm_model PROPERTIES
 
 motive_plugin(motive_scm_terrain scm_plugin.cpp)
 target_link_libraries(motive_scm_terrain PRIVATE motive_scm_model)
+
+# the PNG/SVG field images of scm_output.cpp (image_writer.cpp, libpng)
+find_package(PNG REQUIRED)
+target_sources(motive_scm_model PRIVATE image_writer.cpp)
+target_link_libraries(motive_scm_model PRIVATE PNG::PNG)

@@ -33,6 +33,10 @@ constexpr motive_param kSoil[] = {
 };
 
 constexpr motive_param kOutput[] = {
+    string("Prefix", "path prefix of the grid CSV and the PNG/SVG sinkage, height, pressure and footprint images")
+        .optional(),
+    integer("Largest Image Side", "pixels along the longer side at most; beyond, a pixel shows k x k nodes")
+        .at_least(16).at_most(65536).optional("2048"),
     string("Sinkage File", "CSV of the touched nodes (i, j, x, y, sinkage, pressure), written at the end").optional(),
     string("Sinkage Image", "PGM image of the sinkage over the touched area, written at the end").optional(),
 };
@@ -54,7 +58,7 @@ constexpr motive_param kParams[] = {
     integer("Threads", "TBB workers for the soil; 0 = TBB's default (MOTIVE_SCM_THREADS overrides)")
         .at_least(0).optional("0"),
     object("Bulldozing", kBulldozing, "soil pushed to the rim of the ruts, with erosion; absent: none").optional(),
-    object("Output", kOutput, "sinkage field files").optional(),
+    object("Output", kOutput, "sinkage, height, pressure and footprint files, written at the end").optional(),
 };
 
 // Collects every problem of the file, thrown together at the end.
@@ -170,6 +174,9 @@ Params read_params(const ConfigValue& config) {
   if (const ConfigValue* o = object_at(config, "Output", false, p)) {
     out.sinkage_file = read_string(*o, "Sinkage File", "");
     out.sinkage_image = read_string(*o, "Sinkage Image", "");
+    out.output_prefix = read_string(*o, "Prefix", "");
+    out.image_max_side =
+        static_cast<int>(number_in(o, "Largest Image Side", Range{16, 65536}, "px", p, 2048, false));
   }
   // a patch must hold at least one cell
   if (out.spacing > 0 && ((out.length > 0 && out.spacing > out.length) || (out.width > 0 && out.spacing > out.width)))

@@ -21,9 +21,13 @@
 //   "Bulldozing": { "Erosion Angle (deg)": 40, "Flow Factor": 1, "Erosion Iterations": 3 }
 //                             soil pushed out of the ruts to their rim, then slopes steeper
 //                             than the erosion angle slide down (absent: no bulldozing)
-//   "Output": { "Sinkage File": "out/sinkage.csv", "Sinkage Image": "out/sinkage.pgm" }
+//   "Output": { "Prefix": "out/hmmwv_scm", "Largest Image Side": 2048,
+//               "Sinkage File": "out/sinkage.csv", "Sinkage Image": "out/sinkage.pgm" }
 //                             written when the terrain is destroyed at the end of a
-//                             run (paths relative to the working folder)
+//                             run (paths relative to the working folder); Prefix names
+//                             the grid CSV and the PNG/SVG images of scm_output.h
+//                             (<prefix>_sinkage.csv, _sinkage.png, _height.png,
+//                             _pressure.png, _footprint.png and the .svg overviews)
 #pragma once
 
 #include "motive/plugin_api/config.h"
@@ -55,6 +59,8 @@ struct Params {
   int erosion_iterations = 3;    // smoothing passes a step
   std::string sinkage_file;      // CSV grid of the touched nodes, "" for none
   std::string sinkage_image;     // PGM image of the sinkage, "" for none
+  std::string output_prefix;     // the grid CSV and the images of scm_output.h, "" for none
+  int image_max_side = 2048;     // pixels; larger footprints get k x k nodes a pixel
 };
 
 std::span<const motive_param> parameter_description();

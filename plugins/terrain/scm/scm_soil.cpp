@@ -4,9 +4,11 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,19 +17,35 @@ namespace motive::plugins::scm {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The nodes under one body's bounding box.
-struct Domain {
-  int i0 = 0, i1 = -1, j0 = 0, j1 = -1;  // inclusive; empty when i1 < i0
-  int ni() const { return i1 - i0 + 1; }
-  int nj() const { return j1 - j0 + 1; }
-  bool empty() const { return i1 < i0 || j1 < j0; }
+// One row of nodes under one shape's footprint: nodes (i0..i1, j), their
+// buffer slots offset..offset + i1 - i0 (empty when i1 < i0).
+struct Row {
+  int body = 0;  // index into the update's bodies
+  int j = 0;
+  int i0 = 0, i1 = -1;
+  std::size_t offset = 0;
+  int size() const { return i1 - i0 + 1; }
 };
 
-// What the ray cast found at one node of a domain.
-struct Hit {
-  bool hit = false;
-  double z = 0;  // world height of the body's underside
+// The rows of one body: rows[first + (j - j0)] for j in [j0, j1], ending at last.
+struct BodyRows {
+  std::size_t first = 0, last = 0;
+  int j0 = 0, j1 = -1;
+  bool whole = true;  // one task for all its rows
+};
+
+// A parallel task: rows [begin, end) of one body, a whole body or a piece
+// of a large one; a piece casts the rays of the rows next to it once more
+// (into its halo), for the patch's perimeter, so that tasks need not wait
+// for each other.
+struct Task {
+  std::size_t body = 0;
+  std::size_t begin = 0, end = 0;
+  std::size_t halo = 0;        // its two halo rows' first slot in Work::halo_z
+  std::size_t halo_width = 0;  // slots of each halo row (the body's widest row)
+  bool whole_body = true;
 };
 
 // One row's share of a body's load, summed in the row's node order.
@@ -40,22 +58,39 @@ struct RowSum {
   double displaced = 0;  // m^3, soil the plastic flow pushed away (bulldozing)
 };
 
-struct Row {
-  int body = 0;  // index into the update's bodies
-  int j = 0;
-};
-
 }  // namespace
 
+// Buffers of one update, kept between updates so that a step allocates
+// nothing once they have grown to the footprints' size.
 struct SoilGrid::Work {
   std::unique_ptr<tbb::task_arena> arena;
-  std::vector<Domain> domains;
-  std::vector<std::size_t> offset;  // first buffer slot of each domain
-  std::vector<Hit> hits;
-  std::vector<SoilNode> next;       // new state of each hit node
+  int threads = 1;
   std::vector<Row> rows;
+  std::vector<BodyRows> body_rows;
+  std::vector<Task> tasks;
+  bool split = false;                   // whether a body is split into pieces
+  bool disjoint = true;                 // whether no two bodies' footprints share a node
+  bool write_in_tasks = false;          // whether whole-body tasks write their nodes back
+  std::vector<double> contact_z;        // per slot: the body's underside where in contact, +inf elsewhere
+  std::vector<double> halo_z;           // as contact_z, for the tasks' halo rows
+  std::vector<SoilNode*> stored;        // per slot in contact: the stored node, nullptr when new
+  std::vector<SoilNode*> contacts;      // the nodes in contact, being gathered
+  std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
-  std::vector<PreparedMesh> meshes;  // per body, for mesh shapes
+  std::vector<double> b_of;             // per body: Bekker's b
+  std::vector<long> edges;              // per body: its patch's boundary edges
+  std::vector<PreparedMesh> meshes;     // per body, for mesh shapes
+  std::vector<RowRayCaster> casters;    // per body, for the other shapes
+  std::vector<Footprint> footprints;
+  std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max of its rows
+  double tan_phi = 0;                   // of the friction angle, once
+
+  bool hit(std::size_t k, int i, int j) const {
+    const BodyRows& br = body_rows[k];
+    if (j < br.j0 || j > br.j1) return false;
+    const Row& row = rows[br.first + static_cast<std::size_t>(j - br.j0)];
+    return i >= row.i0 && i <= row.i1 && contact_z[row.offset + static_cast<std::size_t>(i - row.i0)] < kInf;
+  }
 };
 
 SoilGrid::SoilGrid(const Params& params) : params_(params), work_(std::make_unique<Work>()) {
@@ -64,6 +99,7 @@ SoilGrid::SoilGrid(const Params& params) : params_(params), work_(std::make_uniq
   x_min_ = params_.center_W.x() - params_.length / 2;
   y_min_ = params_.center_W.y() - params_.width / 2;
   top_ = params_.center_W.z();
+  work_->tan_phi = std::tan(params_.friction_angle);
   set_threads(params_.threads);
 }
 
@@ -72,6 +108,8 @@ SoilGrid::SoilGrid(SoilGrid&&) noexcept = default;
 
 void SoilGrid::set_threads(int threads) {
   work_->arena = threads > 0 ? std::make_unique<tbb::task_arena>(threads) : std::make_unique<tbb::task_arena>();
+  work_->arena->initialize();
+  work_->threads = work_->arena->max_concurrency();
 }
 
 const SoilNode* SoilGrid::node(int i, int j) const noexcept {
@@ -98,214 +136,386 @@ double SoilGrid::height(double x, double y) const noexcept {
          fu * fv * level(i + 1, j + 1);
 }
 
-std::vector<SoilLoad> SoilGrid::update(std::span<const SoilContactBody> bodies, double dt) {
+// The rows of nodes under each shape's footprint (the part of the shape
+// below the soil's highest level), their buffer slots, and the tasks.
+void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   Work& w = *work_;
-  const double dx = params_.spacing, cell = dx * dx, z0 = params_.center_W.z();
+  const double dx = params_.spacing;
   const std::size_t nb = bodies.size();
-
-  // active domains: the nodes under each shape's world-axis bounding box, when
-  // it reaches down to the soil's highest level (z0 unless bulldozing heaped soil)
-  w.domains.assign(nb, Domain{});
-  if (w.meshes.size() < nb) w.meshes.resize(nb);
-  w.offset.assign(nb + 1, 0);
+  if (w.meshes.size() < nb) w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
+  w.body_rows.assign(nb, BodyRows{});
   w.rows.clear();
+  std::size_t slots = 0;
+  // grid indices clamped as doubles first: a body far off the patch must not overflow an int
+  auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
+  constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
   for (std::size_t k = 0; k < nb; ++k) {
     const SoilContactBody& b = bodies[k];
+    BodyRows& br = w.body_rows[k];
+    br.first = w.rows.size();
+    if (!ray_castable(b.shape->kind)) continue;
     const Vec3 c = b.X_WS.translation();
-    const Vec3 e = world_half_extents(*b.shape, b.X_WS.linear());
-    Domain& d = w.domains[k];
-    Eigen::Vector2d lo = c.head<2>() - e.head<2>(), hi = c.head<2>() + e.head<2>();
-    bool reaches = ray_castable(b.shape->kind) && c.z() - e.z() <= top_;
-    if (reaches && b.shape->kind == ShapeKind::Mesh) {
-      // a mesh: its triangles below the soil's top, binned; the domain is their bounds
+    if (c.z() - world_half_extents(*b.shape, b.X_WS.linear()).z() > top_) continue;
+    Footprint& fp = w.footprints[k];
+    if (b.shape->kind == ShapeKind::Mesh) {
+      // a mesh: its triangles below the soil's top, binned; the footprint is their bounds
       w.meshes[k].prepare(*b.shape, b.X_WS, top_, 2 * dx);
-      reaches = !w.meshes[k].empty();
-      lo = w.meshes[k].lower(), hi = w.meshes[k].upper();
+      if (w.meshes[k].empty()) continue;
+      fp.set_box(w.meshes[k].lower(), w.meshes[k].upper());
+    } else {
+      if (!fp.prepare(*b.shape, b.X_WS, top_)) continue;
+      w.casters[k].prepare(*b.shape, b.X_WS);
     }
-    if (reaches) {
-      // clamped as doubles first: a body far off the patch must not overflow an int
-      auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
-      d.i0 = std::max(0, index(std::ceil((lo.x() - x_min_) / dx), nx_));
-      d.i1 = std::min(nx_, index(std::floor((hi.x() - x_min_) / dx), nx_));
-      d.j0 = std::max(0, index(std::ceil((lo.y() - y_min_) / dx), ny_));
-      d.j1 = std::min(ny_, index(std::floor((hi.y() - y_min_) / dx), ny_));
-    }
-    const std::size_t size = d.empty() ? 0 : static_cast<std::size_t>(d.ni()) * static_cast<std::size_t>(d.nj());
-    w.offset[k + 1] = w.offset[k] + size;
-    if (!d.empty())
-      for (int j = d.j0; j <= d.j1; ++j) w.rows.push_back({static_cast<int>(k), j});
-  }
-  w.hits.assign(w.offset[nb], Hit{});
-  w.next.resize(w.offset[nb]);
-  w.sums.assign(w.rows.size(), RowSum{});
-  last_visited_ = static_cast<long>(w.offset[nb]);
-
-  // rows are split into tasks of about kGrain nodes; each row is one task's
-  // work in node order whatever the split, so the split changes no result
-  constexpr std::size_t kGrain = 128;
-  const std::size_t grain =
-      w.rows.empty() ? 1 : std::max<std::size_t>(1, kGrain * w.rows.size() / std::max<std::size_t>(1, w.offset[nb]));
-  const bool parallel = last_visited_ >= parallel_min_nodes_;
-  const auto parallel_rows = [&](auto&& per_row) {
-    if (!parallel) {
-      for (std::size_t r = 0; r < w.rows.size(); ++r) per_row(r);
-      return;
-    }
-    w.arena->execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, w.rows.size(), grain),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t r = range.begin(); r != range.end(); ++r) per_row(r);
-                        });
-    });
-  };
-  const auto slot = [&](int k, int i, int j) {
-    const Domain& d = w.domains[static_cast<std::size_t>(k)];
-    return w.offset[static_cast<std::size_t>(k)] + static_cast<std::size_t>(j - d.j0) * d.ni() +
-           static_cast<std::size_t>(i - d.i0);
-  };
-
-  // 1. vertical rays: a node is in contact where the body's underside lies
-  //    below the plastic surface z0 - z_p
-  parallel_rows([&](std::size_t r) {
-    const Row row = w.rows[r];
-    const SoilContactBody& b = bodies[static_cast<std::size_t>(row.body)];
-    const Domain& d = w.domains[static_cast<std::size_t>(row.body)];
-    const double y = y_of(row.j);
-    for (int i = d.i0; i <= d.i1; ++i) {
-      const std::optional<double> z = b.shape->kind == ShapeKind::Mesh
-                                          ? w.meshes[static_cast<std::size_t>(row.body)].lowest_entry_height(x_of(i), y)
-                                          : lowest_entry_height(*b.shape, b.X_WS, x_of(i), y);
-      if (!z) continue;
-      const SoilNode* n = node(i, row.j);
-      const double surface = z0 - (n ? n->plastic_sinkage : 0.0);
-      if (*z < surface) w.hits[slot(row.body, i, row.j)] = {true, *z};
-    }
-  });
-
-  // 2. each patch's area and perimeter (edges between a contact node and a
-  //    free one), for Bekker's b = 2 A / P
-  parallel_rows([&](std::size_t r) {
-    const Row row = w.rows[r];
-    const Domain& d = w.domains[static_cast<std::size_t>(row.body)];
-    auto hit = [&](int i, int j) {
-      return i >= d.i0 && i <= d.i1 && j >= d.j0 && j <= d.j1 && w.hits[slot(row.body, i, j)].hit;
-    };
-    RowSum& s = w.sums[r];
-    for (int i = d.i0; i <= d.i1; ++i) {
-      if (!hit(i, row.j)) continue;
-      ++s.nodes;
-      s.boundary_edges += !hit(i - 1, row.j) + !hit(i + 1, row.j) + !hit(i, row.j - 1) + !hit(i, row.j + 1);
-    }
-  });
-  std::vector<double> b_of(nb, 0);
-  std::vector<SoilLoad> loads(nb);
-  for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
-  for (std::size_t r = 0; r < w.rows.size(); ++r) {
-    SoilLoad& l = loads[static_cast<std::size_t>(w.rows[r].body)];
-    l.nodes += w.sums[r].nodes;
-    b_of[static_cast<std::size_t>(w.rows[r].body)] += w.sums[r].boundary_edges;  // edges for now
-  }
-  for (std::size_t k = 0; k < nb; ++k) {
-    loads[k].area = loads[k].nodes * cell;
-    const double perimeter = b_of[k] * dx;
-    b_of[k] = perimeter > 0 ? 2 * loads[k].area / perimeter : 0;
-    loads[k].b = b_of[k];
-  }
-
-  // 3. pressure and shear of each contact node, and the row's load
-  const double tan_phi = std::tan(params_.friction_angle);
-  parallel_rows([&](std::size_t r) {
-    const Row row = w.rows[r];
-    const std::size_t k = static_cast<std::size_t>(row.body);
-    const SoilContactBody& b = bodies[k];
-    const Domain& d = w.domains[k];
-    const double k_bekker = (b_of[k] > 0 ? params_.bekker_kc / b_of[k] : 0.0) + params_.bekker_kphi;
-    RowSum& s = w.sums[r];
-    s.force.setZero(), s.torque.setZero(), s.max_sinkage = 0, s.displaced = 0;
-    const double y = y_of(row.j);
-    for (int i = d.i0; i <= d.i1; ++i) {
-      const std::size_t at = slot(row.body, i, row.j);
-      const Hit& h = w.hits[at];
-      if (!h.hit) continue;
-      const SoilNode* old = node(i, row.j);
-      SoilNode n = old ? *old : SoilNode{};
-      if (!old) n.level = z0;
-      // elastic-plastic normal pressure
-      // (soil heaped above z0 by bulldozing yields without resistance)
-      const double sinkage = z0 - h.z;
-      const double p_yield = k_bekker * std::pow(std::max(0.0, sinkage), params_.bekker_n);
-      double p = params_.elastic_stiffness * (sinkage - n.plastic_sinkage);
-      if (p > p_yield) {
-        const double before = n.plastic_sinkage;
-        n.plastic_sinkage = sinkage - p_yield / params_.elastic_stiffness;
-        p = p_yield;
-        s.displaced += (n.plastic_sinkage - before) * cell;
+    br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
+    br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
+    for (int j = br.j0; j <= br.j1; ++j) {
+      Row row;
+      row.body = static_cast<int>(k), row.j = j, row.offset = slots;
+      double lo = 0, hi = 0;
+      if (fp.x_range(std::clamp(y_of(j), fp.y_min(), fp.y_max()), lo, hi)) {
+        row.i0 = std::max(0, index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
+        row.i1 = std::min(nx_, index(std::floor((hi + kMargin - x_min_) / dx), nx_));
       }
-      const Vec3 point(x_of(i), y, h.z);
-      const Vec3 lever = point - b.p_W;
-      const Vec3 v = b.v_W + b.w_W.cross(lever);
-      p = std::max(0.0, p - params_.damping * v.z());
-      // Janosi-Hanamoto shear on the accumulated sliding
-      const double v_slide = std::hypot(v.x(), v.y());
-      n.shear_displacement = (n.in_contact ? n.shear_displacement : 0.0) + v_slide * dt;
-      const double tau =
-          (params_.cohesion + p * tan_phi) * (1 - std::exp(-n.shear_displacement / params_.janosi_k));
-      Vec3 f(0, 0, p * cell);
-      if (v_slide > 1e-12) f.head<2>() = -(tau * cell / v_slide) * v.head<2>();
-      n.pressure = p, n.shear = tau, n.level = h.z, n.in_contact = true;
-      w.next[at] = n;
-      s.force += f;
-      s.torque += lever.cross(f);
-      s.max_sinkage = std::max(s.max_sinkage, sinkage);
+      if (row.i1 < row.i0) row.i0 = 0, row.i1 = -1;
+      slots += static_cast<std::size_t>(std::max(0, row.size()));
+      w.rows.push_back(row);
     }
-  });
-
-  // 4. in order: loads per body, node states back into the sparse grid; the
-  //    nodes that left contact spring back to their plastic surface
-  for (std::uint64_t kk : in_contact_) {
-    SoilNode& n = nodes_[kk];
-    n.in_contact = false;
-    n.level = z0 - n.plastic_sinkage;
-    n.shear_displacement = n.pressure = n.shear = 0;
   }
-  in_contact_.clear();
+  for (BodyRows& br : w.body_rows) br.last = br.first + static_cast<std::size_t>(std::max(0, br.j1 - br.j0 + 1));
+  // footprints' bounding boxes in node indices, pairwise: whether a task may
+  // write its body's nodes back without meeting another body's
+  w.box.assign(nb, {0, -1, 0, -1});
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BodyRows& br = w.body_rows[k];
+    std::array<int, 4>& b = w.box[k];
+    for (std::size_t r = br.first; r < br.last; ++r)
+      if (w.rows[r].size() > 0) {
+        if (b[1] < b[0]) b = {w.rows[r].i0, w.rows[r].i1, w.rows[r].j, w.rows[r].j};
+        b = {std::min(b[0], w.rows[r].i0), std::max(b[1], w.rows[r].i1), std::min(b[2], w.rows[r].j), std::max(b[3], w.rows[r].j)};
+      }
+  }
+  w.disjoint = true;
+  for (std::size_t a = 0; a < nb && w.disjoint; ++a)
+    for (std::size_t c = a + 1; c < nb && w.disjoint; ++c) {
+      const std::array<int, 4>&p = w.box[a], &q = w.box[c];
+      if (p[1] >= p[0] && q[1] >= q[0] && p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3]) w.disjoint = false;
+    }
+  last_visited_ = static_cast<long>(slots);
+  w.contact_z.resize(slots);
+  w.stored.resize(slots);
+  w.next.resize(slots);
+  w.sums.assign(w.rows.size(), RowSum{});
+  plan_tasks();
+}
+
+// Tasks: a body each, large bodies cut into pieces of about an equal share
+// of the nodes so that the threads get comparable work; each row is summed
+// alone and rows are combined in order, so the cut changes no result.
+void SoilGrid::plan_tasks() {
+  Work& w = *work_;
+  const std::size_t nb = w.body_rows.size(), slots = static_cast<std::size_t>(last_visited_);
+  w.tasks.clear();
+  w.split = false;
+  const std::size_t target =
+      std::max<std::size_t>(min_task_nodes_, (slots + 2 * std::max(1, w.threads) - 1) / (2 * std::max(1, w.threads)));
+  std::size_t halo = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BodyRows& br = w.body_rows[k];
+    if (br.last == br.first) continue;
+    std::size_t nodes = 0, widest = 0;
+    for (std::size_t r = br.first; r < br.last; ++r) {
+      nodes += static_cast<std::size_t>(std::max(0, w.rows[r].size()));
+      widest = std::max<std::size_t>(widest, static_cast<std::size_t>(std::max(0, w.rows[r].size())));
+    }
+    const std::size_t pieces = std::clamp<std::size_t>((nodes + target - 1) / target, 1, br.last - br.first);
+    std::size_t r = br.first, done = 0;
+    for (std::size_t piece = 0; piece < pieces; ++piece) {
+      Task t;
+      t.body = k, t.begin = r, t.whole_body = pieces == 1, t.halo = halo;
+      const std::size_t until = nodes * (piece + 1) / pieces;  // nodes done at this piece's end
+      while (r < br.last && (done < until || r == t.begin) && (br.last - r) > (pieces - piece - 1)) {
+        done += static_cast<std::size_t>(std::max(0, w.rows[r].size()));
+        ++r;
+      }
+      if (piece + 1 == pieces) r = br.last;
+      t.end = r;
+      if (!t.whole_body) t.halo_width = widest, halo += 2 * widest;
+      w.tasks.push_back(t);
+    }
+    w.split = w.split || pieces > 1;
+    w.body_rows[k].whole = pieces == 1;
+  }
+  w.halo_z.resize(halo);
+}
+
+// Vertical rays along one row: a node is in contact where the body's
+// underside lies below its plastic surface z0 - z_p.
+void SoilGrid::cast_rays(std::span<const SoilContactBody> bodies, std::size_t r, double* z, SoilNode** stored_out) {
+  Work& w = *work_;
+  const Row& row = w.rows[r];
+  const int n = row.size();
+  if (n <= 0) return;
+  const std::size_t k = static_cast<std::size_t>(row.body);
+  const double y = y_of(row.j);
+  if (bodies[k].shape->kind == ShapeKind::Mesh) {
+    for (int a = 0; a < n; ++a) z[a] = w.meshes[k].lowest_entry_height(x_of(row.i0 + a), y).value_or(kInf);
+  } else {
+    w.casters[k].cast_row(y, x_min_, params_.spacing, row.i0, n, z);
+  }
+  const double z0 = params_.center_W.z();
+  for (int a = 0; a < n; ++a) {
+    // no surface lies above top_: only those rays look the node up
+    if (!(z[a] < top_)) {
+      z[a] = kInf;
+      continue;
+    }
+    const auto it = nodes_.find(key(row.i0 + a, row.j));
+    SoilNode* stored = it == nodes_.end() ? nullptr : &it->second;
+    const double surface = z0 - (stored ? stored->plastic_sinkage : 0.0);
+    if (!(z[a] < surface))
+      z[a] = kInf;
+    else if (stored_out)
+      stored_out[a] = stored;
+  }
+}
+
+// Contact nodes of one row and the edges between them and free nodes (the
+// contact patch's perimeter, for Bekker's b = 2 A / P); z_* are the contact
+// heights of the row and of the rows before and after it (nullptr: none).
+void SoilGrid::count_patch(std::size_t r, const double* z_before, const double* z, const double* z_after) {
+  Work& w = *work_;
+  const Row& row = w.rows[r];
+  const auto hit = [](const Row* q, const double* zq, int i) {
+    return zq && i >= q->i0 && i <= q->i1 && zq[i - q->i0] < kInf;
+  };
+  const Row* before = z_before ? &w.rows[r - 1] : nullptr;
+  const Row* after = z_after ? &w.rows[r + 1] : nullptr;
+  RowSum& s = w.sums[r];
+  s.nodes = s.boundary_edges = 0;
+  for (int i = row.i0; i <= row.i1; ++i) {
+    if (!(z[i - row.i0] < kInf)) continue;
+    ++s.nodes;
+    s.boundary_edges += !hit(&row, z, i - 1) + !hit(&row, z, i + 1) + !hit(before, z_before, i) + !hit(after, z_after, i);
+  }
+}
+
+// Bekker's b = 2 A / P of a patch of `nodes` nodes and `edges` boundary edges
+// (0 for no patch).
+double SoilGrid::bekker_b(long nodes, long edges) const noexcept {
+  const double dx = params_.spacing, area = static_cast<double>(nodes) * dx * dx;
+  const double perimeter = static_cast<double>(edges) * dx;
+  return perimeter > 0 ? 2 * area / perimeter : 0;
+}
+
+// One task's rays, patch counts and (unless the body is cut into pieces and
+// b depends on the whole patch) forces.
+void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std::size_t t) {
+  Work& w = *work_;
+  const Task& task = w.tasks[t];
+  const BodyRows& br = w.body_rows[task.body];
+  for (std::size_t r = task.begin; r < task.end; ++r)
+    cast_rays(bodies, r, w.contact_z.data() + w.rows[r].offset, w.stored.data() + w.rows[r].offset);
+  double* halo_before = nullptr;
+  double* halo_after = nullptr;
+  if (task.begin > br.first) {
+    halo_before = w.halo_z.data() + task.halo;
+    cast_rays(bodies, task.begin - 1, halo_before, nullptr);
+  }
+  if (task.end < br.last) {
+    halo_after = w.halo_z.data() + task.halo + task.halo_width;
+    cast_rays(bodies, task.end, halo_after, nullptr);
+  }
+  const auto z_of = [&](std::size_t q) -> const double* {
+    if (q < br.first || q >= br.last) return nullptr;
+    if (q >= task.begin && q < task.end) return w.contact_z.data() + w.rows[q].offset;
+    return q < task.begin ? halo_before : halo_after;
+  };
+  for (std::size_t r = task.begin; r < task.end; ++r)
+    count_patch(r, r > br.first ? z_of(r - 1) : nullptr, z_of(r), z_of(r + 1));
+  if (params_.bekker_kc == 0) {
+    // b leaves the pressure alone
+    for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, 0.0, r);
+  } else if (task.whole_body) {
+    long nodes = 0, edges = 0;
+    for (std::size_t r = task.begin; r < task.end; ++r) nodes += w.sums[r].nodes, edges += w.sums[r].boundary_edges;
+    const double b = bekker_b(nodes, edges);
+    for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, b, r);
+  }
+  // a whole body alone on its nodes writes their new states back here, on
+  // the thread that has them in cache (a piece may not: the next piece's
+  // halo reads its edge row); new nodes wait for the serial insertion
+  if (task.whole_body && w.write_in_tasks)
+    for (std::size_t r = task.begin; r < task.end; ++r) {
+      const Row& row = w.rows[r];
+      for (std::size_t at = row.offset; at < row.offset + static_cast<std::size_t>(std::max(0, row.size())); ++at)
+        if (w.contact_z[at] < kInf && w.stored[at]) *w.stored[at] = w.next[at];
+    }
+}
+
+// Pressure and shear of each contact node of one row, and the row's load.
+void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt, double b, std::size_t r) {
+  Work& w = *work_;
+  const Row& row = w.rows[r];
+  const SoilContactBody& body = bodies[static_cast<std::size_t>(row.body)];
+  const double dx = params_.spacing, cell = dx * dx, z0 = params_.center_W.z();
+  const double tan_phi = w.tan_phi;
+  const double k_bekker = (b > 0 ? params_.bekker_kc / b : 0.0) + params_.bekker_kphi;
+  RowSum& s = w.sums[r];
+  s.force.setZero(), s.torque.setZero(), s.max_sinkage = 0, s.displaced = 0;
+  const double y = y_of(row.j);
+  for (int i = row.i0; i <= row.i1; ++i) {
+    const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
+    const double z = w.contact_z[at];
+    if (!(z < kInf)) continue;
+    const SoilNode* old = w.stored[at];
+    SoilNode n = old ? *old : SoilNode{};
+    if (!old) n.level = z0;
+    // elastic-plastic normal pressure
+    // (soil heaped above z0 by bulldozing yields without resistance)
+    const double sinkage = z0 - z;
+    const double p_yield = k_bekker * std::pow(std::max(0.0, sinkage), params_.bekker_n);
+    double p = params_.elastic_stiffness * (sinkage - n.plastic_sinkage);
+    if (p > p_yield) {
+      const double before = n.plastic_sinkage;
+      n.plastic_sinkage = sinkage - p_yield / params_.elastic_stiffness;
+      p = p_yield;
+      s.displaced += (n.plastic_sinkage - before) * cell;
+    }
+    const Vec3 point(x_of(i), y, z);
+    const Vec3 lever = point - body.p_W;
+    const Vec3 v = body.v_W + body.w_W.cross(lever);
+    p = std::max(0.0, p - params_.damping * v.z());
+    // Janosi-Hanamoto shear on the accumulated sliding
+    const double v_slide = std::sqrt(v.x() * v.x() + v.y() * v.y());
+    n.shear_displacement = (n.in_contact ? n.shear_displacement : 0.0) + v_slide * dt;
+    const double tau = (params_.cohesion + p * tan_phi) * (1 - std::exp(-n.shear_displacement / params_.janosi_k));
+    Vec3 f(0, 0, p * cell);
+    if (v_slide > 1e-12) f.head<2>() = -(tau * cell / v_slide) * v.head<2>();
+    n.pressure = p, n.shear = tau, n.level = z, n.in_contact = true, n.update = update_count_;
+    w.next[at] = n;
+    s.force += f;
+    s.torque += lever.cross(f);
+    s.max_sinkage = std::max(s.max_sinkage, sinkage);
+  }
+}
+
+std::vector<SoilLoad> SoilGrid::update(std::span<const SoilContactBody> bodies, double dt) {
+  std::vector<SoilLoad> loads;
+  update(bodies, dt, loads);
+  return loads;
+}
+
+void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::vector<SoilLoad>& loads) {
+  Work& w = *work_;
+  const double z0 = params_.center_W.z();
+  const std::size_t nb = bodies.size();
+  ++update_count_;
+  find_rows(bodies);
+  loads.assign(nb, SoilLoad{});
+  for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
+
+  // Bekker's b of each body's patch from its rows' counts
+  w.b_of.assign(nb, 0.0);
+  const auto patch_sizes = [&] {
+    std::vector<long>& edges = w.edges;
+    edges.assign(nb, 0);
+    for (std::size_t r = 0; r < w.rows.size(); ++r) {
+      const std::size_t k = static_cast<std::size_t>(w.rows[r].body);
+      loads[k].nodes += w.sums[r].nodes;
+      edges[k] += w.sums[r].boundary_edges;
+    }
+    for (std::size_t k = 0; k < nb; ++k) {
+      loads[k].area = loads[k].nodes * params_.spacing * params_.spacing;
+      w.b_of[k] = loads[k].b = bekker_b(loads[k].nodes, edges[k]);
+    }
+  };
+  // with k_c > 0 the rows of a body cut into pieces wait for its whole
+  // patch's b before their forces
+  const bool second_pass = params_.bekker_kc != 0 && w.split;
+  const auto pieces_forces = [&](std::size_t t) {
+    const Task& task = w.tasks[t];
+    if (task.whole_body) return;
+    for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, w.b_of[task.body], r);
+  };
+  const std::size_t num_tasks = w.tasks.size();
+  const bool parallel = last_visited_ >= parallel_min_nodes_ && num_tasks > 1 && w.threads > 1;
+  // (serially, one pass over the slots at the end costs less)
+  w.write_in_tasks = parallel && w.disjoint;
+  if (parallel) {
+    // one entry into the arena; tasks handed out one at a time
+    w.arena->execute([&] {
+      const auto each_task = [&](auto&& per_task) {
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, num_tasks, 1),
+            [&](const tbb::blocked_range<std::size_t>& range) {
+              for (std::size_t t = range.begin(); t != range.end(); ++t) per_task(t);
+            },
+            tbb::simple_partitioner());
+      };
+      each_task([&](std::size_t t) { run_task(bodies, dt, t); });
+      patch_sizes();
+      if (second_pass) each_task(pieces_forces);
+    });
+  } else {
+    for (std::size_t t = 0; t < num_tasks; ++t) run_task(bodies, dt, t);
+    patch_sizes();
+    if (second_pass)
+      for (std::size_t t = 0; t < num_tasks; ++t) pieces_forces(t);
+  }
+
+  // in order: loads per body, node states back into the sparse grid (where
+  // the tasks did not; where footprints overlap, the later body's state
+  // wins), then the nodes that left contact spring back to their plastic
+  // surface (stored nodes keep their address when the map grows)
+  const std::vector<SoilNode*>& before = in_contact_;
+  w.contacts.clear();
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
-    const Row row = w.rows[r];
+    const Row& row = w.rows[r];
     SoilLoad& l = loads[static_cast<std::size_t>(row.body)];
     l.force_W += w.sums[r].force;
     l.torque_W += w.sums[r].torque;
     l.max_sinkage = std::max(l.max_sinkage, w.sums[r].max_sinkage);
-    const Domain& d = w.domains[static_cast<std::size_t>(row.body)];
-    for (int i = d.i0; i <= d.i1; ++i) {
-      const std::size_t at = slot(row.body, i, row.j);
-      if (!w.hits[at].hit) continue;
-      const std::uint64_t kk = key(i, row.j);
-      nodes_[kk] = w.next[at];
-      in_contact_.push_back(kk);
+    const bool written = w.write_in_tasks && w.body_rows[static_cast<std::size_t>(row.body)].whole;
+    for (int i = row.i0; i <= row.i1; ++i) {
+      const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
+      if (!(w.contact_z[at] < kInf)) continue;
+      SoilNode* n = w.stored[at];
+      if (!n) {
+        n = &nodes_.try_emplace(key(i, row.j)).first->second;
+        *n = w.next[at];
+      } else if (!written) {
+        *n = w.next[at];
+      }
+      w.contacts.push_back(n);
     }
   }
+  for (SoilNode* n : before) {
+    if (n->update == update_count_) continue;  // in contact again
+    n->in_contact = false;
+    n->level = z0 - n->plastic_sinkage;
+    n->shear_displacement = n->pressure = n->shear = 0;
+  }
+  in_contact_.swap(w.contacts);
   if (params_.bulldozing) {
     std::vector<double> displaced(nb, 0);
     for (std::size_t r = 0; r < w.rows.size(); ++r) displaced[static_cast<std::size_t>(w.rows[r].body)] += w.sums[r].displaced;
     for (std::size_t k = 0; k < nb; ++k) {
       if (loads[k].nodes == 0 || !(displaced[k] > 0)) continue;
-      const Domain& d = w.domains[k];
-      auto hit = [&](int i, int j) {
-        return i >= d.i0 && i <= d.i1 && j >= d.j0 && j <= d.j1 && w.hits[slot(static_cast<int>(k), i, j)].hit;
-      };
       // the rim: free nodes next to the body's contact patch
       std::vector<std::uint64_t> rim;
-      for (int j = d.j0; j <= d.j1; ++j)
-        for (int i = d.i0; i <= d.i1; ++i) {
-          if (!hit(i, j)) continue;
+      const BodyRows& br = w.body_rows[k];
+      for (int j = br.j0; j <= br.j1; ++j) {
+        const Row& row = w.rows[br.first + static_cast<std::size_t>(j - br.j0)];
+        for (int i = row.i0; i <= row.i1; ++i) {
+          if (!w.hit(k, i, j)) continue;
           const int next_to[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
           for (const auto& [a, b] : next_to)
-            if (a >= 0 && a <= nx_ && b >= 0 && b <= ny_ && !hit(a, b)) rim.push_back(key(a, b));
+            if (a >= 0 && a <= nx_ && b >= 0 && b <= ny_ && !w.hit(k, a, b)) rim.push_back(key(a, b));
         }
+      }
       bulldoze(rim, params_.flow_factor * displaced[k]);
     }
   }
-  return loads;
 }
 
 // Bulldozing after Chrono's SCM (Tasora et al. 2021, sec. on bulldozing):

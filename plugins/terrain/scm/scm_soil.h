@@ -26,11 +26,14 @@
 // angle (SoilGrid::bulldoze).
 //
 // Storage: only nodes ever touched are stored, in a hash map keyed by grid
-// index, so memory follows the touched area.  Work: only nodes under each
-// body's bounding box (its active domain) are visited; their ray casts and
-// forces run in parallel with TBB over grid rows, each row summed in order
-// and rows summed in order, so results are bitwise identical for any number
-// of threads.
+// index, so memory follows the touched area.  Work: only the nodes under each
+// shape's footprint (its active domain: the rows of nodes under the part of
+// the shape below the soil's highest level, vertical_ray.h Footprint) are
+// visited, each looked up once a step into flat per-step buffers.  Their ray
+// casts, patch counts and forces run in parallel with TBB, one task per body
+// (large bodies cut into pieces of rows); every row is summed in node order
+// and rows are combined in row order after the tasks, so results are
+// bitwise identical for any number of threads and any cut.
 //
 // Frames: W world (the soil surface is horizontal, at height center_W.z).
 #pragma once
@@ -42,6 +45,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -80,6 +84,7 @@ struct SoilNode {
   double pressure = 0;            // Pa, last normal pressure
   double shear = 0;               // Pa, last shear stress magnitude
   bool in_contact = false;
+  std::uint32_t update = 0;  // the grid's update that last found it in contact (internal)
 };
 
 class SoilGrid {
@@ -93,6 +98,8 @@ class SoilGrid {
   // accumulates.  Updates the nodes' plastic sinkage and returns one load per
   // body given, in the order given.
   std::vector<SoilLoad> update(std::span<const SoilContactBody> bodies, double dt);
+  // The same into `loads` (resized), which keeps its storage from step to step.
+  void update(std::span<const SoilContactBody> bodies, double dt, std::vector<SoilLoad>& loads);
 
   // Surface height at world (x, y), bilinear between nodes; NaN off the patch.
   double height(double x, double y) const noexcept;
@@ -114,13 +121,22 @@ class SoilGrid {
     for (const auto& [key, n] : nodes_) f(static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), n);
   }
 
-  // Worker threads for the parallel loops (0: TBB's default).
+  // Worker threads for the parallel loops (0: TBB's default), in one
+  // task arena kept for the grid's life.
   void set_threads(int threads);
   // The loops run in parallel when the active domains hold at least this
-  // many nodes (fewer cost less than waking the workers); the result is the
-  // same either way.
+  // many nodes and more than one task; the result is the same either way.
+  // Below it, waking a TBB worker (measured 5 to 7 us on the 2-core VM this
+  // was tuned on) costs more than half the work: the HMMWV on 5 cm soil
+  // visits about 220 nodes a step, some 6 us of work.
   void set_parallel_min_nodes(long nodes) noexcept { parallel_min_nodes_ = nodes; }
   static constexpr long kDefaultParallelMinNodes = 2048;
+  // Parallel tasks hold a whole body, or a piece of a large one of at least
+  // this many nodes (1: a row each; a piece casts its two neighbour rows
+  // again, so small pieces cost more than they balance); the result is the
+  // same either way.
+  static constexpr std::size_t kMinTaskNodes = 256;
+  void set_min_task_nodes(std::size_t nodes) noexcept { min_task_nodes_ = std::max<std::size_t>(1, nodes); }
 
   static std::uint64_t key(int i, int j) noexcept {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
@@ -128,15 +144,24 @@ class SoilGrid {
 
  private:
   struct Work;
+  void find_rows(std::span<const SoilContactBody> bodies);
+  void plan_tasks();
+  void cast_rays(std::span<const SoilContactBody> bodies, std::size_t row, double* z, SoilNode** stored);
+  void count_patch(std::size_t row, const double* z_before, const double* z, const double* z_after);
+  double bekker_b(long nodes, long edges) const noexcept;
+  void run_task(std::span<const SoilContactBody> bodies, double dt, std::size_t task);
+  void contact_forces(std::span<const SoilContactBody> bodies, double dt, double b, std::size_t row);
   void bulldoze(std::vector<std::uint64_t>& rim, double volume);
   Params params_;
   double top_ = 0;  // highest surface level anywhere (z0 unless bulldozing heaped soil)
   int nx_ = 0, ny_ = 0;
   double x_min_ = 0, y_min_ = 0;
   std::unordered_map<std::uint64_t, SoilNode> nodes_;
-  std::vector<std::uint64_t> in_contact_;  // keys of the nodes in contact after the last update
+  std::vector<SoilNode*> in_contact_;  // the nodes in contact after the last update (in nodes_)
+  std::uint32_t update_count_ = 0;     // updates so far
   long last_visited_ = 0;
   long parallel_min_nodes_ = kDefaultParallelMinNodes;
+  std::size_t min_task_nodes_ = kMinTaskNodes;
   std::unique_ptr<Work> work_;
 };
 

@@ -33,13 +33,11 @@ SCMTerrain::SCMTerrain(const scm::Params& params) : TerrainSubsystem(params.name
 // The sinkage files are written once, at the end of a run (not when the
 // terrain was only built, as by `motive validate`).
 SCMTerrain::~SCMTerrain() {
-  const scm::Params& p = soil_.params();
   if (!started_) return;
   try {
-    if (!p.sinkage_file.empty() && !scm::write_sinkage_csv(soil_, p.sinkage_file))
-      std::cerr << "SCMTerrain '" << name_ << "': cannot write '" << p.sinkage_file << "'\n";
-    if (!p.sinkage_image.empty() && !scm::write_sinkage_pgm(soil_, p.sinkage_image))
-      std::cerr << "SCMTerrain '" << name_ << "': cannot write '" << p.sinkage_image << "'\n";
+    // the grid file and the images the terrain file's "Output" names (scm_output.h)
+    for (const std::string& problem : scm::write_output_files(soil_))
+      std::cerr << "SCMTerrain '" << name_ << "': " << problem << '\n';
   } catch (...) {
   }
 }
@@ -74,6 +72,7 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
           continue;
         }
         shapes_.push_back(s);
+        radii_.push_back(scm::bounding_radius(spec.shape));  // once: a mesh's is a loop over its vertices
       }
       shapes_found_ = true;
     }
@@ -94,7 +93,7 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
       b.p_W = kin.p_W, b.v_W = kin.v_W, b.w_W = kin.w_W();
       // a shape down at the soil's level but off the patch would fall through
       const Vec3& c = b.X_WS.translation();
-      if (c.z() - scm::bounding_radius(spec.shape) <= z0 && !soil_.on_patch(c.x(), c.y())) {
+      if (c.z() - radii_[k] <= z0 && !soil_.on_patch(c.x(), c.y())) {
         std::ostringstream m;
         m << "SCMTerrain '" << name_ << "': shape '" << spec.name << "' on body '" << system.body_name(spec.body)
           << "' left the soil patch at t = " << time << " s, (x, y) = (" << c.x() << ", " << c.y()
@@ -103,7 +102,7 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
         throw std::runtime_error(m.str());
       }
     }
-    loads_ = soil_.update(bodies_, dt);
+    soil_.update(bodies_, dt, loads_);
     for (std::size_t k = 0; k < loads_.size(); ++k) {
       const scm::SoilLoad& l = loads_[k];
       if (l.nodes == 0) continue;

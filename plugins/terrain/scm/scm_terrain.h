@@ -31,7 +31,7 @@
 
 namespace motive::plugins {
 
-class SCMTerrain final : public TerrainSubsystem {
+class SCMTerrain : public TerrainSubsystem {
  public:
   static constexpr const char* kTemplate = "SCMTerrain";
   static constexpr const char* kMeaning =
@@ -62,7 +62,8 @@ class SCMTerrain final : public TerrainSubsystem {
   scm::SoilGrid soil_;
   System* system_ = nullptr;
   bool shapes_found_ = false;
-  std::vector<int> shapes_;  // contact shape indices on free bodies
+  std::vector<int> shapes_;     // contact shape indices on free bodies
+  std::vector<double> radii_;   // their bounding radii, m
   std::vector<scm::SoilContactBody> bodies_;
   std::vector<scm::SoilLoad> loads_;
   double last_time_ = 0;

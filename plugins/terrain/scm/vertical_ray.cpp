@@ -205,6 +205,216 @@ std::optional<double> PreparedMesh::lowest_entry_height(double x, double y) cons
   return best;
 }
 
+void RowRayCaster::prepare(const ContactShape& shape, const Eigen::Isometry3d& X_WS) {
+  shape_ = &shape;
+  const Mat3 R_SW = X_WS.linear().transpose();
+  e_x_ = R_SW.col(0), e_y_ = R_SW.col(1), d_ = R_SW.col(2);
+  o_y_ = -(R_SW * X_WS.translation());
+  for (int k = 0; k < 3; ++k) inv_d_[k] = std::abs(d_[k]) < 1e-14 ? 0.0 : 1 / d_[k];
+  const double a = d_.x() * d_.x() + d_.y() * d_.y();
+  inv_a_ = a < 1e-14 ? 0.0 : 1 / a;
+}
+
+namespace {
+
+// The slab |o + t d| <= h with inv_d = 1/d (0: the line runs inside the slab's planes).
+inline void clip_slab_fast(Interval& in, double o, double inv_d, double h) {
+  if (inv_d == 0) {
+    if (std::abs(o) > h) in = {1, 0};
+    return;
+  }
+  const double t1 = (-h - o) * inv_d, t2 = (h - o) * inv_d;
+  in.clip(std::min(t1, t2), std::max(t1, t2));
+}
+
+// The infinite cylinder x^2 + y^2 <= r^2 about z_S, a = 1 / inv_a.
+inline void clip_cylinder_fast(Interval& in, const Vec3& o, const Vec3& d, double inv_a, double r) {
+  const double c = o.x() * o.x() + o.y() * o.y() - r * r;
+  if (inv_a == 0) {
+    if (c > 0) in = {1, 0};
+    return;
+  }
+  const double b = o.x() * d.x() + o.y() * d.y();
+  const double disc = b * b - c / inv_a;
+  if (disc < 0) {
+    in = {1, 0};
+    return;
+  }
+  const double s = std::sqrt(disc);
+  in.clip((-b - s) * inv_a, (-b + s) * inv_a);
+}
+
+}  // namespace
+
+void RowRayCaster::cast_row(double y_W, double x_min, double dx, int i0, int n, double* z_out) const {
+  const ContactShape& sh = *shape_;
+  const Vec3 o_row = o_y_ + y_W * e_y_;
+  const double r = sh.radius, h = sh.half_length;
+  // one loop per kind, so that the kind is not tested per node
+  const auto each_node = [&](auto&& entry) {
+    for (int k = 0; k < n; ++k) {
+      const Interval in = entry(Vec3(o_row + (x_min + (i0 + k) * dx) * e_x_));
+      z_out[k] = in.empty() ? kInf : in.enter;
+    }
+  };
+  switch (sh.kind) {
+    case ShapeKind::Cylinder:
+      each_node([&](const Vec3& o) {
+        Interval in;
+        clip_slab_fast(in, o.z(), inv_d_.z(), h);
+        if (!in.empty()) clip_cylinder_fast(in, o, d_, inv_a_, r);
+        return in;
+      });
+      break;
+    case ShapeKind::Sphere:
+      each_node([&](const Vec3& o) { return ball(o, d_, Vec3::Zero(), r); });
+      break;
+    case ShapeKind::Box:
+      each_node([&](const Vec3& o) {
+        Interval in;
+        for (int a = 0; a < 3 && !in.empty(); ++a) clip_slab_fast(in, o[a], inv_d_[a], sh.half_extents[a]);
+        return in;
+      });
+      break;
+    case ShapeKind::Capsule:
+      each_node([&](const Vec3& o) {
+        Interval body;
+        clip_slab_fast(body, o.z(), inv_d_.z(), h);
+        if (!body.empty()) clip_cylinder_fast(body, o, d_, inv_a_, r);
+        double enter = body.empty() ? kInf : body.enter;
+        for (double zc : {-h, h}) {
+          const Interval b = ball(o, d_, Vec3(0, 0, zc), r);
+          if (!b.empty()) enter = std::min(enter, b.enter);
+        }
+        return Interval{enter, enter};
+      });
+      break;
+    default:
+      for (int k = 0; k < n; ++k) z_out[k] = kInf;
+  }
+}
+
+// The part of the oriented box {centre + half_axes u, |u_k| <= 1} below
+// z_top: its corners below and the crossings of its edges with the plane.
+void Footprint::clip_box(const Vec3& centre, const Mat3& half_axes, double z_top) {
+  std::array<Vec3, 8> corner;
+  for (int k = 0; k < 8; ++k)
+    corner[k] = centre + half_axes * Vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+  num_points_ = 0;
+  for (const Vec3& c : corner)
+    if (c.z() <= z_top) points_[static_cast<std::size_t>(num_points_++)] = c.head<2>();
+  // edges join corners that differ in one bit
+  for (int k = 0; k < 8; ++k)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      if (k & bit) continue;
+      const Vec3 &a = corner[k], &b = corner[k | bit];
+      if ((a.z() - z_top) * (b.z() - z_top) >= 0 || num_points_ >= 16) continue;
+      const double f = (z_top - a.z()) / (b.z() - a.z());
+      points_[static_cast<std::size_t>(num_points_++)] = (a + f * (b - a)).head<2>();
+    }
+}
+
+bool Footprint::prepare(const ContactShape& shape, const Eigen::Isometry3d& X_WS, double z_top) {
+  const Vec3 c = X_WS.translation();
+  const Mat3& R = X_WS.linear();
+  Mat3 half_axes = Mat3::Zero();
+  Vec3 centre = c;
+  switch (shape.kind) {
+    case ShapeKind::Sphere: {
+      // the cap below z_top projects to a disc of radius rho
+      const double r = shape.radius, above = c.z() - z_top;
+      if (above >= r) return false;
+      const double rho = above > 0 ? std::sqrt(r * r - above * above) : r;
+      half_axes.diagonal() = Vec3(rho, rho, r);
+      break;
+    }
+    case ShapeKind::Box:
+      half_axes = R * shape.half_extents.asDiagonal();
+      break;
+    case ShapeKind::Cylinder: {
+      // the cylinder as c + s a + q u + w v (s along the axis a, u horizontal,
+      // v = a x u upward, q^2 + w^2 <= r^2, |s| <= h); below z_top,
+      // s a_z + w v_z <= z_top - c_z bounds w and s, and |q| follows from w
+      const Vec3 a = R.col(2);
+      const double r = shape.radius, h = shape.half_length;
+      const double horizontal = std::hypot(a.x(), a.y());
+      const Vec3 u = horizontal > 1e-9 ? Vec3(Vec3(-a.y(), a.x(), 0) / horizontal) : Vec3(Vec3::UnitX());
+      Vec3 v = a.cross(u);
+      if (v.z() < 0) v = -v;
+      const double m = z_top - c.z();
+      double s_lo = -h, s_hi = h, w_hi = r;
+      if (v.z() > 1e-12) w_hi = std::min(r, (m + h * std::abs(a.z())) / v.z());
+      if (a.z() > 1e-12) s_hi = std::min(h, (m + r * v.z()) / a.z());
+      if (a.z() < -1e-12) s_lo = std::max(-h, (m + r * v.z()) / a.z());
+      if (w_hi < -r || s_lo > s_hi) return false;
+      const double q = w_hi >= 0 ? r : std::sqrt(std::max(0.0, r * r - w_hi * w_hi));
+      centre = c + 0.5 * (s_lo + s_hi) * a + 0.5 * (w_hi - r) * v;
+      half_axes.col(0) = 0.5 * (s_hi - s_lo) * a;
+      half_axes.col(1) = q * u;
+      half_axes.col(2) = 0.5 * (w_hi + r) * v;
+      break;
+    }
+    case ShapeKind::Capsule:
+      half_axes.diagonal() = world_half_extents(shape, R);
+      break;
+    default:
+      return false;
+  }
+  clip_box(centre, half_axes, z_top);
+  if (num_points_ == 0) return false;
+  take_hull();
+  return true;
+}
+
+void Footprint::set_box(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper) {
+  points_[0] = lower, points_[1] = Eigen::Vector2d(upper.x(), lower.y());
+  points_[2] = upper, points_[3] = Eigen::Vector2d(lower.x(), upper.y());
+  num_points_ = 4;
+  take_hull();
+}
+
+// Andrew's monotone chain (de Berg et al., "Computational Geometry", 3rd
+// ed., sec. 1.1), on at most 16 points.
+void Footprint::take_hull() {
+  auto* first = points_.begin();
+  auto* last = first + num_points_;
+  std::sort(first, last, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  int k = 0;
+  for (int i = 0; i < num_points_; ++i) {
+    while (k >= 2 && turn(hull_[k - 2], hull_[k - 1], points_[i]) <= 0) --k;
+    hull_[k++] = points_[i];
+  }
+  for (int i = num_points_ - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && turn(hull_[k - 2], hull_[k - 1], points_[i]) <= 0) --k;
+    hull_[k++] = points_[i];
+  }
+  hull_size_ = std::max(1, k - 1);  // the last point repeats the first
+  y_lo_ = kInf, y_hi_ = -kInf;
+  for (int i = 0; i < num_points_; ++i) y_lo_ = std::min(y_lo_, points_[i].y()), y_hi_ = std::max(y_hi_, points_[i].y());
+}
+
+bool Footprint::x_range(double y, double& x_lo, double& x_hi) const {
+  if (y < y_lo_ || y > y_hi_) return false;
+  x_lo = kInf, x_hi = -kInf;
+  for (int e = 0, prev = hull_size_ - 1; e < hull_size_; prev = e++) {
+    const Eigen::Vector2d& a = hull_[prev];
+    const Eigen::Vector2d& b = hull_[e];
+    if (y < std::min(a.y(), b.y()) || y > std::max(a.y(), b.y())) continue;
+    if (a.y() == b.y()) {
+      x_lo = std::min({x_lo, a.x(), b.x()}), x_hi = std::max({x_hi, a.x(), b.x()});
+      continue;
+    }
+    const double x = a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+    x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
+  }
+  return x_lo <= x_hi;
+}
+
 Vec3 world_half_extents(const ContactShape& shape, const Mat3& R_WS) {
   switch (shape.kind) {
     case ShapeKind::Sphere:
