@@ -76,11 +76,18 @@ struct ConfigTree::Loader {
                 bool first_use) {
     const ConfigValue* type = f.root.find("Type");
     const ConfigValue* tmpl = f.root.find("Template");
-    if (!type || !tmpl || !type->is_string() || !tmpl->is_string()) return;
+    if (!type || !type->is_string() || (tmpl && !tmpl->is_string())) return;
     ConfigNode n;
     n.file = &f;
-    n.type = type->string;
-    n.template_name = tmpl->string;
+    if (tmpl) {
+      n.type = type->string;
+      n.template_name = tmpl->string;
+    } else {
+      // Chrono's co-simulation files name their model by "Type" alone
+      // ("Type": "SCM"): a template of that name in any category (the
+      // registry's find() with an empty type)
+      n.template_name = type->string;
+    }
     n.name = read_string(f.root, "Name", "");
     n.chain = chain;
     n.chain.push_back(f.display);

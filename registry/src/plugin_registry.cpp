@@ -211,6 +211,10 @@ std::vector<const TemplateInfo*> PluginRegistry::templates() const {
 }
 
 const TemplateInfo* PluginRegistry::find(const std::string& type, const std::string& name) const {
+  if (type.empty()) {
+    const std::vector<const TemplateInfo*> named = find_by_name(name);
+    return named.size() == 1 ? named.front() : nullptr;
+  }
   const auto it = entries_.find(type + " " + name);
   return it != entries_.end() && it->second->other_files.empty() ? &it->second->info : nullptr;
 }
@@ -311,9 +315,10 @@ SubsystemPtr PluginRegistry::instantiate(const ConfigNode& node, const Validatio
   if (!validate(node, options, diagnostics)) return nullptr;
   std::optional<TreeFactory> factory;
   if (tree) factory.emplace(*this, *tree, options, data, diagnostics);
-  const Entry& e = *entries_.at(node.type + " " + node.template_name);
+  const TemplateInfo* found = find(node.type, node.template_name);
+  const Entry& e = *entries_.at(found->category + " " + found->name);
   CreateContext context;
-  context.type = node.type;
+  context.type = found->category;
   context.template_name = node.template_name;
   context.file = node.file->display;
   for (const fs::path& f : data.folders(node.file->path.parent_path())) context.data_path.push_back(f.string());

@@ -116,14 +116,15 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
   registry.discover(discovery);
   ASSERT_FALSE(discovery.has_errors()) << discovery.to_string();
 
-  std::set<std::string> pairs, implemented;
+  std::set<std::string> pairs, implemented, type_only, type_only_implemented;
   int nodes = 0, built = 0, unsupported = 0, missing_data = 0;
   for (const std::string& f : files_) {
     Diagnostics d;
     const ConfigTree tree = ConfigTree::load(f, data_, d, false);
     for (const ConfigNode& node : tree.nodes()) {
       ++nodes;
-      pairs.insert(node.label());
+      // a file named by "Type" alone (cosim terrains, track parts) is no pair
+      (node.type.empty() ? type_only : pairs).insert(node.label());
       Diagnostics v;
       if (node.type == "Vehicle" && registry.find(node.type, node.template_name)) {
         // a composite: its own keys validate; built from its whole tree, it
@@ -147,7 +148,7 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
       }
       SubsystemPtr s = registry.instantiate(node, {}, data_, v);
       if (registry.find(node.type, node.template_name)) {
-        implemented.insert(node.label());
+        (node.type.empty() ? type_only_implemented : implemented).insert(node.label());
         if (!s && v.contains("not supported yet")) {  // a feature of a later issue, refused clearly
           ++unsupported;
           continue;
@@ -165,8 +166,10 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
       } else {
         EXPECT_FALSE(s);
         ASSERT_EQ(v.num_errors(), 1) << v.to_string();
-        EXPECT_NE(v.items()[0].message.find("no plugin provides " + node.label()), std::string::npos)
-            << v.to_string();
+        // a file named by "Type" alone (Chrono's co-simulation files) names a template
+        const std::string expected = node.type.empty() ? "no plugin provides a template named " + node.template_name
+                                                       : "no plugin provides " + node.label();
+        EXPECT_NE(v.items()[0].message.find(expected), std::string::npos) << v.to_string();
       }
     }
   }
@@ -176,7 +179,11 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
   std::cout << "(Type, Template) pairs implemented: " << implemented.size() << " of " << pairs.size() << ":";
   for (const std::string& p : implemented) std::cout << " [" << p << "]";
   std::cout << "\n";
+  std::cout << "named by Type alone: " << type_only_implemented.size() << " of " << type_only.size() << ":";
+  for (const std::string& p : type_only_implemented) std::cout << " [" << p << "]";
+  std::cout << "\n";
   EXPECT_EQ(pairs.size(), 84u);
+  EXPECT_EQ(type_only.size(), 8u);
   EXPECT_GE(implemented.size(), 2u);  // Chassis RigidChassis, ChassisRear RigidChassisRear
 }
 

@@ -35,7 +35,8 @@ struct ConfigNode {
   bool first_use = true;                  // the first reference to this file
 
   const ConfigValue& value() const { return file->root; }
-  std::string label() const { return type + " " + template_name; }
+  // "Suspension DoubleWishbone"; the template alone for a file named by "Type" only
+  std::string label() const { return type.empty() ? template_name : type + " " + template_name; }
 };
 
 // Whether a key refers to another config file.

@@ -75,7 +75,9 @@ class PluginRegistry {
 
   std::vector<PluginInfo> plugins() const;
   std::vector<const TemplateInfo*> templates() const;
-  // The usable template, or nullptr.
+  // The usable template, or nullptr.  An empty type (a file that names its
+  // model by "Type" alone, ConfigTree) matches the one template of that name
+  // in any category, none when several categories have it.
   const TemplateInfo* find(const std::string& type, const std::string& name) const;
   // Templates of any type with this name.
   std::vector<const TemplateInfo*> find_by_name(const std::string& name) const;
