@@ -144,7 +144,6 @@ bool instantiate_subsystems(RunAssembly& a, const ConfigTree& tree, PluginRegist
 void build_system(RunAssembly& a, const RunSettings& s) {
   System& system = a.system;
   system.set_integrator(s.integrator);
-  check(a.terrain->initialize(BuildContext(system)), "terrain");
   BuildContext vc(system);
   vc.X_VR.translation() = s.location_W;
   vc.X_VR.linear() = Eigen::AngleAxisd(s.yaw, Vec3::UnitZ()).toRotationMatrix();
@@ -176,6 +175,9 @@ void build_system(RunAssembly& a, const RunSettings& s) {
     tire->set_terrain(terrain);
     tire->set_step(s.tire_step);
   }
+  // after the bodies and their contact shapes: a deformable soil adds its
+  // elements to the bodies it will carry (SCMTerrain)
+  check(a.terrain->initialize(BuildContext(system)), "terrain");
   if (a.engine) {
     BuildContext ec(system);
     ec.chassis = a.chassis;

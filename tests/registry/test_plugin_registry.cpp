@@ -201,7 +201,7 @@ TEST(PluginRegistry, RefusesWrongApiVersion) {
   PluginRegistry registry({kRefused});
   Diagnostics d;
   registry.discover(d);
-  EXPECT_TRUE(d.contains("libwrong_api_plugin.so: refused: built against plugin API version 999, this Motive needs version 1; rebuild the plugin against this Motive")) << d.to_string();
+  EXPECT_TRUE(d.contains(std::string("libwrong_api_plugin.so: refused: built against plugin API version 999, this Motive needs version ") + std::to_string(MOTIVE_PLUGIN_API_VERSION) + "; rebuild the plugin against this Motive")) << d.to_string();
   EXPECT_TRUE(registry.plugins().empty());
 }
 

@@ -272,5 +272,43 @@ TEST(ScmTerrain, RollingRigidWheelLeavesARutOfTheStaticSinkage) {
   EXPECT_NEAR(terrain.last_loads()[0].force_W.z(), W, 0.05 * W);
 }
 
+// A wheel at rest on the soil at the vehicle step (2 ms): the soil's
+// elastic stiffness under it (Ke x contact area, 1e7 N/m for 100 kg) would
+// make an explicit load ring (h omega = 0.6, unilateral: hopping), so the soil
+// enters the iteration matrix; statics then holds each step: the soil
+// carries the weight (2 %) and the load stays on the wheel.
+TEST(ScmTerrain, WheelAtRestOnTheSoilIsCarriedEveryStepAtTheVehicleStep) {
+  const plugins::scm::Params soil = wheel_soil();
+  plugins::SCMTerrain terrain(soil);
+  System system;
+  system.set_gravity(Vec3(0, 0, -9.81));
+  const double R = 0.5, width = 0.2, m_wheel = 100;
+  const double W = m_wheel * 9.81;
+  const Vec3 start(0, 0.005, R + 0.002);
+  BodySpec wheel{"wheel", m_wheel, Vec3(5, 10, 5).asDiagonal(), start};
+  const BodyId w = system.add_body(wheel);
+  system.add_prismatic("vertical", kGround, w, frame_from_z_axis(start, Vec3::UnitZ()));
+  ContactShapeSpec tire;
+  tire.name = "tire";
+  tire.body = w;
+  tire.shape = ContactShape::cylinder(R, width / 2);
+  tire.shape.R_BS = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  system.add_contact_shape(tire);
+  ASSERT_TRUE(terrain.initialize(BuildContext(system)).ok);
+  system.finalize();
+  double lowest = INFINITY, highest = 0;
+  for (int k = 0; k < 1000; ++k) {
+    system.clear_external_loads();
+    ASSERT_TRUE(terrain.synchronize(system.time(), {}).ok);
+    system.step(2e-3);
+    if (k < 500) continue;  // settled after 1 s
+    const double Fz = terrain.last_loads()[0].force_W.z();
+    lowest = std::min(lowest, Fz), highest = std::max(highest, Fz);
+  }
+  std::cout << "wheel at rest: soil load " << lowest << " .. " << highest << " N, weight " << W << " N\n";
+  EXPECT_NEAR(lowest, W, 0.02 * W);
+  EXPECT_NEAR(highest, W, 0.02 * W);
+}
+
 }  // namespace
 }  // namespace motive

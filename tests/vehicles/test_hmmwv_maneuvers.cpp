@@ -30,7 +30,8 @@ const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
 // A scenario on a 1 km square of flat ground driven by a DataDriver playing
 // `inputs` ("time steering throttle braking" lines), in a fresh folder.
 fs::path write_scenario(const std::string& name, const std::string& inputs, double duration,
-                        const std::string& tire = "vehicles/hmmwv/HMMWV_TMeasyTire.yaml") {
+                        const std::string& tire = "vehicles/hmmwv/HMMWV_TMeasyTire.yaml",
+                        const std::string& terrain = "terrain.json") {
   const fs::path dir = fs::path(test_support::process_temp_dir()) / ("hmmwv_" + name);
   fs::create_directories(dir);
   std::ofstream(dir / "inputs.txt") << inputs;
@@ -44,7 +45,7 @@ Vehicle Input File: vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml
 Tire Input File: )" << tire << R"(
 Engine Input File: vehicles/hmmwv/HMMWV_EngineShafts.yaml
 Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml
-Terrain Input File: terrain.json
+Terrain Input File: )" << terrain << R"(
 Driver Input File: driver.json
 Initial Location [m]: [0, 0, 0.7]
 Duration [s]: )" << duration << R"(
@@ -110,6 +111,44 @@ TEST(HmmwvManeuvers, TheTiresMassIsCarriedByTheVehicle) {
   const double heavier = ground_load(run(write_scenario("tire_mass_heavy", "0 0 0 1\n100 0 0 1\n", 3, heavy_file.string())));
   EXPECT_NEAR(heavier - standard, 4 * 100 * 9.81, 0.005 * 4 * 100 * 9.81)
       << "parked: " << standard << " N, with 100 kg heavier tires " << heavier << " N";
+}
+
+// Rigid tires report the load the ground puts on them, rigid ground through
+// the kernel's contact, SCM soil through the terrain (TerrainSubsystem::load_on):
+// parked, both carry the same weight (statics, 2 %), and on the soil each
+// wheel's load stays within 10 % of its mean from step to step (the soil's
+// stiffness is in the iteration matrix: no hopping at the 2 ms step).
+TEST(HmmwvManeuvers, RigidTiresReportTheirLoadOnRigidGroundAndOnSoil) {
+  const std::string rigid_tire = "vehicles/hmmwv/HMMWV_RigidTire.yaml";
+  const test::Csv on_ground = run(write_scenario("rigid_ground", "0 0 0 1\n100 0 0 1\n", 3, rigid_tire));
+  const test::Csv on_soil =
+      run(write_scenario("rigid_soil", "0 0 0 1\n100 0 0 1\n", 3, rigid_tire, "terrain/scm_50x50.yaml"));
+  auto loads = [](const test::Csv& c, double& total, double& worst_ripple) {
+    const int T = c.column("t");
+    std::vector<double> sum(4, 0);
+    std::vector<std::vector<double>> per_wheel(4);
+    for (const auto& r : c.rows) {
+      if (r[T] < 1.5 - 1e-9) continue;
+      int k = 0;
+      for (const char* w : {"Fz_0L", "Fz_0R", "Fz_1L", "Fz_1R"}) per_wheel[k++].push_back(r[c.column(w)]);
+    }
+    total = 0, worst_ripple = 0;
+    for (const auto& w : per_wheel) {
+      double mean = 0;
+      for (double f : w) mean += f;
+      mean /= std::max<std::size_t>(w.size(), 1);
+      total += mean;
+      for (double f : w) worst_ripple = std::max(worst_ripple, std::abs(f - mean) / mean);
+    }
+  };
+  double ground = 0, soil = 0, ripple_ground = 0, ripple_soil = 0;
+  loads(on_ground, ground, ripple_ground);
+  loads(on_soil, soil, ripple_soil);
+  std::printf("parked on rigid tires: %.0f N on rigid ground, %.0f N on SCM soil (ripple %.3f)\n", ground, soil,
+              ripple_soil);
+  EXPECT_GT(ground, 20000);
+  EXPECT_NEAR(soil, ground, 0.02 * ground);
+  EXPECT_LT(ripple_soil, 0.10);
 }
 
 TEST(HmmwvManeuvers, FullThrottleSpeedRisesGearsShiftUpInOrderAndItKeepsItsLine) {

@@ -52,6 +52,8 @@ struct Task {
 struct RowSum {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
+  Vec3 pressure_moment = Vec3::Zero();  // sum of f_z times the node's point (centre of pressure)
+  double stiffness = 0, damping = 0;    // d(-f_z)/dz and d(-f_z)/dv_z summed over the loaded nodes
   int nodes = 0;
   int boundary_edges = 0;
   double max_sinkage = 0;
@@ -361,7 +363,8 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
   const double tan_phi = w.tan_phi;
   const double k_bekker = (b > 0 ? params_.bekker_kc / b : 0.0) + params_.bekker_kphi;
   RowSum& s = w.sums[r];
-  s.force.setZero(), s.torque.setZero(), s.max_sinkage = 0, s.displaced = 0;
+  s.force.setZero(), s.torque.setZero(), s.pressure_moment.setZero(), s.max_sinkage = 0, s.displaced = 0;
+  s.stiffness = s.damping = 0;
   const double y = y_of(row.j);
   for (int i = row.i0; i <= row.i1; ++i) {
     const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
@@ -375,7 +378,10 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     const double sinkage = z0 - z;
     const double p_yield = k_bekker * std::pow(std::max(0.0, sinkage), params_.bekker_n);
     double p = params_.elastic_stiffness * (sinkage - n.plastic_sinkage);
+    // the pressure's slope in the sinkage: elastic, or Bekker's along the yield
+    double dp_dz = params_.elastic_stiffness;
     if (p > p_yield) {
+      dp_dz = sinkage > 0 ? params_.bekker_n * p_yield / sinkage : 0.0;
       const double before = n.plastic_sinkage;
       n.plastic_sinkage = sinkage - p_yield / params_.elastic_stiffness;
       p = p_yield;
@@ -385,6 +391,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     const Vec3 lever = point - body.p_W;
     const Vec3 v = body.v_W + body.w_W.cross(lever);
     p = std::max(0.0, p - params_.damping * v.z());
+    if (p > 0) s.stiffness += dp_dz * cell, s.damping += params_.damping * cell;
     // Janosi-Hanamoto shear on the accumulated sliding
     const double v_slide = std::sqrt(v.x() * v.x() + v.y() * v.y());
     n.shear_displacement = (n.in_contact ? n.shear_displacement : 0.0) + v_slide * dt;
@@ -395,6 +402,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     w.next[at] = n;
     s.force += f;
     s.torque += lever.cross(f);
+    s.pressure_moment += f.z() * point;
     s.max_sinkage = std::max(s.max_sinkage, sinkage);
   }
 }
@@ -474,6 +482,9 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     SoilLoad& l = loads[static_cast<std::size_t>(row.body)];
     l.force_W += w.sums[r].force;
     l.torque_W += w.sums[r].torque;
+    l.point_W += w.sums[r].pressure_moment;  // divided by the normal force below
+    l.stiffness_z += w.sums[r].stiffness;
+    l.damping_z += w.sums[r].damping;
     l.max_sinkage = std::max(l.max_sinkage, w.sums[r].max_sinkage);
     const bool written = w.write_in_tasks && w.body_rows[static_cast<std::size_t>(row.body)].whole;
     for (int i = row.i0; i <= row.i1; ++i) {
@@ -489,6 +500,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
       w.contacts.push_back(n);
     }
   }
+  for (SoilLoad& l : loads) l.point_W = l.force_W.z() > 0 ? Vec3(l.point_W / l.force_W.z()) : Vec3::Zero();
   for (SoilNode* n : before) {
     if (n->update == update_count_) continue;  // in contact again
     n->in_contact = false;

@@ -70,6 +70,9 @@ struct SoilLoad {
   BodyId body;
   Vec3 force_W = Vec3::Zero();   // N
   Vec3 torque_W = Vec3::Zero();  // N m, about the body's centre of mass
+  Vec3 point_W = Vec3::Zero();   // centre of pressure: the nodes weighted by their normal force
+  double stiffness_z = 0;        // N/m, -dF_z/dz of the loaded nodes (elastic Ke, or along Bekker's yield)
+  double damping_z = 0;          // N s/m, -dF_z/dv_z
   int nodes = 0;                 // nodes in contact
   double area = 0;               // m^2, nodes x cell area
   double b = 0;                  // m, Bekker's b = 2 A / P used for it

@@ -1,12 +1,15 @@
 #include "scm_terrain.h"
 
 #include "scm_output.h"
+#include "soil_element.h"
 #include "vertical_ray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace motive::plugins {
@@ -42,10 +45,64 @@ SCMTerrain::~SCMTerrain() {
   }
 }
 
+bool SCMTerrain::load_on(BodyId body, ContactResultant& out) const noexcept {
+  // summed over the body's shapes (one load each)
+  ContactResultant sum;
+  double weight = 0;
+  for (const scm::SoilLoad& l : loads_) {
+    if (l.body.index != body.index || l.nodes == 0) continue;
+    sum.points += l.nodes;
+    sum.depth = std::max(sum.depth, l.max_sinkage);
+    sum.force_W += l.force_W;
+    sum.torque_W += l.torque_W;
+    sum.point_W += l.force_W.z() * l.point_W;
+    weight += l.force_W.z();
+  }
+  if (sum.points == 0) return false;
+  if (weight > 0) sum.point_W /= weight;
+  out = sum;
+  return true;
+}
+
+// The shapes exist once the vehicle and its tires are built: run assembly
+// initializes the terrain after them, and then each body with shapes gets
+// its soil element (soil_element.h) before the system is finalized.  Built
+// earlier (a terrain made before its bodies), the shapes are found at the
+// first synchronize() and the soil's loads stay explicit.
 Status SCMTerrain::initialize(const BuildContext& ctx) noexcept {
   system_ = &ctx.system;
-  return {};
+  return guarded([&] {
+    if (ctx.system.num_contact_shapes() == 0) return;
+    find_shapes();
+    for (int s : shapes_) {
+      const BodyId body = ctx.system.contact_shape(s).body;
+      bool known = false;
+      for (const auto& [b, e] : elements_) known |= b.index == body.index;
+      if (known) continue;
+      auto element = std::make_unique<scm::SoilElement>(name_ + " soil under '" + ctx.system.body_name(body) + "'", body);
+      elements_.emplace_back(body, element.get());
+      ctx.system.add_force_element(std::move(element));
+    }
+  });
 }
+
+void SCMTerrain::find_shapes() {
+  System& system = *system_;
+  for (int s = 0; s < system.num_contact_shapes(); ++s) {
+    const ContactShapeSpec& spec = system.contact_shape(s);
+    if (spec.body.index <= 0 || system.body_fixed(spec.body)) continue;
+    if (!scm::ray_castable(spec.shape.kind)) {
+      std::cerr << "warning: SCMTerrain '" << name_ << "': shape '" << spec.name
+                << "' is a convex hull; the soil ignores it\n";
+      continue;
+    }
+    shapes_.push_back(s);
+    radii_.push_back(scm::bounding_radius(spec.shape));  // once: a mesh's is a loop over its vertices
+  }
+  shapes_found_ = true;
+}
+
+
 
 Vec3 SCMTerrain::normal(double x, double y) const noexcept {
   if (!soil_.on_patch(x, y)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -62,20 +119,7 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
   return guarded([&] {
     System& system = *system_;
     // the shapes exist once the vehicle and its tires are built, after the terrain
-    if (!shapes_found_) {
-      for (int s = 0; s < system.num_contact_shapes(); ++s) {
-        const ContactShapeSpec& spec = system.contact_shape(s);
-        if (spec.body.index <= 0 || system.body_fixed(spec.body)) continue;
-        if (!scm::ray_castable(spec.shape.kind)) {
-          std::cerr << "warning: SCMTerrain '" << name_ << "': shape '" << spec.name
-                    << "' is a convex hull; the soil ignores it\n";
-          continue;
-        }
-        shapes_.push_back(s);
-        radii_.push_back(scm::bounding_radius(spec.shape));  // once: a mesh's is a loop over its vertices
-      }
-      shapes_found_ = true;
-    }
+    if (!shapes_found_) find_shapes();
     const double dt = started_ ? time - last_time_ : 0.0;
     started_ = true;
     last_time_ = time;
@@ -108,6 +152,14 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
       if (l.nodes == 0) continue;
       system.add_external_force(l.body, l.force_W, bodies_[k].p_W);
       system.add_external_torque(l.body, l.torque_W);
+    }
+    // the loads' change over the step, in the iteration matrix
+    for (auto& [body, element] : elements_) {
+      double k = 0, c = 0;
+      for (const scm::SoilLoad& l : loads_)
+        if (l.body.index == body.index && l.nodes > 0) k += l.stiffness_z, c += l.damping_z;
+      if (k > 0 || c > 0) element->set(system.body(body), k, c);
+      else element->clear();
     }
   });
 }

@@ -27,9 +27,13 @@
 
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace motive::plugins {
+namespace scm {
+class SoilElement;
+}
 
 class SCMTerrain : public TerrainSubsystem {
  public:
@@ -51,6 +55,9 @@ class SCMTerrain : public TerrainSubsystem {
   double height(double x, double y) const noexcept override { return soil_.height(x, y); }
   Vec3 normal(double x, double y) const noexcept override;
   double friction(double x, double y) const noexcept override;
+  // The soil's resultant on the body in the last step (centre of pressure,
+  // largest sinkage as the depth); false when the body touched no soil.
+  bool load_on(BodyId body, ContactResultant& out) const noexcept override;
 
   const scm::SoilGrid& soil() const noexcept { return soil_; }
   scm::SoilGrid& soil() noexcept { return soil_; }
@@ -59,6 +66,8 @@ class SCMTerrain : public TerrainSubsystem {
   int num_shapes() const noexcept { return static_cast<int>(shapes_.size()); }
 
  private:
+  void find_shapes();
+
   scm::SoilGrid soil_;
   System* system_ = nullptr;
   bool shapes_found_ = false;
@@ -68,6 +77,8 @@ class SCMTerrain : public TerrainSubsystem {
   std::vector<scm::SoilLoad> loads_;
   double last_time_ = 0;
   bool started_ = false;
+  // the soil element of each body with shapes (owned by the System)
+  std::vector<std::pair<BodyId, scm::SoilElement*>> elements_;
 };
 
 }  // namespace motive::plugins

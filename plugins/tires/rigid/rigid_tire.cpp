@@ -37,7 +37,9 @@ Status RigidTire::synchronize(double, const DriverInputs&) noexcept {
   report_ = Report{};
   if (!system_ || wheel_.index <= 0) return {};
   return guarded([&] {
-    const ContactResultant r = system_->contact_resultant(wheel_);
+    ContactResultant r = system_->contact_resultant(wheel_);
+    // on deformable soil the terrain pushes on the wheel itself
+    if (r.points == 0 && terrain_) terrain_->load_on(wheel_, r);
     if (r.points == 0) return;
     const BodyKinematics& w = system_->body(wheel_);
     Vec3 z = Vec3::UnitZ();

@@ -31,8 +31,8 @@ extern "C" {
 #endif
 
 /* Raised whenever a struct below or a C++ interface of plugin_api changes. */
-#define MOTIVE_PLUGIN_API_VERSION 1u
-#define MOTIVE_PLUGIN_API_VERSION_TEXT "1"
+#define MOTIVE_PLUGIN_API_VERSION 2u  /* 2: TerrainSubsystem::load_on */
+#define MOTIVE_PLUGIN_API_VERSION_TEXT "2"
 #define MOTIVE_PLUGIN_MAGIC 0x4D4F5456u /* "MOTV" */
 #define MOTIVE_PLUGIN_ENTRY motive_plugin_entry
 #define MOTIVE_PLUGIN_ENTRY_NAME "motive_plugin_entry"

@@ -319,6 +319,14 @@ class TerrainSubsystem : public Subsystem {
   virtual double height(double x, double y) const noexcept = 0;
   virtual Vec3 normal(double x, double y) const noexcept = 0;
   virtual double friction(double x, double y) const noexcept = 0;
+  // The load this terrain itself put on `body` in its last synchronize(), for
+  // a terrain that pushes on bodies (deformable soil) rather than leaving
+  // contact to the kernel: a contact-based tire reports it as its own.  False,
+  // `out` untouched, when it put none (the default: rigid terrains).
+  virtual bool load_on(BodyId body, ContactResultant& out) const noexcept {
+    (void)body, (void)out;
+    return false;
+  }
 
  protected:
   using Subsystem::Subsystem;
