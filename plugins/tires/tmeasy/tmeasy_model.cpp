@@ -83,20 +83,6 @@ Combined combined_forces(const LoadedCurves& k, double sx, double sy) {
   return r;
 }
 
-double trail_over_length(const Trail& t, double sy) {
-  const double a = std::fabs(sy);
-  const double w = t.sy0 / t.syE;
-  if (a <= t.sy0) {
-    const double s = a / t.sy0;
-    return t.n0_L * ((1 - w) * (1 - s) + w * (1 - (3 - 2 * s) * s * s));
-  }
-  if (a <= t.syE) {
-    const double z = (t.syE - a) / (t.syE - t.sy0);
-    return -t.n0_L * (1 - w) * (a - t.sy0) / t.sy0 * z * z;
-  }
-  return 0.0;
-}
-
 double vertical_force(const Vertical& v, double dz, double dz_rate) {
   if (dz <= 0) return 0.0;
   double F = v.a1 * dz + v.a2 * dz * dz + v.damping * dz_rate;

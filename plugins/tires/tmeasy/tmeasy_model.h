@@ -23,6 +23,8 @@
 //          leans to -y (ISO 8855).
 #pragma once
 
+#include "pneumatic_trail.h"
+
 #include <cmath>
 
 namespace motive::tmeasy {
@@ -37,12 +39,8 @@ struct Curve {
   double FS = 0;   // sliding force, N
 };
 
-// Pneumatic trail n(sy) = (n0/L) L at one load (Rill sec. 3.3.3).
-struct Trail {
-  double n0_L = 0;  // trail at zero slip over contact length
-  double sy0 = 0;   // lateral slip where the trail changes sign
-  double syE = 0;   // lateral slip from which the trail is zero
-};
+// Pneumatic trail n(sy) = (n0/L) L at one load (Rill sec. 3.3.3; pneumatic_trail.h).
+using Trail = plugins::tire_common::Trail;
 
 // TMeasy's coefficients at the two reference loads: index 0 at the nominal
 // load Fz_nom, index 1 at 2 Fz_nom, measured on a road of friction mu0.
@@ -133,7 +131,7 @@ Combined combined_forces(const LoadedCurves& curves, double sx, double sy);
 
 // Pneumatic trail over contact length at lateral slip sy (Rill sec. 3.3.3):
 // n0/L at 0, a sign change at sy0, zero from syE on, smooth in between.
-double trail_over_length(const Trail& t, double sy);
+using plugins::tire_common::trail_over_length;
 
 // Contact length L = 2 sqrt(r0 dz) of a tire deflected by dz (Rill sec. 3.2).
 inline double contact_length(double r0, double dz) { return dz > 0 ? 2 * std::sqrt(r0 * dz) : 0.0; }

@@ -37,6 +37,8 @@
 // the patch slides.  The three numbers are estimated (estimated_trail()).
 #pragma once
 
+#include "pneumatic_trail.h"
+
 namespace motive::tmsimple {
 
 // One direction's data at one load.
@@ -72,12 +74,8 @@ struct Forces {
 // Combined forces at slips sx, sy (Pacejka's sign).
 Forces combined(const Shape& x, const Shape& y, double sx, double sy);
 
-// The pneumatic trail's parameters at one load (see above).
-struct Trail {
-  double n0_L = 0;  // trail at zero slip over the contact length, -
-  double sy0 = 0;   // lateral slip where the trail changes sign
-  double syE = 0;   // lateral slip from which the trail is zero, > sy0
-};
+// The pneumatic trail's parameters at one load (see above; pneumatic_trail.h).
+using Trail = plugins::tire_common::Trail;
 
 // Estimate from the lateral characteristic y at load Fz (no data in the
 // files).  From Rill's "engineer's guess" TMeasy patterns (tmsimple_estimate.h
@@ -92,7 +90,7 @@ struct Trail {
 // with sy0 at most 0.8 syE (FS -> FM has no finite maximum).
 Trail estimated_trail(const Coefficients& c, const Shape& y, double Fz);
 // n/L at lateral slip sy.
-double trail_over_length(const Trail& t, double sy);
+using plugins::tire_common::trail_over_length;
 // Contact length of a tire of radius r0 deflected by dz, m.
 double contact_length(double r0, double dz);
 
