@@ -8,6 +8,7 @@
 // Figures go to notes, never into tests.
 #include "contact_fcl.h"
 #include "contact_geometry.h"
+#include "support/test_meshes.h"
 
 #include <benchmark/benchmark.h>
 
@@ -18,58 +19,10 @@
 namespace {
 
 using namespace motive;
-
-ContactShape box_mesh(const Vec3& h) {
-  std::vector<Vec3> v;
-  for (int i = 0; i < 8; ++i) v.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
-  return ContactShape::mesh(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
-}
-
-ContactShape box_hull(const Vec3& h) {
-  ContactShape m = box_mesh(h);
-  return ContactShape::convex_hull(m.vertices_S);
-}
-
-// An n x n grid of triangles over [-s, s]^2 at z = 0, wound upwards.
-ContactShape ground_grid(int n, double s) {
-  std::vector<Vec3> v;
-  std::vector<std::array<int, 3>> t;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) v.emplace_back(-s + 2 * s * i / n, -s + 2 * s * j / n, 0);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i;
-      t.push_back({a, a + 1, a + n + 2});
-      t.push_back({a, a + n + 2, a + n + 1});
-    }
-  return ContactShape::mesh(v, t);
-}
-
-ContactShape icosphere(double r, int levels) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                      {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> f{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int l = 0; l < levels; ++l) {
-    std::vector<std::array<int, 3>> g;
-    for (const auto& x : f) {
-      int m[3];
-      for (int e = 0; e < 3; ++e) {
-        v.push_back(0.5 * (v[x[e]] + v[x[(e + 1) % 3]]));  // duplicates are harmless here
-        m[e] = static_cast<int>(v.size()) - 1;
-      }
-      g.push_back({x[0], m[0], m[2]}), g.push_back({x[1], m[1], m[0]}), g.push_back({x[2], m[2], m[1]});
-      g.push_back({m[0], m[1], m[2]});
-    }
-    f = std::move(g);
-  }
-  for (Vec3& p : v) p = r * p.normalized();
-  return ContactShape::mesh(v, f);
-}
+using test::icosphere;
+using test::ground_grid;
+ContactShape box_mesh(const Vec3& h) { return test::mesh_box(h); }
+ContactShape box_hull(const Vec3& h) { return ContactShape::convex_hull(test::mesh_box(h).vertices_S); }
 
 struct Placed {
   ContactShape shape;

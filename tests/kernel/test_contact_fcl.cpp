@@ -14,6 +14,7 @@
 // and the TBB loop bitwise equal; a hull without volume refused by name.
 #include "contact_fcl.h"
 #include "contact_geometry.h"
+#include "support/test_meshes.h"
 #include "motive/kernel/system.h"
 
 #include <gtest/gtest.h>
@@ -28,54 +29,11 @@ namespace {
 
 using detail::PlacedShape;
 using detail::RawContact;
+using test::hull_box;
+using test::icosphere;
+using test::mesh_box;
 
 constexpr double kG = 9.81;
-
-// A box as a triangle mesh (OBJ-like: 8 vertices, 12 outward triangles).
-ContactShape mesh_box(const Vec3& h) {
-  std::vector<Vec3> v;
-  for (int i = 0; i < 8; ++i) v.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
-  return ContactShape::mesh(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
-}
-
-// A box as a convex hull of its corners (plus its centre, which the hull
-// must drop).
-ContactShape hull_box(const Vec3& h) {
-  std::vector<Vec3> v{Vec3::Zero()};
-  for (int i = 0; i < 8; ++i) v.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
-  return ContactShape::convex_hull(v);
-}
-
-// Icosphere of radius r: an icosahedron subdivided `levels` times, vertices
-// pushed onto the sphere.
-ContactShape icosphere(double r, int levels) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                      {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> f{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back(0.5 * (v[a] + v[b]));
-      return mid[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> g;
-    for (const auto& x : f) {
-      const int a = midpoint(x[0], x[1]), b = midpoint(x[1], x[2]), c = midpoint(x[2], x[0]);
-      g.push_back({x[0], a, c}), g.push_back({x[1], b, a}), g.push_back({x[2], c, b}), g.push_back({a, b, c});
-    }
-    f = std::move(g);
-  }
-  for (Vec3& p : v) p = r * p.normalized();
-  return ContactShape::mesh(v, f);
-}
 
 // A shape with its FCL geometry, placed.
 struct Placed {

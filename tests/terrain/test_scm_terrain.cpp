@@ -217,6 +217,16 @@ WheelSinkage wheel_sinkage(double W, double R, double b, double v, const plugins
   return {z0, z0 - k * std::pow(z0, n) / Ke};
 }
 
+// A wheel's cylinder (radius R, width) on body w, its axis along the body's y.
+void add_wheel_shape(System& system, BodyId w, double R, double width) {
+  ContactShapeSpec tire;
+  tire.name = "tire";
+  tire.body = w;
+  tire.shape = ContactShape::cylinder(R, width / 2);
+  tire.shape.R_BS = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  system.add_contact_shape(tire);
+}
+
 TEST(ScmTerrain, RollingRigidWheelLeavesARutOfTheStaticSinkage) {
   const plugins::scm::Params soil = wheel_soil();
   plugins::SCMTerrain terrain(soil);
@@ -235,12 +245,7 @@ TEST(ScmTerrain, RollingRigidWheelLeavesARutOfTheStaticSinkage) {
   system.add_revolute("axle", s, w, frame_from_z_axis(start, Vec3::UnitY()));
   for (BodyId b : {c, s}) system.set_body_velocity(b, Vec3(v, 0, 0), Vec3::Zero());
   system.set_body_velocity(w, Vec3(v, 0, 0), Vec3(0, v / R, 0));
-  ContactShapeSpec tire;
-  tire.name = "tire";
-  tire.body = w;
-  tire.shape = ContactShape::cylinder(R, width / 2);
-  tire.shape.R_BS = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
-  system.add_contact_shape(tire);
+  add_wheel_shape(system, w, R, width);
   ASSERT_TRUE(terrain.initialize(BuildContext(system)).ok);
   system.finalize();
   const double h = 1e-3;
@@ -288,12 +293,7 @@ TEST(ScmTerrain, WheelAtRestOnTheSoilIsCarriedEveryStepAtTheVehicleStep) {
   BodySpec wheel{"wheel", m_wheel, Vec3(5, 10, 5).asDiagonal(), start};
   const BodyId w = system.add_body(wheel);
   system.add_prismatic("vertical", kGround, w, frame_from_z_axis(start, Vec3::UnitZ()));
-  ContactShapeSpec tire;
-  tire.name = "tire";
-  tire.body = w;
-  tire.shape = ContactShape::cylinder(R, width / 2);
-  tire.shape.R_BS = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
-  system.add_contact_shape(tire);
+  add_wheel_shape(system, w, R, width);
   ASSERT_TRUE(terrain.initialize(BuildContext(system)).ok);
   system.finalize();
   double lowest = INFINITY, highest = 0;
