@@ -5,6 +5,7 @@
 // follows Janosi-Hanamoto and saturates at c + p tan(phi) (Wong eq. 2.56);
 // unloading and reloading follow the elastic stiffness; memory follows the
 // touched area; 1 and 2 threads give bitwise identical results.
+#include "hull_mesh.h"
 #include "scm_soil.h"
 #include "scm_terrain.h"
 #include "vertical_ray.h"
@@ -95,6 +96,38 @@ TEST(ScmVerticalRay, ClosedMeshCubeMatchesTheBox) {
       }
     }
   EXPECT_GT(hits, 50);
+}
+
+// A convex hull of a box's corners (and its centre, inside) seen by the rays
+// as the mesh of its faces: the same entry heights as the box primitive; a
+// flat hull and one of too many vertices are refused.
+TEST(ScmVerticalRay, ConvexHullMeshMatchesTheBox) {
+  std::vector<Vec3> v{Vec3::Zero()};
+  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.3 : -0.3, k & 4 ? 0.1 : -0.1);
+  const std::optional<ContactShape> mesh = plugins::scm::hull_as_mesh(ContactShape::convex_hull(v));
+  ASSERT_TRUE(mesh.has_value());
+  EXPECT_EQ(mesh->kind, ShapeKind::Mesh);
+  const ContactShape box = ContactShape::box(Vec3(0.5, 0.3, 0.1));
+  const Mat3 R = (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.2, Vec3::UnitX())).toRotationMatrix();
+  const Eigen::Isometry3d X = at(Vec3(0, 0, 0.5), R);
+  int hits = 0;
+  for (double x = -0.6; x <= 0.6; x += 0.07)
+    for (double y = -0.5; y <= 0.5; y += 0.07) {
+      const auto m = lowest_entry_height(*mesh, X, x, y), b = lowest_entry_height(box, X, x, y);
+      ASSERT_EQ(m.has_value(), b.has_value()) << x << ", " << y;
+      if (m) {
+        EXPECT_NEAR(*m, *b, 1e-12);
+        ++hits;
+      }
+    }
+  EXPECT_GT(hits, 50);
+  std::vector<Vec3> flat;
+  for (int k = 0; k < 6; ++k) flat.emplace_back(std::cos(k), std::sin(k), 0);
+  EXPECT_FALSE(plugins::scm::hull_as_mesh(ContactShape::convex_hull(flat)).has_value());
+  std::vector<Vec3> many;
+  for (int k = 0; k <= plugins::scm::kMaxHullVertices; ++k)
+    many.emplace_back(std::cos(0.7 * k) * std::sin(0.3 * k + 0.1), std::sin(0.7 * k) * std::sin(0.3 * k + 0.1), std::cos(0.3 * k + 0.1));
+  EXPECT_FALSE(plugins::scm::hull_as_mesh(ContactShape::convex_hull(many)).has_value());
 }
 
 // The binned world-frame mesh gives the box's underside too (below z_max),
@@ -381,6 +414,22 @@ TEST(ScmPlate, MeshPlateCarriesBekkersPressure) {
   PrescribedPlate plate;
   plate.box = ContactShape::mesh(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                      {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+  const double s0 = 0.02;
+  press(soil, plate, s0, 1e-3);
+  const SoilContactBody b = plate.body(0, -s0, Vec3::Zero());
+  const SoilLoad l = soil.update({&b, 1}, 1e-3)[0];
+  const double p = (s.bekker_kc / 0.5 + s.bekker_kphi) * std::pow(s0, s.bekker_n);
+  EXPECT_EQ(l.nodes, 100);
+  EXPECT_NEAR(l.force_W.z(), p * 1.0, 1e-9 * p);
+}
+
+TEST(ScmPlate, HullPlateCarriesBekkersPressure) {
+  const Params s = soil_params();
+  SoilGrid soil(s);
+  std::vector<Vec3> v;
+  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.05 : -0.05);
+  PrescribedPlate plate;
+  plate.box = *plugins::scm::hull_as_mesh(ContactShape::convex_hull(v));
   const double s0 = 0.02;
   press(soil, plate, s0, 1e-3);
   const SoilContactBody b = plate.body(0, -s0, Vec3::Zero());

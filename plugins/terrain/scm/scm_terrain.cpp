@@ -1,6 +1,7 @@
 #include "scm_terrain.h"
 
 #include "scm_output.h"
+#include "hull_mesh.h"
 #include "soil_element.h"
 #include "vertical_ray.h"
 
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace motive::plugins {
@@ -91,13 +93,23 @@ void SCMTerrain::find_shapes() {
   for (int s = 0; s < system.num_contact_shapes(); ++s) {
     const ContactShapeSpec& spec = system.contact_shape(s);
     if (spec.body.index <= 0 || system.body_fixed(spec.body)) continue;
-    if (!scm::ray_castable(spec.shape.kind)) {
-      std::cerr << "warning: SCMTerrain '" << name_ << "': shape '" << spec.name
-                << "' is a convex hull; the soil ignores it\n";
-      continue;
+    const ContactShape* ray_shape = &spec.shape;
+    if (spec.shape.kind == ShapeKind::ConvexHull) {
+      // the rays see a hull as the closed mesh of its faces (hull_mesh.h)
+      std::optional<ContactShape> mesh = scm::hull_as_mesh(spec.shape);
+      if (!mesh) {
+        std::cerr << "warning: SCMTerrain '" << name_ << "': convex hull '" << spec.name << "' has more than "
+                  << scm::kMaxHullVertices << " vertices or no volume; the soil ignores it\n";
+        continue;
+      }
+      hull_meshes_.push_back(std::move(*mesh));
+      ray_shape = &hull_meshes_.back();
+    } else if (!scm::ray_castable(spec.shape.kind)) {
+      continue;  // planes and height fields are static
     }
     shapes_.push_back(s);
-    radii_.push_back(scm::bounding_radius(spec.shape));  // once: a mesh's is a loop over its vertices
+    ray_shapes_.push_back(ray_shape);
+    radii_.push_back(scm::bounding_radius(*ray_shape));  // once: a mesh's is a loop over its vertices
   }
   shapes_found_ = true;
 }
@@ -131,7 +143,7 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
       const BodyKinematics& kin = system.body(spec.body);
       scm::SoilContactBody& b = bodies_[k];
       b.body = spec.body;
-      b.shape = &spec.shape;
+      b.shape = ray_shapes_[k];
       b.X_WS.linear() = kin.R_WB * spec.shape.R_BS;
       b.X_WS.translation() = kin.point_W(spec.shape.p_BS);
       b.p_W = kin.p_W, b.v_W = kin.v_W, b.w_W = kin.w_W();

@@ -25,6 +25,7 @@
 
 #include "motive/plugin_api/subsystem.h"
 
+#include <deque>
 #include <span>
 #include <string>
 #include <utility>
@@ -73,6 +74,8 @@ class SCMTerrain : public TerrainSubsystem {
   bool shapes_found_ = false;
   std::vector<int> shapes_;     // contact shape indices on free bodies
   std::vector<double> radii_;   // their bounding radii, m
+  std::vector<const ContactShape*> ray_shapes_;  // what the rays see of each: the shape, or its hull's mesh
+  std::deque<ContactShape> hull_meshes_;         // (a deque: the pointers stay valid)
   std::vector<scm::SoilContactBody> bodies_;
   std::vector<scm::SoilLoad> loads_;
   double last_time_ = 0;
