@@ -3,6 +3,7 @@
 // without slip down a slope (a = g sin(theta) / (1 + I / (m r^2))), sliding
 // beyond atan(mu) (a = g (sin - mu cos)), restitution of a bouncing ball,
 // a stack of boxes at rest, mesh and convex hull vs plane, bad input.
+#include "support/contact_test_util.h"
 #include "support/temp_dir.h"
 #include "motive/kernel/system.h"
 
@@ -53,14 +54,7 @@ BodyId add_body(System& sys, const std::string& name, double mass, const Vec3& i
   return sys.add_body(b);
 }
 
-void shape_on(System& sys, const std::string& name, BodyId body, ContactShape shape, const ContactMaterial& m) {
-  ContactShapeSpec s;
-  s.name = name;
-  s.body = body;
-  s.shape = std::move(shape);
-  s.material = m;
-  sys.add_contact_shape(s);
-}
+using test::shape_on;
 
 void run(System& sys, double duration, double h = 2e-3) {
   const int n = static_cast<int>(std::lround(duration / h));
@@ -401,16 +395,11 @@ std::vector<double> pile_state(bool parallel, int steps) {
     }
   sys.finalize();
   for (int i = 0; i < steps; ++i) sys.step(2e-3);
-  std::vector<double> state = sys.save_state();
-  for (const ContactPoint& c : sys.contacts()) state.insert(state.end(), c.force_W.data(), c.force_W.data() + 3);
-  return state;
+  return test::state_and_contact_forces(sys);
 }
 
 TEST(Contact, SerialAndParallelLoopsAreBitwiseIdentical) {
-  const std::vector<double> serial = pile_state(false, 300);
-  const std::vector<double> parallel = pile_state(true, 300);
-  ASSERT_EQ(serial.size(), parallel.size());
-  EXPECT_EQ(0, std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(double)));
+  test::expect_bitwise_equal(pile_state(false, 300), pile_state(true, 300));
 }
 
 TEST(Contact, BadInputIsRefusedNamingTheShapeOrFile) {

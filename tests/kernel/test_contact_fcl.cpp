@@ -12,6 +12,7 @@
 // wheel on a mesh plate (Hertz over its two rim points) and rolling down a
 // mesh slope without slip (a = g sin(theta) / 1.5, v = omega r); the serial
 // and the TBB loop bitwise equal; a hull without volume refused by name.
+#include "support/contact_test_util.h"
 #include "contact_fcl.h"
 #include "contact_geometry.h"
 #include "support/test_meshes.h"
@@ -221,14 +222,7 @@ BodyId add_body(System& sys, const std::string& name, double mass, double inerti
   return sys.add_body(b);
 }
 
-void shape_on(System& sys, const std::string& name, BodyId body, ContactShape shape, const ContactMaterial& m) {
-  ContactShapeSpec s;
-  s.name = name;
-  s.body = body;
-  s.shape = std::move(shape);
-  s.material = m;
-  sys.add_contact_shape(s);
-}
+using test::shape_on;
 
 // Hooke: a hull cube (half side h, mass m) on a larger static hull cube
 // rests on its four bottom corners, 4 k delta = m g, with
@@ -420,16 +414,11 @@ std::vector<double> pile_state(bool parallel, int steps) {
   // a sane pile: nothing thrown (the drop reaches 1.1 m/s), bodies on bodies
   EXPECT_LT(fastest, 2.0);
   EXPECT_GT(body_body, 100);
-  std::vector<double> state = sys.save_state();
-  for (const ContactPoint& c : sys.contacts()) state.insert(state.end(), c.force_W.data(), c.force_W.data() + 3);
-  return state;
+  return test::state_and_contact_forces(sys);
 }
 
 TEST(ContactFcl, SerialAndParallelLoopsAreBitwiseIdentical) {
-  const std::vector<double> serial = pile_state(false, 200);
-  const std::vector<double> parallel = pile_state(true, 200);
-  ASSERT_EQ(serial.size(), parallel.size());
-  EXPECT_EQ(0, std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(double)));
+  test::expect_bitwise_equal(pile_state(false, 200), pile_state(true, 200));
 }
 
 // Every pair of body shapes is now supported; what remains refused is a

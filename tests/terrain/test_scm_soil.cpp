@@ -406,14 +406,13 @@ TEST(ScmPlate, UnloadingAndReloadingFollowTheElasticStiffness) {
   EXPECT_NEAR(soil.update({&deep, 1}, dt)[0].force_W.z(), p_deep, 1e-9 * p_deep);
 }
 
-TEST(ScmPlate, MeshPlateCarriesBekkersPressure) {
+// A 1 m x 1 m plate of the given shape pressed 2 cm in carries Bekker's
+// pressure over its 100 nodes.
+void expect_bekker_pressure(const ContactShape& shape) {
   const Params s = soil_params();
   SoilGrid soil(s);
-  std::vector<Vec3> v;
-  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.05 : -0.05);
   PrescribedPlate plate;
-  plate.box = ContactShape::mesh(v, {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}});
+  plate.box = shape;
   const double s0 = 0.02;
   press(soil, plate, s0, 1e-3);
   const SoilContactBody b = plate.body(0, -s0, Vec3::Zero());
@@ -423,20 +422,20 @@ TEST(ScmPlate, MeshPlateCarriesBekkersPressure) {
   EXPECT_NEAR(l.force_W.z(), p * 1.0, 1e-9 * p);
 }
 
-TEST(ScmPlate, HullPlateCarriesBekkersPressure) {
-  const Params s = soil_params();
-  SoilGrid soil(s);
+std::vector<Vec3> plate_corners() {
   std::vector<Vec3> v;
   for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.05 : -0.05);
-  PrescribedPlate plate;
-  plate.box = *plugins::scm::hull_as_mesh(ContactShape::convex_hull(v));
-  const double s0 = 0.02;
-  press(soil, plate, s0, 1e-3);
-  const SoilContactBody b = plate.body(0, -s0, Vec3::Zero());
-  const SoilLoad l = soil.update({&b, 1}, 1e-3)[0];
-  const double p = (s.bekker_kc / 0.5 + s.bekker_kphi) * std::pow(s0, s.bekker_n);
-  EXPECT_EQ(l.nodes, 100);
-  EXPECT_NEAR(l.force_W.z(), p * 1.0, 1e-9 * p);
+  return v;
+}
+
+TEST(ScmPlate, MeshPlateCarriesBekkersPressure) {
+  expect_bekker_pressure(ContactShape::mesh(plate_corners(), {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4},
+                                                              {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6},
+                                                              {1, 3, 5}, {3, 7, 5}}));
+}
+
+TEST(ScmPlate, HullPlateCarriesBekkersPressure) {
+  expect_bekker_pressure(*plugins::scm::hull_as_mesh(ContactShape::convex_hull(plate_corners())));
 }
 
 // Bulldozing moves soil, it neither makes nor destroys it: after a plate is
