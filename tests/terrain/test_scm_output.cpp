@@ -290,6 +290,12 @@ TEST(ScmOutputImages, FootprintOfTwoPressesCountsTheTouchedNodesExactly) {
   EXPECT_NEAR(std::stod(p.text.at("Scale Max")), p_bekker, 1e-6 * p_bekker);
   EXPECT_EQ(at(p, 0.50, 0.30), colour_of(1));   // under the second box
   EXPECT_EQ(at(p, 0.00, 0.00), colour_of(0));   // the first box has lifted
+  // the largest pressure of the run: both boxes' Bekker pressure (kept as a float)
+  const ReadPng pp = read_png(prefix.string() + "_peak_pressure.png");
+  ASSERT_TRUE(pp.ok);
+  EXPECT_NEAR(std::stod(pp.text.at("Scale Max")), p_bekker, 1e-6 * p_bekker);
+  EXPECT_EQ(at(pp, 0.50, 0.30), colour_of(1));
+  EXPECT_EQ(at(pp, 0.00, 0.00), colour_of(1));
 
   // sinkage: under the second box 1 cm; the first sprang back to 1 cm - p / K_e
   const ReadPng s = read_png(prefix.string() + "_sinkage.png");

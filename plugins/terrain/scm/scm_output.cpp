@@ -31,6 +31,7 @@ double value_of(const NodeSample& n, Field field) {
     case Field::Sinkage: return n.sinkage;
     case Field::Height: return -n.sinkage;
     case Field::Pressure: return n.pressure;
+    case Field::PeakPressure: return n.peak_pressure;
     case Field::Footprint: return 1;
   }
   return 0;
@@ -41,6 +42,7 @@ const char* field_name(Field field) {
     case Field::Sinkage: return "sinkage";
     case Field::Height: return "height";
     case Field::Pressure: return "pressure";
+    case Field::PeakPressure: return "peak_pressure";
     case Field::Footprint: return "footprint";
   }
   return "";
@@ -51,12 +53,16 @@ const char* field_title(Field field) {
     case Field::Sinkage: return "SCM sinkage below the undisturbed surface";
     case Field::Height: return "SCM surface height relative to the undisturbed surface";
     case Field::Pressure: return "SCM normal pressure at the last step";
+    case Field::PeakPressure: return "SCM largest normal pressure of the run";
     case Field::Footprint: return "SCM footprint (nodes touched during the run)";
   }
   return "";
 }
 
-const char* field_unit(Field field) { return field == Field::Pressure ? "Pa" : field == Field::Footprint ? "-" : "m"; }
+const char* field_unit(Field field) {
+  if (field == Field::Pressure || field == Field::PeakPressure) return "Pa";
+  return field == Field::Footprint ? "-" : "m";
+}
 
 std::string text_of(double v) {
   std::ostringstream s;
@@ -72,7 +78,7 @@ std::vector<NodeSample> node_samples(const SoilGrid& soil) {
   std::vector<NodeSample> out;
   out.reserve(soil.num_stored_nodes());
   // straight from the map (24 bytes a node, not a sorted copy of the nodes)
-  soil.for_each_node([&](int i, int j, const SoilNode& n) { out.push_back({i, j, z0 - n.level, n.pressure}); });
+  soil.for_each_node([&](int i, int j, const SoilNode& n) { out.push_back({i, j, z0 - n.level, n.pressure, n.peak_pressure}); });
   std::sort(out.begin(), out.end(),
             [](const NodeSample& a, const NodeSample& b) { return std::tie(a.i, a.j) < std::tie(b.i, b.j); });
   return out;
@@ -127,7 +133,7 @@ Image render(const FieldRaster& r, Field field) {
 std::vector<std::string> write_field_files(std::span<const NodeSample> nodes, const GridFrame& frame,
                                            const std::string& prefix, int max_side) {
   std::vector<std::string> problems;
-  for (Field field : {Field::Sinkage, Field::Height, Field::Pressure, Field::Footprint}) {
+  for (Field field : {Field::Sinkage, Field::Height, Field::Pressure, Field::PeakPressure, Field::Footprint}) {
     const FieldRaster r = rasterize(nodes, field, max_side);
     const std::string png = prefix + "_" + field_name(field) + ".png";
     const double x0 = frame.x_min + r.i0 * frame.spacing, y0 = frame.y_min + r.j0 * frame.spacing;

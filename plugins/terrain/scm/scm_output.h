@@ -5,8 +5,9 @@
 //   <prefix>_height.png     surface height relative to the undisturbed surface, m
 //                           (negative in ruts, positive on bulldozed rims)
 //   <prefix>_pressure.png   the nodes' last normal pressure, Pa
+//   <prefix>_peak_pressure.png  the largest normal pressure of the run, Pa
 //   <prefix>_footprint.png  the footprint: white where a node is stored, black elsewhere
-//   <prefix>_{sinkage,height,pressure}.svg   overview: the PNG with its colour bar
+//   <prefix>_{sinkage,height,pressure,peak_pressure}.svg   overview: the PNG with its colour bar
 //
 // The PNGs cover the bounding rectangle of the stored nodes, x to the right
 // and y up, one pixel per node; a rectangle wider than the largest image
@@ -39,6 +40,7 @@ struct NodeSample {
   int i = 0, j = 0;
   double sinkage = 0;   // m, below the undisturbed surface (z0 - level)
   double pressure = 0;  // Pa, last normal pressure
+  double peak_pressure = 0;  // Pa, the largest normal pressure of the run
 };
 
 // Where node (i, j) lies: x_min + i spacing, y_min + j spacing (world, m).
@@ -46,7 +48,7 @@ struct GridFrame {
   double x_min = 0, y_min = 0, spacing = 1;
 };
 
-enum class Field { Sinkage, Height, Pressure, Footprint };
+enum class Field { Sinkage, Height, Pressure, PeakPressure, Footprint };
 
 // A field over the stored nodes' bounding rectangle, in pixel blocks.
 struct FieldRaster {

@@ -399,6 +399,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     Vec3 f(0, 0, p * cell);
     if (v_slide > 1e-12) f.head<2>() = -(tau * cell / v_slide) * v.head<2>();
     n.pressure = p, n.shear = tau, n.level = z, n.in_contact = true, n.update = update_count_;
+    n.peak_pressure = std::max(n.peak_pressure, static_cast<float>(p));
     w.next[at] = n;
     s.force += f;
     s.torque += lever.cross(f);

@@ -87,6 +87,7 @@ struct SoilNode {
   double pressure = 0;            // Pa, last normal pressure
   double shear = 0;               // Pa, last shear stress magnitude
   bool in_contact = false;
+  float peak_pressure = 0;        // Pa, the largest normal pressure of the run (kept after contact)
   std::uint32_t update = 0;  // the grid's update that last found it in contact (internal)
 };
 
