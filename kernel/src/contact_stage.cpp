@@ -1,5 +1,6 @@
 // The contact stage (contact_stage.h): pair list, proxies, the pair loop.
 #include "contact_stage.h"
+#include "format_number.h"
 
 #include "contact_fcl.h"
 
@@ -16,12 +17,6 @@ namespace motive::detail {
 
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 const char* kind_name(ShapeKind k) {
   switch (k) {

@@ -27,6 +27,7 @@
 // iteration matrix; the residuals are exact, so this only affects the
 // convergence rate.
 #include "system_impl.h"
+#include "format_number.h"
 
 #include "contact_stage.h"
 
@@ -68,12 +69,7 @@ AlphaCoefficients coefficients(double rho) {
   return c;
 }
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+using detail::fmt;
 
 }  // namespace
 

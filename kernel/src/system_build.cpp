@@ -2,6 +2,7 @@
 // finalize(): coordinates, sparse structure, assembly checks and consistent
 // initial accelerations.
 #include "system_impl.h"
+#include "format_number.h"
 
 #include "contact_stage.h"
 
@@ -15,12 +16,7 @@ namespace motive {
 
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+using detail::fmt;
 
 bool is_rotation(const Mat3& R) {
   return R.allFinite() && (R.transpose() * R - Mat3::Identity()).norm() < 1e-6 && R.determinant() > 0;
