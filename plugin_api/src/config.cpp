@@ -1,6 +1,7 @@
 #include "motive/plugin_api/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <sstream>
 
@@ -185,6 +186,19 @@ std::vector<std::pair<double, double>> read_table(const ConfigValue& node, const
     out.emplace_back(row.elements[0].number, row.elements[1].number);
   }
   return out;
+}
+
+std::string find_data_file(const std::string& name, const std::vector<std::string>& folders, bool by_file_name_too) {
+  namespace fs = std::filesystem;
+  if (fs::path(name).is_absolute()) return fs::is_regular_file(name) ? name : std::string{};
+  for (const std::string& d : folders)
+    if (fs::is_regular_file(fs::path(d) / name)) return (fs::path(d) / name).string();
+  if (by_file_name_too) {
+    const fs::path base = fs::path(name).filename();
+    for (const std::string& d : folders)
+      if (fs::is_regular_file(fs::path(d) / base)) return (fs::path(d) / base).string();
+  }
+  return {};
 }
 
 }  // namespace motive

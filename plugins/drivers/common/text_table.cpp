@@ -1,5 +1,7 @@
 #include "text_table.h"
 
+#include "motive/plugin_api/config.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -33,17 +35,10 @@ TextTable read_text_table(const std::string& path, const std::string& display_na
 }
 
 std::string resolve_data_file(const std::string& name, const std::vector<std::string>& folders) {
-  namespace fs = std::filesystem;
-  if (fs::path(name).is_absolute()) {
-    if (fs::is_regular_file(name)) return name;
-    throw std::runtime_error("cannot find the file \"" + name + "\"");
-  }
+  if (std::string found = find_data_file(name, folders); !found.empty()) return found;
+  if (std::filesystem::path(name).is_absolute()) throw std::runtime_error("cannot find the file \"" + name + "\"");
   std::string searched;
-  for (const std::string& f : folders) {
-    const fs::path p = fs::path(f) / name;
-    if (fs::is_regular_file(p)) return p.string();
-    searched += (searched.empty() ? "" : ", ") + f;
-  }
+  for (const std::string& f : folders) searched += (searched.empty() ? "" : ", ") + f;
   throw std::runtime_error("cannot find the file \"" + name + "\" (searched " + searched + ")");
 }
 

@@ -52,15 +52,6 @@ struct Problem {
 
 namespace fs = std::filesystem;
 
-// A data file: as given when absolute, else the first folder of the data
-// path holding it.
-std::string resolve(const std::string& name, const std::vector<std::string>& folders) {
-  if (fs::path(name).is_absolute()) return fs::is_regular_file(name) ? name : std::string{};
-  for (const std::string& d : folders)
-    if (fs::is_regular_file(fs::path(d) / name)) return (fs::path(d) / name).string();
-  return {};
-}
-
 // Two numbers [a, b] of `key`, or a problem.
 bool read_pair(const ConfigValue& geometry, const char* key, double& a, double& b, std::vector<Problem>& problems) {
   const ConfigValue* v = geometry.find(key);
@@ -105,7 +96,7 @@ void set_material(Patch& p, const Material& m) {
 // The file a "... Filename" key names, resolved, or a problem naming the key.
 bool find_file(const ConfigValue& v, const std::vector<std::string>& data_path, std::string& path,
                std::vector<Problem>& problems) {
-  path = resolve(v.string, data_path);
+  path = find_data_file(v.string, data_path);
   if (!path.empty()) return true;
   std::string folders;
   for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;

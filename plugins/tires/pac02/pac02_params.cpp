@@ -378,17 +378,6 @@ Params from_tir(const TirFile& f, const SourceLocation* where) {
   return out;
 }
 
-std::string resolve(const std::string& name, const std::vector<std::string>& folders) {
-  namespace fs = std::filesystem;
-  if (fs::path(name).is_absolute()) return fs::is_regular_file(name) ? name : std::string{};
-  for (const std::string& d : folders)
-    if (fs::is_regular_file(fs::path(d) / name)) return (fs::path(d) / name).string();
-  const fs::path base = fs::path(name).filename();
-  for (const std::string& d : folders)
-    if (fs::is_regular_file(fs::path(d) / base)) return (fs::path(d) / base).string();
-  return {};
-}
-
 }  // namespace
 
 std::span<const motive_param> parameter_description() { return kParams; }
@@ -399,7 +388,7 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
   Params out;
   if (const ConfigValue* tir = node.find("TIR Specification File")) {
     if (!tir->is_string()) throw ConfigError(tir->where, "expected a file name, got " + tir->describe());
-    const std::string path = resolve(tir->string, data_path);
+    const std::string path = find_data_file(tir->string, data_path, true);
     if (path.empty()) {
       std::string folders;
       for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;

@@ -38,16 +38,6 @@ constexpr motive_param kParams[] = {
     any("Visualization", "meshes for display; not used").optional(),
 };
 
-std::string resolve(const std::string& name, const std::vector<std::string>& folders) {
-  if (fs::path(name).is_absolute()) return fs::is_regular_file(name) ? name : std::string{};
-  for (const std::string& d : folders)
-    if (fs::is_regular_file(fs::path(d) / name)) return (fs::path(d) / name).string();
-  const fs::path base = fs::path(name).filename();
-  for (const std::string& d : folders)
-    if (fs::is_regular_file(fs::path(d) / base)) return (fs::path(d) / base).string();
-  return {};
-}
-
 }  // namespace
 
 std::span<const motive_param> parameter_description() { return kParams; }
@@ -79,7 +69,7 @@ Params read_params(const ConfigValue& config, const std::vector<std::string>& da
   if (const ConfigValue* mesh = config.find("Contact Mesh")) {
     const ConfigValue& file = require(*mesh, "Mesh Filename");
     if (!file.is_string()) throw ConfigError(file.where, "expected a file name, got " + file.describe() + kContext);
-    p.mesh_file = resolve(file.string, data_path);
+    p.mesh_file = find_data_file(file.string, data_path, true);
     if (p.mesh_file.empty()) {
       std::string folders;
       for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;

@@ -85,4 +85,12 @@ std::vector<std::pair<double, double>> read_table(const ConfigValue& node, const
 Vec3 as_vec3(const ConfigValue& v);
 Quat as_quat(const ConfigValue& v);
 
+// A data file a config names (a mesh, an image, a .tir file): `name` itself
+// when absolute, else the first of `folders` (CreateContext::data_path)
+// holding it; with `by_file_name_too`, then the first holding its file name
+// alone (Chrono's files name data by their place in Chrono's own tree).
+// "" when none holds it.
+std::string find_data_file(const std::string& name, const std::vector<std::string>& folders,
+                           bool by_file_name_too = false);
+
 }  // namespace motive
