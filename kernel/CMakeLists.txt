@@ -11,6 +11,8 @@ add_library(motive_kernel SHARED
   src/bushing.cpp
   src/shaft_torsion.cpp
   src/sparse_ldl.cpp
+  src/sparse_ldl_split.cpp
+  src/thread_team.cpp
   src/kkt_structure.cpp
   src/system_build.cpp
   src/system_state.cpp

@@ -1,7 +1,9 @@
 # The `motive` command line (docs/cli.md).
 add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp
   channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp)
-target_link_libraries(motive PRIVATE motive_registry motive_kernel)
+# TBB: --threads caps its workers (tbb::global_control)
+find_package(TBB REQUIRED)
+target_link_libraries(motive PRIVATE motive_registry motive_kernel TBB::tbb)
 set_target_properties(motive PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -27,6 +27,7 @@ struct Args {
   std::string output;                    // --output FILE
   std::string report;                    // --report FILE (motive run: HTML page)
   bool profile = false;                  // --profile (motive run: where the time goes)
+  int threads = 0;                       // --threads N (motive run), 0: not given
   bool strict = false;                   // --strict
   bool help = false;                     // --help / -h
 };

@@ -14,11 +14,14 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
+
+#include <tbb/global_control.h>
 
 namespace motive::cli {
 
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
-                          [--report FILE] [--profile]
+                          [--report FILE] [--profile] [--threads N]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -31,6 +34,10 @@ factor go to standard error.
   --profile       print where the wall time went (driver, tires, powertrain,
                   vehicle subsystems, the kernel's step and inside it force
                   elements, constraints, assembly, factorization, solves)
+  --threads N     threads for the whole run: the kernel's step (the halves
+                  of its factorization and solves) and TBB's loops (contact
+                  pairs, soil nodes); default: the kernel on one thread, TBB
+                  on all cores.  The results are the same for any N.
 
 Exit codes: 0 done, 1 invalid scenario, 2 bad usage, 4 output not writable,
 5 the simulation failed (the CSV and report written so far stay readable).
@@ -164,6 +171,11 @@ int run_run(const Args& args) {
 
   RunSettings settings = read_run_settings(scenario, args.output, d);
   settings.integrator.collect_timings = args.profile;
+  std::optional<tbb::global_control> tbb_threads;
+  if (args.threads > 0) {
+    settings.integrator.threads = args.threads;
+    tbb_threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(args.threads));
+  }
   RunAssembly a;
   if (!instantiate_subsystems(a, tree, registry, data, d) || d.has_errors()) {
     std::cerr << d.to_string() << args.positional[0] << ": " << d.num_errors() << " error(s)\n";

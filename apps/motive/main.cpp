@@ -2,6 +2,7 @@
 // new plugin.  See docs/cli.md.
 #include "cli.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -60,6 +61,15 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       if (!value(i, out.report)) return false;
     } else if (a == "--profile") {
       out.profile = true;
+    } else if (a == "--threads") {
+      if (!value(i, v)) return false;
+      char* end = nullptr;
+      const long t = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || t < 1 || t > 256) {
+        std::cerr << "motive " << command << ": --threads needs a whole number from 1 to 256, got '" << v << "'\n";
+        return false;
+      }
+      out.threads = static_cast<int>(t);
     } else if (a.size() > 1 && a[0] == '-') {
       std::cerr << "motive " << command << ": unknown option " << a << " (see motive " << command << " --help)\n";
       return false;

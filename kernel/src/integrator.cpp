@@ -242,7 +242,7 @@ void SystemImpl::factor_and_solve(Eigen::VectorXd& x) {
 
 void SystemImpl::solve(Eigen::VectorXd& x) {
   for (int i = 0; i < kkt.size(); ++i) rhs_perm[kkt.permuted(i)] = x[i];
-  ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()));
+  ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()), team.get());
   for (int i = 0; i < kkt.size(); ++i) x[i] = rhs_perm[kkt.permuted(i)];
 }
 
@@ -267,7 +267,7 @@ void SystemImpl::solve_refined(Eigen::VectorXd& x) {
         if (r != c) rhs_perm[c] -= values[p] * rhs_perm2[r];
       }
     for (int e = 0; e < m; ++e) rhs_perm[kkt.permuted(n + e)] -= equation_eps[e] * x[n + e];
-    ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()));
+    ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()), team.get());
     for (int i = 0; i < kkt.size(); ++i) x[i] += rhs_perm[kkt.permuted(i)];
   }
 }
@@ -277,7 +277,8 @@ void SystemImpl::solve2(Eigen::VectorXd& a, Eigen::VectorXd& b) {
     rhs_perm[kkt.permuted(i)] = a[i];
     rhs_perm2[kkt.permuted(i)] = b[i];
   }
-  ldl.solve2(std::span<double>(rhs_perm.data(), rhs_perm.size()), std::span<double>(rhs_perm2.data(), rhs_perm2.size()));
+  ldl.solve2(std::span<double>(rhs_perm.data(), rhs_perm.size()), std::span<double>(rhs_perm2.data(), rhs_perm2.size()),
+             team.get());
   for (int i = 0; i < kkt.size(); ++i) {
     a[i] = rhs_perm[kkt.permuted(i)];
     b[i] = rhs_perm2[kkt.permuted(i)];
@@ -285,7 +286,7 @@ void SystemImpl::solve2(Eigen::VectorXd& a, Eigen::VectorXd& b) {
 }
 
 void SystemImpl::factor() {
-  if (!ldl.factorize(values)) {
+  if (!ldl.factorize(values, team.get())) {
     const int bad = ldl.bad_pivot();
     int natural = -1;
     for (int i = 0; i < kkt.size(); ++i)

@@ -1,5 +1,7 @@
 #include "kkt_structure.h"
 
+#include "sparse_ldl.h"
+
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
@@ -26,6 +28,60 @@ void KktStructure::build(int num_coords, int num_equations, const std::vector<st
     for (int k = 0; k < N; ++k) perm_[order.indices()[k]] = k;
   }
 
+  build_pattern(entries);
+  separate_groups(entries);
+}
+
+// AMD places a hub (a chassis, the hub of a star) where its degree happens
+// to fall, often before the last links of some branch, which then sit above
+// it in the elimination tree and make the factorization's serial top long.
+// From the best cut of AMD's tree (SparseLdl::split_owner), every top row
+// whose neighbours outside the top all lie in one group joins that group,
+// until none can; the order becomes group 0, group 1, top, each in AMD's
+// relative order.  No entry joins the two groups, so eliminating one never
+// fills into the other: they become disjoint subtrees below the top (a
+// vertex separator ordered last, as in nested dissection; George, SIAM J.
+// Numer. Anal. 10(2), 1973).
+void KktStructure::separate_groups(const std::vector<std::pair<int, int>>& entries) {
+  const int N = size();
+  std::vector<int> owner = detail::SparseLdl::split_owner(N, col_ptr_, row_idx_);
+  if (owner.empty()) return;
+  constexpr int kTop = detail::SparseLdl::kGroups;
+  std::vector<std::vector<int>> next_to(N);
+  for (auto [i, j] : entries) {
+    const int pi = perm_[i], pj = perm_[j];
+    if (pi == pj) continue;
+    next_to[pi].push_back(pj);
+    next_to[pj].push_back(pi);
+  }
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int k = 0; k < N; ++k) {
+      if (owner[k] != kTop) continue;
+      int group = -1;
+      bool one_group = true;
+      for (int q : next_to[k]) {
+        if (owner[q] == kTop) continue;
+        if (group >= 0 && owner[q] != group) one_group = false;
+        group = owner[q];
+      }
+      if (group >= 0 && one_group) {
+        owner[k] = group;
+        moved = true;
+      }
+    }
+  }
+  std::vector<int> order(N);  // new position of each AMD position
+  int next = 0;
+  for (int g = 0; g <= kTop; ++g)
+    for (int k = 0; k < N; ++k)
+      if (owner[k] == g) order[k] = next++;
+  for (int& p : perm_) p = order[p];
+  build_pattern(entries);
+}
+
+void KktStructure::build_pattern(const std::vector<std::pair<int, int>>& entries) {
+  const int N = size();
   std::vector<std::pair<int, int>> upper;  // (column, row) in elimination order, row <= column
   upper.reserve(entries.size() + N);
   for (int i = 0; i < N; ++i) upper.emplace_back(i, i);

@@ -11,6 +11,8 @@
 // eps, whose effect on the solution (relative ~1e-8) the Newton residuals,
 // which are exact, remove.  Letting AMD place the equations freely gave 10 %
 // less fill on a vehicle-sized model than ordering them after body blocks.
+// On a model large enough for SparseLdl's two-thread split, the order is then
+// rearranged so that the split's groups are disjoint subtrees (kkt_structure.cpp).
 #pragma once
 
 #include <utility>
@@ -36,6 +38,8 @@ class KktStructure {
   const std::vector<int>& row_idx() const { return row_idx_; }
 
  private:
+  void build_pattern(const std::vector<std::pair<int, int>>& entries);
+  void separate_groups(const std::vector<std::pair<int, int>>& entries);
   std::vector<int> perm_;  // natural index -> position in elimination order
   std::vector<int> col_ptr_, row_idx_;
 };

@@ -97,15 +97,22 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
   l_val_.assign(row_cols.size(), 0.0);
   d_inv_.assign(n, 0.0);
   y_.assign(n, 0.0);
+  nnz_l_ = row_cols.size();
+  split_ = Split{};
+  if (plan_split(parent)) build_split();
 }
 
-bool SparseLdl::factorize(std::span<const double> values) {
+bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
   if (values.size() != a_row_.size())
     throw std::invalid_argument("SparseLdl::factorize: " + std::to_string(values.size()) +
                                 " values for a pattern of " + std::to_string(a_row_.size()));
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
+  if (split_.on) {
+    factorized_ = factorize_split(values, team);
+    return factorized_;
+  }
   double min_abs = std::numeric_limits<double>::infinity();
   double* const y = y_.data();
   const int* const lp = l_col_ptr_.data();
@@ -142,13 +149,18 @@ bool SparseLdl::factorize(std::span<const double> values) {
   return true;
 }
 
-void SparseLdl::solve(std::span<double> rhs_in_out) const {
+void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
   if (!factorized_) throw std::logic_error("SparseLdl::solve: no successful factorize()");
   if (rhs_in_out.size() != static_cast<std::size_t>(n_))
     throw std::invalid_argument("SparseLdl::solve: right-hand side of size " +
                                 std::to_string(rhs_in_out.size()) + ", matrix of size " +
                                 std::to_string(n_));
   double* const x = rhs_in_out.data();
+  if (split_.on) {
+    double* const xs[1] = {x};
+    solve_split<1>(xs, team);
+    return;
+  }
   const int* const lp = l_col_ptr_.data();
   const int* const li = l_row_.data();
   const double* const lx = l_val_.data();
@@ -165,12 +177,17 @@ void SparseLdl::solve(std::span<double> rhs_in_out) const {
   }
 }
 
-void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out) const {
+void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out, ThreadTeam* team) {
   if (!factorized_) throw std::logic_error("SparseLdl::solve2: no successful factorize()");
   if (a_in_out.size() != static_cast<std::size_t>(n_) || b_in_out.size() != static_cast<std::size_t>(n_))
     throw std::invalid_argument("SparseLdl::solve2: right-hand sides must have the matrix size " + std::to_string(n_));
   double* const x = a_in_out.data();
   double* const y = b_in_out.data();
+  if (split_.on) {
+    double* const xs[2] = {x, y};
+    solve_split<2>(xs, team);
+    return;
+  }
   const int* const lp = l_col_ptr_.data();
   const int* const li = l_row_.data();
   const double* const lx = l_val_.data();

@@ -564,6 +564,10 @@ void System::set_integrator(const IntegratorSettings& s) {
     throw ModelError("integrator: rho_infinity must be in [0, 1], got " + fmt(s.rho_infinity));
   if (s.max_iterations < 1) throw ModelError("integrator: max_iterations must be >= 1");
   if (!(s.tolerance > 0)) throw ModelError("integrator: tolerance must be > 0");
+  if (s.threads < 1 || s.threads > 256)
+    throw ModelError("integrator: threads must be in 1..256, got " + std::to_string(s.threads));
+  if (s.threads != impl_->settings.threads || (s.threads > 1 && !impl_->team))
+    impl_->team = s.threads > 1 ? std::make_unique<ThreadTeam>(s.threads) : nullptr;
   impl_->settings = s;
 }
 const IntegratorSettings& System::integrator() const { return impl_->settings; }

@@ -87,6 +87,7 @@ class SystemImpl {
   std::vector<double> lo, hi;           // bounds, per equation
   KktStructure kkt;
   detail::SparseLdl ldl;
+  std::unique_ptr<ThreadTeam> team;  // settings.threads > 1 only
   std::vector<double> base_values, values;  // KKT values, permuted upper CSC
   std::vector<int> mass_slots;          // per body 36 / per shaft 1 slots of the mass blocks
   std::vector<int> equation_diag_slots;

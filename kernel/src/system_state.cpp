@@ -228,7 +228,9 @@ KernelTimings System::kernel_timings() const { return impl_->timings; }
 
 SolverStatistics System::solver_statistics() const {
   if (!impl_->finalized) return {};
-  return {impl_->kkt.size(), static_cast<long>(impl_->kkt.row_idx().size()), static_cast<long>(impl_->ldl.nnz_L())};
+  const auto& ldl = impl_->ldl;
+  return {impl_->kkt.size(), static_cast<long>(impl_->kkt.row_idx().size()), static_cast<long>(ldl.nnz_L()),
+          ldl.group_rows(0) + ldl.group_rows(1), ldl.split_work_fraction()};
 }
 
 std::vector<double> System::save_state() const {

@@ -1,4 +1,6 @@
 motive_add_test(test_sparse_ldl kernel/test_sparse_ldl.cpp)
+motive_add_test(test_thread_team kernel/test_thread_team.cpp)
+motive_add_test(test_parallel_step kernel/test_parallel_step.cpp)
 motive_add_test(test_joints kernel/test_joints.cpp)
 motive_add_test(test_force_elements kernel/test_force_elements.cpp)
 motive_add_test(test_shafts kernel/test_shafts.cpp)

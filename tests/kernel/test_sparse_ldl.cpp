@@ -98,7 +98,7 @@ double rel_residual(const MatrixXd& a, const VectorXd& x, const VectorXd& b) {
   return (a * x - b).norm() / b.norm();
 }
 
-VectorXd sparse_solve(const SparseLdl& ldl, const VectorXd& b) {
+VectorXd sparse_solve(SparseLdl& ldl, const VectorXd& b) {
   VectorXd x = b;
   ldl.solve(std::span<double>(x.data(), static_cast<std::size_t>(x.size())));
   return x;
@@ -190,6 +190,113 @@ TEST(SparseLdl, ChainKktMatchesDensePartialPivLu) {
     const VectorXd x2 = sparse_solve(ldl, b);
     EXPECT_LT(rel_residual(kkt2.a, x2, b), 1e-10);
   }
+}
+
+// KKT matrix of a hub body carrying `legs` chains of `per_leg` bodies (a
+// vehicle's chassis and its corners): each leg's bodies and joints first,
+// the hub last, so the elimination tree has one subtree a leg.
+MatrixXd star_kkt(int legs, int per_leg, std::mt19937& rng) {
+  constexpr int kRows = 5;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto random_block = [&](int r, int c) { return MatrixXd(MatrixXd::NullaryExpr(r, c, [&] { return u(rng); })); };
+  const int n = (legs * per_leg + 1) * 6 + legs * per_leg * kRows;
+  MatrixXd a = MatrixXd::Zero(n, n);
+  const int hub = n - 6;
+  auto spd = [&] {
+    const MatrixXd r = random_block(6, 6);
+    return MatrixXd(r.transpose() * r + 0.5 * MatrixXd::Identity(6, 6));
+  };
+  auto joint = [&](int c, int q0, int q1) {
+    for (int q : {q0, q1}) {
+      const MatrixXd jac = random_block(kRows, 6);
+      a.block(c, q, kRows, 6) = jac;
+      a.block(q, c, 6, kRows) = jac.transpose();
+    }
+    a.block(c, c, kRows, kRows) = -1e-10 * MatrixXd::Identity(kRows, kRows);
+  };
+  a.block(hub, hub, 6, 6) = spd();
+  int next = 0;
+  for (int leg = 0; leg < legs; ++leg) {
+    int previous = -1;
+    for (int b = 0; b < per_leg; ++b) {
+      const int body = next;
+      a.block(body, body, 6, 6) = spd();
+      next += 6;
+      if (previous >= 0) {
+        joint(next, previous, body);
+        next += kRows;
+      }
+      previous = body;
+    }
+    joint(next, previous, hub);  // the leg's last body to the hub
+    next += kRows;
+  }
+  return a;
+}
+
+TEST(SparseLdl, SubtreeSplitSolvesTheSameWithAndWithoutATeam) {
+  std::mt19937 rng(1990);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  {
+    // a vehicle-sized tree is not worth splitting (sparse_ldl_split.cpp)
+    const UpperCsc small = to_upper_csc(star_kkt(4, 6, rng));
+    SparseLdl ldl;
+    ldl.analyze(small.n, small.col_ptr, small.row);
+    EXPECT_EQ(ldl.top_rows(), small.n);
+    EXPECT_EQ(ldl.split_work_fraction(), 1.0);
+  }
+  const MatrixXd a = star_kkt(4, 20, rng);
+  const UpperCsc m = to_upper_csc(a);
+  SparseLdl serial, parallel;
+  serial.analyze(m.n, m.col_ptr, m.row);
+  parallel.analyze(m.n, m.col_ptr, m.row);
+  // two legs a group, the hub and the legs' joints to it on top
+  ASSERT_GT(serial.group_rows(0), 0);
+  EXPECT_EQ(serial.group_rows(0), serial.group_rows(1));
+  EXPECT_LT(serial.top_rows(), m.n / 8);
+  EXPECT_EQ(serial.group_rows(0) + serial.group_rows(1) + serial.top_rows(), m.n);
+  EXPECT_LT(serial.split_work_fraction(), 0.6);
+
+  ThreadTeam team(2);
+  ASSERT_TRUE(serial.factorize(m.val));
+  ASSERT_TRUE(parallel.factorize(m.val, &team));
+  EXPECT_EQ(serial.min_abs_pivot(), parallel.min_abs_pivot());
+  const VectorXd b = VectorXd::NullaryExpr(m.n, [&] { return u(rng); });
+  const VectorXd c = VectorXd::NullaryExpr(m.n, [&] { return u(rng); });
+  const VectorXd x_ref = a.partialPivLu().solve(b), y_ref = a.partialPivLu().solve(c);
+  const VectorXd x = sparse_solve(serial, b);
+  EXPECT_LT(rel_residual(a, x, b), 1e-10);
+  EXPECT_LT((x - x_ref).norm() / x_ref.norm(), 1e-10);
+  VectorXd xp = b, yp = c;
+  parallel.solve2(std::span<double>(xp.data(), xp.size()), std::span<double>(yp.data(), yp.size()), &team);
+  EXPECT_LT((yp - y_ref).norm() / y_ref.norm(), 1e-10);
+  for (int i = 0; i < m.n; ++i) ASSERT_EQ(x[i], xp[i]) << "row " << i;  // bitwise
+  VectorXd xs = b;
+  parallel.solve(std::span<double>(xs.data(), xs.size()), &team);
+  for (int i = 0; i < m.n; ++i) ASSERT_EQ(x[i], xs[i]) << "row " << i;
+
+  // a failing pivot inside a group and one in the top are both reported,
+  // and the next factorization is unharmed
+  std::vector<double> bad = m.val;
+  bad[0] = std::nan("");  // row 0: the first leg's first body
+  EXPECT_FALSE(parallel.factorize(bad, &team));
+  EXPECT_EQ(parallel.bad_pivot(), 0);
+  bad = m.val;
+  bad.back() = std::nan("");  // the hub's last diagonal entry
+  EXPECT_FALSE(parallel.factorize(bad, &team));
+  EXPECT_EQ(parallel.bad_pivot(), m.n - 1);
+  ASSERT_TRUE(parallel.factorize(m.val, &team));
+  VectorXd again = b;
+  parallel.solve(std::span<double>(again.data(), again.size()), &team);
+  for (int i = 0; i < m.n; ++i) ASSERT_EQ(x[i], again[i]) << "row " << i;
+
+  // the split passes allocate nothing either
+  const std::size_t before = g_allocations.load();
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    EXPECT_TRUE(parallel.factorize(m.val, &team));
+    parallel.solve2(std::span<double>(xp.data(), xp.size()), std::span<double>(yp.data(), yp.size()), &team);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0u);
 }
 
 TEST(SparseLdl, RefusesZeroPivotAndReportsItsColumn) {

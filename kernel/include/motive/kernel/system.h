@@ -114,6 +114,10 @@ struct IntegratorSettings {
   // Accumulate the wall time of step()'s phases (System::kernel_timings);
   // off by default (the clock reads cost about 0.1 us a step).
   bool collect_timings = false;
+  // Threads of step(): the halves of the factorization and of the solves
+  // run on a ThreadTeam of this size.  The results are the same for any
+  // value; 1 runs everything on the calling thread.
+  int threads = 1;
 };
 
 // Wall time inside step() by phase, s, accumulated while
@@ -132,6 +136,11 @@ struct SolverStatistics {
   int kkt_size = 0;             // coordinates + constraint equations
   long kkt_nonzeros = 0;        // stored upper triangle
   long factor_nonzeros = 0;     // strictly lower part of L
+  // Rows of the factorization's two concurrent groups (0 when the model is
+  // too small to split, sparse_ldl.h) and the estimated work of its longest
+  // path over the whole (1 when not split).
+  int parallel_group_rows = 0;
+  double parallel_work_fraction = 1;
 };
 
 class SystemImpl;
