@@ -124,19 +124,9 @@ bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
   // zero between rows, each entry being cleared once it is consumed
   for (int k = 0; k < n_; ++k) {
     for (int p = a_col_ptr_[k]; p < a_col_ptr_[k + 1]; ++p) y[a_row_[p]] = values[p];
-    double dk = y[k];
+    const double a_kk = y[k];
     y[k] = 0.0;
-    for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) {
-      const auto [j, pos] = r_ent_[t];
-      const double yj = y[j];
-      y[j] = 0.0;
-      // the entries of column j above row k are final; they are exactly the
-      // ones stored before L_kj
-      for (int p = lp[j]; p < pos; ++p) y[li[p]] -= lx[p] * yj;
-      const double l_kj = yj * d_inv_[j];
-      dk -= l_kj * yj;
-      lx[pos] = l_kj;
-    }
+    const double dk = eliminate(r_ent_.data() + r_ptr_[k], r_ent_.data() + r_ptr_[k + 1], a_kk, y, lp, li, lx, d_inv_.data());
     if (dk == 0.0 || !std::isfinite(dk)) {
       bad_pivot_ = k;
       return false;

@@ -85,6 +85,24 @@ class SparseLdl {
     int pos;
   };
 
+  // The heart of ldl_numeric for the entries [first, last) of a row's
+  // pattern, in topological order: each L_kj = y_j / D_jj is final once the
+  // columns before it have updated y; column j's entries above row k (those
+  // stored before L_kj) then update y, and d -= L_kj y_j.  Returns d.
+  static double eliminate(const RowEntry* first, const RowEntry* last, double d, double* y, const int* lp,
+                          const int* li, double* lx, const double* d_inv) {
+    for (const RowEntry* e = first; e != last; ++e) {
+      const int j = e->col, pos = e->pos;
+      const double yj = y[j];
+      y[j] = 0.0;
+      for (int p = lp[j]; p < pos; ++p) y[li[p]] -= lx[p] * yj;
+      const double l_kj = yj * d_inv[j];
+      d -= l_kj * yj;
+      lx[pos] = l_kj;
+    }
+    return d;
+  }
+
   // The concurrent schedule (sparse_ldl_split.cpp).  Its storage is in a
   // physical order of its own: group 0's rows, a gap of kPadRows, group 1's,
   // another gap, the top's; L's columns likewise with gaps of kPadL slots;

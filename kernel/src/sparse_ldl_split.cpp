@@ -237,17 +237,9 @@ void SparseLdl::factorize_group(int g, std::span<const double> values) {
   for (const int k : s.rows[g]) {
     const int pk = s.phys[k];
     for (int p = a_col_ptr_[k]; p < a_col_ptr_[k + 1]; ++p) y[a_row_[p]] = values[p];
-    double dk = y[pk];
+    const double a_kk = y[pk];
     y[pk] = 0.0;
-    for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) {
-      const auto [j, pos] = r_ent_[t];
-      const double yj = y[j];
-      y[j] = 0.0;
-      for (int p = lp[j]; p < pos; ++p) y[li[p]] -= lx[p] * yj;
-      const double l_kj = yj * d_inv[j];
-      dk -= l_kj * yj;
-      lx[pos] = l_kj;
-    }
+    const double dk = eliminate(r_ent_.data() + r_ptr_[k], r_ent_.data() + r_ptr_[k + 1], a_kk, y, lp, li, lx, d_inv);
     if (dk == 0.0 || !std::isfinite(dk)) {
       gr.bad = k;
       return;
@@ -262,18 +254,9 @@ void SparseLdl::factorize_group(int g, std::span<const double> values) {
       const int p = s.a_pos[g][a];
       y[a_row_[p]] = values[p];
     }
-    double d_share = 0.0;
-    for (int t = s.group_ptr[g][q]; t < s.group_ptr[g][q + 1]; ++t) {
-      const auto [j, pos] = s.group_ent[g][t];
-      const double yj = y[j];
-      y[j] = 0.0;
-      // rows of column j above the top row: the group's own and earlier top rows
-      for (int p = lp[j]; p < pos; ++p) y[li[p]] -= lx[p] * yj;
-      const double l_kj = yj * d_inv[j];
-      d_share -= l_kj * yj;
-      lx[pos] = l_kj;
-    }
-    gr.d_part[q] = d_share;
+    // (the rows of a group's column above a top row: the group's and earlier top rows)
+    const RowEntry* const entries = s.group_ent[g].data();
+    gr.d_part[q] = eliminate(entries + s.group_ptr[g][q], entries + s.group_ptr[g][q + 1], 0.0, y, lp, li, lx, d_inv);
     // what reached the top columns of this row is the group's partial sum
     for (int t = s.top_ptr[q]; t < s.top_ptr[q + 1]; ++t) {
       const int i = s.top_ent[t].col;
@@ -311,18 +294,11 @@ bool SparseLdl::factorize_split(std::span<const double> values, ThreadTeam* team
       const int p = s.a_pos[kGroups][a];
       y[a_row_[p]] = values[p];
     }
-    double dk = y[pk] + g0.d_part[q] + g1.d_part[q];
+    const double a_kk = y[pk] + g0.d_part[q] + g1.d_part[q];
     y[pk] = 0.0;
     for (int t = s.top_ptr[q]; t < s.top_ptr[q + 1]; ++t) y[s.top_ent[t].col] += g0.contrib[t] + g1.contrib[t];
-    for (int t = s.top_ptr[q]; t < s.top_ptr[q + 1]; ++t) {
-      const auto [j, pos] = s.top_ent[t];
-      const double yj = y[j];
-      y[j] = 0.0;
-      for (int p = lp[j]; p < pos; ++p) y[li[p]] -= lx[p] * yj;
-      const double l_kj = yj * d_inv[j];
-      dk -= l_kj * yj;
-      lx[pos] = l_kj;
-    }
+    const RowEntry* const entries = s.top_ent.data();
+    const double dk = eliminate(entries + s.top_ptr[q], entries + s.top_ptr[q + 1], a_kk, y, lp, li, lx, d_inv);
     if (dk == 0.0 || !std::isfinite(dk)) {
       bad_pivot_ = k;  // y is clean: every entry of the row was consumed
       return false;
