@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace motive::detail {
 
@@ -25,7 +24,7 @@ namespace {
 // crosses cores at ~0.25 us a cache line, and a fork-join costs ~1 us.  The
 // HMMWV's KKT matrix (254 rows, ~20 000) factorized in 15.3 us alone and
 // 14.0 us split on two threads; a hub with four 20-body chains (886 rows,
-// ~70 000) in 39 and 25 us, 60-body chains in 116 and 61 us.  Above the
+// 43 000-53 000) in 39 and 25 us, 60-body chains in 116 and 61 us.  Above the
 // threshold the split must also cut the longest path to this fraction.
 constexpr double kMinSplitWork = 40000;
 constexpr double kMaxWorkFraction = 0.8;
