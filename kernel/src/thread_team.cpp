@@ -1,10 +1,13 @@
-// Fork-join over a fixed team.  A job is published under a new epoch; the
-// parts are claimed from one word holding (epoch, next part) by
-// compare-and-swap, so a claim made for an old epoch fails, and the caller
-// claims parts too: if no helper is running (asleep, or its core taken by
-// another process) the caller simply does every part, instead of spinning
-// for a helper the scheduler may not run for milliseconds.  The caller
-// returns when as many parts have finished as there are.  The sleep
+// Fork-join over a fixed team.  A job is published as one word (epoch, part
+// count); each part has a flag holding the epoch of its last claim, and a
+// thread claims a part by compare-and-swap of that flag to the job's epoch,
+// its own parts (i, i + size, ...) first, then any left: part i stays on the
+// same thread from job to job while all threads run (its data stays in that
+// core's cache), and if a helper is not running (asleep, or its core taken
+// by another process) the caller does its parts too instead of spinning for
+// a helper the scheduler may not run for milliseconds.  A helper that wakes
+// for a job already done finds every flag of it claimed.  The caller returns
+// when as many parts have finished as there are.  The sleep
 // hand-shake is the store-load (Dekker) pattern on sequentially consistent
 // atomics: a helper announces itself in `sleepers` before its last look at
 // the epoch, the caller bumps the epoch before looking at `sleepers`.
@@ -37,33 +40,34 @@ inline void cpu_relax() {
 
 using Clock = std::chrono::steady_clock;
 
-// The claim word: epoch (32 bits), the job's part count (16), next part (16).
-constexpr std::uint64_t claim_word(std::uint32_t epoch, std::uint32_t parts, std::uint32_t next) {
-  return (static_cast<std::uint64_t>(epoch) << 32) | (static_cast<std::uint64_t>(parts) << 16) | next;
-}
+constexpr int kMaxParts = 1024;
 
 }  // namespace
 
 // A transfer of a cache line between the cores costs ~0.25 us on the 2-vCPU
 // EPYC machine, so lines written by one side and read by the other each job
-// are kept apart: the job and its epoch (caller), the claim word and the
-// finished count (both sides), each thread's failure slot (its owner).
+// are kept apart: the job and its epoch (caller), each part's claim flag,
+// the finished count, each thread's failure slot (its owner).
 struct ThreadTeam::Shared {
   // the job, written by the caller before it bumps the epoch; atomics since a
   // late helper may read them while the caller writes the next job (its
-  // claim then fails on the epoch and it discards what it read)
+  // claims then fail: every part of a finished job is claimed)
   alignas(64) std::atomic<void (*)(void*, int)> call{nullptr};
   std::atomic<void*> context{nullptr};
   std::atomic<bool> stop{false};
-  std::atomic<std::uint32_t> epoch{0};
+  std::atomic<std::uint64_t> job{0};      // (epoch << 32) | parts
+  std::atomic<std::uint32_t> epoch{0};    // the job's epoch alone, to wait on
 
-  alignas(64) std::atomic<std::uint64_t> claim{0};  // (epoch, next part)
-  alignas(64) std::atomic<int> finished{0};         // parts of this job done
+  struct alignas(64) PartFlag {
+    std::atomic<std::uint32_t> claimed{0};  // epoch of the part's last claim
+  };
+  std::unique_ptr<PartFlag[]> flags = std::make_unique<PartFlag[]>(kMaxParts);
+  alignas(64) std::atomic<int> finished{0};  // parts of this job done
   alignas(64) std::atomic<int> sleepers{0};         // helpers blocked (or about to block) on epoch
   std::atomic<std::int64_t> spin_limit_ns{2'000'000};  // a step of a large model, with margin
   int size = 1;
 
-  // per thread: the first exception it caught in a job, with the part and
+  // per thread: the exception of the lowest part it ran that threw, with the part and
   // the job's epoch (a slot of an older epoch is stale)
   struct alignas(64) Failure {
     std::uint32_t epoch = 0;
@@ -73,25 +77,37 @@ struct ThreadTeam::Shared {
   std::unique_ptr<Failure[]> failures;
   std::vector<std::thread> helpers;
 
-  // Claims and runs parts of job `e` until none is left or the job is over.
-  // The job is read after a claim succeeds: the caller writes the next job
-  // only once this part has finished, so what is read is job e.
-  void run_parts_of(std::uint32_t e, int thread) {
-    std::uint64_t word = claim.load(std::memory_order_acquire);
-    for (;;) {
-      if (static_cast<std::uint32_t>(word >> 32) != e) return;
-      const std::uint32_t part = word & 0xffffu, count = (word >> 16) & 0xffffu;
-      if (part >= count) return;
-      if (!claim.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
-      try {
-        call.load(std::memory_order_relaxed)(context.load(std::memory_order_relaxed), static_cast<int>(part));
-      } catch (...) {
-        Failure& slot = failures[static_cast<std::size_t>(thread)];
-        if (slot.epoch != e) slot = Failure{e, static_cast<int>(part), std::current_exception()};
-      }
-      finished.fetch_add(1, std::memory_order_acq_rel);
-      word = claim.load(std::memory_order_acquire);
+  // Claims part i of job e; false if it was claimed for e already, or for a
+  // later job (a thread still finishing its loop over an old job must not
+  // take a part of the next; epochs compare modulo 2^32).
+  bool claim(int i, std::uint32_t e) {
+    std::uint32_t v = flags[i].claimed.load(std::memory_order_relaxed);
+    while (static_cast<std::int32_t>(e - v) > 0) {
+      if (flags[i].claimed.compare_exchange_weak(v, e, std::memory_order_acq_rel, std::memory_order_relaxed)) return true;
     }
+    return false;
+  }
+
+  // Runs part i of job e; the job is read after the claim: the caller writes
+  // the next job only once every part of this one has finished.
+  void run_part(int i, std::uint32_t e, int thread) {
+    try {
+      call.load(std::memory_order_relaxed)(context.load(std::memory_order_relaxed), i);
+    } catch (...) {
+      Failure& slot = failures[static_cast<std::size_t>(thread)];
+      if (slot.epoch != e || i < slot.part) slot = Failure{e, i, std::current_exception()};
+    }
+    finished.fetch_add(1, std::memory_order_acq_rel);
+  }
+
+  // The parts of the job in `word` this thread can claim: its own first.
+  void run_parts_of(std::uint64_t word, int thread) {
+    const auto e = static_cast<std::uint32_t>(word >> 32);
+    const int n = static_cast<int>(word & 0xffffffffu);
+    for (int i = thread; i < n; i += size)
+      if (claim(i, e)) run_part(i, e, thread);
+    for (int i = 0; i < n; ++i)
+      if (i % size != thread && claim(i, e)) run_part(i, e, thread);
   }
 
   std::uint32_t wait_for_job(std::uint32_t seen) {
@@ -123,7 +139,7 @@ struct ThreadTeam::Shared {
     for (;;) {
       seen = wait_for_job(seen);
       if (stop.load(std::memory_order_acquire)) return;
-      run_parts_of(seen, index);
+      run_parts_of(job.load(std::memory_order_acquire), index);
     }
   }
 };
@@ -156,20 +172,23 @@ void ThreadTeam::set_spin_limit_us(double microseconds) {
 void ThreadTeam::run_parts(int parts, void (*call)(void*, int), void* context) {
   Shared& s = *shared_;
   if (parts <= 0) return;
-  if (parts > 0xffff) throw std::invalid_argument("ThreadTeam::run: " + std::to_string(parts) + " parts; at most 65535");
+  if (parts > kMaxParts)
+    throw std::invalid_argument("ThreadTeam::run: " + std::to_string(parts) + " parts; at most " +
+                                std::to_string(kMaxParts));
   // the caller's epoch counter: the next job's number (0 is never a job)
   const std::uint32_t e = s.epoch.load(std::memory_order_relaxed) + 1;
   s.call.store(call, std::memory_order_relaxed);
   s.context.store(context, std::memory_order_relaxed);
   s.finished.store(0, std::memory_order_relaxed);
-  s.claim.store(claim_word(e, static_cast<std::uint32_t>(parts), 0), std::memory_order_release);
+  const std::uint64_t word = (static_cast<std::uint64_t>(e) << 32) | static_cast<std::uint32_t>(parts);
+  s.job.store(word, std::memory_order_release);
   if (s.size > 1 && parts > 1) {
     s.epoch.store(e);  // seq_cst: publishes the job, orders the sleepers check
     if (s.sleepers.load() > 0) s.epoch.notify_all();
   } else {
     s.epoch.store(e, std::memory_order_relaxed);
   }
-  s.run_parts_of(e, 0);
+  s.run_parts_of(word, 0);
   while (s.finished.load(std::memory_order_acquire) != parts) cpu_relax();
   const Shared::Failure* first = nullptr;
   for (int t = 0; t < s.size; ++t) {

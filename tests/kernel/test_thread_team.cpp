@@ -18,7 +18,7 @@ TEST(ThreadTeam, RunsEveryPartOnce) {
   for (int threads : {1, 2, 3}) {
     ThreadTeam team(threads);
     EXPECT_EQ(team.size(), threads);
-    for (int parts : {0, 1, 2, 5, 64}) {
+    for (int parts : {0, 1, 2, 5, 64, 1024}) {
       std::vector<std::atomic<int>> runs(static_cast<std::size_t>(parts));
       team.run(parts, [&](int i) { runs[i].fetch_add(1); });
       for (int i = 0; i < parts; ++i) EXPECT_EQ(runs[i].load(), 1) << threads << " threads, part " << i;
@@ -85,7 +85,7 @@ TEST(ThreadTeam, RefusesAnUnreasonableSize) {
   EXPECT_THROW(ThreadTeam(0), std::invalid_argument);
   EXPECT_THROW(ThreadTeam(1000), std::invalid_argument);
   ThreadTeam team(2);
-  EXPECT_THROW(team.run(70000, [](int) {}), std::invalid_argument);
+  EXPECT_THROW(team.run(2000, [](int) {}), std::invalid_argument);
 }
 
 }  // namespace

@@ -29,10 +29,11 @@ class ThreadTeam {
 
   int size() const;
 
-  // Calls part(i) for i = 0 .. parts-1 (at most 65535) and returns when all
-  // have returned.  The threads, the caller among them, claim parts as they
-  // come: which thread runs a part is not fixed (a caller whose helpers are
-  // not running does them all), so parts must not depend on it.  An
+  // Calls part(i) for i = 0 .. parts-1 (at most 1024) and returns when all
+  // have returned.  Thread t (0: the caller) takes parts t, t + size(), ...
+  // while all threads run, and any thread takes what another has not begun
+  // (a caller whose helpers are not running does them all), so a part must
+  // not depend on the thread that runs it.  An
   // exception from a part is rethrown here (the lowest part's, if several
   // threw) after all parts end.  Not reentrant: a part must not call run()
   // on the same team.
