@@ -45,16 +45,11 @@ Params soil(double spacing) {
   return p;
 }
 
-void run_update(benchmark::State& state, bool force_parallel, double heading = 0, bool on_team = false) {
+void run_update(benchmark::State& state, bool force_parallel, double heading = 0) {
   const double spacing = state.range(0) * 1e-3;
   SoilGrid grid(soil(spacing));
   grid.set_threads(static_cast<int>(state.range(1)));
   if (force_parallel) grid.set_parallel_min_nodes(0);
-  ThreadTeam team(static_cast<int>(state.range(1)));
-  if (on_team) {
-    grid.set_parallel_min_nodes(1L << 40);  // never TBB
-    grid.set_team(&team);
-  }
   const ContactShape wheel = ContactShape::cylinder(0.467, 0.127);
   const Mat3 R_heading = Eigen::AngleAxisd(heading, Vec3::UnitZ()).toRotationMatrix();
   const Mat3 R_axle = R_heading * Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
@@ -85,7 +80,6 @@ void run_update(benchmark::State& state, bool force_parallel, double heading = 0
 void BM_ScmSoilUpdate(benchmark::State& state) { run_update(state, false); }
 void BM_ScmSoilUpdateYawed(benchmark::State& state) { run_update(state, false, kPi / 4); }
 void BM_ScmSoilUpdateParallel(benchmark::State& state) { run_update(state, true); }
-void BM_ScmSoilUpdateTeam(benchmark::State& state) { run_update(state, false, 0, true); }
 
 BENCHMARK(BM_ScmSoilUpdate)
     ->ArgsProduct({{100, 50, 25, 10}, {1, 2}})
@@ -99,10 +93,7 @@ BENCHMARK(BM_ScmSoilUpdateParallel)
     ->ArgsProduct({{50, 25, 10}, {1, 2}})
     ->ArgNames({"spacing_mm", "threads"})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ScmSoilUpdateTeam)
-    ->ArgsProduct({{50, 25, 10}, {1, 2}})
-    ->ArgNames({"spacing_mm", "threads"})
-    ->Unit(benchmark::kMicrosecond);
+
 
 void BM_ScmSoilPlate(benchmark::State& state) {
   const double side = state.range(0) * 1e-3, dt = 2e-3, v = 1;

@@ -571,7 +571,6 @@ void System::set_integrator(const IntegratorSettings& s) {
   impl_->settings = s;
 }
 const IntegratorSettings& System::integrator() const { return impl_->settings; }
-ThreadTeam* System::thread_team() const { return impl_->team.get(); }
 void System::finalize() { impl_->finalize(); }
 bool System::finalized() const { return impl_->finalized; }
 void System::step(double h) { impl_->step(h); }

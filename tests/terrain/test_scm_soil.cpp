@@ -495,7 +495,7 @@ TEST(ScmGrid, StoresOnlyTheTouchedNodes) {
 
 // A deterministic scene: three wheels and a sphere moving over the soil.
 std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double bekker_kc = 2e4,
-                              std::size_t min_task_nodes = SoilGrid::kMinTaskNodes, ThreadTeam* team = nullptr) {
+                              std::size_t min_task_nodes = SoilGrid::kMinTaskNodes) {
   Params s = soil_params();
   s.spacing = 0.02;
   s.bekker_kc = bekker_kc;
@@ -503,7 +503,6 @@ std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double b
   soil.set_threads(threads);
   soil.set_parallel_min_nodes(parallel_min_nodes);  // 0: parallel loops whatever the domains' size
   soil.set_min_task_nodes(min_task_nodes);          // 1: every body cut into rows, each with its halo
-  soil.set_team(team);                              // the loops below parallel_min_nodes
   const ContactShape wheel = ContactShape::cylinder(0.45, 0.12);
   const ContactShape ball = ContactShape::sphere(0.3);
   const Mat3 R_axle = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
@@ -547,15 +546,6 @@ TEST(ScmGrid, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   EXPECT_EQ(std::memcmp(two.data(), again.data(), two.size() * sizeof(double)), 0);
   ASSERT_EQ(serial.size(), one.size());
   EXPECT_EQ(std::memcmp(one.data(), serial.data(), one.size() * sizeof(double)), 0);
-  // the small-loop path: the tasks on a spinning team instead of TBB, whole
-  // bodies and bodies cut into rows
-  ThreadTeam team(2);
-  for (std::size_t min_task : {SoilGrid::kMinTaskNodes, std::size_t{1}}) {
-    const std::vector<double> on_team = run_scene(2, 1L << 40, 2e4, min_task, &team);
-    const std::vector<double> reference = run_scene(1, 1L << 40, 2e4, min_task);
-    ASSERT_EQ(on_team.size(), one.size());
-    EXPECT_EQ(std::memcmp(reference.data(), on_team.data(), one.size() * sizeof(double)), 0) << min_task;
-  }
 }
 
 // With k_c = 0 Bekker's b leaves the pressure alone and the update counts the

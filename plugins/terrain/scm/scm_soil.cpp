@@ -448,14 +448,9 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   };
   const std::size_t num_tasks = w.tasks.size();
   const bool parallel = last_visited_ >= parallel_min_nodes_ && num_tasks > 1 && w.threads > 1;
-  const bool on_team = !parallel && team_ && team_->size() > 1 && num_tasks > 1;
   // (serially, one pass over the slots at the end costs less)
-  w.write_in_tasks = (parallel || on_team) && w.disjoint;
-  if (on_team) {
-    team_->run(static_cast<int>(num_tasks), [&](int t) { run_task(bodies, dt, static_cast<std::size_t>(t)); });
-    patch_sizes();
-    if (second_pass) team_->run(static_cast<int>(num_tasks), [&](int t) { pieces_forces(static_cast<std::size_t>(t)); });
-  } else if (parallel) {
+  w.write_in_tasks = parallel && w.disjoint;
+  if (parallel) {
     // one entry into the arena; tasks handed out one at a time
     w.arena->execute([&] {
       const auto each_task = [&](auto&& per_task) {

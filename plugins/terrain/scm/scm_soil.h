@@ -42,7 +42,6 @@
 
 #include "motive/kernel/contact.h"
 #include "motive/kernel/element.h"
-#include "motive/kernel/thread_team.h"
 
 #include <Eigen/Geometry>
 
@@ -136,10 +135,6 @@ class SoilGrid {
   // visits about 220 nodes a step, some 6 us of work.
   void set_parallel_min_nodes(long nodes) noexcept { parallel_min_nodes_ = nodes; }
   static constexpr long kDefaultParallelMinNodes = 2048;
-  // A spinning team (the kernel's, System::thread_team) for the loops below
-  // that size: its helpers take a task within ~1 us where TBB's would need
-  // ~7 us to wake.  Null: none.  Not owned; the result is the same either way.
-  void set_team(ThreadTeam* team) noexcept { team_ = team; }
   // Parallel tasks hold a whole body, or a piece of a large one of at least
   // this many nodes (1: a row each; a piece casts its two neighbour rows
   // again, so small pieces cost more than they balance); the result is the
@@ -170,7 +165,6 @@ class SoilGrid {
   std::uint32_t update_count_ = 0;     // updates so far
   long last_visited_ = 0;
   long parallel_min_nodes_ = kDefaultParallelMinNodes;
-  ThreadTeam* team_ = nullptr;
   std::size_t min_task_nodes_ = kMinTaskNodes;
   std::unique_ptr<Work> work_;
 };

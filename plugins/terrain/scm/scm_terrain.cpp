@@ -158,7 +158,6 @@ Status SCMTerrain::synchronize(double time, const DriverInputs&) noexcept {
         throw std::runtime_error(m.str());
       }
     }
-    soil_.set_team(system.thread_team());
     soil_.update(bodies_, dt, loads_);
     for (std::size_t k = 0; k < loads_.size(); ++k) {
       const scm::SoilLoad& l = loads_[k];

@@ -11,7 +11,6 @@
 #include "motive/kernel/contact.h"
 #include "motive/kernel/element.h"
 #include "motive/kernel/table.h"
-#include "motive/kernel/thread_team.h"
 #include "motive/kernel/types.h"
 
 #include <memory>
@@ -278,11 +277,6 @@ class System {
   // ---- running ----------------------------------------------------------
   void set_integrator(const IntegratorSettings& s);
   const IntegratorSettings& integrator() const;
-  // The step's thread team (IntegratorSettings::threads > 1), else null.
-  // Outside systems may run short parallel loops on it between steps (the
-  // SCM soil's per-body tasks), so that one set of spinning threads serves
-  // the whole loop rather than two competing for the cores.
-  ThreadTeam* thread_team() const;
   // Checks the model, builds the sparse structure, computes consistent initial
   // accelerations.  Throws ModelError naming the first bad element.
   void finalize();
