@@ -94,7 +94,6 @@ BENCHMARK(BM_ScmSoilUpdateParallel)
     ->ArgNames({"spacing_mm", "threads"})
     ->Unit(benchmark::kMicrosecond);
 
-
 void BM_ScmSoilPlate(benchmark::State& state) {
   const double side = state.range(0) * 1e-3, dt = 2e-3, v = 1;
   SoilGrid grid(soil(0.05));
