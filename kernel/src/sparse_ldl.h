@@ -116,8 +116,7 @@ class SparseLdl {
   static constexpr int kPadRows = 512, kPadL = 512;
   struct Split {
     std::vector<int> owner;  // the best cut found: group of each row, kGroups for the top
-    bool planned = false;  // plan_split found a split worth making
-    bool on = false;       // ... and build_split made it
+    bool on = false;         // build_split made the split worth making
     double work_fraction = 1.0;
     std::vector<int> rows[kGroups];  // ascending
     std::vector<int> top;            // ascending

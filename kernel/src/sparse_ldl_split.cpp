@@ -29,6 +29,16 @@ namespace {
 constexpr double kMinSplitWork = 40000;
 constexpr double kMaxWorkFraction = 0.8;
 
+// f(g) for each group, on the team when there is one.
+template <class F>
+void each_group(ThreadTeam* team, F&& f) {
+  if (team) {
+    team->run(SparseLdl::kGroups, f);
+  } else {
+    for (int g = 0; g < SparseLdl::kGroups; ++g) f(g);
+  }
+}
+
 }  // namespace
 
 bool SparseLdl::plan_split(const std::vector<int>& parent) {
@@ -114,7 +124,6 @@ bool SparseLdl::plan_split(const std::vector<int>& parent) {
   Split& s = split_;
   s.owner = owner;
   if (best > kMaxWorkFraction * total) return false;
-  s.planned = true;
   s.work_fraction = best / total;
   for (int k = 0; k < n; ++k) (owner[k] < kGroups ? s.rows[owner[k]] : s.top).push_back(k);
   return true;
@@ -185,11 +194,8 @@ void SparseLdl::build_split() {
     s.col_top[j] = p;
   }
 
-  std::vector<int> owner(n, kGroups);
-  for (int g = 0; g < kGroups; ++g)
-    for (int k : s.rows[g]) owner[k] = g;
   std::vector<int> owner_phys(n_phys, kGroups);
-  for (int k = 0; k < n; ++k) owner_phys[s.phys[k]] = owner[k];
+  for (int k = 0; k < n; ++k) owner_phys[s.phys[k]] = s.owner[k];
   const int top_count = static_cast<int>(s.top.size());
   for (int g = 0; g < kGroups; ++g) {
     s.group_ptr[g].assign(1, 0);
@@ -267,11 +273,7 @@ void SparseLdl::factorize_group(int g, std::span<const double> values) {
 
 bool SparseLdl::factorize_split(std::span<const double> values, ThreadTeam* team) {
   Split& s = split_;
-  if (team) {
-    team->run(kGroups, [&](int g) { factorize_group(g, values); });
-  } else {
-    for (int g = 0; g < kGroups; ++g) factorize_group(g, values);
-  }
+  each_group(team, [&](int g) { factorize_group(g, values); });
   int bad = -1;
   for (int g = 0; g < kGroups; ++g)
     if (s.group[g].bad >= 0 && (bad < 0 || s.group[g].bad < bad)) bad = s.group[g].bad;
@@ -350,12 +352,7 @@ void SparseLdl::solve_split(double* const (&x)[R], ThreadTeam* team) {
       }
     }
   };
-  auto each_group = [&](auto&& f) {
-    if (team) team->run(kGroups, f);
-    else
-      for (int g = 0; g < kGroups; ++g) f(g);
-  };
-  each_group(forward_group);
+  each_group(team, forward_group);
   for (int q = 0; q < top_count; ++q) {
     const int k = s.top[q], pk = s.phys[k];
     for (int r = 0; r < R; ++r) xs[r][pk] = x[r][k] + s.group[0].f_part[r * top_count + q] + s.group[1].f_part[r * top_count + q];
@@ -377,7 +374,7 @@ void SparseLdl::solve_split(double* const (&x)[R], ThreadTeam* team) {
       x[r][k] = v;
     }
   }
-  each_group(backward_group);
+  each_group(team, backward_group);
 }
 
 template void SparseLdl::solve_split<1>(double* const (&)[1], ThreadTeam*);

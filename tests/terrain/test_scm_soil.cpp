@@ -76,12 +76,10 @@ TEST(ScmVerticalRay, SphereCylinderBoxCapsuleAgreeWithGeometry) {
   EXPECT_NEAR(*lowest_entry_height(capsule, at(c, R_x), c.x() + 0.1, c.y()), 0.8, 1e-12);
 }
 
-TEST(ScmVerticalRay, ClosedMeshCubeMatchesTheBox) {
-  std::vector<Vec3> v;
-  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.3 : -0.3, k & 4 ? 0.1 : -0.1);
-  const std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  const ContactShape mesh = ContactShape::mesh(v, t);
+// A shape that encloses the box of half extents (0.5, 0.3, 0.1) exactly
+// (the box as a mesh, or a hull of its corners), tilted: the rays enter it
+// where they enter the box primitive.
+void expect_entry_heights_of_the_box(const ContactShape& mesh) {
   const ContactShape box = ContactShape::box(Vec3(0.5, 0.3, 0.1));
   const Mat3 R = (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.2, Vec3::UnitX())).toRotationMatrix();
   const Eigen::Isometry3d X = at(Vec3(0, 0, 0.5), R);
@@ -98,6 +96,15 @@ TEST(ScmVerticalRay, ClosedMeshCubeMatchesTheBox) {
   EXPECT_GT(hits, 50);
 }
 
+TEST(ScmVerticalRay, ClosedMeshCubeMatchesTheBox) {
+  std::vector<Vec3> v;
+  for (int k = 0; k < 8; ++k) v.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.3 : -0.3, k & 4 ? 0.1 : -0.1);
+  const std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const ContactShape mesh = ContactShape::mesh(v, t);
+  expect_entry_heights_of_the_box(mesh);
+}
+
 // A convex hull of a box's corners (and its centre, inside) seen by the rays
 // as the mesh of its faces: the same entry heights as the box primitive; a
 // flat hull and one of too many vertices are refused.
@@ -107,20 +114,7 @@ TEST(ScmVerticalRay, ConvexHullMeshMatchesTheBox) {
   const std::optional<ContactShape> mesh = plugins::scm::hull_as_mesh(ContactShape::convex_hull(v));
   ASSERT_TRUE(mesh.has_value());
   EXPECT_EQ(mesh->kind, ShapeKind::Mesh);
-  const ContactShape box = ContactShape::box(Vec3(0.5, 0.3, 0.1));
-  const Mat3 R = (Eigen::AngleAxisd(0.4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.2, Vec3::UnitX())).toRotationMatrix();
-  const Eigen::Isometry3d X = at(Vec3(0, 0, 0.5), R);
-  int hits = 0;
-  for (double x = -0.6; x <= 0.6; x += 0.07)
-    for (double y = -0.5; y <= 0.5; y += 0.07) {
-      const auto m = lowest_entry_height(*mesh, X, x, y), b = lowest_entry_height(box, X, x, y);
-      ASSERT_EQ(m.has_value(), b.has_value()) << x << ", " << y;
-      if (m) {
-        EXPECT_NEAR(*m, *b, 1e-12);
-        ++hits;
-      }
-    }
-  EXPECT_GT(hits, 50);
+  expect_entry_heights_of_the_box(*mesh);
   std::vector<Vec3> flat;
   for (int k = 0; k < 6; ++k) flat.emplace_back(std::cos(k), std::sin(k), 0);
   EXPECT_FALSE(plugins::scm::hull_as_mesh(ContactShape::convex_hull(flat)).has_value());

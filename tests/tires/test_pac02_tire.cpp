@@ -76,11 +76,7 @@ class SteadyWheel : public Pac02TirePlugin {
     ctx.X_WV = X_WV;
     EXPECT_TRUE(tire_->initialize(ctx).ok);
     system_.finalize();
-    for (int i = 0; i < 3000; ++i) {
-      system_.clear_external_loads();
-      EXPECT_TRUE(tire_->synchronize(0, {}).ok);
-      EXPECT_TRUE(tire_->advance(1e-3).ok);
-    }
+    hold(3.0, 1e-3);
     return tire().report();
   }
 };

@@ -140,11 +140,7 @@ class RollingWheel : public tire_rig::TirePluginRig {
     ctx.attach_to = system_.add_body(wheel);
     EXPECT_TRUE(tire_->initialize(ctx).ok);
     system_.finalize();
-    for (int i = 0; i < 3000; ++i) {
-      system_.clear_external_loads();
-      EXPECT_TRUE(tire_->synchronize(0, {}).ok);
-      EXPECT_TRUE(tire_->advance(1e-3).ok);
-    }
+    hold(3.0, 1e-3);
     return tire().report();
   }
 };

@@ -92,6 +92,17 @@ class TirePluginRig : public ::testing::Test {
     }
   }
 
+  // The tire's own loop with the wheel's kinematics held (no system step):
+  // its slip states settle to the steady state of that motion.
+  void hold(double seconds, double h) {
+    const int n = static_cast<int>(seconds / h + 0.5);
+    for (int i = 0; i < n; ++i) {
+      system_.clear_external_loads();
+      ASSERT_TRUE(tire_->synchronize(0, {}).ok);
+      ASSERT_TRUE(tire_->advance(h).ok);
+    }
+  }
+
   TireSubsystem& tire() { return *static_cast<TireSubsystem*>(tire_.get()); }
 
   // On the sled rig at height z0 (the tire deflected), a wheel spun at
