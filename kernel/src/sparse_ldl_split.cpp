@@ -341,8 +341,9 @@ void SparseLdl::solve_split(double* const (&x)[R], ThreadTeam* team) {
       }
     }
   };
-  auto backward_group = [&](int g) {
-    for (auto it = s.rows[g].rbegin(); it != s.rows[g].rend(); ++it) {
+  // L^T x = z over `rows`, last first; each result also back to the caller
+  auto backward = [&](const std::vector<int>& rows) {
+    for (auto it = rows.rbegin(); it != rows.rend(); ++it) {
       const int k = *it, pj = s.phys[k];
       for (int r = 0; r < R; ++r) {
         double v = xs[r][pj];
@@ -365,16 +366,8 @@ void SparseLdl::solve_split(double* const (&x)[R], ThreadTeam* team) {
       xs[r][pk] = xk * d_inv[pk];
     }
   }
-  for (int q = top_count - 1; q >= 0; --q) {
-    const int k = s.top[q], pj = s.phys[k];
-    for (int r = 0; r < R; ++r) {
-      double v = xs[r][pj];
-      for (int p = lp[pj]; p < lp[pj + 1]; ++p) v -= lx[p] * xs[r][li[p]];
-      xs[r][pj] = v;
-      x[r][k] = v;
-    }
-  }
-  each_group(team, backward_group);
+  backward(s.top);
+  each_group(team, [&](int g) { backward(s.rows[g]); });
 }
 
 template void SparseLdl::solve_split<1>(double* const (&)[1], ThreadTeam*);
