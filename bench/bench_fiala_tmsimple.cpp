@@ -3,7 +3,8 @@
 // plugins' evaluate() does it once per tire and vehicle step: vertical load,
 // friction, the steady forces at the relaxed slips (TMsimple: and the
 // aligning moment of its estimated pneumatic trail), and one relaxation step
-// of the two slip states (with the slope ratio); over a sweep of loads, slips and slip angles so
+// of the two slip states (with the slope ratio; BM_FialaSteadyEvaluate: the
+// default steady-state model, no states); over a sweep of loads, slips and slip angles so
 // that no branch is favoured.  HMMWV data (the corpus's files).
 #include "fiala_model.h"
 #include "slip_relaxation.h"
@@ -55,6 +56,26 @@ void BM_FialaEvaluate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_FialaEvaluate);
+
+// FialaTire's default model (Chrono's steady-state ChFialaTire): the
+// kinematic slips, friction and the ADAMS-style forces; no states.
+void BM_FialaSteadyEvaluate(benchmark::State& state) {
+  const motive::fiala::Coefficients c{193929.0, 50000.0, 0.5568, 0.9835};
+  const motive::plugins::tire_common::VerticalLoad vertical(326332, 7500);
+  const std::vector<Input> in = sweep();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Input& q = in[i++ & 1023];
+    const double Fz = vertical.force(q.deflection, 0);
+    const double kappa = (q.omega * (0.47 - q.deflection) - q.vx) / q.vx;
+    const double alpha = std::atan2(q.vy, q.vx);
+    const double mu = motive::fiala::friction(c, kappa, std::tan(alpha), 1.0);
+    const motive::fiala::Forces f = motive::fiala::adams_forces(c, Fz, kappa, alpha, mu, 0.318);
+    benchmark::DoNotOptimize(f);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FialaSteadyEvaluate);
 
 void BM_TMsimpleEvaluate(benchmark::State& state) {
   using namespace motive::tmsimple;

@@ -1,6 +1,8 @@
 // The Fiala force model (plugins/tires/fiala/fiala_model.h) against the
 // closed forms of the brush model (Pacejka, "Tire and Vehicle Dynamics", 3rd
 // ed., sec. 3.2) and of the MSC ADAMS Fiala manual, written out again here;
+// the ADAMS-style form of Chrono::Vehicle's ChFialaTire (release 10) against
+// hand calculations from the HMMWV file's numbers;
 // the slip relaxation (tire_common slip_relaxation.h) against the exponential solution of
 // Pacejka's sec. 7.1 equation; and the parameter reading from Chrono's
 // JSON, the corpus's Fiala files and errors naming file and key.
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 namespace motive {
@@ -155,6 +158,67 @@ TEST(FialaModel, RelaxationLengthScalesWithTheSlopeRatio) {
   EXPECT_DOUBLE_EQ(plugins::tire_common::relax(0.0, 1.0, 0, -3, 0.1), 0.1 / 0.05);
 }
 
+// ---- the ADAMS-style form of Chrono's ChFialaTire -----------------------------
+// (the default "steady state" model; fiala_model.h has its equations)
+
+constexpr double kW = 0.318;  // the HMMWV file's "Width"
+
+TEST(FialaAdams, TwoDegreesIsTheHandCalculation) {
+  // by hand, Fz 4000 N, U 0.9, CALPHA 50000 N/rad, W 0.318 m, alpha 2 deg:
+  // H = 1 - 50000 tan(2 deg) / (3 0.9 4000) = 0.838330,
+  // Fy = -3600 (1 - H^3) = -1478.97 N, Mz = 3600 0.318 (1 - H) H^3 = 109.045 N m
+  const fiala::Forces f = fiala::adams_forces(kHmmwv, kFz, 0, 2 * std::numbers::pi / 180, kMu, kW);
+  EXPECT_NEAR(f.Fy, -1478.97, 0.01);
+  EXPECT_NEAR(f.Mz, 109.045, 0.001);
+  EXPECT_EQ(f.Fx, 0);
+  // mirrored slip, mirrored force and moment
+  const fiala::Forces m = fiala::adams_forces(kHmmwv, kFz, 0, -2 * std::numbers::pi / 180, kMu, kW);
+  EXPECT_DOUBLE_EQ(m.Fy, -f.Fy);
+  EXPECT_DOUBLE_EQ(m.Mz, -f.Mz);
+}
+
+TEST(FialaAdams, TrailAtZeroSlipIsAThirdOfTheWidthAndMzVanishesAtSliding) {
+  // Mz / -Fy = W (1 - H) H^3 / (1 - H^3) -> W / 3 as H -> 1
+  const fiala::Forces f = fiala::adams_forces(kHmmwv, kFz, 0, 1e-7, kMu, kW);
+  EXPECT_NEAR(-f.Mz / f.Fy, kW / 3, 1e-5 * kW);
+  EXPECT_GT(f.Mz, 0);
+  const double alpha_c = std::atan(3 * kMu * kFz / kHmmwv.C_alpha);
+  for (double a : {alpha_c, 1.01 * alpha_c, 0.5}) {
+    const fiala::Forces g = fiala::adams_forces(kHmmwv, kFz, 0, a, kMu, kW);
+    EXPECT_NEAR(g.Fy, -kMu * kFz, 1e-9 * kFz) << a;
+    EXPECT_NEAR(g.Mz, 0, 1e-9) << a;
+  }
+  // the lateral force is the brush model's pure-slip curve (ADAMS manual)
+  for (double a = 0.001; a < 2 * alpha_c; a += 0.007)
+    EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, 0, a, kMu, kW).Fy,
+                -adams_fy(kHmmwv.C_alpha, kMu, kFz, std::tan(a)), 1e-9 * kFz) << a;
+}
+
+TEST(FialaAdams, LongitudinalForceIsLinearThenTheParabolasTail) {
+  // kappa_c = U Fz / (2 CSLIP) = 3600 / 387858 = 0.0092817
+  const double kappa_c = kMu * kFz / (2 * kHmmwv.C_kappa);
+  EXPECT_NEAR(kappa_c, 0.0092817, 1e-7);
+  EXPECT_DOUBLE_EQ(fiala::adams_forces(kHmmwv, kFz, 0.005, 0, kMu, kW).Fx, 193929.0 * 0.005);
+  // by hand at kappa 0.05: 3600 - 3600^2 / (4 0.05 193929) = 3265.86 N
+  EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, 0.05, 0, kMu, kW).Fx, 3265.86, 0.01);
+  EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, -0.05, 0, kMu, kW).Fx, -3265.86, 0.01);
+  // continuous at kappa_c (both U Fz / 2) and tending to U Fz
+  EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, kappa_c * (1 + 1e-9), 0, kMu, kW).Fx, kMu * kFz / 2, 1e-3);
+  EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, kappa_c * (1 - 1e-9), 0, kMu, kW).Fx, kMu * kFz / 2, 1e-3);
+  // (at kappa 1000 short of it by 3600^2 / (4 1000 193929) = 0.0167 N)
+  EXPECT_NEAR(fiala::adams_forces(kHmmwv, kFz, 1e3, 0, kMu, kW).Fx, kMu * kFz - 0.0167, 1e-4);
+}
+
+TEST(FialaAdams, EachForceFromItsOwnSlip) {
+  // no combination at a given U (it enters through the friction only)
+  const double a = 0.03, kappa = 0.02;
+  const fiala::Forces both = fiala::adams_forces(kHmmwv, kFz, kappa, a, kMu, kW);
+  EXPECT_DOUBLE_EQ(both.Fx, fiala::adams_forces(kHmmwv, kFz, kappa, 0, kMu, kW).Fx);
+  EXPECT_DOUBLE_EQ(both.Fy, fiala::adams_forces(kHmmwv, kFz, 0, a, kMu, kW).Fy);
+  EXPECT_DOUBLE_EQ(both.Mz, fiala::adams_forces(kHmmwv, kFz, 0, a, kMu, kW).Mz);
+  EXPECT_EQ(fiala::adams_forces(kHmmwv, 0, kappa, a, kMu, kW).Fy, 0);  // no load, no force
+}
+
 // ---- parameters -------------------------------------------------------------
 
 
@@ -189,9 +253,30 @@ TEST(FialaParams, ReadsChronoKeysInSI) {
   EXPECT_DOUBLE_EQ(p.sigma_kappa, 2.0);
   EXPECT_DOUBLE_EQ(p.sigma_alpha, 1.5);
   EXPECT_DOUBLE_EQ(p.vertical_load().force(0.01, 0), 3263.32);
+  EXPECT_EQ(p.slip_model, plugins::fiala_tire::SlipModel::SteadyState);  // Chrono's, by default
   // without "Coefficient of Friction" (the generic file) the data's road is 0.8
   const std::string no_mu = replaced(kFile, R"("Coefficient of Friction": 0.8,)", "");
   EXPECT_DOUBLE_EQ(plugins::fiala_tire::read_params(parse(no_mu)).mu0, 0.8);
+}
+
+TEST(FialaParams, SlipModelPicksTheModelAndOnlyRelaxationNeedsTheLengths) {
+  using plugins::fiala_tire::SlipModel;
+  const std::string kLengths = "\"UMAX\": 0.9835,\n    \"X Relaxation Length\": 2.0, \"Y Relaxation Length\": 1.5";
+  const std::string relaxed = replaced(kFile, R"("Coefficient of Friction": 0.8,)",
+                                       R"("Coefficient of Friction": 0.8, "Slip Model": "relaxation",)");
+  EXPECT_EQ(plugins::fiala_tire::read_params(parse(relaxed)).slip_model, SlipModel::Relaxation);
+  // Chrono reads no relaxation lengths: the steady-state model does without
+  const std::string no_lengths =
+      replaced(kFile, kLengths, R"("UMAX": 0.9835)");
+  EXPECT_DOUBLE_EQ(plugins::fiala_tire::read_params(parse(no_lengths)).sigma_alpha, 0);
+  const std::string relaxed_without =
+      error_of(replaced(relaxed, kLengths, R"("UMAX": 0.9835)"));
+  EXPECT_NE(relaxed_without.find("missing required key \"X Relaxation Length\""), std::string::npos)
+      << relaxed_without;
+  const std::string bad = error_of(replaced(kFile, R"("Coefficient of Friction": 0.8,)",
+                                            R"("Coefficient of Friction": 0.8, "Slip Model": "lagged",)"));
+  EXPECT_NE(bad.find("/Slip Model: expected \"steady state\" or \"relaxation\", got \"lagged\""),
+            std::string::npos) << bad;
 }
 
 TEST(FialaParams, BadInputNamesFileAndPointer) {

@@ -3,7 +3,8 @@
 // pointer; the static load sits at the spring's deflection; after a step in
 // slip angle the slip state (and the Fiala force) rises as a first-order lag
 // with time constant sigma / v (Pacejka, "Tire and Vehicle Dynamics", 3rd ed.,
-// sec. 7.1); and a locked wheel pushed below friction comes to rest on its
+// sec. 7.1) on Fiala's opt-in relaxation model, while its default
+// steady-state model (Chrono's) has no lag; and a locked wheel pushed below friction comes to rest on its
 // carcass spring at the deflection the closed forms give and does not creep.
 #include "support/temp_dir.h"
 #include "tires/tmsimple_van.h"
@@ -25,14 +26,26 @@ namespace fs = std::filesystem;
 constexpr double g = 9.81;
 
 // the HMMWV file's numbers with a linear spring, constant friction and
-// shorter relaxation lengths (a lag that settles within the test)
+// shorter relaxation lengths (a lag that settles within the test), on the
+// opt-in transient model: the lag, stand-still and carcass tests are its own
 const char* kFiala = R"({
-  "Name": "Rig Fiala", "Type": "Tire", "Template": "FialaTire",
+  "Name": "Rig Fiala", "Type": "Tire", "Template": "FialaTire", "Slip Model": "relaxation",
   "Mass": 37.6, "Inertia": [3.84, 6.69, 3.84], "Coefficient of Friction": 0.8,
   "Fiala Parameters": {
     "Unloaded Radius": 0.47, "Width": 0.318, "Vertical Damping": 7500, "Vertical Stiffness": 326332,
     "Rolling Resistance": 0.015, "CSLIP": 193929.0, "CALPHA": 50000.0, "UMIN": 0.9, "UMAX": 0.9,
     "X Relaxation Length": 0.5, "Y Relaxation Length": 1.0
+  }
+})";
+
+// the same tire on the default model (Chrono's steady-state ChFialaTire)
+const char* kFialaSteady = R"({
+  "Name": "Rig Fiala", "Type": "Tire", "Template": "FialaTire",
+  "Mass": 37.6, "Inertia": [3.84, 6.69, 3.84], "Coefficient of Friction": 0.8,
+  "Fiala Parameters": {
+    "Unloaded Radius": 0.47, "Width": 0.318, "Vertical Damping": 7500, "Vertical Stiffness": 326332,
+    "Rolling Resistance": 0.015, "CSLIP": 193929.0, "CALPHA": 50000.0, "UMIN": 0.9, "UMAX": 0.9,
+    "X Relaxation Length": 2.0, "Y Relaxation Length": 2.0
   }
 })";
 
@@ -188,6 +201,34 @@ void expect_first_order_lag(const char* config, double r0, double stiffness, dou
 
 TEST(FialaTirePlugin, SlipAngleStepRisesAsFirstOrderLagOfSigmaOverV) {
   expect_first_order_lag(kFiala, 0.47, 326332, 1.0, true);
+}
+
+// The default model has no lag despite the file's 2 m: from the first step
+// the slip angle is the kinematic atan(vy / vx) and the forces are the
+// ADAMS-style Fiala's at it (Chrono::Vehicle ChFialaTire, written out here:
+// H = 1 - CALPHA |tan alpha| / (3 U Fz), Fy = -U Fz (1 - H^3),
+// Mz = U Fz W (1 - H) H^3, U = 0.9 on a road of the file's friction).
+TEST(FialaTirePlugin, SteadyStateModelHasNoSlipLag) {
+  const double beta_deg = 2.0, beta = beta_deg * std::numbers::pi / 180;
+  int checked = 0;
+  double worst_lag = 0;
+  roll_at_slip_angle(kFialaSteady, 0.47, 326332, beta_deg, 0.2, [&](double t, const TireSubsystem::Report& r) {
+    worst_lag = std::max(worst_lag, std::fabs(r.slip_angle - beta));
+    if (t < 0.05) return;  // the wheel's spin and the load settle in a few ms
+    const double U_Fz = 0.9 * r.force_K.z();
+    const double H = 1 - 50000.0 * std::tan(r.slip_angle) / (3 * U_Fz);
+    EXPECT_NEAR(r.force_K.y(), -U_Fz * (1 - H * H * H), 1e-6 * U_Fz) << "t = " << t;
+    EXPECT_NEAR(r.moment_K.z(), U_Fz * 0.318 * (1 - H) * H * H * H, 1e-6 * U_Fz) << "t = " << t;
+    ++checked;
+  });
+  EXPECT_GT(checked, 100);
+  EXPECT_LT(worst_lag, 1e-3 * beta);  // the kinematic slip angle from t = 0
+}
+
+TEST(FialaTirePlugin, SteadyStateModelHasNoStates) {
+  Rig rig;
+  ASSERT_TRUE(rig.load(kFialaSteady)) << rig.diagnostics.to_string();
+  EXPECT_EQ(rig.tire().num_states(), 0);
 }
 
 TEST(TMsimpleTirePlugin, SlipAngleStepRisesAsFirstOrderLagOfSigmaOverV) {

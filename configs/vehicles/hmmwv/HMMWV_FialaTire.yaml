@@ -2,6 +2,9 @@
 # the numbers of the corpus's hmmwv/tire/HMMWV_FialaTire.json: ADAMS-style
 # coefficients (CSLIP, CALPHA, UMIN, UMAX), relaxation lengths, and the
 # radial force table (which has precedence over the linear stiffness).
+# FialaTire's default "Slip Model" is Chrono's steady-state ChFialaTire,
+# which ignores the relaxation lengths; they apply only with
+# "Slip Model: relaxation" (motive describe FialaTire).
 Name: HMMWV Fiala Tire
 Type: Tire
 Template: FialaTire

@@ -33,6 +33,31 @@ Forces steady_forces(const Coefficients& c, double Fz, double kappa, double tan_
   return f;
 }
 
+Forces adams_forces(const Coefficients& c, double Fz, double kappa, double alpha, double U, double W) {
+  Forces f;
+  const double limit = U * Fz;
+  if (!(limit > 0)) return f;
+  // longitudinal: linear up to kappa_c, then the parabola's tail towards U Fz
+  // (C^1 at kappa_c)
+  const double kappa_c = limit / (2 * c.C_kappa);
+  if (std::fabs(kappa) < kappa_c)
+    f.Fx = c.C_kappa * kappa;
+  else
+    f.Fx = std::copysign(limit - limit * limit / (4 * std::fabs(kappa) * c.C_kappa), kappa);
+  // lateral force and aligning moment; zero at alpha = 0 (sgn(0) = 0)
+  if (alpha == 0) return f;
+  const double sign = alpha > 0 ? 1.0 : -1.0;
+  const double H = 1 - c.C_alpha * std::fabs(std::tan(alpha)) / (3 * limit);
+  if (H > 0) {
+    const double H3 = H * H * H;
+    f.Fy = -limit * (1 - H3) * sign;
+    f.Mz = limit * W * (1 - H) * H3 * sign;
+  } else {
+    f.Fy = -limit * sign;  // |alpha| beyond alpha_c: full sliding, no moment
+  }
+  return f;
+}
+
 double half_contact_length(double r0, double deflection) {
   const double d = std::clamp(deflection, 0.0, r0);
   return std::sqrt(d * (2 * r0 - d));

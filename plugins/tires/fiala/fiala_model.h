@@ -19,6 +19,19 @@
 //
 // Slips here carry Motive's sign (tire_contact.h): kappa > 0 drives, alpha > 0
 // when the wheel moves to its left (then Fy < 0); alpha_P = -alpha inside.
+//
+// adams_forces() is the other form, the one Chrono's Fiala files were fitted
+// for (Chrono::Vehicle ChFialaTire, release 9/10, after the MSC ADAMS/Tire
+// Fiala manual): no combination of the slips, each force from its own,
+//   Fx = C_kappa kappa                                 for |kappa| < kappa_c = U Fz / (2 C_kappa),
+//   Fx = sgn(kappa) (U Fz - (U Fz)^2 / (4 |kappa| C_kappa))  beyond;
+//   H  = 1 - C_alpha |tan alpha| / (3 U Fz),
+//   Fy = -U Fz (1 - H^3) sgn(alpha),  Mz = U Fz W (1 - H) H^3 sgn(alpha)
+//                                                     for |alpha| <= alpha_c = atan(3 U Fz / C_alpha),
+//   Fy = -U Fz sgn(alpha),            Mz = 0          beyond,
+// with U the friction at the comprehensive slip (friction()) and W the
+// file's "Width": in Mz a length fitted to the moment (the trail at zero
+// slip is W / 3), not the section width.
 #pragma once
 
 namespace motive::fiala {
@@ -41,6 +54,10 @@ double friction(const Coefficients& c, double kappa, double tan_alpha, double mu
 // Steady forces at load Fz > 0, slips kappa and tan(alpha) (Motive's sign),
 // friction mu and half contact length a.
 Forces steady_forces(const Coefficients& c, double Fz, double kappa, double tan_alpha, double mu, double a);
+
+// The ADAMS-style Fiala forces (above) at load Fz > 0, slip ratio kappa,
+// slip angle alpha (rad, Motive's sign), friction U and Mz length W.
+Forces adams_forces(const Coefficients& c, double Fz, double kappa, double alpha, double U, double W);
 
 // Half contact length of the deflected circle, m: half the chord the ground
 // cuts from the unloaded circle of radius r0 pressed in by `deflection`.

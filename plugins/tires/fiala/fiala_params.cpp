@@ -18,20 +18,23 @@ constexpr const char* kContext = " [Tire FialaTire]";
 
 constexpr motive_param kFiala[] = {
     number("Unloaded Radius", "m", "radius of the unloaded tire").greater_than(0),
-    number("Width", "m", "section width").greater_than(0),
+    number("Width", "m", "section width (contact patch); in the steady-state model's Mz also the moment's "
+           "length W (trail W / 3 at zero slip), as Chrono's Fiala files were fitted").greater_than(0),
     number("Vertical Stiffness", "N/m", "linear radial stiffness, when no curve is given")
         .greater_than(0).optional(),
     table("Vertical Curve Data", "m -> N", "radial force over deflection; has precedence").optional(),
     number("Vertical Damping", "N s/m", "radial damping").at_least(0),
-    number("Rolling Resistance", "", "rolling resistance coefficient fr: My = fr Fz r_e").at_least(0),
+    number("Rolling Resistance", "", "rolling resistance coefficient fr: My = -fr Fz r_e sgn(omega)").at_least(0),
     number("CSLIP", "N", "longitudinal slip stiffness dFx/dkappa").greater_than(0),
     number("CALPHA", "N/rad", "cornering stiffness dFy/dalpha").greater_than(0),
     number("UMIN", "", "friction at full slip").greater_than(0),
     number("UMAX", "", "friction at zero slip").greater_than(0),
-    number("X Relaxation Length", "m", "longitudinal relaxation length (0: steady state, raised to 0.05 m)")
-        .at_least(0),
-    number("Y Relaxation Length", "m", "lateral relaxation length (0: steady state, raised to 0.05 m)")
-        .at_least(0),
+    number("X Relaxation Length", "m", "longitudinal relaxation length; used only with \"Slip Model\": "
+           "\"relaxation\" (raised to 0.05 m), where it is required; Chrono's ChFialaTire ignores it")
+        .at_least(0).optional(),
+    number("Y Relaxation Length", "m", "lateral relaxation length; used only with \"Slip Model\": "
+           "\"relaxation\" (raised to 0.05 m), where it is required; Chrono's ChFialaTire ignores it")
+        .at_least(0).optional(),
 };
 
 constexpr motive_param kParams[] = {
@@ -41,6 +44,11 @@ constexpr motive_param kParams[] = {
         .greater_than(0).optional("0.8"),
     object("Fiala Parameters", kFiala, "the Fiala model's coefficients (ADAMS names)"),
     string("Contact Method", "\"single point\" or \"four point\" (Motive's key)").optional("single point"),
+    string("Slip Model",
+           "Motive's key: \"steady state\" (Chrono::Vehicle's ChFialaTire, release 10: Fx and Fy each from its "
+           "own kinematic slip, no lag, Mz = U Fz W (1 - H) H^3 sgn(alpha)) or \"relaxation\" (opt-in: the "
+           "combined-slip brush model on slip states with the relaxation lengths, Mz from the half contact "
+           "length; a spring at stand-still)").optional("steady state"),
     any("Visualization", "meshes for display; not used by the simulation").optional(),
 };
 
@@ -68,6 +76,14 @@ Params read_params(const ConfigValue& node) {
   out.mass = number_or(node, "Mass", true, true, "kg", 1, p);
   tire_common::inertia_at(node, "Inertia", out.inertia, p);
   out.mu0 = number_or(node, "Coefficient of Friction", false, true, "", 0.8, p);
+  if (const ConfigValue* m = node.find("Slip Model")) {
+    if (m->is_string() && m->string == "steady state")
+      out.slip_model = SlipModel::SteadyState;
+    else if (m->is_string() && m->string == "relaxation")
+      out.slip_model = SlipModel::Relaxation;
+    else
+      p.add(m->where, "expected \"steady state\" or \"relaxation\", got " + m->describe());
+  }
 
   if (const ConfigValue* f = tire_common::object_at(node, "Fiala Parameters", p)) {
     out.unloaded_radius = number_or(*f, "Unloaded Radius", true, true, "m", 0.5, p);
@@ -89,8 +105,10 @@ Params read_params(const ConfigValue& node) {
     if (c.mu_min > c.mu_max)
       if (const ConfigValue* v = f->find("UMIN"))
         p.add(v->where, "expected UMIN <= UMAX " + std::to_string(c.mu_max) + ", got " + v->describe());
-    out.sigma_kappa = number_or(*f, "X Relaxation Length", true, false, "m", 0, p);
-    out.sigma_alpha = number_or(*f, "Y Relaxation Length", true, false, "m", 0, p);
+    // Chrono reads no relaxation length; the opt-in transient model needs both
+    const bool relaxed = out.slip_model == SlipModel::Relaxation;
+    out.sigma_kappa = number_or(*f, "X Relaxation Length", relaxed, false, "m", 0, p);
+    out.sigma_alpha = number_or(*f, "Y Relaxation Length", relaxed, false, "m", 0, p);
   }
   p.throw_if_any();
   return out;

@@ -5,6 +5,9 @@
 // UMAX), the relaxation lengths, and either a linear "Vertical Stiffness" or
 // a "Vertical Curve Data" table [[deflection m, force N], ...] (the table
 // has precedence, as the corpus files say).  Keys carry no units; all are SI.
+// Motive's "Slip Model" picks the force model (fiala_tire.h): "steady state"
+// (default, Chrono's) or "relaxation" (which alone needs the relaxation
+// lengths).
 #pragma once
 
 #include "fiala_model.h"
@@ -25,7 +28,13 @@ namespace motive::plugins::fiala_tire {
 // within what an explicit 2 ms vehicle step carries.
 inline constexpr double kMinRelaxationLength = 0.05;  // m
 
+enum class SlipModel {
+  SteadyState,  // Chrono::Vehicle's ChFialaTire: fiala::adams_forces() at the kinematic slips
+  Relaxation,   // opt-in: fiala::steady_forces() at relaxed slips (relaxation lengths)
+};
+
 struct Params {
+  SlipModel slip_model = SlipModel::SteadyState;
   double mass = 0;              // kg
   Vec3 inertia = Vec3::Zero();  // kg m^2, principal, spin axis y
   double mu0 = 0.8;             // friction of the data's road
@@ -36,7 +45,7 @@ struct Params {
   double vertical_damping = 0;  // N s/m
   double rolling_resistance = 0;  // -, My = fr Fz r_e
   fiala::Coefficients coefficients;
-  double sigma_kappa = 0;       // m, as given (kMinRelaxationLength applies in the model)
+  double sigma_kappa = 0;       // m, as given, 0 when absent (kMinRelaxationLength applies in the model)
   double sigma_alpha = 0;       // m
 
   tire_common::VerticalLoad vertical_load() const;

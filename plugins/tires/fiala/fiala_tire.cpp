@@ -31,6 +31,19 @@ constexpr double kDampingTime = 0.1;    // s
 constexpr double kAirborneTime = 0.01;  // s, carcass springing back off the ground
 constexpr double kRollingSpeedBlend = 0.1;  // m/s, rolling resistance faded in below
 
+// The steady-state model's slips divide by |vx| (Chrono::Vehicle
+// ChFialaTire), which Chrono leaves singular at stand-still.  Laterally
+// |vx| is kept at least kMinSlipSpeed: a damper C_alpha / kMinSlipSpeed on
+// vy, a tenth of a vehicle's wheel load over 2 ms steps.  Longitudinally the
+// slip stiffness is a damper c = C_kappa / |vx| on the slip velocity, held
+// over the vehicle step h (forces are explicit): the wheel's spin then
+// follows e_{n+1} = (1 - h c r0^2 / I) e_n, which rings above 1 and diverges
+// above 2 (below 6 m/s for the HMMWV's tire at 2 ms).  So |vx| is kept at
+// least h C_kappa r0^2 / (kSpinStepRatio I), I the tire's spin inertia (the
+// rim adds to it: a margin); above that speed the slips are Chrono's.
+constexpr double kMinSlipSpeed = 1.0;   // m/s
+constexpr double kSpinStepRatio = 1.5;  // -, between deadbeat (1) and the limit (2)
+
 double low_speed_fade(double vx) {
   const double v = std::fabs(vx);
   return v >= kLowSpeed ? 0.0 : 0.5 * (1 + std::cos(std::numbers::pi * v / kLowSpeed));
@@ -44,13 +57,50 @@ FialaTire::FialaTire(const ConfigValue& config, const CreateContext&)
                  read_contact_method(config));
   // integrate the slip states with the patch after the vehicle's step
   // (force_element_tire.h: against a limit cycle of the spin mode)
-  find_contact_after_step_ = true;
+  find_contact_after_step_ = params_.slip_model == fiala_tire::SlipModel::Relaxation;
   vertical_ = params_.vertical_load();
   sigma_kappa_ = std::max(params_.sigma_kappa, fiala_tire::kMinRelaxationLength);
   sigma_alpha_ = std::max(params_.sigma_alpha, fiala_tire::kMinRelaxationLength);
 }
 
-ForceElementTire::Output FialaTire::evaluate(const tire_common::Patch& k, double) {
+double FialaTire::rolling_resistance(const tire_common::Patch& k, double Fz) const {
+  // opposes the spin (ADAMS Fiala: My = -fr Fz r sign(Omega))
+  const double r_e = tire_common::effective_rolling_radius(params_.unloaded_radius, k.deflection);
+  const double roll = std::clamp(r_e * k.omega / kRollingSpeedBlend, -1.0, 1.0);
+  return -params_.rolling_resistance * Fz * r_e * roll;
+}
+
+ForceElementTire::Output FialaTire::evaluate(const tire_common::Patch& k, double time) {
+  if (params_.slip_model == fiala_tire::SlipModel::SteadyState) return evaluate_steady(k);
+  return evaluate_relaxed(k, time);
+}
+
+ForceElementTire::Output FialaTire::evaluate_steady(const tire_common::Patch& k) {
+  Output out;
+  const fiala::Coefficients& c = params_.coefficients;
+  // Chrono::Vehicle ChFialaTire's kinematics: the slip velocity at the loaded
+  // radius r0 - deflection, kappa = -vsx / |vx|, alpha = atan2(vy, |vx|)
+  const double r0 = params_.unloaded_radius;
+  const double vsx = k.vx - k.omega * (r0 - k.deflection);
+  const double spin_floor = vehicle_step_ * c.C_kappa * r0 * r0 / (kSpinStepRatio * params_.inertia.y());
+  const double kappa = -vsx / std::max({std::fabs(k.vx), kMinSlipSpeed, spin_floor});
+  const double alpha = std::atan2(k.vy, std::max(std::fabs(k.vx), kMinSlipSpeed));
+  out.kappa = kappa;
+  out.alpha = alpha;
+  Fz_ = vertical_.force(k.deflection, k.deflection_rate);
+  if (Fz_ <= 0) return out;
+  // U at the comprehensive slip, scaled by the terrain's friction over the
+  // data's.  (Chrono scales U after it has placed the critical slips, so
+  // its forces jump there when the two frictions differ; here the scaled U
+  // places them, the same forces when they agree.)
+  mu_ = fiala::friction(c, kappa, std::tan(alpha), k.mu / params_.mu0);
+  const fiala::Forces f = fiala::adams_forces(c, Fz_, kappa, alpha, mu_, params_.width);
+  out.force_K = Vec3(f.Fx, f.Fy, Fz_);
+  out.moment_K = Vec3(0, rolling_resistance(k, Fz_), f.Mz);
+  return out;
+}
+
+ForceElementTire::Output FialaTire::evaluate_relaxed(const tire_common::Patch& k, double) {
   Output out;
   const fiala::Coefficients& c = params_.coefficients;
   const double kappa = slip_.u / sigma_kappa_;
@@ -80,15 +130,13 @@ ForceElementTire::Output FialaTire::evaluate(const tire_common::Patch& k, double
   }
   const double limit = mu_ * Fz_, F = std::hypot(f.Fx, f.Fy);
   if (F > limit) f.Fx *= limit / F, f.Fy *= limit / F;
-  // rolling resistance opposes the spin (ADAMS Fiala: My = -fr Fz r sign(Omega))
-  const double roll = std::clamp(r_e * k.omega / kRollingSpeedBlend, -1.0, 1.0);
-  const double My = -params_.rolling_resistance * Fz_ * r_e * roll;
   out.force_K = Vec3(f.Fx, f.Fy, Fz_);
-  out.moment_K = Vec3(0, My, f.Mz);
+  out.moment_K = Vec3(0, rolling_resistance(k, Fz_), f.Mz);
   return out;
 }
 
 void FialaTire::integrate(const tire_common::Patch& k, double h) {
+  if (params_.slip_model == fiala_tire::SlipModel::SteadyState) return;  // no states
   if (!k.in_contact || Fz_ <= 0) {
     slip_.u /= 1 + h / kAirborneTime, slip_.w /= 1 + h / kAirborneTime;
     return;
