@@ -10,9 +10,15 @@
 // wheel spins freely (slip-angle sweeps) or at a prescribed speed
 // vx (1 + kappa) / r_e (slip-ratio sweeps), r_e = r0 - deflection / 3 from
 // the tire's reported deflection (Rill, Road Vehicle Dynamics, sec. 3.2.3).
-// Each sweep holds its first value for the settle time, then ramps slowly
-// (quasi-steady against the tire's relaxation) to its last; the CSV rows
-// are the tire's own reported slips and forces in the contact frame K.
+// Each sweep holds its first value for the settle time, then either ramps
+// slowly to its last (quasi-steady against the tire's relaxation; the CSV
+// rows are samples at the output rate) or, with "Mode: step and hold",
+// steps through evenly spaced points: each ramped in over its step time,
+// held, and averaged over the end of the hold, as steady-state test rigs
+// measure (one CSV row per point).  The rows are the tire's own reported
+// slips and forces in the contact frame K.  "Tire Side" mounts the wheel on
+// the left or right of a vehicle frame placed beside it, which is all a
+// tire with sided data (Pac02Tire's TYRESIDE) looks at.
 #include "channel_table.h"
 #include "cli.h"
 #include "report_html.h"
@@ -35,7 +41,9 @@ Runs a tire on a test rig (docs/cli.md, "motive tire-rig"): slip-ratio and
 slip-angle sweeps at each normal load, and combined-slip sweeps (slip
 ratio at fixed slip angles), writing Fx, Fy, Fz, Mx, My, Mz and the slips
 as CSV (--output, or the config's "Output"/"File") and the standard curves
-as an HTML page (--report, or "Output"/"Report").
+as an HTML page (--report, or "Output"/"Report").  A sweep ramps (default)
+or, with "Mode: step and hold", holds each of its "Points" and averages
+the end of the hold; "Tire Side" (left/right) mounts a tire with sided data.
 
 Exit codes: 0 done, 1 invalid config, 2 bad usage, 4 output not writable,
 5 the simulation failed.
@@ -49,6 +57,44 @@ struct Range {
   double from = 0, to = 0;
 };
 
+// How a sweep moves from its first to its last value after the settle time.
+struct Schedule {
+  bool step_and_hold = false;
+  double ramp = 4.0;            // s, ramp mode: the sweep time
+  int points = 0;               // step and hold: points from From to To inclusive
+  double step_time = 0.2;       // s, ramping in to each point
+  double hold = 1.0;            // s, holding it
+  double average = 0.25;        // s, averaged at the end of the hold
+
+  double period() const { return step_time + hold; }
+  double duration() const { return step_and_hold ? points * period() : ramp; }
+  // (t, u) breakpoints of the fraction u in [0, 1] of the range, from t = 0
+  std::vector<std::pair<double, double>> fraction(double settle) const {
+    std::vector<std::pair<double, double>> f{{0, 0}};
+    auto add = [&](double t, double u) {
+      if (t > f.back().first + 1e-12) f.emplace_back(t, u);
+    };
+    add(settle, 0);
+    if (!step_and_hold) {
+      add(settle + ramp, 1);
+    } else {
+      for (int i = 1; i < points; ++i) {
+        const double t = settle + i * period();
+        add(t, static_cast<double>(i - 1) / (points - 1));
+        add(t + step_time, static_cast<double>(i) / (points - 1));
+      }
+      add(settle + duration(), 1);
+    }
+    add(f.back().first + 1e3, 1);
+    return f;
+  }
+};
+
+struct SweepSpec {
+  Range range;
+  Schedule schedule;
+};
+
 struct RigSettings {
   std::vector<double> loads{4000, 6000, 8000};  // N
   double speed = 10;                             // m/s
@@ -56,16 +102,44 @@ struct RigSettings {
   double step = 1e-3, tire_step = 1e-3;          // s
   double settle = 1.0, ramp = 4.0;               // s
   double rate = 100;                             // Hz
-  std::optional<Range> slip_ratio;               // -
-  std::optional<Range> slip_angle;               // rad
-  std::vector<double> combined_angles;           // rad, with the slip-ratio range
+  std::optional<SweepSpec> slip_ratio;           // -
+  std::optional<SweepSpec> slip_angle;           // rad
+  std::vector<double> combined_angles;           // rad, with the slip-ratio sweep
+  // the vehicle frame's y offset from the wheel: -1 m mounts it on the
+  // left (y_V > 0, ISO 8855), +1 m on the right, 0 on the centre line
+  double side_offset = 0;                        // m
   std::string output = "tire_rig.csv", report;
 };
 
-Range read_range(const ConfigValue& node, const char* key, double scale) {
+// {From, To} and, optionally, Mode "ramp" (default: over the rig's sweep
+// time) or "step and hold" with Points, Step Time [s], Hold Time [s],
+// Average Time [s].
+SweepSpec read_sweep(const ConfigValue& node, const char* key, double scale, double ramp) {
   const ConfigValue& r = require(node, key);
-  const Range out{read_number(r, "From") * scale, read_number(r, "To") * scale};
-  if (!(out.to > out.from)) throw ConfigError(r.where, std::string("\"") + key + "\": \"To\" must exceed \"From\"");
+  SweepSpec out;
+  out.range = {read_number(r, "From") * scale, read_number(r, "To") * scale};
+  const std::string name = std::string("\"") + key + "\": ";
+  if (!(out.range.to > out.range.from)) throw ConfigError(r.where, name + "\"To\" must exceed \"From\"");
+  Schedule& h = out.schedule;
+  h.ramp = ramp;
+  const std::string mode = read_string(r, "Mode", "ramp");
+  if (mode == "step and hold") {
+    h.step_and_hold = true;
+    const ConfigValue& n = require(r, "Points");
+    if (!n.is_number() || n.number != std::floor(n.number) || n.number < 2 || n.number > 1000)
+      throw ConfigError(n.where, name + "\"Points\": expected an integer in 2..1000, got " + n.describe());
+    h.points = static_cast<int>(n.number);
+    h.step_time = read_number(r, "Step Time [s]", h.step_time);
+    h.hold = read_number(r, "Hold Time [s]", h.hold);
+    h.average = read_number(r, "Average Time [s]", std::min(h.average, h.hold));
+    if (!(h.step_time >= 0) || !(h.hold > 0) || !(h.average > 0) || !(h.average <= h.hold))
+      throw ConfigError(r.where, name + "expected Step Time >= 0 s, Hold Time > 0 s and 0 s < Average Time <= "
+                                        "Hold Time, got " + std::to_string(h.step_time) + ", " +
+                                        std::to_string(h.hold) + ", " + std::to_string(h.average));
+  } else if (mode != "ramp") {
+    throw ConfigError(require(r, "Mode").where, name + "\"Mode\": expected \"ramp\" or \"step and hold\", got \"" +
+                                                    mode + "\"");
+  }
   return out;
 }
 
@@ -87,8 +161,14 @@ RigSettings read_rig(const ConfigValue& c, const Args& args) {
   s.ramp = read_number(c, "Sweep Time [s]", s.ramp);
   if (!(s.step > 0) || !(s.tire_step > 0) || !(s.settle >= 0) || !(s.ramp > 0))
     throw ConfigError(c.where, "steps and sweep time must be > 0 s, the settle time >= 0 s");
-  if (c.find("Slip Ratio Sweep")) s.slip_ratio = read_range(c, "Slip Ratio Sweep", 1);
-  if (c.find("Slip Angle Sweep (deg)")) s.slip_angle = read_range(c, "Slip Angle Sweep (deg)", kDeg);
+  if (c.find("Slip Ratio Sweep")) s.slip_ratio = read_sweep(c, "Slip Ratio Sweep", 1, s.ramp);
+  if (c.find("Slip Angle Sweep (deg)")) s.slip_angle = read_sweep(c, "Slip Angle Sweep (deg)", kDeg, s.ramp);
+  if (const ConfigValue* side = c.find("Tire Side")) {
+    const std::string v = side->is_string() ? side->string : "";
+    if (v == "left") s.side_offset = -1;
+    else if (v == "right") s.side_offset = 1;
+    else throw ConfigError(side->where, "\"Tire Side\": expected \"left\" or \"right\", got " + side->describe());
+  }
   if (const ConfigValue* a = c.find("Combined Slip Angles (deg)")) {
     if (!s.slip_ratio) throw ConfigError(a->where, "combined sweeps need a \"Slip Ratio Sweep\"");
     for (const ConfigValue& v : a->elements) s.combined_angles.push_back(v.number * kDeg);
@@ -111,13 +191,21 @@ struct Sweep {
   double load = 0;            // N
   Range kappa{0, 0}, alpha{0, 0};
   bool free_rolling = false;  // slip-angle sweeps: the wheel spins freely
+  Schedule schedule;
 };
 
-// Linear ramp after the settle time.
-double ramp(const Range& r, double t, double settle, double duration) {
-  const double u = std::clamp((t - settle) / duration, 0.0, 1.0);
-  return r.from + u * (r.to - r.from);
-}
+double at(const Range& r, double u) { return r.from + u * (r.to - r.from); }
+
+// The tire's outputs summed over a step-and-hold point's averaging window.
+struct Average {
+  std::vector<double> sum;
+  int n = 0;
+  void add(const std::vector<double>& v) {
+    if (sum.empty()) sum.assign(v.size(), 0.0);
+    for (std::size_t i = 0; i < v.size(); ++i) sum[i] += v[i];
+    ++n;
+  }
+};
 
 void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_node, PluginRegistry& registry,
                const DataPath& data, const ConfigTree& tree, TerrainSubsystem* terrain, ChannelTable& table) {
@@ -126,7 +214,8 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
   if (!t) throw std::runtime_error(d.to_string());
   auto* tire = static_cast<TireSubsystem*>(t.get());
   const double r0 = tire->unloaded_radius();
-  const double v = s.speed, settle = s.settle, duration = s.ramp;
+  const double v = s.speed, settle = s.settle, duration = sw.schedule.duration();
+  const Table1D fraction(sw.schedule.fraction(settle), "sweep schedule");
   System system;
   system.set_gravity(Vec3::Zero());
   if (terrain) {
@@ -164,16 +253,12 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
   along_x.R_WF << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // z_F = world x
   system.add_linear_actuator("carriage", kGround, sled, along_x, TimeFunction::ramp(0, v));
   system.add_prismatic("vertical", sled, slider, Frame{c0, Mat3::Identity()});
-  // the yaw relative to its start: 0 while settling, then the ramp
+  // the yaw relative to its start: 0 while settling, then the schedule
   const double dpsi = -(sw.alpha.to - sw.alpha.from);
+  std::vector<std::pair<double, double>> yaw_table = sw.schedule.fraction(settle);
+  for (auto& [t, u] : yaw_table) u *= dpsi;
   system.add_rotation_actuator("yaw", slider, yaw, Frame{c0, Mat3::Identity()},
-                               TimeFunction::table(Table1D(settle > 0 ? std::vector<std::pair<double, double>>{
-                                                                            {0, 0}, {settle, 0},
-                                                                            {settle + duration, dpsi},
-                                                                            {settle + duration + 1e3, dpsi}}
-                                                                      : std::vector<std::pair<double, double>>{
-                                                                            {0, 0}, {duration, dpsi},
-                                                                            {duration + 1e3, dpsi}})));
+                               TimeFunction::table(Table1D(yaw_table, "yaw schedule")));
   Frame spin{c0, R_spin * Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitX()).toRotationMatrix()};  // z_F = y_S
   auto deflection = std::make_shared<double>(0.0);
   if (sw.free_rolling) {
@@ -182,7 +267,8 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
     TimeFunction w;
     w.value = [=](double t) {
       const double r_e = r0 - *deflection / 3;
-      return v * std::cos(ramp(sw.alpha, t, settle, duration)) * (1 + ramp(sw.kappa, t, settle, duration)) / r_e;
+      const double u = fraction(t);
+      return v * std::cos(at(sw.alpha, u)) * (1 + at(sw.kappa, u)) / r_e;
     };
     w.rate = [f = w.value](double t) { return (f(t + 1e-6) - f(t - 1e-6)) / 2e-6; };
     w.rate2 = [](double) { return 0.0; };
@@ -190,6 +276,7 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
   }
   BuildContext tc(system);
   tc.attach_to = wheel;
+  tc.X_WV.translation() = c0 + Vec3(0, s.side_offset, 0);  // "Tire Side": the wheel at y_V = -offset
   if (const Status st = tire->initialize(tc); !st.ok) throw std::runtime_error(tire->name() + ": " + st.message);
   tire->set_terrain(terrain);
   tire->set_step(s.tire_step);
@@ -197,6 +284,9 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
 
   const long steps = std::lround((settle + duration) / s.step);
   const long every = std::max(1L, std::lround(1 / (s.rate * s.step)));
+  const Schedule& plan = sw.schedule;
+  Average mean;
+  int point = 0;  // step and hold: the point being held
   for (long i = 0; i <= steps; ++i) {
     const double time = system.time();
     system.clear_external_loads();
@@ -204,10 +294,26 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
     if (const Status st = tire->synchronize(time, {}); !st.ok) throw std::runtime_error(st.message);
     const TireSubsystem::Report r = tire->report();
     *deflection = r.deflection;
-    if (time >= settle - 1e-9 && i % every == 0) {
-      table.add_row({static_cast<double>(sw.id), time, sw.load, ramp(sw.kappa, time, settle, duration),
-                     ramp(sw.alpha, time, settle, duration), r.longitudinal_slip, r.slip_angle, r.camber,
-                     r.force_K.x(), r.force_K.y(), r.force_K.z(), r.moment_K.x(), r.moment_K.y(), r.moment_K.z()});
+    const double u = fraction(time);
+    const std::vector<double> row{static_cast<double>(sw.id), time, sw.load, at(sw.kappa, u), at(sw.alpha, u),
+                                  r.longitudinal_slip, r.slip_angle, r.camber, r.force_K.x(), r.force_K.y(),
+                                  r.force_K.z(), r.moment_K.x(), r.moment_K.y(), r.moment_K.z()};
+    if (!plan.step_and_hold) {
+      if (time >= settle - 1e-9 && i % every == 0) table.add_row(row);
+    } else if (point < plan.points) {
+      // the samples of the window [end - average, end] of this point's hold
+      const double end = settle + (point + 1) * plan.period();
+      if (time >= end - plan.average - 1e-9) mean.add(row);
+      if (time >= end - 1e-9) {
+        std::vector<double> out = mean.sum;
+        for (double& x : out) x /= mean.n;
+        out[0] = sw.id, out[1] = time;
+        const double u_point = plan.points > 1 ? static_cast<double>(point) / (plan.points - 1) : 0.0;
+        out[3] = at(sw.kappa, u_point), out[4] = at(sw.alpha, u_point);
+        table.add_row(out);
+        mean = Average{};
+        ++point;
+      }
     }
     if (i == steps) break;
     system.step(s.step);
@@ -282,11 +388,14 @@ int run_tire_rig(const Args& args) {
 
   std::vector<Sweep> sweeps;
   for (double load : s.loads) {
-    if (s.slip_ratio) sweeps.push_back({0, "slip_ratio", load, *s.slip_ratio, {0, 0}, false});
-    if (s.slip_angle) sweeps.push_back({0, "slip_angle", load, {0, 0}, *s.slip_angle, true});
+    if (s.slip_ratio)
+      sweeps.push_back({0, "slip_ratio", load, s.slip_ratio->range, {0, 0}, false, s.slip_ratio->schedule});
+    if (s.slip_angle)
+      sweeps.push_back({0, "slip_angle", load, {0, 0}, s.slip_angle->range, true, s.slip_angle->schedule});
   }
   const double mid_load = s.loads[s.loads.size() / 2];
-  for (double a : s.combined_angles) sweeps.push_back({0, "combined", mid_load, *s.slip_ratio, {a, a}, false});
+  for (double a : s.combined_angles)
+    sweeps.push_back({0, "combined", mid_load, s.slip_ratio->range, {a, a}, false, s.slip_ratio->schedule});
   for (std::size_t i = 0; i < sweeps.size(); ++i) sweeps[i].id = static_cast<int>(i);
 
   std::ofstream csv(s.output);

@@ -2,3 +2,4 @@
 motive_add_test(test_tire_rig apps/test_tire_rig.cpp)
 target_compile_definitions(test_tire_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_tire_rig motive)
+target_compile_definitions(test_tire_rig PRIVATE MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,10 @@
 // rig's curves reproduce the file's characteristic values (Rill, Road
 // Vehicle Dynamics, sec. 3.3: the initial slope dF0, the maximum FM), the
 // normal load is the one applied (statics), combined slip stays inside the
-// friction ellipse, and the page carries the standard plots.
+// friction ellipse, and the page carries the standard plots.  Step-and-hold
+// sweeps remove a relaxation tire's lag (first-order lag theory), the
+// Fiala tire's held Mz is Chrono's formula, and "Tire Side" mirrors a tire
+// with sided data (the mirror image, Fy_R(alpha) = -Fy_L(-alpha)).
 #include "support/temp_dir.h"
 #include "vehicles/cli_run.h"
 
@@ -47,15 +50,21 @@ struct Rig {
   int code = -1;
 };
 
-Rig run_rig(const std::string& name, const std::string& sweeps) {
+// `sweeps` and other keys on the rig; the tire is `tire` (a file's text,
+// written as tire.json) or, when `tire_file` is given, that file of configs/.
+Rig run_rig(const std::string& name, const std::string& sweeps, const char* tire = kTire,
+            const std::string& load = "1900", const std::string& tire_file = "") {
   Rig r;
   r.dir = fs::path(test_support::process_temp_dir()) / ("tire_rig_" + name);
   fs::create_directories(r.dir);
-  std::ofstream(r.dir / "tire.json") << kTire;
-  std::ofstream(r.dir / "rig.yaml") << "Name: " << name << "\nTire Input File: tire.json\n"
-                                    << "Normal Loads [N]: [1900]\nForward Speed [m/s]: 10\n"
+  std::ofstream(r.dir / "tire.json") << tire;
+  std::ofstream(r.dir / "rig.yaml") << "Name: " << name << "\nTire Input File: "
+                                    << (tire_file.empty() ? "tire.json" : tire_file) << "\n"
+                                    << "Normal Loads [N]: [" << load << "]\nForward Speed [m/s]: 10\n"
                                     << sweeps << "\nOutput:\n  Rate [Hz]: 100\n";
-  r.code = test::run_command("tire-rig", r.dir / "rig.yaml", r.dir, "rig.csv", "--report " + (r.dir / "rig.html").string());
+  std::string extra = "--report " + (r.dir / "rig.html").string();
+  if (!tire_file.empty()) extra += " --data-root " + (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
+  r.code = test::run_command("tire-rig", r.dir / "rig.yaml", r.dir, "rig.csv", extra);
   if (r.code == 0) r.csv = test::read_csv(r.dir / "rig.csv");
   return r;
 }
@@ -106,6 +115,109 @@ TEST(TireRig, CorneringStiffnessIsTheFilesInitialSlope) {
   const double a = 0.25 * kDeg;
   const double dfy = value_at(r.csv, 0, "alpha", a, "Fy") - value_at(r.csv, 0, "alpha", -a, "Fy");
   EXPECT_NEAR(-dfy / (2 * a), 30366.9, 0.02 * 30366.9);
+}
+
+// ---- step and hold, and the tire's side -------------------------------------
+
+// Chrono's HMMWV Fiala numbers, constant friction 0.9, 2 m relaxation lengths
+std::string fiala(const char* slip_model) {
+  return std::string(R"({
+  "Name": "Rig Fiala", "Type": "Tire", "Template": "FialaTire", "Slip Model": ")") + slip_model + R"(",
+  "Mass": 37.6, "Inertia": [3.84, 6.69, 3.84], "Coefficient of Friction": 0.8,
+  "Fiala Parameters": {
+    "Unloaded Radius": 0.47, "Width": 0.318, "Vertical Damping": 7500, "Vertical Stiffness": 326332,
+    "Rolling Resistance": 0.015, "CSLIP": 193929.0, "CALPHA": 50000.0, "UMIN": 0.9, "UMAX": 0.9,
+    "X Relaxation Length": 2.0, "Y Relaxation Length": 2.0
+  }
+})";
+}
+
+// the largest |reported - commanded| slip angle over the rows, deg
+double worst_lag_deg(const test::Csv& c) {
+  const int A = c.column("alpha"), C = c.column("alpha_command");
+  double worst = 0;
+  for (const auto& r : c.rows) worst = std::max(worst, std::abs(r[A] - r[C]) / kDeg);
+  return worst;
+}
+
+TEST(TireRig, StepAndHoldRemovesTheSlipLagOfARamp) {
+  // a first-order slip state (sigma 2 m at 10 m/s: tau = 0.2 s, Pacejka sec.
+  // 7.1) trails a ramp of 1 deg/s by tau x rate = 0.2 deg; held 2 s (10 tau)
+  // it has caught up to within exp(-10) of the step
+  const std::string relaxed = fiala("relaxation");
+  const Rig ramp = run_rig("lag_ramp", "Slip Angle Sweep (deg): {From: -2, To: 2}\n", relaxed.c_str(), "6000");
+  ASSERT_EQ(ramp.code, 0) << test::slurp(ramp.dir / "rig.csv.log");
+  const Rig held = run_rig("lag_hold",
+                           // (block style: a key with brackets is not valid in a YAML flow map)
+                           "Slip Angle Sweep (deg):\n  From: -2\n  To: 2\n  Mode: step and hold\n  Points: 5\n"
+                           "  Step Time [s]: 0.2\n  Hold Time [s]: 2.0\n  Average Time [s]: 0.2\n",
+                           relaxed.c_str(), "6000");
+  ASSERT_EQ(held.code, 0) << test::slurp(held.dir / "rig.csv.log");
+  // the ramp's rows after the first tau (the lag builds up from rest)
+  test::Csv late = ramp.csv;
+  const int T = late.column("t");
+  std::erase_if(late.rows, [&](const auto& r) { return r[T] < 1.0 + 1.0; });
+  EXPECT_NEAR(worst_lag_deg(late), 0.2, 0.03);
+  // one row per held point, at the commanded -2, -1, 0, 1, 2 deg
+  ASSERT_EQ(held.csv.rows.size(), 5u);
+  const int C = held.csv.column("alpha_command");
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(held.csv.rows[i][C] / kDeg, -2 + i, 1e-9);
+  EXPECT_LT(worst_lag_deg(held.csv), 0.002);
+}
+
+TEST(TireRig, FialaMzAtTwoDegreesIsChronosFormula) {
+  // the default (steady-state) FialaTire held at 2 deg: Chrono::Vehicle
+  // ChFialaTire's Mz = U Fz W (1 - H) H^3, H = 1 - CALPHA tan(alpha) / (3 U Fz)
+  const std::string steady = fiala("steady state");
+  const Rig r = run_rig("fiala_mz",
+                        "Slip Angle Sweep (deg): {From: 0, To: 2, Mode: step and hold, Points: 2}\n",
+                        steady.c_str(), "6000");
+  ASSERT_EQ(r.code, 0) << test::slurp(r.dir / "rig.csv.log");
+  ASSERT_EQ(r.csv.rows.size(), 2u);
+  const auto& row = r.csv.rows[1];
+  const double alpha = row[r.csv.column("alpha")], U_Fz = 0.9 * row[r.csv.column("Fz")];
+  EXPECT_NEAR(alpha / kDeg, 2, 1e-3);
+  EXPECT_NEAR(row[r.csv.column("Fz")], 6000, 0.005 * 6000);
+  const double H = 1 - 50000.0 * std::tan(alpha) / (3 * U_Fz);
+  EXPECT_NEAR(row[r.csv.column("Mz")], U_Fz * 0.318 * (1 - H) * H * H * H, 0.002 * U_Fz * 0.318);
+  EXPECT_NEAR(row[r.csv.column("Fy")], -U_Fz * (1 - H * H * H), 0.002 * U_Fz);
+}
+
+TEST(TireRig, TireSideMirrorsATireWithSidedData) {
+  // Chrono's HMMWV Pac02 data are measured on the LEFT (TYRESIDE) with a
+  // ply-steer force at zero slip (PHY1, PVY1); mounted on the right the tire
+  // is the mirror image: Fy_right(alpha) = -Fy_left(-alpha), and the same
+  // for Mz; on the left, or on the rig's centre line, it is as measured
+  const std::string sweep = "Slip Angle Sweep (deg): {From: -1, To: 1, Mode: step and hold, Points: 3}\n";
+  const std::string file = "vehicles/hmmwv/HMMWV_Pac02Tire.yaml";
+  const Rig left = run_rig("side_left", sweep + "Tire Side: left\n", kTire, "6000", file);
+  const Rig right = run_rig("side_right", sweep + "Tire Side: right\n", kTire, "6000", file);
+  const Rig centre = run_rig("side_none", sweep, kTire, "6000", file);
+  for (const Rig* r : {&left, &right, &centre}) ASSERT_EQ(r->code, 0) << test::slurp(r->dir / "rig.csv.log");
+  ASSERT_EQ(left.csv.rows.size(), 3u);
+  ASSERT_EQ(right.csv.rows.size(), 3u);
+  const int FY = left.csv.column("Fy"), MZ = left.csv.column("Mz");
+  EXPECT_GT(std::abs(left.csv.rows[1][FY]), 0.005 * 6000);  // the ply-steer force: sided data
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(right.csv.rows[i][FY], -left.csv.rows[2 - i][FY], 1e-3 * 6000) << i;
+    EXPECT_NEAR(right.csv.rows[i][MZ], -left.csv.rows[2 - i][MZ], 0.5) << i;
+    EXPECT_NEAR(centre.csv.rows[i][FY], left.csv.rows[i][FY], 1e-6 * 6000) << i;
+  }
+}
+
+TEST(TireRig, ABadSweepModeOrSideIsRefusedNamingTheFile) {
+  const Rig mode = run_rig("badmode", "Slip Angle Sweep (deg): {From: -1, To: 1, Mode: stepwise}\n");
+  EXPECT_EQ(mode.code, 1);
+  const std::string log = test::slurp(mode.dir / "rig.csv.log");
+  EXPECT_NE(log.find("rig.yaml"), std::string::npos) << log;
+  EXPECT_NE(log.find("expected \"ramp\" or \"step and hold\""), std::string::npos) << log;
+  const Rig points = run_rig("badpoints", "Slip Angle Sweep (deg): {From: -1, To: 1, Mode: step and hold}\n");
+  EXPECT_EQ(points.code, 1);
+  EXPECT_NE(test::slurp(points.dir / "rig.csv.log").find("Points"), std::string::npos);
+  const Rig side = run_rig("badside", "Slip Angle Sweep (deg): {From: -1, To: 1}\nTire Side: middle\n");
+  EXPECT_EQ(side.code, 1);
+  EXPECT_NE(test::slurp(side.dir / "rig.csv.log").find("\"Tire Side\": expected \"left\" or \"right\""),
+            std::string::npos);
 }
 
 TEST(TireRig, AConfigWithoutASweepIsRefusedNamingTheFile) {
