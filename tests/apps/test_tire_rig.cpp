@@ -181,6 +181,8 @@ TEST(TireRig, FialaMzAtTwoDegreesIsChronosFormula) {
   const double H = 1 - 50000.0 * std::tan(alpha) / (3 * U_Fz);
   EXPECT_NEAR(row[r.csv.column("Mz")], U_Fz * 0.318 * (1 - H) * H * H * H, 0.002 * U_Fz * 0.318);
   EXPECT_NEAR(row[r.csv.column("Fy")], -U_Fz * (1 - H * H * H), 0.002 * U_Fz);
+  // and its rolling resistance My = -RR Fz, RR = 0.015 m (ADAMS Fiala)
+  EXPECT_NEAR(row[r.csv.column("My")], -0.015 * row[r.csv.column("Fz")], 1e-6 * 6000);
 }
 
 TEST(TireRig, TireSideMirrorsATireWithSidedData) {

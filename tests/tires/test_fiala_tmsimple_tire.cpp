@@ -207,7 +207,8 @@ TEST(FialaTirePlugin, SlipAngleStepRisesAsFirstOrderLagOfSigmaOverV) {
 // the slip angle is the kinematic atan(vy / vx) and the forces are the
 // ADAMS-style Fiala's at it (Chrono::Vehicle ChFialaTire, written out here:
 // H = 1 - CALPHA |tan alpha| / (3 U Fz), Fy = -U Fz (1 - H^3),
-// Mz = U Fz W (1 - H) H^3, U = 0.9 on a road of the file's friction).
+// Mz = U Fz W (1 - H) H^3, U = 0.9 on a road of the file's friction,
+// My = -RR Fz with the "Rolling Resistance" RR a lever arm, m).
 TEST(FialaTirePlugin, SteadyStateModelHasNoSlipLag) {
   const double beta_deg = 2.0, beta = beta_deg * std::numbers::pi / 180;
   int checked = 0;
@@ -219,6 +220,8 @@ TEST(FialaTirePlugin, SteadyStateModelHasNoSlipLag) {
     const double H = 1 - 50000.0 * std::tan(r.slip_angle) / (3 * U_Fz);
     EXPECT_NEAR(r.force_K.y(), -U_Fz * (1 - H * H * H), 1e-6 * U_Fz) << "t = " << t;
     EXPECT_NEAR(r.moment_K.z(), U_Fz * 0.318 * (1 - H) * H * H * H, 1e-6 * U_Fz) << "t = " << t;
+    // ADAMS's rolling resistance: "Rolling Resistance" a lever arm, My = -RR Fz
+    EXPECT_NEAR(r.moment_K.y(), -0.015 * r.force_K.z(), 1e-9 * r.force_K.z()) << "t = " << t;
     ++checked;
   });
   EXPECT_GT(checked, 100);

@@ -24,7 +24,9 @@ constexpr motive_param kFiala[] = {
         .greater_than(0).optional(),
     table("Vertical Curve Data", "m -> N", "radial force over deflection; has precedence").optional(),
     number("Vertical Damping", "N s/m", "radial damping").at_least(0),
-    number("Rolling Resistance", "", "rolling resistance coefficient fr: My = -fr Fz r_e sgn(omega)").at_least(0),
+    number("Rolling Resistance", "m or -",
+           "steady state: the lever arm RR of My = -RR Fz sgn(omega), in m (ADAMS Fiala, Chrono's "
+           "ChFialaTire); relaxation: a coefficient fr, My = -fr Fz r_e sgn(omega)").at_least(0),
     number("CSLIP", "N", "longitudinal slip stiffness dFx/dkappa").greater_than(0),
     number("CALPHA", "N/rad", "cornering stiffness dFy/dalpha").greater_than(0),
     number("UMIN", "", "friction at full slip").greater_than(0),

@@ -43,7 +43,7 @@ struct Params {
   double vertical_stiffness = 0;                      // N/m, linear (when no curve)
   std::vector<std::pair<double, double>> vertical_curve;  // (m, N), when given
   double vertical_damping = 0;  // N s/m
-  double rolling_resistance = 0;  // -, My = fr Fz r_e
+  double rolling_resistance = 0;  // m, My = RR Fz (steady state); -, My = fr Fz r_e (relaxation)
   fiala::Coefficients coefficients;
   double sigma_kappa = 0;       // m, as given, 0 when absent (kMinRelaxationLength applies in the model)
   double sigma_alpha = 0;       // m

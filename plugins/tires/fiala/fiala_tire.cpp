@@ -64,10 +64,16 @@ FialaTire::FialaTire(const ConfigValue& config, const CreateContext&)
 }
 
 double FialaTire::rolling_resistance(const tire_common::Patch& k, double Fz) const {
-  // opposes the spin (ADAMS Fiala: My = -fr Fz r sign(Omega))
+  // opposes the spin, faded in over a rolling speed of kRollingSpeedBlend
+  // (Chrono fades it in over |vx| 0.125..0.5 m/s; on the spin it also
+  // vanishes for a wheel locked while sliding)
   const double r_e = tire_common::effective_rolling_radius(params_.unloaded_radius, k.deflection);
   const double roll = std::clamp(r_e * k.omega / kRollingSpeedBlend, -1.0, 1.0);
-  return -params_.rolling_resistance * Fz * r_e * roll;
+  // steady state: the ADAMS Fiala's My = -RR Fz sgn(omega), "Rolling
+  // Resistance" a lever arm in m (MSC ADAMS/Tire Fiala manual; Chrono::Vehicle
+  // ChFialaTire); relaxation (Motive's): a coefficient fr, My = -fr Fz r_e
+  const double arm = relaxed() ? params_.rolling_resistance * r_e : params_.rolling_resistance;
+  return -arm * Fz * roll;
 }
 
 ForceElementTire::Output FialaTire::evaluate(const tire_common::Patch& k, double time) {
