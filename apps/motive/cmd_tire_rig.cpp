@@ -196,15 +196,42 @@ struct Sweep {
 
 double at(const Range& r, double u) { return r.from + u * (r.to - r.from); }
 
-// The tire's outputs summed over a step-and-hold point's averaging window.
-struct Average {
-  std::vector<double> sum;
-  int n = 0;
-  void add(const std::vector<double>& v) {
-    if (sum.empty()) sum.assign(v.size(), 0.0);
-    for (std::size_t i = 0; i < v.size(); ++i) sum[i] += v[i];
-    ++n;
+// Writes a sweep's rows: each output sample after the settle time (ramp),
+// or one row per step-and-hold point, the mean of the samples in the last
+// "Average Time" of its hold, with the point's commanded slips.
+class Recorder {
+ public:
+  Recorder(const Sweep& sw, double settle, long every, ChannelTable& table)
+      : sw_(sw), plan_(sw.schedule), settle_(settle), every_(every), table_(table) {}
+
+  // `row`: the table's columns at step `i`, time `time`
+  void add(long i, double time, const std::vector<double>& row) {
+    if (!plan_.step_and_hold) {
+      if (time >= settle_ - 1e-9 && i % every_ == 0) table_.add_row(row);
+      return;
+    }
+    if (point_ >= plan_.points) return;
+    const double end = settle_ + (point_ + 1) * plan_.period();
+    if (time < end - plan_.average - 1e-9) return;
+    if (sum_.empty()) sum_.assign(row.size(), 0.0);
+    for (std::size_t k = 0; k < row.size(); ++k) sum_[k] += row[k];
+    ++n_;
+    if (time < end - 1e-9) return;
+    for (double& x : sum_) x /= n_;
+    const double u = static_cast<double>(point_) / (plan_.points - 1);
+    sum_[0] = sw_.id, sum_[1] = time, sum_[3] = at(sw_.kappa, u), sum_[4] = at(sw_.alpha, u);
+    table_.add_row(sum_);
+    sum_.clear(), n_ = 0, ++point_;
   }
+
+ private:
+  const Sweep& sw_;
+  const Schedule& plan_;
+  double settle_;
+  long every_;
+  ChannelTable& table_;
+  std::vector<double> sum_;  // over the averaging window of the point being held
+  int n_ = 0, point_ = 0;
 };
 
 void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_node, PluginRegistry& registry,
@@ -284,9 +311,7 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
 
   const long steps = std::lround((settle + duration) / s.step);
   const long every = std::max(1L, std::lround(1 / (s.rate * s.step)));
-  const Schedule& plan = sw.schedule;
-  Average mean;
-  int point = 0;  // step and hold: the point being held
+  Recorder record(sw, settle, every, table);
   for (long i = 0; i <= steps; ++i) {
     const double time = system.time();
     system.clear_external_loads();
@@ -295,26 +320,9 @@ void run_sweep(const Sweep& sw, const RigSettings& s, const ConfigNode& tire_nod
     const TireSubsystem::Report r = tire->report();
     *deflection = r.deflection;
     const double u = fraction(time);
-    const std::vector<double> row{static_cast<double>(sw.id), time, sw.load, at(sw.kappa, u), at(sw.alpha, u),
-                                  r.longitudinal_slip, r.slip_angle, r.camber, r.force_K.x(), r.force_K.y(),
-                                  r.force_K.z(), r.moment_K.x(), r.moment_K.y(), r.moment_K.z()};
-    if (!plan.step_and_hold) {
-      if (time >= settle - 1e-9 && i % every == 0) table.add_row(row);
-    } else if (point < plan.points) {
-      // the samples of the window [end - average, end] of this point's hold
-      const double end = settle + (point + 1) * plan.period();
-      if (time >= end - plan.average - 1e-9) mean.add(row);
-      if (time >= end - 1e-9) {
-        std::vector<double> out = mean.sum;
-        for (double& x : out) x /= mean.n;
-        out[0] = sw.id, out[1] = time;
-        const double u_point = plan.points > 1 ? static_cast<double>(point) / (plan.points - 1) : 0.0;
-        out[3] = at(sw.kappa, u_point), out[4] = at(sw.alpha, u_point);
-        table.add_row(out);
-        mean = Average{};
-        ++point;
-      }
-    }
+    record.add(i, time, {static_cast<double>(sw.id), time, sw.load, at(sw.kappa, u), at(sw.alpha, u),
+                         r.longitudinal_slip, r.slip_angle, r.camber, r.force_K.x(), r.force_K.y(), r.force_K.z(),
+                         r.moment_K.x(), r.moment_K.y(), r.moment_K.z()});
     if (i == steps) break;
     system.step(s.step);
     if (const Status st = tire->advance(s.step); !st.ok) throw std::runtime_error(st.message);
