@@ -13,6 +13,12 @@
 // and the damping of the linear oscillator whose rebound speed is e times
 // its impact speed (the logarithmic decrement over half a period):
 //   g_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2)).
+//
+// Tangential, Chrono's SMC law (FrictionLaw::SmcOneStep; Chrono
+// ChDefaultContactForceTorqueSMC, release 9/10): the Mindlin stiffness
+// k_t = 8 G* sqrt(R* delta) (Hertz) or k_n (Hooke) acting on the one-step
+// tangential displacement |v_t| h, plus the damping g_t of the normal law
+// with k_t in place of S_n (Hertz) or g_n (Hooke), capped by Coulomb.
 #include "contact_force.h"
 
 #include <algorithm>
@@ -25,6 +31,14 @@ PairMaterial combine(const ContactMaterial& a, const ContactMaterial& c) {
   PairMaterial m;
   m.effective_modulus = 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.young_modulus +
                                (1 - c.poisson_ratio * c.poisson_ratio) / c.young_modulus);
+  auto shear_compliance = [](const ContactMaterial& x) {
+    // (2 - nu) / G with G = E / (2 (1 + nu))
+    return 2 * (2 - x.poisson_ratio) * (1 + x.poisson_ratio) / x.young_modulus;
+  };
+  m.shear_modulus = 1.0 / (shear_compliance(a) + shear_compliance(c));
+  m.friction_law = a.friction_law == FrictionLaw::SmcOneStep || c.friction_law == FrictionLaw::SmcOneStep
+                       ? FrictionLaw::SmcOneStep
+                       : FrictionLaw::Regularized;
   m.restitution = std::min(a.restitution, c.restitution);
   m.friction = std::min(a.friction, c.friction);
   return m;
@@ -73,6 +87,39 @@ FrictionForce friction_force(double mu, double normal_force, const Vec3& vt, con
   out.force_W = -c * vt;
   const Mat3 P = Mat3::Identity() - n * n.transpose();
   out.damping = c * (P - vt * vt.transpose() / s2);
+  return out;
+}
+
+double smc_tangential_coefficient(const ContactSettings& settings, const PairMaterial& material, double radius,
+                                  double mass, double delta, double step) {
+  if (!(delta > 0)) return 0;
+  if (settings.model == ContactForceModel::Hooke) {
+    // k_t = k_n, g_t = g_n: the normal law at unit penetration and zero rate
+    const NormalForce unit = normal_force(settings, material, radius, mass, delta, 0);
+    return unit.stiffness * step + unit.damping;
+  }
+  const double e = std::clamp(material.restitution, 1e-6, 1.0);
+  const double log_e = std::log(e);
+  const double beta = log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
+  const double kt = 8 * material.shear_modulus * std::sqrt(radius * delta);
+  const double gt = -2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(kt * mass);
+  return kt * step + gt;
+}
+
+FrictionForce smc_friction_force(double mu, double normal_force, double coefficient, const Vec3& vt, const Vec3& n) {
+  FrictionForce out;
+  if (!(normal_force > 0) || !(mu > 0) || !(coefficient > 0)) return out;
+  const Mat3 P = Mat3::Identity() - n * n.transpose();
+  const double speed = vt.norm();
+  const double cap = mu * normal_force;
+  if (coefficient * speed <= cap) {
+    out.force_W = -coefficient * vt;
+    out.damping = coefficient * P;
+    return out;
+  }
+  const double c = cap / speed;
+  out.force_W = -c * vt;
+  out.damping = c * (P - vt * vt.transpose() / (speed * speed));
   return out;
 }
 

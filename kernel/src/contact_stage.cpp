@@ -222,7 +222,12 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
     const Vec3& n = c.normal_W;
     const double vn = n.dot(v_rel);
     const NormalForce nf = normal_force(settings, p.material, radius, p.mass, c.depth, -vn);
-    const FrictionForce ff = friction_force(p.material.friction, nf.force, v_rel - vn * n, n, settings.slip_speed);
+    const Vec3 v_t = v_rel - vn * n;
+    const FrictionForce ff =
+        p.material.friction_law == FrictionLaw::SmcOneStep
+            ? smc_friction_force(p.material.friction, nf.force,
+                                 smc_tangential_coefficient(settings, p.material, radius, p.mass, c.depth, step), v_t, n)
+            : friction_force(p.material.friction, nf.force, v_t, n, settings.slip_speed);
     const Vec3 F = nf.force * n + ff.force_W;
     r.points.push_back({p.shape_A, p.shape_C, c.point_W, n, c.depth, F});
     if (nf.force == 0) continue;

@@ -72,6 +72,9 @@ class ContactStage {
  public:
   ContactSettings settings;
   std::vector<ContactShapeRecord> shapes;
+  // s, the step being taken (SystemImpl::step sets it; 0 before the first):
+  // FrictionLaw::SmcOneStep's tangential displacement is |v_t| times it
+  double step = 0;
 
   int add_shape(const SystemImpl& system, const ContactShapeSpec& spec);
   // Builds the pair list and adds the proxies to the system's force

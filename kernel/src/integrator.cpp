@@ -431,6 +431,7 @@ void SystemImpl::step(double h) {
   const double c = (1 - ac.af) / (1 - ac.am);
   const double beta_p = ac.beta * h * h * c, gamma_p = ac.gamma * h * c;
 
+  if (contact) contact->step = h;
   save_positions();
   gather_velocity(vel0);
   vdot0 = vdot;

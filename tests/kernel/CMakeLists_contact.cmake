@@ -1,3 +1,4 @@
 # Tests of the kernel's smooth contact (kernel/src/contact_*), included by
 # tests/CMakeLists.txt.
 motive_add_test(test_contact kernel/test_contact.cpp)
+motive_add_test(test_contact_smc_friction kernel/test_contact_smc_friction.cpp)

@@ -9,8 +9,10 @@
 //   f_n = max(0, k_n delta + g_n d(delta)/dt)
 // (Hooke: k_n constant; Hertz: k_n ~ sqrt(delta)) and a Coulomb friction force
 //   F_t = -mu f_n v_t / sqrt(|v_t|^2 + v_s^2)
-// whose regularization speed v_s replaces stick by a slow creep.  Forces enter
-// the implicit integrator with their stiffness and damping (contact_force.h).
+// whose regularization speed v_s replaces stick by a slow creep, or, for a
+// pair that asks for it (FrictionLaw::SmcOneStep), Chrono's SMC tangential
+// law, a viscous force capped at mu f_n.  Forces enter the implicit
+// integrator with their stiffness and damping (contact_force.h).
 //
 // Frames: W world, B body, S shape (placed at X_BS on its body).
 #pragma once
@@ -24,6 +26,23 @@
 
 namespace motive {
 
+// The tangential (friction) law of a pair of shapes.
+enum class FrictionLaw {
+  // F_t = -mu f_n v_t / sqrt(|v_t|^2 + v_s^2), v_s = ContactSettings::slip_speed:
+  // a near-stick creep below v_s, full Coulomb friction above a few v_s.
+  Regularized,
+  // Chrono's SMC law with its default one-step tangential displacement
+  // (Chrono ChDefaultContactForceTorqueSMC, ChSystemSMC::OneStep, release
+  // 9/10; force laws of Fleischmann TR-2015-06):
+  //   F_t = -min(k_t h + g_t, mu f_n / |v_t|) v_t,
+  // h the step, k_t the Mindlin tangential stiffness 8 G* sqrt(R* delta)
+  // (Hooke: k_n) and g_t its restitution damping (as g_n with k_t for S_n).
+  // A viscous law up to the Coulomb cap: a rolling wheel's lateral force
+  // grows with its slip angle over a range of the order of
+  // mu f_n / ((k_t h + g_t) v) instead of saturating at v_s / v.
+  SmcOneStep,
+};
+
 // Material of one shape; a pair combines its two materials (see
 // ContactSettings).
 struct ContactMaterial {
@@ -31,6 +50,8 @@ struct ContactMaterial {
   double poisson_ratio = 0.3;  // -, in [0, 0.5)
   double restitution = 0.4;    // -, in [0, 1] (0 is taken as 1e-6: the damping stays finite)
   double friction = 0.8;       // -, Coulomb coefficient, >= 0
+  // a pair uses SmcOneStep when either of its materials asks for it
+  FrictionLaw friction_law = FrictionLaw::Regularized;
 };
 
 enum class ShapeKind {
@@ -115,7 +136,8 @@ struct ContactSettings {
   ContactForceModel model = ContactForceModel::Hertz;
   double characteristic_speed = 1.0;  // m/s, Hooke's k_n; > 0
   double slip_speed = 0.01;           // m/s, friction regularization v_s; > 0
-  // Pair materials combine as E* = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2), friction
+  // Pair materials combine as E* = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2) (and, for
+  // SmcOneStep, G* = 1/((2-nu1)/G1 + (2-nu2)/G2), G = E/(2(1+nu))), friction
   // and restitution as the minimum of the two (as Chrono's default).
   // The pair loop runs on TBB when it has at least this many pairs; the
   // result is bitwise identical to the serial loop either way.
