@@ -2,7 +2,8 @@
 // RigidTerrain whose patch becomes kernel contact geometry: the corpus's
 // RigidTire files load as they are; a cylinder tire carries its load at the
 // Hertz penetration (two rim points, Johnson 1985 eq. 4.23) and reports it;
-// a driven wheel accelerates as T r / (I + m r^2) without slip; Motive's mesh
+// a driven wheel accelerates as T r / (I + m r^2) without slip; a side force
+// drifts it at the speed of Chrono's viscous tangential law; Motive's mesh
 // tire carries its load; bad input names the file and key.
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 namespace motive {
 namespace {
@@ -150,6 +152,33 @@ TEST(RigidTire, DrivenWheelAcceleratesWithoutSlip) {
   EXPECT_NEAR(a, T * r / (I + m * r * r), 0.01 * T * r / (I + m * r * r));
   EXPECT_NEAR(b.w_W().y() * r_roll, b.v_W.x(), 0.01 * b.v_W.x());
   EXPECT_NEAR(rig.t().report().force_K.x(), m * a, 0.05 * m * a);  // the traction drives the wheel
+}
+
+// Chrono's SMC tangential law (the RigidTire's, FrictionLaw::SmcOneStep): a
+// side force F below mu m g at the ground makes the wheel drift sideways at
+// F / (2 c_t), c_t = k_t h + g_t per rim point, from Fleischmann TR-2015-06's
+// formulas with the rim load m g / 2 (Hertz penetration, R = r).
+TEST(RigidTire, SideForceDriftsAtChronosViscousSpeed) {
+  Loaded l = load_inline("tire.json", tire_json("2e7"));
+  ASSERT_TRUE(l.subsystem) << l.messages;
+  Rig rig(l.subsystem, 0.467, 0);
+  rig.run(1.0);
+  const double F = 50, m = 37.6, r = 0.467, h = 2e-3;
+  for (int i = 0; i < 500; ++i) {
+    rig.system.clear_external_loads();
+    const Vec3 p = rig.system.body(rig.wheel).p_W;
+    rig.system.add_external_force(rig.wheel, Vec3(0, F, 0), Vec3(p.x(), p.y(), 0));
+    rig.system.step(h);
+  }
+  const double E = effective_modulus(2e7, 0.3, 3e7, 0.25);
+  const double G = 1 / (2 * (2 - 0.3) * (1 + 0.3) / 2e7 + 2 * (2 - 0.25) * (1 + 0.25) / 3e7);
+  const double d = std::pow(3 * (m * kG / 2) / (4 * E * std::sqrt(r)), 2.0 / 3.0);
+  const double kt = 8 * G * std::sqrt(r * d);
+  const double e = 0.1;  // the smaller restitution
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + std::numbers::pi * std::numbers::pi);
+  const double gt = -2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(kt * m);
+  const double expected = F / (2 * (kt * h + gt));
+  EXPECT_NEAR(rig.system.body(rig.wheel).v_W.y(), expected, 0.02 * expected);
 }
 
 TEST(RigidTire, MotiveMeshTireCarriesItsLoad) {

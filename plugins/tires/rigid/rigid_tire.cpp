@@ -17,6 +17,13 @@ Status RigidTire::initialize(const BuildContext& ctx) noexcept {
     spec.name = name_;
     spec.body = wheel_;
     spec.material = params_.material;
+    // Chrono's RigidTire lives in a ChSystemSMC, whose default tangential
+    // law is the one-step viscous law capped by Coulomb (Chrono
+    // ChDefaultContactForceTorqueSMC, release 9/10).  The kernel's
+    // regularized Coulomb law (v_s = 0.01 m/s) saturates a 6 kN wheel at a
+    // slip angle of about 0.001 rad at 12 m/s, so the front wheels' static
+    // toe scrubbed them at full friction and the steering had a dead band.
+    spec.material.friction_law = FrictionLaw::SmcOneStep;
     // a vehicle's tires touch the terrain and obstacles, never each other
     spec.group = kContactGroupVehicle;
     spec.mask = ~kContactGroupVehicle;

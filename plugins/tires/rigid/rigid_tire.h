@@ -4,7 +4,9 @@
 // frame.  It applies no force itself: initialize() adds the contact shape to
 // the wheel body, the kernel's contact stage computes the forces with the
 // terrain (and any obstacle) inside the implicit step, and report() reads
-// their resultant back for output channels.
+// their resultant back for output channels.  Its material asks for Chrono's
+// SMC tangential law (FrictionLaw::SmcOneStep, motive/kernel/contact.h), as
+// Chrono's RigidTire gets from its ChSystemSMC.
 //
 // Frames: W world, S the wheel (spindle) body, spin axis y_S; K the contact
 // frame of TireSubsystem::Report (z_K the terrain normal, x_K = y_S x z_K).
@@ -19,7 +21,8 @@ namespace motive::plugins {
 class RigidTire final : public TireSubsystem {
  public:
   static constexpr const char* kTemplate = "RigidTire";
-  static constexpr const char* kMeaning = "rigid cylinder or mesh tire in the kernel's smooth (penalty) contact";
+  static constexpr const char* kMeaning = "rigid cylinder or mesh tire in the kernel's smooth (penalty) contact, with Chrono's SMC friction "
+      "(viscous k_t h + g_t up to mu f_n)";
   static std::span<const motive_param> parameters() { return rigid_tire::parameter_description(); }
 
   using Params = rigid_tire::Params;
