@@ -3,8 +3,9 @@
 // disc (Canudas de Wit et al., IEEE TAC 1995, sec. 2: z_ss = v g / (sigma0
 // |v|), F_ss = (g sign v + sigma2 v) Fn), the first-order relaxation at rate
 // sigma0 |v| / g, pre-sliding at rest (z = F / (sigma0 Fn), no creep), the
-// overturning moment of unequal disc loads on a cambered wheel, and errors
-// that name file and pointer.
+// overturning moment of unequal disc loads on a cambered wheel, the small-
+// slip stiffnesses of Motive's HMMWV file against Chrono's HMMWV Fiala data,
+// and errors that name file and pointer.
 //
 // "Frozen" tests never step the System: the wheel's kinematics stay as
 // built, and synchronize()/advance() evolve the bristles alone.
@@ -82,6 +83,11 @@ class LuGreTirePlugin : public ::testing::Test {
                     double kappa_y = 0) {
     tire_ = make(tire_json(discs, 348, kappa_y));
     ASSERT_TRUE(tire_);
+    attach_frozen(p_W, v_W, spin, camber);
+  }
+
+  // The wheel body for the tire already in tire_.
+  void attach_frozen(const Vec3& p_W, const Vec3& v_W, double spin, double camber = 0) {
     BodySpec wheel;
     wheel.name = "wheel";
     wheel.mass = 37.6;
@@ -170,6 +176,32 @@ TEST_F(LuGreTirePlugin, TransportTermGivesAFiniteCorneringStiffness) {
   // the point-contact law (kappa = 0) would give all of it
   EXPECT_LT(std::fabs(tire().report().force_K.y()), 0.3 * g(kY, v) * Fn);
   EXPECT_NEAR(tire().report().force_K.x(), 0, 1e-9 * Fn);
+}
+
+// Motive's HMMWV LuGre tire (configs/vehicles/hmmwv/HMMWV_LuGreTire.yaml)
+// has the small-slip stiffnesses its file aims at: those of Chrono's HMMWV
+// Fiala tire (hmmwv/tire/HMMWV_FialaTire.json: CSLIP 193929 N, CALPHA
+// 50000 N/rad) at the 6.3 kN wheel load, within 5 % (the Stribeck term
+// sigma0 |v| / g takes 1.5 % (y) and 4 % (x) off sigma0 Fz / kappa at 0.001).
+TEST_F(LuGreTirePlugin, HmmwvFileHasTheSlipStiffnessesOfChronosFialaTire) {
+  std::ifstream in(fs::path(MOTIVE_CONFIGS) / "vehicles/hmmwv/HMMWV_LuGreTire.yaml");
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_FALSE(text.empty());
+  const double Fz = 6300, pen = Fz / (3 * kK), rho = kR0 - pen, vx = 12, slip = 0.001;
+  for (int axis : {0, 1}) {
+    system_ = System();
+    std::string errors;
+    tire_ = make(text, "HMMWV_LuGreTire.yaml", &errors);
+    ASSERT_TRUE(tire_) << errors;
+    // x: driven at v_r = slip vx; y: free rolling at the slip angle
+    const double omega = (axis == 0 ? vx * (1 + slip) : vx) / rho;
+    attach_frozen(Vec3(0, 0, kR0 - pen), Vec3(vx, axis == 1 ? -vx * std::tan(slip) : 0, 0), omega);
+    hold(1.0, 1e-3);
+    const TireSubsystem::Report r = tire().report();
+    EXPECT_NEAR(r.force_K.z(), Fz, 1e-6 * Fz);
+    if (axis == 0) EXPECT_NEAR(r.force_K.x() / slip, 193929, 0.05 * 193929);
+    else EXPECT_NEAR(r.force_K.y() / slip, 50000, 0.05 * 50000);
+  }
 }
 
 // From rest, at a small constant slip velocity, z(t) = z_ss (1 - exp(-t/tau))

@@ -51,3 +51,10 @@ motive_add_test(test_vehicles_hmmwv_dlc_tires vehicles/test_hmmwv_dlc_tires.cpp)
 target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
+
+# calm straights of the lane change with the rigid, rigid mesh and LuGre
+# tires (about 1 s of CPU each)
+motive_add_test(test_vehicles_hmmwv_dlc_calm_straights vehicles/test_hmmwv_dlc_calm_straights.cpp)
+target_compile_definitions(test_vehicles_hmmwv_dlc_calm_straights PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_hmmwv_dlc_calm_straights motive)

@@ -3,7 +3,8 @@
 # LuGre tire: radius 18.15 in, three discs at -5, 0, +5 in across the tread
 # (so a 10 in width between the outer discs), per-disc penalty stiffness and
 # damping, and the LuGre coefficients in the normalized form
-# F = (sigma0 z + sigma1 dz/dt + sigma2 v_r) Fn.
+# F = (sigma0 z + sigma1 dz/dt + sigma2 v_r) Fn; only the transport terms
+# kappa are Motive's (see the end of the file).
 Name: HMMWV LuGre Tire
 Type: Tire
 Template: LuGreTire
@@ -25,6 +26,7 @@ Friction:
     Fc: 0.75
     Fs: 0.84
     vs [m/s]: 0.035
+    kappa [1/m]: 5.9       # see below
   Lateral:
     sigma0 [1/m]: 60
     sigma1 [s/m]: 0.1
@@ -32,10 +34,15 @@ Friction:
     Fc: 0.75
     Fs: 0.84
     vs [m/s]: 0.035
+    kappa [1/m]: 7.6       # see below
   Stribeck Exponent: 0.5   # Canudas de Wit & Tsiotras 1999
   # Chrono's model has no transport term (each direction's optional
   # "kappa [1/m]", default 0, plugins/tires/lugre/lugre_model.h): its tire
   # saturates at the slightest sliding, so the front wheels' static toe
-  # (about 0.023 rad on a straight) scrubs them sideways at full friction.
-  # "kappa [1/m]: 2" in both directions gives a finite slip stiffness and
-  # takes the weave out of the double lane change.
+  # (about 0.03 rad each on a straight) scrubbed them sideways at full
+  # friction, the steering had a dead band and the path follower hunted at
+  # up to 0.065 on the DLC's straights.  The kappa above (Motive's opt-in)
+  # give the tire the small-slip stiffnesses sigma0 Fz / kappa of Chrono's
+  # HMMWV Fiala tire (hmmwv/tire/HMMWV_FialaTire.json: CSLIP 193929 N,
+  # CALPHA 50000 N/rad) at the HMMWV's mean static wheel load, 6.3 kN:
+  # kappa_x = 181 * 6300 / 193929, kappa_y = 60 * 6300 / 50000.
