@@ -19,6 +19,12 @@
 // k_t = 8 G* sqrt(R* delta) (Hertz) or k_n (Hooke) acting on the one-step
 // tangential displacement |v_t| h, plus the damping g_t of the normal law
 // with k_t in place of S_n (Hertz) or g_n (Hooke), capped by Coulomb.
+// Two departures, both deliberate: Chrono applies no friction below a slip
+// speed of 1e-4 m/s (ChSystemSMC::SetSlipVelocityThreshold), a step in the
+// force that the implicit iteration would chatter on, while the viscous law
+// is already continuous through zero; and m* against a fixed body is the
+// free body's mass here, where Chrono takes its fixed terrain body's
+// default 1 kg into m1 m2 / (m1 + m2).
 #include "contact_force.h"
 
 #include <algorithm>
