@@ -39,7 +39,8 @@ Friction:
   # Chrono's model has no transport term (each direction's optional
   # "kappa [1/m]", default 0, plugins/tires/lugre/lugre_model.h): its tire
   # saturates at the slightest sliding, so the front wheels' static toe
-  # (about 0.03 rad each on a straight) scrubbed them sideways at full
+  # (0.023 rad each: the TMeasy run's front slip angles on a straight;
+  # 0.02-0.05 rad in the LuGre run's hunting) scrubbed them sideways at full
   # friction, the steering had a dead band and the path follower hunted at
   # up to 0.065 on the DLC's straights.  The kappa above (Motive's opt-in)
   # give the tire the small-slip stiffnesses sigma0 Fz / kappa of Chrono's
