@@ -52,14 +52,8 @@ target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
 
-# the Fiala lane change holds the wheel still on its straights (issue 14;
-# one `motive run`, about 0.5 s of CPU)
-motive_add_test(test_vehicles_hmmwv_dlc_fiala_straights vehicles/test_hmmwv_dlc_fiala_straights.cpp)
-target_compile_definitions(test_vehicles_hmmwv_dlc_fiala_straights PRIVATE
-  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
-add_dependencies(test_vehicles_hmmwv_dlc_fiala_straights motive)
-# calm straights of the lane change with the rigid, rigid mesh and LuGre
-# tires (about 1 s of CPU each)
+# calm straights of the lane change with the Fiala, rigid, rigid mesh and
+# LuGre tires (about 1 s of CPU each)
 motive_add_test(test_vehicles_hmmwv_dlc_calm_straights vehicles/test_hmmwv_dlc_calm_straights.cpp)
 target_compile_definitions(test_vehicles_hmmwv_dlc_calm_straights PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
