@@ -51,3 +51,12 @@ motive_add_test(test_vehicles_hmmwv_dlc_tires vehicles/test_hmmwv_dlc_tires.cpp)
 target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
+
+# Chrono's vehicles on the independent suspensions through `motive run`:
+# settled loads against the weight, a straight run (about 2 s of CPU each)
+motive_add_test(test_vehicles_independent_suspensions vehicles/test_independent_suspension_vehicles.cpp)
+target_link_libraries(test_vehicles_independent_suspensions PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_independent_suspensions PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_independent_suspensions motive)

@@ -1,0 +1,149 @@
+// Chrono's vehicles on the independent suspensions of plugins/suspensions
+// (MacPhersonStrut, SemiTrailingArm, ...) through `motive run`: each one,
+// braked on flat ground, settles with the tires' normal loads summing to its
+// weight (statics; the weight from the masses the system holds, 0.5 %), then
+// drives straight under throttle with the wheel centred (no drift, no yaw).
+#include "support/plugin_test_util.h"
+#include "support/temp_dir.h"
+#include "cli_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace motive {
+namespace {
+
+struct Case {
+  const char* name;
+  const char* vehicle;
+  const char* tire;
+  const char* engine;
+  const char* transmission;
+  double drop_height;  // m, the vehicle frame's initial height
+};
+
+// Chrono's generic vehicles carry no TMeasy file in generic/tire; its
+// RigidTire has the HMMWV's radius (0.4699 m), so they run on the HMMWV's
+// TMeasy tire; the microbus on its own.
+const Case kCases[] = {
+    {"macpherson", "generic/vehicle/Vehicle_MacPhersonStruts.json", "hmmwv/tire/HMMWV_TMeasyTire.json",
+     "generic/powertrain/EngineShafts.json", "generic/powertrain/AutomaticTransmissionShafts.json", 0.75},
+    {"three_axles", "generic/vehicle/Vehicle_ThreeAxles.json", "hmmwv/tire/HMMWV_TMeasyTire.json",
+     "generic/powertrain/EngineShafts.json", "generic/powertrain/AutomaticTransmissionShafts.json", 0.75},
+};
+
+// The mass of the vehicle's bodies (body 0 is the ground; the wheels ride
+// on the spindles) plus its tires': what the ground must carry.
+double vehicle_mass(const Case& c, int* num_wheels) {
+  const DataPath data = DataPath::standard({test::corpus_dir()}, false);
+  Diagnostics d;
+  const ConfigTree tree = ConfigTree::load(c.vehicle, data, d);
+  EXPECT_FALSE(d.has_errors()) << d.to_string();
+  SubsystemPtr vehicle = test::registry().instantiate(tree.nodes().at(0), {}, data, d, &tree);
+  EXPECT_TRUE(vehicle) << d.to_string();
+  if (!vehicle) return 0;
+  System system;
+  BuildContext ctx(system);
+  ctx.X_VR.translation() = Vec3(0, 0, 0.5);
+  const Status st = vehicle->initialize(ctx);
+  EXPECT_TRUE(st.ok) << st.message;
+  double mass = 0;
+  for (int b = 1; b < system.num_bodies(); ++b) mass += system.body_mass(BodyId{b});
+  int wheels = 0;
+  auto* car = dynamic_cast<VehicleSubsystem*>(vehicle.get());
+  for (int i = 0; car && i < car->num_children(); ++i)
+    if (std::string(car->child(i)->category()) == "Suspension") wheels += 2;
+  const ConfigTree tire_tree = ConfigTree::load(c.tire, data, d);
+  SubsystemPtr tire = test::registry().instantiate(tire_tree.nodes().at(0), {}, data, d, &tire_tree);
+  EXPECT_TRUE(tire) << d.to_string();
+  if (tire) mass += wheels * static_cast<TireSubsystem&>(*tire).mass();
+  *num_wheels = wheels;
+  return mass;
+}
+
+// Braked for 3 s (settling), then 40 % throttle from 3.5 s, wheel centred.
+fs::path write_scenario(const Case& c) {
+  const fs::path dir = fs::path(test_support::process_temp_dir()) / c.name;
+  fs::create_directories(dir);
+  std::ofstream(dir / "inputs.txt") << "0.0 0 0 1\n3.0 0 0 1\n3.5 0 0.4 0\n20 0 0.4 0\n";
+  std::ofstream(dir / "driver.json") << R"({ "Name": "straight", "Type": "Driver", "Template": "DataDriver",
+  "Data File": "inputs.txt" })";
+  std::ofstream(dir / "terrain.json") << R"({ "Name": "flat", "Type": "Terrain", "Template": "RigidTerrain",
+  "Patches": [ { "Location": [0, 0, 0], "Orientation": [1, 0, 0, 0], "Geometry": { "Dimensions": [400, 40, 1] },
+                 "Contact Material": { "Coefficient of Friction": 0.9, "Coefficient of Restitution": 0.01 } } ] })";
+  std::ofstream(dir / "scenario.yaml") << "Name: " << c.name << "\nVehicle Input File: " << c.vehicle
+                                       << "\nTire Input File: " << c.tire << "\nEngine Input File: " << c.engine
+                                       << "\nTransmission Input File: " << c.transmission << R"(
+Terrain Input File: terrain.json
+Driver Input File: driver.json
+Initial Location [m]: [0, 0, )" << c.drop_height << R"(]
+Duration [s]: 9
+Vehicle Step [s]: 2.0e-3
+Tire Step [s]: 1.0e-3
+Output:
+  Rate [Hz]: 50
+)";
+  return dir;
+}
+
+class IndependentSuspensionVehicle : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IndependentSuspensionVehicle, SettlesOnItsWeightAndDrivesStraight) {
+  const Case& c = GetParam();
+  if (!fs::exists(test::corpus_dir() / c.vehicle)) GTEST_SKIP() << "no Chrono corpus";
+  int wheels = 0;
+  const double mass = vehicle_mass(c, &wheels);
+  ASSERT_GT(mass, 0);
+  const fs::path dir = write_scenario(c);
+  const int rc = ::test::run_scenario(dir / "scenario.yaml", dir, "run.csv",
+                                    "--data-root " + test::corpus_dir().string());
+  ASSERT_EQ(rc, 0) << ::test::slurp(dir / "run.csv.log");
+  const ::test::Csv csv = ::test::read_csv(dir / "run.csv");
+  ASSERT_GT(csv.rows.size(), 400u);
+  const int t = csv.column("t"), y = csv.column("y"), yaw = csv.column("yaw"), v = csv.column("forward_speed");
+  std::vector<int> fz;
+  for (int k = 0; k < wheels; ++k)
+    fz.push_back(csv.column("Fz_" + std::to_string(k / 2) + (k % 2 ? "R" : "L")));
+
+  // settled: the loads at 2.5 .. 3 s, averaged, carry the weight
+  const double weight = 9.81 * mass;
+  double sum = 0, x_settled = 0;
+  int n = 0;
+  for (const auto& row : csv.rows) {
+    if (row[t] < 2.5 || row[t] > 3.0) continue;
+    for (int k : fz) sum += row[k];
+    x_settled = row[csv.column("x")];
+    ++n;
+  }
+  ASSERT_GT(n, 10);
+  sum /= n;
+  EXPECT_NEAR(sum, weight, 5e-3 * weight) << "mass " << mass << " kg";
+  // left and right equal on each axle
+  const auto& settled = csv.rows[static_cast<std::size_t>(3.0 * 50)];
+  for (int k = 0; k + 1 < wheels; k += 2)
+    EXPECT_NEAR(settled[fz[k]], settled[fz[k + 1]], 1e-2 * settled[fz[k]]) << "axle " << k / 2;
+
+  // drives straight: it gains speed, keeps its line and heading
+  const auto& last = csv.rows.back();
+  EXPECT_GT(last[v], 3.0);
+  EXPECT_GT(last[csv.column("x")] - x_settled, 8.0);
+  for (const auto& row : csv.rows) {
+    EXPECT_LT(std::abs(row[y]), 0.05) << "t " << row[t];
+    EXPECT_LT(std::abs(row[yaw]), 5e-3) << "t " << row[t];
+    if (HasFailure()) break;
+  }
+  std::printf("%s: mass %.1f kg, settled loads %.1f N (weight %.1f N), final speed %.2f m/s, y %.2e m\n", c.name, mass,
+              sum, weight, last[v], last[y]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chrono, IndependentSuspensionVehicle, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+}  // namespace
+}  // namespace motive
