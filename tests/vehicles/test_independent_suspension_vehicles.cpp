@@ -1,5 +1,5 @@
 // Chrono's vehicles on the independent suspensions of plugins/suspensions
-// (MacPhersonStrut, SemiTrailingArm, MultiLink) through `motive run`: each one,
+// (MacPhersonStrut, SemiTrailingArm, MultiLink, ThreeLinkIRS) through `motive run`: each one,
 // braked on flat ground, settles with the tires' normal loads summing to its
 // weight (statics; the weight from the masses the system holds, 0.5 %), then
 // drives straight under throttle with the wheel centred (no drift, no yaw).
@@ -43,6 +43,10 @@ const Case kCases[] = {
     {"semi_trailing_arm", "generic/vehicle/Vehicle_SemiTrailingArm.json", "hmmwv/tire/HMMWV_TMeasyTire.json",
      "generic/powertrain/EngineShafts.json", "generic/powertrain/AutomaticTransmissionShafts.json", 0.75},
     {"multi_link", "generic/vehicle/Vehicle_MultiLinks.json", "hmmwv/tire/HMMWV_TMeasyTire.json",
+     "generic/powertrain/EngineShafts.json", "generic/powertrain/AutomaticTransmissionShafts.json", 0.75},
+    // rear suspension at z = 0 under a front at -0.21 and a spring at its
+    // free length at design: it settles 0.17 rad nose up
+    {"three_link_irs", "generic/vehicle/Vehicle_ThreeLinkIRS.json", "hmmwv/tire/HMMWV_TMeasyTire.json",
      "generic/powertrain/EngineShafts.json", "generic/powertrain/AutomaticTransmissionShafts.json", 0.75},
     {"vw_microbus", "VW_microbus/json/van_Vehicle.json", "VW_microbus/json/van_TMeasyTire.json",
      "VW_microbus/json/van_EngineSimpleMap.json", "VW_microbus/json/van_AutomaticTransmissionSimpleMap.json", 0.45},

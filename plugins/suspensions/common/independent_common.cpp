@@ -81,6 +81,30 @@ wishbone::SideBodies build_spindle_on(System& system, const std::string& name, c
   return out;
 }
 
+void add_joint(System& system, const std::string& name, JointKind kind, BodyId a, BodyId c, const Frame& f,
+               const std::optional<wishbone::BushingParams>& bushing, BuildSummary& summary) {
+  if (!bushing) {
+    if (kind == JointKind::Spherical)
+      system.add_spherical(name, a, c, f);
+    else
+      system.add_universal(name, a, c, f);
+    ++summary.joints;
+    return;
+  }
+  // stiffness order: translations x, y, z, then rotations about x, y, z
+  const wishbone::BushingParams& p = *bushing;
+  const bool z_locked = kind == JointKind::Universal;
+  BushingSpec b;
+  b.name = name;
+  b.body_A = a;
+  b.body_C = c;
+  b.frame = f;
+  b.stiffness << p.k_lin, p.k_lin, p.k_lin, p.k_rot_dof, p.k_rot_dof, z_locked ? p.k_rot : p.k_rot_dof;
+  b.damping << p.c_lin, p.c_lin, p.c_lin, p.c_rot_dof, p.c_rot_dof, z_locked ? p.c_rot : p.c_rot_dof;
+  system.add_bushing(b);
+  ++summary.forces;
+}
+
 std::optional<BodyId> add_tierod(System& system, const std::string& name, BodyId anchor, BodyId upright,
                                  const Eigen::Isometry3d& X_WR, const Vec3& chassis_R, const Vec3& upright_R,
                                  const std::optional<BodyParams>& body, Side s, BuildSummary& summary) {

@@ -40,6 +40,14 @@ wishbone::SideBodies build_spindle_on(System& system, const std::string& name, c
                                       const wishbone::CommonParams& p, BodyId carrier, Side s,
                                       BuildSummary& summary);
 
+// Chrono's vehicle joints that may be bushings (ChJoint): a spherical or a
+// universal joint (free about the frame's x and y) between bodies A and C,
+// or, with bushing data, a 6-DOF bushing in that frame, stiff in the
+// directions the joint locks and with the "DOF" values in those it frees.
+enum class JointKind { Spherical, Universal };
+void add_joint(System& system, const std::string& name, JointKind kind, BodyId a, BodyId c, const Frame& f,
+               const std::optional<wishbone::BushingParams>& bushing, BuildSummary& summary);
+
 // Throws ConfigError unless the point is on the left side (y > 0 m): a
 // mirrored right side would overlap the left.
 void require_left(const NamedPoint& p);
