@@ -16,7 +16,7 @@ motive_add_test(test_suspensions_wishbone_common suspensions/test_wishbone_commo
 target_link_libraries(test_suspensions_wishbone_common PRIVATE motive_plugin_api)
 
 # The independent suspensions without a double wishbone (each its own plugin).
-foreach(t macpherson_strut semi_trailing_arm multi_link three_link_irs)
+foreach(t macpherson_strut semi_trailing_arm multi_link three_link_irs single_wishbone)
   motive_add_test(test_suspensions_${t} suspensions/test_${t}.cpp)
   target_link_libraries(test_suspensions_${t} PRIVATE motive_registry)
   target_compile_definitions(test_suspensions_${t} PRIVATE
