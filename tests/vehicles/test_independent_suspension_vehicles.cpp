@@ -1,8 +1,10 @@
 // Chrono's vehicles on the independent suspensions of plugins/suspensions
-// (MacPhersonStrut, SemiTrailingArm, MultiLink, ThreeLinkIRS) through `motive run`: each one,
-// braked on flat ground, settles with the tires' normal loads summing to its
-// weight (statics; the weight from the masses the system holds, 0.5 %), then
-// drives straight under throttle with the wheel centred (no drift, no yaw).
+// (MacPhersonStrut, SemiTrailingArm, MultiLink, ThreeLinkIRS) through
+// `motive run`: each one, braked on flat ground, settles with the tires'
+// normal loads summing to its weight (statics; the weight from the masses
+// the system holds, 0.5 %), then drives straight under throttle with the
+// wheel centred (no drift, no yaw); and a run is the same on one kernel
+// thread and on two.
 #include "support/plugin_test_util.h"
 #include "support/temp_dir.h"
 #include "cli_run.h"
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -27,6 +30,9 @@ struct Case {
   const char* transmission;
   double drop_height;  // m, the vehicle frame's initial height
 };
+
+// gtest prints a case by its name
+inline void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 // Chrono's generic vehicles carry no TMeasy file in generic/tire; its
 // RigidTire has the HMMWV's radius (0.4699 m), so they run on the HMMWV's
@@ -160,6 +166,22 @@ TEST_P(IndependentSuspensionVehicle, SettlesOnItsWeightAndDrivesStraight) {
   std::printf("%s: mass %.1f kg, settled loads %.1f N (weight %.1f N), pitch %.3f rad, final speed %.2f m/s, "
               "off its line by %.2e m\n",
               c.name, mass, sum, weight, settled[csv.column("pitch")], last[v], off_line);
+}
+
+// Same inputs, same outputs, whatever the thread count: the MacPherson
+// vehicle's CSV on one kernel thread and on two is the same, byte for byte.
+TEST(IndependentSuspensionVehicles, MacPhersonRunIsTheSameOnOneAndTwoThreads) {
+  const Case& c = kCases[0];
+  if (!fs::exists(test::corpus_dir() / c.vehicle)) GTEST_SKIP() << "no Chrono corpus";
+  const fs::path dir = write_scenario(c);
+  const std::string root = "--data-root " + test::corpus_dir().string();
+  ASSERT_EQ(::test::run_scenario(dir / "scenario.yaml", dir, "one.csv", root + " --threads 1"), 0)
+      << ::test::slurp(dir / "one.csv.log");
+  ASSERT_EQ(::test::run_scenario(dir / "scenario.yaml", dir, "two.csv", root + " --threads 2"), 0)
+      << ::test::slurp(dir / "two.csv.log");
+  const std::string one = ::test::slurp(dir / "one.csv"), two = ::test::slurp(dir / "two.csv");
+  EXPECT_GT(one.size(), 10000u);
+  EXPECT_TRUE(one == two) << "the runs differ";
 }
 
 INSTANTIATE_TEST_SUITE_P(Chrono, IndependentSuspensionVehicle, ::testing::ValuesIn(kCases),
