@@ -262,6 +262,22 @@ TEST(MacPhersonStrut, CamberAndToeTurnTheSpindle) {
   test::check_left_right_agree(config);
 }
 
+// With the tierod's "Mass" the tierod is a body (spherical to the upright,
+// universal to the anchor): the same kinematics as the distance constraint.
+TEST(MacPhersonStrut, TierodBodyKeepsTheKinematics) {
+  TempFolder dir;
+  dir.write("ms.json", test::replaced(planar(), "\"Location Upright\": [-0.15, 0.94, -0.17] }",
+                                      "\"Location Upright\": [-0.15, 0.94, -0.17], \"Mass\": 1.5, "
+                                      "\"Inertia\": [0.01, 0.01, 0.0005], \"Radius\": 0.01 }"));
+  const LoadedConfig config(dir.path(), "ms.json");
+  test::Rig rig;
+  rig.build(config, TimeFunction::constant(0));
+  if (HasFatalFailure()) return;
+  EXPECT_EQ(rig.subsystem->built().bodies, 10);
+  EXPECT_TRUE(rig.system.find_body("MS_tierodBody_L"));
+  check_wheel_travel(config, Vec3::UnitY());
+}
+
 // The vehicle places the suspension: X_WV and X_VR move every hardpoint; the
 // joints stay consistent, and hold while the whole falls with its chassis.
 TEST(MacPhersonStrut, PlacedWhereTheVehicleFrameSaysAndConsistent) {

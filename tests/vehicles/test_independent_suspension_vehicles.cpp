@@ -88,10 +88,12 @@ double vehicle_mass(const Case& c, int* num_wheels) {
 }
 
 // Braked for 5 s (settling), then 40 % throttle from 5.5 s, wheel centred.
-fs::path write_scenario(const Case& c) {
-  const fs::path dir = fs::path(test_support::process_temp_dir()) / c.name;
+// `inputs`: DataDriver lines "time steering throttle braking".
+fs::path write_scenario(const Case& c, const std::string& tag = "",
+                        const std::string& inputs = "0.0 0 0 1\n5.0 0 0 1\n5.5 0 0.4 0\n20 0 0.4 0\n") {
+  const fs::path dir = fs::path(test_support::process_temp_dir()) / (c.name + tag);
   fs::create_directories(dir);
-  std::ofstream(dir / "inputs.txt") << "0.0 0 0 1\n5.0 0 0 1\n5.5 0 0.4 0\n20 0 0.4 0\n";
+  std::ofstream(dir / "inputs.txt") << inputs;
   std::ofstream(dir / "driver.json") << R"({ "Name": "straight", "Type": "Driver", "Template": "DataDriver",
   "Data File": "inputs.txt" })";
   std::ofstream(dir / "terrain.json") << R"({ "Name": "flat", "Type": "Terrain", "Template": "RigidTerrain",
@@ -168,6 +170,42 @@ TEST_P(IndependentSuspensionVehicle, SettlesOnItsWeightAndDrivesStraight) {
               c.name, mass, sum, weight, settled[csv.column("pitch")], last[v], off_line);
 }
 
+// The front suspension's tierods hang on the steering mechanism's link:
+// steered left the vehicle turns left, steered right it turns right, on
+// circles of about the same radius (the linkage is nearly symmetric), which
+// is of the order the geometry allows (wheelbase / tan of the mean wheel
+// angle, half the "Maximum Steering Angle (deg)" of 25 deg at half input:
+// 2.5 m / tan 12.5 deg = 11 m).
+class SteeredIndependentFront : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SteeredIndependentFront, TurnsBothWays) {
+  const Case& c = GetParam();
+  if (!fs::exists(test::corpus_dir() / c.vehicle)) GTEST_SKIP() << "no Chrono corpus";
+  double radius[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const double steer = k == 0 ? 0.5 : -0.5;
+    const std::string inputs = "0.0 0 0 1\n2.0 0 0 1\n2.5 0 0.2 0\n4.0 0 0.2 0\n5.0 " + std::to_string(steer) +
+                               " 0.2 0\n20 " + std::to_string(steer) + " 0.2 0\n";
+    const fs::path dir = write_scenario(c, k == 0 ? "_left" : "_right", inputs);
+    ASSERT_EQ(::test::run_scenario(dir / "scenario.yaml", dir, "run.csv", "--data-root " + test::corpus_dir().string()),
+              0)
+        << ::test::slurp(dir / "run.csv.log");
+    const ::test::Csv csv = ::test::read_csv(dir / "run.csv");
+    const int t = csv.column("t"), yaw = csv.column("yaw"), v = csv.column("forward_speed");
+    // radius from the last 3 s: speed over yaw rate
+    const auto& a = csv.rows[csv.rows.size() - 151];
+    const auto& b = csv.rows.back();
+    const double yaw_rate = (b[yaw] - a[yaw]) / (b[t] - a[t]);
+    EXPECT_GT(steer * yaw_rate, 0.01) << "steering " << steer;  // turns the way it is steered
+    radius[k] = 0.5 * (a[v] + b[v]) / std::abs(yaw_rate);
+    EXPECT_GT(b[v], 1.0);
+  }
+  std::printf("%s: turning radius %.2f m left, %.2f m right\n", c.name, radius[0], radius[1]);
+  EXPECT_NEAR(radius[0], radius[1], 0.15 * radius[0]);
+  EXPECT_GT(radius[0], 11.0 / 2);
+  EXPECT_LT(radius[0], 11.0 * 2);
+}
+
 // Same inputs, same outputs, whatever the thread count: the MacPherson
 // vehicle's CSV on one kernel thread and on two is the same, byte for byte.
 TEST(IndependentSuspensionVehicles, MacPhersonRunIsTheSameOnOneAndTwoThreads) {
@@ -185,6 +223,9 @@ TEST(IndependentSuspensionVehicles, MacPhersonRunIsTheSameOnOneAndTwoThreads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Chrono, IndependentSuspensionVehicle, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+// the vehicles whose steered front axle is one of these suspensions
+INSTANTIATE_TEST_SUITE_P(Chrono, SteeredIndependentFront, ::testing::Values(kCases[0], kCases[3]),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 }  // namespace
