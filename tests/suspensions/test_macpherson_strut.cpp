@@ -278,6 +278,31 @@ TEST(MacPhersonStrut, TierodBodyKeepsTheKinematics) {
   check_wheel_travel(config, Vec3::UnitY());
 }
 
+// Tierod bushings (Chrono's tierod "Bushing Data"): both of the tierod
+// body's joints become bushings, and without a tierod body they are refused.
+TEST(MacPhersonStrut, TierodBushingsNeedATierodBody) {
+  const std::string bushing =
+      "\"Bushing Data\": { \"Stiffness Linear\": 5e6, \"Damping Linear\": 5e3, \"Stiffness Rotational\": 1e4, "
+      "\"Damping Rotational\": 10 }";
+  TempFolder dir;
+  dir.write("ms.json", test::replaced(planar(), "\"Location Upright\": [-0.15, 0.94, -0.17] }",
+                                      "\"Location Upright\": [-0.15, 0.94, -0.17], \"Mass\": 1.5, "
+                                      "\"Inertia\": [0.01, 0.01, 0.0005], " + bushing + " }"));
+  const LoadedConfig config(dir.path(), "ms.json");
+  test::Rig rig;
+  rig.build(config, test::staircase());
+  if (HasFatalFailure()) return;
+  const BuildSummary b = rig.subsystem->built();
+  EXPECT_EQ(b.joints, 12);  // 14 less the tierod distance constraints: the tierod bodies'
+  EXPECT_EQ(b.forces, 8);   // joints are bushings (2 a side) next to spring and shock
+  // the toe stays within the bushings' give of the rigid tierod's (zero here)
+  test::run_staircase(rig, [&](double) { EXPECT_LT(std::abs(test::toe_left(rig.spindle(Side::Left).R_WB.col(1))), 2e-3); });
+  const std::string m = test::refusal(
+      "bad_ms.json", test::replaced(planar(), "\"Location Upright\": [-0.15, 0.94, -0.17] }",
+                                    "\"Location Upright\": [-0.15, 0.94, -0.17], " + bushing + " }"));
+  EXPECT_NE(m.find("/Tierod/Bushing Data: tierod bushings need a tierod body"), std::string::npos) << m;
+}
+
 // The vehicle places the suspension: X_WV and X_VR move every hardpoint; the
 // joints stay consistent, and hold while the whole falls with its chassis.
 TEST(MacPhersonStrut, PlacedWhereTheVehicleFrameSaysAndConsistent) {

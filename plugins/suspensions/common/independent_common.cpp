@@ -36,14 +36,20 @@ wishbone::CommonParams read_wheel_carrier(const ConfigValue& config, const std::
   return p;
 }
 
-std::optional<BodyParams> read_tierod_body(const ConfigValue& tierod, const Vec3& chassis_R, const Vec3& upright_R) {
-  if (!tierod.find("Mass")) return std::nullopt;
+std::optional<TierodBody> read_tierod_body(const ConfigValue& tierod, const Vec3& chassis_R, const Vec3& upright_R) {
+  if (!tierod.find("Mass")) {
+    if (tierod.find("Bushing Data"))
+      throw ConfigError(require(tierod, "Bushing Data").where,
+                        "tierod bushings need a tierod body: give its \"Mass\" and \"Inertia\"");
+    return std::nullopt;
+  }
   if (!tierod.find("Inertia"))
     throw ConfigError(require(tierod, "Mass").where, "a tierod body needs its \"Inertia\" too");
-  BodyParams t;
-  t.mass = wishbone::read_positive(tierod, "Mass");
-  t.p_RBo_R = 0.5 * (chassis_R + upright_R);
-  t.inertia = wishbone::read_inertia(tierod, "Inertia", "");
+  TierodBody t;
+  t.body.mass = wishbone::read_positive(tierod, "Mass");
+  t.body.p_RBo_R = 0.5 * (chassis_R + upright_R);
+  t.body.inertia = wishbone::read_inertia(tierod, "Inertia", "");
+  if (const ConfigValue* b = tierod.find("Bushing Data")) t.bushing = wishbone::read_bushing(*b);
   return t;
 }
 
@@ -107,7 +113,7 @@ void add_joint(System& system, const std::string& name, JointKind kind, BodyId a
 
 std::optional<BodyId> add_tierod(System& system, const std::string& name, BodyId anchor, BodyId upright,
                                  const Eigen::Isometry3d& X_WR, const Vec3& chassis_R, const Vec3& upright_R,
-                                 const std::optional<BodyParams>& body, Side s, BuildSummary& summary) {
+                                 const std::optional<TierodBody>& body, Side s, BuildSummary& summary) {
   using wishbone::on_side;
   const Mat3 R_WR = X_WR.rotation();
   const Vec3 tc_W = X_WR * on_side(chassis_R, s), tu_W = X_WR * on_side(upright_R, s);
@@ -120,15 +126,16 @@ std::optional<BodyId> add_tierod(System& system, const std::string& name, BodyId
   const Mat3 R_RT = wishbone::tierod_axes(on_side(chassis_R, s), on_side(upright_R, s));
   BodySpec spec;
   spec.name = name + "_tierodBody" + sfx;
-  spec.mass = body->mass;
-  spec.inertia_B = body->inertia;
+  spec.mass = body->body.mass;
+  spec.inertia_B = body->body.inertia;
   spec.position_W = 0.5 * (tc_W + tu_W);
   spec.orientation_WB = Quat(R_WR * R_RT);
   const BodyId rod = system.add_body(spec);
   ++summary.bodies;
-  system.add_spherical(name + "_sphericalTierod" + sfx, upright, rod, wishbone::make_frame(tu_W, R_WR));
-  system.add_universal(name + "_universalTierod" + sfx, anchor, rod, wishbone::make_frame(tc_W, R_WR * R_RT));
-  summary.joints += 2;
+  add_joint(system, name + "_sphericalTierod" + sfx, JointKind::Spherical, upright, rod,
+            wishbone::make_frame(tu_W, R_WR), body->bushing, summary);
+  add_joint(system, name + "_universalTierod" + sfx, JointKind::Universal, anchor, rod,
+            wishbone::make_frame(tc_W, R_WR * R_RT), body->bushing, summary);
   return rod;
 }
 

@@ -30,8 +30,13 @@ wishbone::CommonParams read_wheel_carrier(const ConfigValue& config, const std::
 BodyParams read_principal_body(const ConfigValue& node);
 
 // Chrono's optional tierod body: "Mass" and principal "Inertia" (tierod axes,
-// z along the rod) given together; none when the file has no "Mass".
-std::optional<BodyParams> read_tierod_body(const ConfigValue& tierod, const Vec3& chassis_R, const Vec3& upright_R);
+// z along the rod) given together, and its optional "Bushing Data" (both
+// of its joints become bushings); none when the file has no "Mass".
+struct TierodBody {
+  BodyParams body;
+  std::optional<wishbone::BushingParams> bushing;
+};
+std::optional<TierodBody> read_tierod_body(const ConfigValue& tierod, const Vec3& chassis_R, const Vec3& upright_R);
 
 // A spindle turning on `carrier` (an upright or an arm) about its own y
 // axis, with the axle shaft coupled to it as wishbone::build_spindle_upright
@@ -55,10 +60,10 @@ void require_left(const NamedPoint& p);
 // A tierod from `chassis_R` on `anchor` to `upright_R` on `upright`: a
 // distance constraint, or with a body a rod with a spherical joint to the
 // upright and a universal joint to the anchor (the anchor's x across the
-// rod's y: the rod cannot spin about itself), as in Chrono's
-// UseTierodBodies.  Returns the rod body when there is one.
+// rod's y: the rod cannot spin about itself), or bushings in their place,
+// as in Chrono's UseTierodBodies.  Returns the rod body when there is one.
 std::optional<BodyId> add_tierod(System& system, const std::string& name, BodyId anchor, BodyId upright,
                                  const Eigen::Isometry3d& X_WR, const Vec3& chassis_R, const Vec3& upright_R,
-                                 const std::optional<BodyParams>& body, Side s, BuildSummary& summary);
+                                 const std::optional<TierodBody>& body, Side s, BuildSummary& summary);
 
 }  // namespace motive::plugins::independent

@@ -51,7 +51,7 @@ class MacPhersonStrut final : public SuspensionSubsystem {
     double strut_mass = 0;           // kg
     Mat3 strut_inertia = Mat3::Zero();  // kg m^2, principal, R's axes
     Vec3 tierod_chassis = Vec3::Zero(), tierod_upright = Vec3::Zero();
-    std::optional<wishbone::BodyParams> tierod;  // a body when the file gives its mass
+    std::optional<independent::TierodBody> tierod;  // a body when the file gives its mass
     wishbone::TsdaParams spring, shock;          // p_other_R: the end on the upright
   };
 

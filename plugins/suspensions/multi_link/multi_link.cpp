@@ -8,6 +8,7 @@ namespace motive::plugins {
 namespace {
 
 using namespace motive::param;
+using wishbone::kBushingParams;
 using wishbone::kSpindleParams;
 using wishbone::NamedPoint;
 
@@ -48,6 +49,7 @@ constexpr motive_param kTierodParams[] = {
         .greater_than(0)
         .optional(),
     number("Radius", "m", "for display only").optional(),
+    object("Bushing Data", kBushingParams, "with Mass: bushings instead of the tierod body's two joints").optional(),
 };
 
 constexpr motive_param kSpringParams[] = {

@@ -55,7 +55,7 @@ class MultiLink final : public SuspensionSubsystem {
     Vec3 arm_front = Vec3::Zero(), arm_back = Vec3::Zero(), arm_upright = Vec3::Zero();
     Link lateral, trailing;
     Vec3 tierod_chassis = Vec3::Zero(), tierod_upright = Vec3::Zero();
-    std::optional<wishbone::BodyParams> tierod;  // a body when the file gives its mass
+    std::optional<independent::TierodBody> tierod;  // a body when the file gives its mass
     wishbone::TsdaParams spring, shock;          // p_other_R: the end on the trailing link
   };
 

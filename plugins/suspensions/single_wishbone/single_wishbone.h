@@ -47,7 +47,7 @@ class SingleWishbone final : public SuspensionSubsystem {
     Vec3 arm_chassis = Vec3::Zero(), arm_upright = Vec3::Zero();  // m, left, R
     std::optional<wishbone::BushingParams> arm_bushing;
     Vec3 tierod_chassis = Vec3::Zero(), tierod_upright = Vec3::Zero();
-    std::optional<wishbone::BodyParams> tierod;
+    std::optional<independent::TierodBody> tierod;
     wishbone::TsdaParams shock;  // p_other_R: the end on the arm
   };
 
