@@ -20,7 +20,7 @@
 //   - tierod: a distance constraint from "Location Chassis" on the steering
 //     link (or the chassis) to "Location Upright" on the upright, or with
 //     the tierod's "Mass" a body, spherical to the upright and universal to
-//     the steering link;
+//     the steering link (bushings instead with the tierod's "Bushing Data");
 //   - spring and shock between the chassis and the upright (their
 //     "Location Upright"), with Chrono's TSDA laws (wishbone_common.h);
 //   - axle shaft coupled to the spindle as in every suspension of this

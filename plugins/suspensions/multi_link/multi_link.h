@@ -19,7 +19,8 @@
 //     (trailing link);
 //   - tierod: a distance constraint from "Location Chassis" on the steering
 //     link (or the chassis) to "Location Upright", or with the tierod's
-//     "Mass" a body, spherical to the upright and universal to the anchor;
+//     "Mass" a body, spherical to the upright and universal to the anchor
+//     (bushings instead with the tierod's "Bushing Data");
 //   - spring and shock between the chassis and the trailing link ("Location
 //     Link"), with Chrono's TSDA laws (wishbone_common.h);
 //   - axle shaft coupled to the spindle (Chrono's convention: negative when

@@ -13,7 +13,8 @@
 //     the upright joint, x = y cross z_R, z = x cross y;
 //   - tierod: a distance constraint from "Location Chassis" on the steering
 //     link (or the chassis) to "Location Upright", or with the tierod's
-//     "Mass" a body, spherical to the upright and universal to the anchor;
+//     "Mass" a body, spherical to the upright and universal to the anchor
+//     (bushings instead with the tierod's "Bushing Data");
 //   - shock: one spring-damper between the chassis and the control arm
 //     ("Location Arm"), Chrono's TSDA laws (wishbone_common.h);
 //   - axle shaft coupled to the spindle (Chrono's convention).
