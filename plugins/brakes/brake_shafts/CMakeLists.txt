@@ -1,0 +1,1 @@
+motive_plugin(motive_brake_shafts brake_shafts.cpp)
