@@ -147,5 +147,39 @@ TEST_F(TMeasyTirePlugin, LockedWheelPushedBelowFrictionDoesNotCreep) {
   EXPECT_LT(std::fabs(system_.body(sled_id).v_W.x()), 1e-5);
 }
 
+// A locked wheel sliding forward at 10 m/s (issue 14, item 5) pushes with
+// TMeasy's sliding force at its load, FS(Fz) by Rill's quadratic load law
+// through Chrono::Vehicle's GuessTruck80Par coefficients for load index 108
+// (FS = 0.46183 pn at pn = 0.5 x 1000 kg x 9.81, 0.42349 x 2 pn at its
+// double; the road's friction is the file's 0.8): not its peak (0.89965 pn
+// at pn), which the tread's spring reached when it did not relax on a
+// locked wheel, nor peak plus sliding.
+TEST_F(TMeasyTirePlugin, LockedWheelSlidingPushesWithTheSlidingForce) {
+  const Vec3 v_W(10, 0, 0);
+  BodySpec carrier;
+  carrier.name = "carrier";
+  carrier.mass = 400;
+  carrier.inertia_B = Mat3::Identity() * 10;
+  carrier.position_W = Vec3(0, 0, 0.45);
+  carrier.velocity_W = v_W;
+  carrier.fixed = false;
+  carrier_ = system_.add_body(carrier);
+  wheel_ = add_hmmwv_wheel(carrier.position_W, v_W, 0);
+  system_.add_lock("braked axle", carrier_, wheel_, JointFrames(Frame{carrier.position_W, Mat3::Identity()}));
+  BuildContext ctx{system_};
+  ctx.attach_to = wheel_;
+  ASSERT_TRUE(tire_->initialize(ctx).ok);
+  system_.finalize();
+  hold(0.2, 1e-3);  // the kinematics held: the tread's state settles
+  const TireSubsystem::Report r = tire().report();
+  ASSERT_TRUE(r.in_contact);
+  const double pn = 0.5 * 1000 * 9.81, q = r.force_K.z() / pn;
+  const auto quadratic = [q](double y1, double y2) { return q * (2 * y1 - 0.5 * y2 - (y1 - 0.5 * y2) * q); };
+  const double sliding = quadratic(0.46183 * pn, 0.42349 * 2 * pn);
+  const double peak = quadratic(0.89965 * pn, 0.77751 * 2 * pn);
+  EXPECT_LT(r.longitudinal_slip, -100);  // locked: -v / v_N
+  EXPECT_NEAR(r.force_K.x(), -sliding, 0.005 * sliding) << "peak " << peak << " N at Fz " << r.force_K.z() << " N";
+}
+
 }  // namespace
 }  // namespace motive

@@ -51,3 +51,17 @@ motive_add_test(test_vehicles_hmmwv_dlc_tires vehicles/test_hmmwv_dlc_tires.cpp)
 target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
+
+# braking from speed (issue 14, item 5): momentum balance and a hand
+# calculation per wheel; builds the scenario as `motive run` does
+motive_add_test(test_vehicles_hmmwv_braking vehicles/test_hmmwv_braking.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+target_include_directories(test_vehicles_hmmwv_braking PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_vehicles_hmmwv_braking PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_hmmwv_braking PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_hmmwv_braking motive_wheeled_vehicle motive_tmeasy_tire motive_rigid_terrain
+  motive_engine_shafts motive_automatic_transmission_shafts motive_rigid_chassis motive_double_wishbone
+  motive_pitman_arm motive_wheel motive_brake_simple motive_brake_shafts motive_shafts_driveline_4wd
+  motive_data_driver)

@@ -197,6 +197,20 @@ inline Slips slips(double vx, double vy, double omega, double r_dyn, double v_N 
 // identical to Rill's once r_D |Omega| >> v_N.  (Rill's TMeasy 5 has a
 // dedicated stand-still model; this is a simpler stand-in.)  The dynamic
 // force is c e + d e_dot.
+// A locked wheel that slides (Omega = 0, the patch sliding at v_s) must
+// relax too: there the tread runs through the patch at the sliding speed,
+// and with v_roll = 0 the spring would never relax, its force would climb to
+// the clamp at the maximum FM and the damper would add about FS: a locked
+// wheel braking with FM + FS instead of FS (issue 14, item 5).  So v_roll
+// below is relaxation_speed(), which is r_D |Omega| when rolling and tends to
+// v_ref when sliding; the steady force is then F(s) (1 + v_N / (r_D |Omega| +
+// v_s)), F(s) to within v_N over the speed, and a standing tire (both speeds
+// below v_N) still sticks.
+// The speed at which the tread relaxes, m/s: v_ref (r_D |Omega| + v_s) /
+// (v_ref + v_s), with v_roll = r_D |Omega| and v_s the patch's sliding speed.
+inline double relaxation_speed(double v_roll, double v_slide, double v_ref) {
+  return v_ref * (v_roll + v_slide) / (v_ref + v_slide);
+}
 inline double deflection_rate(double e, double v, double c, double d, double K, double v_ref, double v_roll) {
   return -(K * v + c * e * v_roll) / (d * v_ref + K);
 }

@@ -57,7 +57,8 @@ ForceElementTire::Output TMeasyTire::evaluate(const tire_common::Patch& k, doubl
   kx_ = fc.F_over_s / fc.sx_hat;
   ky_ = fc.F_over_s / fc.sy_hat;
   v_ref_ = detail.v_ref;
-  v_roll_ = r_dyn * std::fabs(k.omega);
+  // rolling: r_D |Omega|; sliding on a locked wheel: the sliding speed
+  v_roll_ = tmeasy::relaxation_speed(r_dyn * std::fabs(k.omega), std::hypot(vsx_, vsy_), v_ref_);
   f_max_ = fc.generalized.FM;
   const double xe_rate = tmeasy::deflection_rate(xe_, vsx_, cx_, dx_, kx_, v_ref_, v_roll_);
   const double ye_rate = tmeasy::deflection_rate(ye_, vsy_, cy_, dy_, ky_, v_ref_, v_roll_);

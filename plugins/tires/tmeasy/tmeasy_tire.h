@@ -43,7 +43,7 @@ class TMeasyTire final : public ForceElementTire {
   // tire dynamics' inputs, frozen from synchronize() to advance()
   double vsx_ = 0, vsy_ = 0;       // slip velocities, m/s
   double kx_ = 0, ky_ = 0;         // F(s)/s along x and y, N
-  double v_ref_ = 0, v_roll_ = 0;  // r_D |Omega| + v_N and r_D |Omega|, m/s
+  double v_ref_ = 0, v_roll_ = 0;  // r_D |Omega| + v_N and the relaxation speed (tmeasy::relaxation_speed), m/s
   double f_max_ = 0;               // the combined characteristic's maximum, N
   // tread spring and damper (tmeasy_tire.cpp explains the estimate)
   double cx_ = 0, cy_ = 0, dx_ = 0, dy_ = 0;

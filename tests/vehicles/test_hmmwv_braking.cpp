@@ -1,0 +1,237 @@
+// Issue 14, item 5: the HMMWV (Motive's configs, 4WD, TMeasy, shafts
+// powertrain) braked from 17.5 m/s on flat ground of friction 0.9
+// (configs/scenarios/hmmwv_brake.yaml; docs/braking.md), checked against:
+//  - momentum balance: over the slide (12 to 4 m/s) the deceleration of the
+//    vehicle's centre of mass, measured from its velocities, equals the mean
+//    of the four tire forces and the drag over the mass (1 %);
+//  - a hand calculation per wheel from the files: the brake's capacity at
+//    the tire (Maximum Torque / dynamic radius) against the tire's peak force
+//    at its load after the transfer m a h / L (TMeasy's estimate for the
+//    load index, Chrono::Vehicle ChTMeasyTire::GuessTruck80Par, scaled by the
+//    road's friction over the tire's "Coefficient of Friction"): a wheel whose
+//    brake exceeds its peak locks, and a locked tire pushes with its sliding
+//    force, so the deceleration is the sum of the sliding forces and the drag
+//    over the mass (3 %);
+//  - the same with Chrono's BrakeShafts files in place of the BrakeSimple ones.
+#include "run_assembly.h"
+#include "session.h"
+
+#include "support/temp_dir.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace motive {
+namespace {
+
+const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
+const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+
+// TMeasy's longitudinal peak and sliding force at load Fz, N, for the
+// HMMWV's tire file (Load Index 108: 1000 kg; Truck): Rill's quadratic
+// load law through the nominal load pn = 0.5 x 1000 kg x 9.81 and its
+// double, the force coefficients of Chrono::Vehicle's GuessTruck80Par
+// (release 9/10), times the road's friction over the file's 0.8.
+struct TireByHand {
+  double pn = 0.5 * 1000 * 9.81;
+  double mu_scale = 0.9 / 0.8;
+  double quadratic(double Fz, double y1, double y2) const {
+    const double q = Fz / pn;
+    return q * (2 * y1 - 0.5 * y2 - (y1 - 0.5 * y2) * q);
+  }
+  double peak(double Fz) const { return mu_scale * quadratic(Fz, 0.89965 * pn, 0.77751 * 2 * pn); }
+  double sliding(double Fz) const { return mu_scale * quadratic(Fz, 0.46183 * pn, 0.42349 * 2 * pn); }
+  // radial stiffness of the estimate: the payload at 16 % of the section height
+  double stiffness() const { return 1000 * 9.81 / (0.16 * (0.4699 - 0.2095)); }
+  double dynamic_radius(double Fz) const { return 0.4699 - Fz / stiffness() / 3; }  // Rill: r0 - dz/3
+};
+
+struct Sample {
+  double t, v, Px, force_x;  // s, m/s (chassis, forward), kg m/s, N (tires + drag)
+  double Fz[4], slip[4];
+};
+
+struct BrakingRun {
+  double mass = 0, com_height = 0, com_x = 0;  // kg, m above ground, m (world x)
+  double x_front = 0, x_rear = 0;              // contact points' x at the start, m
+  double brake_start_x = 0, stop_x = 0;        // m
+  double brake_start_v = 0;                    // m/s
+  std::vector<Sample> samples;
+};
+
+// Runs the scenario; `brake_file` replaces the vehicle's four brake files
+// when given (a copy of the vehicle file in a temporary folder).
+BrakingRun run_braking(const std::string& brake_file = "") {
+  BrakingRun out;
+  fs::path scenario = kConfigs / "scenarios/hmmwv_brake.yaml";
+  if (!brake_file.empty()) {
+    const fs::path dir = fs::path(test_support::process_temp_dir()) / "hmmwv_brake_shafts";
+    fs::create_directories(dir);
+    std::ifstream vin(kConfigs / "vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml");
+    std::string vehicle{std::istreambuf_iterator<char>(vin), {}};
+    for (const char* axle : {"Front", "Rear"}) {
+      const std::string from = std::string("vehicles/hmmwv/HMMWV_BrakeSimple_") + axle + ".yaml";
+      for (std::string::size_type at; (at = vehicle.find(from)) != std::string::npos;)
+        vehicle.replace(at, from.size(), brake_file);
+    }
+    std::ofstream(dir / "vehicle.yaml") << vehicle;
+    std::ifstream sin(scenario);
+    std::string s{std::istreambuf_iterator<char>(sin), {}};
+    const std::string key = "vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml";
+    s.replace(s.find(key), key.size(), (dir / "vehicle.yaml").string());
+    scenario = dir / "scenario.yaml";
+    std::ofstream(scenario) << s;
+  }
+  const DataPath data = DataPath::standard({kConfigs, kCorpus}, false);
+  Diagnostics d;
+  const ConfigTree tree = ConfigTree::load(scenario.string(), data, d);
+  EXPECT_FALSE(d.has_errors()) << d.to_string();
+  PluginRegistry registry({MOTIVE_TEST_PLUGIN_DIR});
+  registry.discover(d);
+  const cli::RunSettings settings = cli::read_run_settings(tree.files()[0]->root, "", d);
+  cli::RunAssembly a;
+  EXPECT_TRUE(cli::instantiate_subsystems(a, tree, registry, data, d)) << d.to_string();
+  if (d.has_errors()) return out;
+  cli::build_system(a, settings);
+  System& system = a.system;
+
+  std::vector<Subsystem*> loop{a.vehicle.get()};
+  for (auto& t : a.tires) loop.push_back(t.get());
+  if (a.engine) loop.push_back(a.engine.get());
+  if (a.transmission) loop.push_back(a.transmission.get());
+  loop.push_back(a.terrain.get());
+  auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
+  const double h = settings.step;
+  const long steps = std::lround(settings.duration / h);
+  bool braking = false;
+  for (long i = 0; i <= steps; ++i) {
+    const BodyKinematics& c = system.body(a.chassis);
+    VehicleState state;
+    state.time = system.time();
+    state.forward_speed = c.v_W.dot(c.R_WB.col(0));
+    driver->observe(state);
+    EXPECT_TRUE(driver->synchronize(state.time, {}).ok);
+    const DriverInputs in = driver->inputs();
+    if (!braking && in.braking > 0) {
+      // the vehicle's mass, centre of mass and wheelbase as the brakes come on
+      braking = true;
+      out.brake_start_x = c.p_W.x();
+      out.brake_start_v = state.forward_speed;
+      Vec3 mp = Vec3::Zero();
+      for (int b = 1; b < system.num_bodies(); ++b) {
+        out.mass += system.body_mass(BodyId{b});
+        mp += system.body_mass(BodyId{b}) * system.body(BodyId{b}).p_W;
+      }
+      out.com_height = mp.z() / out.mass;  // the ground is at z = 0
+      out.com_x = mp.x() / out.mass;
+      for (int k = 0; k < 4; ++k) (k < 2 ? out.x_front : out.x_rear) += 0.5 * system.body(a.spindles[k]).p_W.x();
+    }
+    if (i == steps) break;
+    system.clear_external_loads();
+    for (Subsystem* s : loop) EXPECT_TRUE(s->synchronize(state.time, in).ok) << s->name();
+    const Vec3 v = system.body(a.chassis).v_W;
+    const Vec3 drag = -settings.drag * v.norm() * v;
+    system.add_external_force(a.chassis, drag, system.body(a.chassis).p_W);
+    Sample smp{};
+    smp.t = state.time;
+    smp.v = state.forward_speed;
+    smp.Px = system.linear_momentum_W().x();
+    smp.force_x = drag.x();
+    for (int k = 0; k < 4; ++k) {
+      const TireSubsystem::Report r = static_cast<const TireSubsystem*>(a.tires[k].get())->report();
+      smp.force_x += (r.R_WK * r.force_K).x();
+      smp.Fz[k] = r.force_K.z();
+      smp.slip[k] = r.longitudinal_slip;
+    }
+    out.samples.push_back(smp);
+    system.step(h);
+    for (Subsystem* s : loop) EXPECT_TRUE(s->advance(h).ok) << s->name();
+    if (braking && out.stop_x == 0 && system.body(a.chassis).v_W.x() <= 0) out.stop_x = system.body(a.chassis).p_W.x();
+  }
+  return out;
+}
+
+// Checks one run against the momentum balance and the hand calculation.
+void check_against_hand_calculation(const BrakingRun& r, double max_brake_torque) {
+  ASSERT_GT(r.samples.size(), 1000u);
+  ASSERT_GT(r.mass, 2000);
+  // the slide: from 12 m/s down to 4 m/s (the brakes full, the pitch settled)
+  std::size_t i0 = 0, i1 = 0;
+  for (std::size_t i = 0; i < r.samples.size(); ++i) {
+    if (!i0 && r.samples[i].v < 12) i0 = i;
+    if (!i1 && r.samples[i].v < 4) i1 = i;
+  }
+  ASSERT_TRUE(i0 && i1 > i0 + 100) << "the vehicle did not brake from 12 to 4 m/s";
+  const Sample &a = r.samples[i0], &b = r.samples[i1];
+  // impulse of the tire forces and drag (trapezoidal over the steps)
+  double impulse = 0, mean_force = 0, Fz_mean[4] = {0, 0, 0, 0}, locked[4] = {0, 0, 0, 0};
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double dt = r.samples[i + 1].t - r.samples[i].t;
+    impulse += 0.5 * (r.samples[i].force_x + r.samples[i + 1].force_x) * dt;
+    for (int k = 0; k < 4; ++k) {
+      Fz_mean[k] += r.samples[i].Fz[k] / (i1 - i0);
+      locked[k] += (r.samples[i].slip[k] < -0.9) / double(i1 - i0);
+    }
+  }
+  const double duration = b.t - a.t;
+  mean_force = impulse / duration;
+  // the deceleration of the centre of mass, measured from the velocities (the
+  // chassis' own speed carries its pitch oscillation on top)
+  const double decel = (a.Px - b.Px) / (r.mass * duration);
+  EXPECT_NEAR(decel, -mean_force / r.mass, 0.01 * decel) << "deceleration = (tire forces + drag) / mass";
+  EXPECT_NEAR((a.v - b.v) / duration, decel, 0.03 * decel) << "the chassis' deceleration";
+
+  // the hand calculation, per wheel, at the loads after the transfer
+  const TireByHand tire;
+  const double g = 9.81, L = r.x_front - r.x_rear;
+  const double front_share = (r.com_x - r.x_rear) / L;
+  const double v_mid = 0.5 * (a.v + b.v);
+  const double drag = 0.5 * 0.5 * 5.0 * 1.2 * v_mid * v_mid;  // the scenario's drag at the mean speed
+  double a_hand = decel, Fz[4], sliding_sum = 0;
+  for (int it = 0; it < 20; ++it) {
+    const double transfer = r.mass * a_hand * r.com_height / L;  // N, from the rear axle to the front
+    sliding_sum = 0;
+    for (int k = 0; k < 4; ++k) {
+      const double axle = (k < 2 ? front_share : 1 - front_share) * r.mass * g + (k < 2 ? transfer : -transfer);
+      Fz[k] = 0.5 * axle;
+      sliding_sum += tire.sliding(Fz[k]);
+    }
+    a_hand = (sliding_sum + drag) / r.mass;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double capacity = max_brake_torque / tire.dynamic_radius(Fz[k]);
+    const bool locks = capacity > tire.peak(Fz[k]);
+    std::printf("wheel %d: Fz %.0f N by hand (%.0f simulated), brake %.0f N vs tire peak %.0f N, sliding %.0f N: "
+                "%s by hand, locked %.0f %% of the slide\n",
+                k, Fz[k], Fz_mean[k], capacity, tire.peak(Fz[k]), tire.sliding(Fz[k]), locks ? "locks" : "rolls",
+                100 * locked[k]);
+    EXPECT_EQ(locks, locked[k] > 0.99) << "wheel " << k;
+    EXPECT_NEAR(Fz_mean[k], Fz[k], 0.05 * Fz[k]) << "wheel " << k << ": load after transfer";
+  }
+  EXPECT_NEAR(decel, a_hand, 0.03 * a_hand) << "deceleration by hand: sliding forces and drag over the mass";
+  std::printf("HMMWV braking: mass %.1f kg, centre of mass %.3f m high, wheelbase %.3f m; deceleration %.3f m/s^2 "
+              "(hand %.3f); from %.2f m/s, stopped %.2f m after the brakes came on\n",
+              r.mass, r.com_height, L, decel, a_hand, r.brake_start_v, r.stop_x - r.brake_start_x);
+}
+
+TEST(HmmwvBraking, LockedWheelsSlideAtTheHandCalculatedDeceleration) {
+  const BrakingRun r = run_braking();
+  check_against_hand_calculation(r, 4000);  // HMMWV_BrakeSimple_*: "Maximum Torque" 4000 N m
+}
+
+TEST(HmmwvBraking, WithChronosBrakeShaftsFiles) {
+  if (!fs::exists(kCorpus / "hmmwv/brake/HMMWV_BrakeShafts_Front.json")) GTEST_SKIP() << "no Chrono corpus";
+  // front and rear files are the same (4000 N m, 0.4 kg m^2)
+  const BrakingRun r = run_braking("hmmwv/brake/HMMWV_BrakeShafts_Front.json");
+  check_against_hand_calculation(r, 4000);
+}
+
+}  // namespace
+}  // namespace motive
