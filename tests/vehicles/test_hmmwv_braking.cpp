@@ -11,7 +11,7 @@
 //    road's friction over the tire's "Coefficient of Friction"): a wheel whose
 //    brake exceeds its peak locks, and a locked tire pushes with its sliding
 //    force, so the deceleration is the sum of the sliding forces and the drag
-//    over the mass (3 %);
+//    over the mass (3 %); stopped, it stays put (1 mm over 2.5 s);
 //  - the same with Chrono's BrakeShafts files in place of the BrakeSimple ones.
 #include "run_assembly.h"
 #include "session.h"
@@ -63,6 +63,7 @@ struct BrakingRun {
   double x_front = 0, x_rear = 0;              // contact points' x at the start, m
   double brake_start_x = 0, stop_x = 0;        // m
   double brake_start_v = 0;                    // m/s
+  double stop_t = 0, settled_t = 0, settled_x = 0, end_t = 0, end_x = 0;  // s, m
   std::vector<Sample> samples;
 };
 
@@ -153,8 +154,18 @@ BrakingRun run_braking(const std::string& brake_file = "") {
     out.samples.push_back(smp);
     system.step(h);
     for (Subsystem* s : loop) EXPECT_TRUE(s->advance(h).ok) << s->name();
-    if (braking && out.stop_x == 0 && system.body(a.chassis).v_W.x() <= 0) out.stop_x = system.body(a.chassis).p_W.x();
+    if (braking && out.stop_x == 0 && system.body(a.chassis).v_W.x() <= 0) {
+      out.stop_x = system.body(a.chassis).p_W.x();
+      out.stop_t = system.time();
+    }
+    // where it stands 1 s after the stop (the pitch has settled)
+    if (out.stop_t > 0 && out.settled_t == 0 && system.time() >= out.stop_t + 1) {
+      out.settled_t = system.time();
+      out.settled_x = system.body(a.chassis).p_W.x();
+    }
   }
+  out.end_t = system.time();
+  out.end_x = system.body(a.chassis).p_W.x();
   return out;
 }
 
@@ -216,6 +227,11 @@ void check_against_hand_calculation(const BrakingRun& r, double max_brake_torque
     EXPECT_NEAR(Fz_mean[k], Fz[k], 0.05 * Fz[k]) << "wheel " << k << ": load after transfer";
   }
   EXPECT_NEAR(decel, a_hand, 0.03 * a_hand) << "deceleration by hand: sliding forces and drag over the mass";
+  // stopped, the brakes hold it without creep (statics: the brakes and tires
+  // hold at rest)
+  ASSERT_GT(r.settled_t, 0) << "it did not stop";
+  ASSERT_GT(r.end_t, r.settled_t + 1);
+  EXPECT_LT(std::abs(r.end_x - r.settled_x), 1e-3) << "moved after the stop, in " << r.end_t - r.settled_t << " s";
   std::printf("HMMWV braking: mass %.1f kg, centre of mass %.3f m high, wheelbase %.3f m; deceleration %.3f m/s^2 "
               "(hand %.3f); from %.2f m/s, stopped %.2f m after the brakes came on\n",
               r.mass, r.com_height, L, decel, a_hand, r.brake_start_v, r.stop_x - r.brake_start_x);
