@@ -40,6 +40,14 @@ check(0 stdout "\"Moments of Inertia\"  vector3 [kg m^2], required" ${M} describ
 check(0 stdout "Chassis RigidChassis:" ${M} describe Chassis RigidChassis)
 check(1 stderr "no plugin provides a template named RigidChasis; closest: RigidChassis" ${M} describe RigidChasis)
 
+# BrakeShafts: every key with its unit; a bad value refused before any build
+check(0 stdout "\"Maximum Torque\"  number [N m], required" ${M} describe BrakeShafts)
+check(0 stdout "\"Shaft Inertia\"  number [kg m^2], required" ${M} describe BrakeShafts)
+file(WRITE ${tmp}/brake.json [=[{ "Name": "b", "Type": "Brake", "Template": "BrakeShafts",
+  "Maximum Torque": -5, "Shaft Inertia": 0.4 }]=])
+check(1 stderr "${tmp}/brake.json:2:21 /Maximum Torque: expected a number > 0 N m, got -5 [Brake BrakeShafts]"
+      ${M} validate ${tmp}/brake.json)
+
 # validate: a good file, JSON and YAML
 file(WRITE ${tmp}/chassis.json [=[{
   "Name": "box", "Type": "Chassis", "Template": "RigidChassis",
