@@ -19,7 +19,7 @@ Aerodynamic Drag:
   Frontal Area [m2]: 5.0
   Air Density [kg/m3]: 1.2
 
-Duration [s]: 7
+Duration [s]: 9
 Vehicle Step [s]: 2.0e-3
 Tire Step [s]: 1.0e-3
 
