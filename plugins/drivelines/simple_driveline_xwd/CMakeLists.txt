@@ -1,0 +1,1 @@
+motive_plugin(motive_simple_driveline_xwd simple_driveline_xwd.cpp)
