@@ -25,6 +25,7 @@
 
 #include <array>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <vector>
 #include <string>
@@ -54,10 +55,17 @@ Status guarded(F&& f) noexcept {
 
 // Driver commands, all dimensionless.
 struct DriverInputs {
+  // `gear` when the driver asks for no gear change.
+  static constexpr int kKeepGear = std::numeric_limits<int>::min();
+
   double steering = 0;  // [-1, 1], positive turns left
   double throttle = 0;  // [0, 1]
   double braking = 0;   // [0, 1]
   double clutch = 0;    // [0, 1], 1 disengaged
+  // The gear a manual transmission is asked to select: -1 reverse, 0
+  // neutral, 1..n forward; kKeepGear keeps the current one.  Automatic
+  // transmissions ignore it.
+  int gear = kKeepGear;
 };
 
 // What a subsystem builds into and where.

@@ -1,0 +1,1 @@
+motive_plugin(motive_manual_transmission_shafts manual_transmission_shafts.cpp ../common/powertrain_common.cpp)
