@@ -58,6 +58,21 @@ TEST(DriverData, FifthColumnIsTheClutch) {
   EXPECT_DOUBLE_EQ(d.at(0.5).throttle, 0.2);
 }
 
+// Motive's sixth column: the gear is held from each line to the next, never
+// interpolated; without the column the driver asks for no gear.
+TEST(DriverData, SixthColumnIsTheGearHeldBetweenLines) {
+  const DriverData d = read_driver_data(write("0 0 0.5 0 0 1\n2 0 0.5 0 1 2\n3 0 0.5 0 0 -1\n"), "d.txt");
+  EXPECT_EQ(d.at(-1).gear, 1);
+  EXPECT_EQ(d.at(1.99).gear, 1);
+  EXPECT_EQ(d.at(2.0).gear, 2);
+  EXPECT_EQ(d.at(2.5).gear, 2);
+  EXPECT_DOUBLE_EQ(d.at(2.5).clutch, 0.5);  // the clutch still interpolates
+  EXPECT_EQ(d.at(3.0).gear, -1);
+  EXPECT_EQ(d.at(10).gear, -1);
+  const DriverData four = read_driver_data(write("0 0 0 0\n1 0 1 0\n"), "d.txt");
+  EXPECT_EQ(four.at(0.5).gear, DriverInputs::kKeepGear);
+}
+
 TEST(DriverData, ChronoDriverFilesAsTheyAre) {
   if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data";
   int n = 0;
@@ -75,7 +90,11 @@ TEST(DriverData, ChronoDriverFilesAsTheyAre) {
 
 TEST(DriverData, BadFilesRefusedNamingFileAndLine) {
   EXPECT_EQ(error_of("0 0 0 0\n1 0 0.5\n"),
-            "d.txt:2: expected 4 or 5 numbers (time steering throttle braking [clutch]), got 3");
+            "d.txt:2: expected 4 to 6 numbers (time steering throttle braking [clutch [gear]]), got 3");
+  EXPECT_EQ(error_of("0 0 0 0 0 1\n1 0 0 0 0 2.5\n"),
+            "d.txt:2: gear 2.500000 is not a gear: expected an integer >= -1 (-1 reverse, 0 neutral)");
+  EXPECT_EQ(error_of("0 0 0 0 0 -2\n"),
+            "d.txt:1: gear -2.000000 is not a gear: expected an integer >= -1 (-1 reverse, 0 neutral)");
   EXPECT_EQ(error_of("0 0 0 0\n1 0 0.5 0\n1 0 0.6 0\n"),
             "d.txt:3: time 1.000000 s is not after the previous line's 1.000000 s (time must increase strictly)");
   EXPECT_EQ(error_of("0 0 0 0\n2 0 0 0\n\n1 0 0 0\n"),

@@ -153,7 +153,7 @@ TEST(DataDriverPlugin, BadFileRefusedNamingFileAndLine) {
   EXPECT_NE(l.messages.find("d.txt:3: time 0.500000 s is not after"), std::string::npos) << l.messages;
   l = load_inline(json, "d.txt", "0 0 0\n");
   EXPECT_EQ(l.subsystem, nullptr);
-  EXPECT_NE(l.messages.find("d.txt:1: expected 4 or 5 numbers"), std::string::npos) << l.messages;
+  EXPECT_NE(l.messages.find("d.txt:1: expected 4 to 6 numbers"), std::string::npos) << l.messages;
 }
 
 }  // namespace

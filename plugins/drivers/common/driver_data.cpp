@@ -1,6 +1,7 @@
 #include "driver_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "text_table.h"
@@ -11,7 +12,9 @@ namespace {
 
 DriverInputs lerp(const DriverInputs& a, const DriverInputs& b, double s) {
   const auto l = [s](double x, double y) { return x + s * (y - x); };
-  return {l(a.steering, b.steering), l(a.throttle, b.throttle), l(a.braking, b.braking), l(a.clutch, b.clutch)};
+  DriverInputs u{l(a.steering, b.steering), l(a.throttle, b.throttle), l(a.braking, b.braking), l(a.clutch, b.clutch)};
+  u.gear = a.gear;  // held from the earlier record
+  return u;
 }
 
 }  // namespace
@@ -33,13 +36,14 @@ DriverData read_driver_data(const std::string& path, const std::string& display_
     throw std::runtime_error(display_name + ":" + std::to_string(line) + ": " + what);
   };
   if (table.rows.empty())
-    fail(0, "no records: expected lines of \"time steering throttle braking [clutch]\"");
+    fail(0, "no records: expected lines of \"time steering throttle braking [clutch [gear]]\"");
   DriverData data;
   const std::size_t columns = table.rows.front().values.size();
   for (const TextRow& row : table.rows) {
     const std::size_t n = row.values.size();
-    if (n < 4 || n > 5)
-      fail(row.line, "expected 4 or 5 numbers (time steering throttle braking [clutch]), got " + std::to_string(n));
+    if (n < 4 || n > 6)
+      fail(row.line,
+           "expected 4 to 6 numbers (time steering throttle braking [clutch [gear]]), got " + std::to_string(n));
     if (n != columns)
       fail(row.line, "expected " + std::to_string(columns) + " numbers as on line " +
                          std::to_string(table.rows.front().line) + ", got " + std::to_string(n));
@@ -48,7 +52,13 @@ DriverData read_driver_data(const std::string& path, const std::string& display_
     r.inputs.steering = row.values[1];
     r.inputs.throttle = row.values[2];
     r.inputs.braking = row.values[3];
-    r.inputs.clutch = n == 5 ? row.values[4] : 0;
+    r.inputs.clutch = n >= 5 ? row.values[4] : 0;
+    if (n == 6) {
+      const double g = row.values[5];
+      if (!(g >= -1) || g != std::floor(g) || g > 1000)
+        fail(row.line, "gear " + std::to_string(g) + " is not a gear: expected an integer >= -1 (-1 reverse, 0 neutral)");
+      r.inputs.gear = static_cast<int>(g);
+    }
     if (!data.records.empty() && !(r.time > data.records.back().time))
       fail(row.line, "time " + std::to_string(r.time) + " s is not after the previous line's " +
                          std::to_string(data.records.back().time) + " s (time must increase strictly)");

@@ -7,7 +7,9 @@ namespace motive::plugins {
 namespace {
 
 constexpr motive_param kParams[] = {
-    param::file("Data File", "text file of lines \"time steering throttle braking [clutch]\""),
+    param::file("Data File",
+                "text file of lines \"time steering throttle braking [clutch [gear]]\" (gear: Motive's column, "
+                "the manual gear to select, held between lines)"),
 };
 
 drivers::DriverData read_data(const ConfigValue& config, const CreateContext& context) {

@@ -1,6 +1,6 @@
 // Driver DataDriver: plays back Chrono's driver data files (driver_data.h:
-// "time steering throttle braking [clutch]" per line, linearly
-// interpolated, first and last records held outside their times).  Motive's
+// "time steering throttle braking [clutch [gear]]" per line, linearly
+// interpolated (the gear held), first and last records held outside their times).  Motive's
 // own keys (Chrono builds ChDataDriver in code, not from JSON):
 //
 //   "Type": "Driver", "Template": "DataDriver",
