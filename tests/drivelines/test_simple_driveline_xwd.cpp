@@ -8,6 +8,7 @@
 // - open (bias 1), free wheels of different inertias get equal torques, the
 //   driveshaft's torque reaching them through its 0.5 kg m^2 as by hand;
 // - both corpus files (MAN, 6x4 truck) build on 2, 3 and 4 axles;
+// - in a vehicle it drives the axles its "Suspension Indexes" name;
 // - a bias below 1 and a vehicle naming an axle it does not have are
 //   refused before any step, naming file and key.
 #include <gtest/gtest.h>
@@ -147,13 +148,9 @@ TEST(SimpleDrivelineXWD, BiasBelowOneIsRefusedNamingFileAndKey) {
   EXPECT_NE(m.find("got 0.5"), std::string::npos) << m;
 }
 
-// A vehicle whose driveline names axle 2 of its two axles: refused when the
-// vehicle file is read, at the offending index.
-TEST(SimpleDrivelineXWD, VehicleNamingAnAxlePastItsAxlesIsRefused) {
-  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
-  TempFolder dir;
-  dir.write("xwd.json", test::with(kInline, "BIAS", "2.0"));
-  dir.write("vehicle.json", R"({
+// The HMMWV's chassis and double-wishbone axles with the XWD driveline on
+// the axles `indexes` names.
+const std::string kVehicle = R"({
   "Name": "two axles", "Type": "Vehicle", "Template": "WheeledVehicle",
   "Chassis": { "Input File": "hmmwv/chassis/HMMWV_Chassis.json" },
   "Axles": [
@@ -161,9 +158,62 @@ TEST(SimpleDrivelineXWD, VehicleNamingAnAxlePastItsAxlesIsRefused) {
       "Suspension Location": [ 1.688965, 0, 0 ] },
     { "Suspension Input File": "hmmwv/suspension/HMMWV_DoubleWishboneRear.json",
       "Suspension Location": [ -1.688965, 0, 0 ] } ],
-  "Driveline": { "Input File": "xwd.json", "Suspension Indexes": [ 0, 1, 2 ] },
+  "Driveline": { "Input File": "xwd.json", "Suspension Indexes": INDEXES },
   "Wheelbase": 3.378
-})");
+})";
+
+// In a vehicle: the driveline gets the axles the vehicle's "Suspension
+// Indexes" name, and a driveshaft torque turns all four spindles forward,
+// left and right alike, the driveshaft at minus the mean of the axle speeds.
+TEST(SimpleDrivelineXWD, DrivesTheAxlesOfAVehicle) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  TempFolder dir;
+  dir.write("xwd.json", test::with(kInline, "BIAS", "2.0"));
+  dir.write("vehicle.json", test::with(kVehicle, "INDEXES", "[ 0, 1 ]"));
+  const DataPath data = DataPath::standard({dir.path(), test::corpus_dir()}, false);
+  Diagnostics d;
+  ConfigTree tree = ConfigTree::load("vehicle.json", data, d);
+  ASSERT_FALSE(d.has_errors()) << d.to_string();
+  SubsystemPtr vehicle = test::registry().instantiate(tree.nodes().at(0), {}, data, d, &tree);
+  ASSERT_TRUE(vehicle) << d.to_string();
+  System system;
+  system.set_gravity(Vec3::Zero());
+  ASSERT_TRUE(vehicle->initialize(BuildContext{system}).ok);
+  auto& composite = static_cast<VehicleSubsystem&>(*vehicle);
+  DrivelineSubsystem* driveline = nullptr;
+  std::vector<ShaftId> axles;
+  for (int i = 0; i < composite.num_children(); ++i) {
+    Subsystem* c = composite.child(i);
+    if (std::string(c->category()) == "Driveline") driveline = static_cast<DrivelineSubsystem*>(c);
+    if (std::string(c->category()) == "Suspension")
+      for (Side s : {Side::Left, Side::Right}) axles.push_back(static_cast<SuspensionSubsystem*>(c)->axle(s));
+  }
+  ASSERT_TRUE(driveline);
+  ASSERT_EQ(axles.size(), 4u);
+  system.finalize();
+  for (int i = 0; i < 200; ++i) {
+    system.clear_external_loads();
+    system.add_shaft_torque(driveline->driveshaft(), 50);
+    ASSERT_TRUE(vehicle->synchronize(system.time(), DriverInputs{}).ok);
+    system.step(1e-3);
+  }
+  double mean = 0;
+  for (ShaftId a : axles) {
+    EXPECT_LT(system.shaft(a).speed, -0.1);
+    mean -= system.shaft(a).speed / 4;
+  }
+  EXPECT_NEAR(system.shaft(axles[0]).speed, system.shaft(axles[1]).speed, 1e-9);
+  EXPECT_NEAR(system.shaft(axles[2]).speed, system.shaft(axles[3]).speed, 1e-9);
+  EXPECT_NEAR(system.shaft(driveline->driveshaft()).speed, mean, 1e-9);
+}
+
+// A vehicle whose driveline names axle 2 of its two axles: refused when the
+// vehicle file is read, at the offending index.
+TEST(SimpleDrivelineXWD, VehicleNamingAnAxlePastItsAxlesIsRefused) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  TempFolder dir;
+  dir.write("xwd.json", test::with(kInline, "BIAS", "2.0"));
+  dir.write("vehicle.json", test::with(kVehicle, "INDEXES", "[ 0, 1, 2 ]"));
   const DataPath data = DataPath::standard({dir.path(), test::corpus_dir()}, false);
   Diagnostics d;
   ConfigTree tree = ConfigTree::load("vehicle.json", data, d);
