@@ -1,0 +1,125 @@
+// Chrono's generic vehicles on SolidAxle suspensions (Vehicle_SolidAxles,
+// and the multi-steer Vehicle_DualFront_Independent / _Shared) through
+// `motive run`: on the generic folder's Fiala tires and shafts powertrain,
+// parked 2 s then driven straight at 40 % throttle.  Parked, the tires'
+// normal loads sum to the weight that the files' masses give by hand (every
+// "Mass" of every file the vehicle uses, a suspension's mirrored bodies
+// twice, plus one tire per wheel) within
+// 0.5 %; driving, the vehicle speeds up and keeps its heading.
+#include "motive/registry/config_tree.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.h"
+
+namespace fs = std::filesystem;
+
+namespace motive {
+namespace {
+
+const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+
+double masses(const ConfigValue& v) {
+  double m = 0;
+  for (const auto& [key, child] : v.members) m += key == "Mass" && child.is_number() ? child.number : masses(child);
+  for (const ConfigValue& e : v.elements) m += masses(e);
+  return m;
+}
+
+// The vehicle's mass by hand from its files: every "Mass" of every use of
+// every file, a suspension's left-side bodies twice, and `tire_mass` on each
+// wheel (`wheels` counts them).
+double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
+  Diagnostics d;
+  const ConfigTree tree = ConfigTree::load(file, DataPath::standard({kCorpus}, false), d);
+  EXPECT_FALSE(d.has_errors()) << d.to_string();
+  double m = 0;
+  wheels = 0;
+  for (const ConfigNode& n : tree.nodes()) {
+    m += masses(n.value());
+    // a suspension's left-side bodies stand for two (Chrono mirrors them)
+    if (n.template_name == "SolidAxle")
+      for (const char* side_body : {"Spindle", "Knuckle", "Upper Link", "Lower Link"})
+        m += masses(*n.value().find(side_body));
+    wheels += n.type == "Wheel";
+  }
+  return m + wheels * tire_mass;
+}
+
+TEST(SolidAxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
+  if (!fs::exists(kCorpus / "generic/vehicle/Vehicle_SolidAxles.json")) GTEST_SKIP() << "no Chrono corpus";
+  for (const char* vehicle : {"generic/vehicle/Vehicle_SolidAxles.json",
+                              "generic/vehicle_multisteer/Vehicle_DualFront_Independent.json",
+                              "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json"}) {
+    SCOPED_TRACE(vehicle);
+    const fs::path dir = fs::temp_directory_path() / ("motive-solid-axle-" + fs::path(vehicle).stem().string());
+    fs::create_directories(dir);
+    std::ofstream(dir / "drive.txt") << "0 0 0 0\n2 0 0 0\n3 0 0.4 0\n6 0 0.4 0\n";
+    std::ofstream(dir / "drive.json")
+        << R"({"Name": "park, then straight", "Type": "Driver", "Template": "DataDriver", "Data File": "drive.txt"})";
+    std::ofstream(dir / "scenario.yaml") << "Name: straight\n"
+                                         << "Vehicle Input File: " << vehicle << "\n"
+                                         << "Tire Input File: generic/tire/FialaTire.json\n"
+                                         << "Engine Input File: generic/powertrain/EngineShafts.json\n"
+                                         << "Transmission Input File: generic/powertrain/AutomaticTransmissionShafts.json\n"
+                                         << "Terrain Input File: terrain/flat_300x20.yaml\n"
+                                         << "Driver Input File: " << (dir / "drive.json").string() << "\n"
+                                         << "Initial Location [m]: [-100, 0, 0.5]\n"
+                                         << "Duration [s]: 6\n"
+                                         << "Vehicle Step [s]: 2.0e-3\n";
+    const std::string roots = "--data-root " + kCorpus.string() + " --data-root " +
+                              (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
+    ASSERT_EQ(test::run_scenario(dir / "scenario.yaml", dir, "out.csv", roots), 0)
+        << test::slurp(dir / "out.csv.log");
+    const test::Csv csv = test::read_csv(dir / "out.csv");
+    ASSERT_GT(csv.rows.size(), 250u);
+
+    // the Fiala file's tire mass, the wheels counted in the vehicle's files
+    std::ifstream tire_in(kCorpus / "generic/tire/FialaTire.json");
+    const std::string tire_text((std::istreambuf_iterator<char>(tire_in)), {});
+    const double tire_mass = std::stod(tire_text.substr(tire_text.find(':', tire_text.find("\"Mass\"")) + 1));
+    int wheels = 0;
+    const double weight = vehicle_mass(vehicle, tire_mass, wheels) * 9.81;
+    std::vector<int> fz;
+    for (int axle = 0; axle < wheels / 2; ++axle)
+      for (const char* side : {"L", "R"}) fz.push_back(csv.column("Fz_" + std::to_string(axle) + side));
+
+    // parked: the mean load over [1.5, 2] s (the Fiala tire's undamped
+    // bounce averages out)
+    double load = 0;
+    int n = 0;
+    for (const auto& row : csv.rows)
+      if (row[0] >= 1.5 && row[0] <= 2.0) {
+        for (int c : fz) load += row[c];
+        ++n;
+      }
+    load /= n;
+    EXPECT_NEAR(load, weight, 5e-3 * weight) << wheels << " wheels";
+
+    // driving: faster, same heading, and sideways by little (the settled
+    // body's roll cambers the wheels, whose camber thrust pushes it aside)
+    const int t = csv.column("t"), x = csv.column("x"), y = csv.column("y"), yaw = csv.column("yaw"),
+              v = csv.column("forward_speed");
+    const auto at = [&](double time) {
+      for (const auto& row : csv.rows)
+        if (row[t] >= time - 1e-9) return row;
+      return csv.rows.back();
+    };
+    const auto start = at(2.0), end = csv.rows.back();
+    EXPECT_GT(end[v], 2.0);
+    const double distance = end[x] - start[x];
+    EXPECT_GT(distance, 2.0);
+    EXPECT_LT(std::abs(end[yaw] - start[yaw]), 5e-3);
+    EXPECT_LT(std::abs(end[y] - start[y]), 0.05 * distance);
+    std::printf("%s: weight %.1f N, parked load %.1f N; %.2f m straight, yaw change %.2e rad, sideways %.3f m\n",
+                vehicle, weight, load, distance, end[yaw] - start[yaw], end[y] - start[y]);
+    fs::remove_all(dir);
+  }
+}
+
+}  // namespace
+}  // namespace motive
