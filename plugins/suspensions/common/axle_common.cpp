@@ -1,6 +1,7 @@
 #include "axle_common.h"
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace motive::plugins::axle {
 
@@ -80,6 +81,11 @@ SpindleBodies build_spindle(System& system, const std::string& name, const Eigen
   ++summary.shafts;
   ++summary.joints;
   return out;
+}
+
+void require_unsteered(const BuildContext& ctx, const std::string& what) {
+  if (ctx.steering_link.index >= 0)
+    throw std::runtime_error(what + " cannot be steered: its axle must not have a \"Steering Index\"");
 }
 
 void require_left(const wishbone::NamedPoint& p) {

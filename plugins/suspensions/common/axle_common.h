@@ -53,6 +53,10 @@ SpindleBodies build_spindle(System& system, const std::string& name, const Eigen
                             const SpindleParams& p, double camber_rad, double toe_rad, double axle_inertia,
                             BodyId carrier, Side s, BuildSummary& summary);
 
+// Throws unless the build context gives no steering link: for a suspension
+// that cannot be steered (Chrono's IsSteerable false), named `what`.
+void require_unsteered(const BuildContext& ctx, const std::string& what);
+
 // Throws ConfigError at the point unless it lies on the left (y > 0 m): a
 // point on the centre plane would coincide with its mirror image.
 void require_left(const wishbone::NamedPoint& p);

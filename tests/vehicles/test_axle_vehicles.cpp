@@ -1,5 +1,6 @@
-// Chrono's generic vehicles on SolidAxle suspensions (Vehicle_SolidAxles,
-// and the multi-steer Vehicle_DualFront_Independent / _Shared) through
+// Chrono's generic vehicles on solid and rigid axles (Vehicle_SolidAxles,
+// the multi-steer Vehicle_DualFront_Independent / _Shared,
+// Vehicle_RigidSuspension, Vehicle_RigidPinnedAxle) through
 // `motive run`: on the generic folder's Fiala tires and shafts powertrain,
 // parked 2 s then driven straight at 40 % throttle.  Parked, the tires'
 // normal loads sum to the weight that the files' masses give by hand (every
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "cli_run.h"
 
@@ -41,22 +43,29 @@ double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
   wheels = 0;
   for (const ConfigNode& n : tree.nodes()) {
     m += masses(n.value());
-    // a suspension's left-side bodies stand for two (Chrono mirrors them)
-    if (n.template_name == "SolidAxle")
-      for (const char* side_body : {"Spindle", "Knuckle", "Upper Link", "Lower Link"})
-        m += masses(*n.value().find(side_body));
+    // a suspension's bodies stand for two (Chrono mirrors the left side's),
+    // but for those on the centre line
+    if (n.type == "Suspension") {
+      std::set<std::string> centre;
+      if (n.template_name == "SolidAxle") centre = {"Axle Tube", "Trackbar", "Tierod", "Draglink", "Bell Crank"};
+      if (n.template_name == "RigidPinnedAxle") centre = {"Tube"};
+      for (const auto& [key, child] : n.value().members)
+        if (child.is_object() && !centre.count(key)) m += masses(child);
+    }
     wheels += n.type == "Wheel";
   }
   return m + wheels * tire_mass;
 }
 
-TEST(SolidAxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
+TEST(AxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
   if (!fs::exists(kCorpus / "generic/vehicle/Vehicle_SolidAxles.json")) GTEST_SKIP() << "no Chrono corpus";
   for (const char* vehicle : {"generic/vehicle/Vehicle_SolidAxles.json",
                               "generic/vehicle_multisteer/Vehicle_DualFront_Independent.json",
-                              "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json"}) {
+                              "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json",
+                              "generic/vehicle/Vehicle_RigidSuspension.json",
+                              "generic/vehicle/Vehicle_RigidPinnedAxle.json"}) {
     SCOPED_TRACE(vehicle);
-    const fs::path dir = fs::temp_directory_path() / ("motive-solid-axle-" + fs::path(vehicle).stem().string());
+    const fs::path dir = fs::temp_directory_path() / ("motive-axle-vehicle-" + fs::path(vehicle).stem().string());
     fs::create_directories(dir);
     std::ofstream(dir / "drive.txt") << "0 0 0 0\n2 0 0 0\n3 0 0.4 0\n6 0 0.4 0\n";
     std::ofstream(dir / "drive.json")
