@@ -9,3 +9,11 @@ foreach(t pitman_arm rack_pinion)
     MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
   add_dependencies(test_steering_${t} motive_pitman_arm motive_rack_pinion motive_double_wishbone)
 endforeach()
+
+# RotaryArm (plugins/steering/rotary_arm)
+motive_add_test(test_steering_rotary_arm steering/test_rotary_arm.cpp)
+target_link_libraries(test_steering_rotary_arm PRIVATE motive_registry)
+target_compile_definitions(test_steering_rotary_arm PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_steering_rotary_arm motive_rotary_arm)
