@@ -18,10 +18,10 @@ using test::LoadedConfig;
 using test::TempFolder;
 
 constexpr const char* kFiles[] = {
-    "uaz/steering/UAZBUS_RotaryArm.json",     "uaz/steering/UAZ469_RotaryArm.json",
+    "uaz/steering/UAZBUS_RotaryArm.json",        "uaz/steering/UAZ469_RotaryArm.json",
     "MAN_Kat1/steering/MAN_10t_RotaryArm2.json", "MAN_Kat1/steering/MAN_5t_RotaryArm.json",
-    "citybus/steering/CityBus_RotaryArm.json", "duro/steering/duro_steering.json",
-    "gclass/steering/G500_RotaryArm.json",    "truck/json/truck_RotaryArm.json",
+    "citybus/steering/CityBus_RotaryArm.json",   "duro/steering/duro_steering.json",
+    "gclass/steering/G500_RotaryArm.json",       "truck/json/truck_RotaryArm.json",
     "mtv/steering/FMTV_RotaryArm.json"};
 
 class RotaryArmCorpus : public ::testing::Test {

@@ -203,20 +203,23 @@ class SolidAxleGeometry {
 
   // heights[s]: the wheel centre's travel (m) from design, or none (free);
   // draglink_shift: how far the draglink's steering end has moved.
-  std::vector<double> residual(const Eigen::Matrix<double, 9, 1>& x, const std::array<std::optional<double>, 2>& heights,
-                               const Vec3& draglink_shift) const {
+  std::vector<double> residual(const Eigen::Matrix<double, 9, 1>& x,
+                               const std::array<std::optional<double>, 2>& heights, const Vec3& draglink_shift) const {
     const SolidAxleState st = at(x);
     std::vector<double> r;
     const auto keep = [&](const Vec3& a0, const Vec3& a, const Vec3& c0, const Vec3& c) {
       r.push_back((a - c).norm() - (a0 - c0).norm());
     };
     for (int s = 0; s < 2; ++s) {
-      for (const auto& [A, C] : {std::pair{h_.upper_axle, h_.upper_chassis}, std::pair{h_.lower_axle, h_.lower_chassis}})
+      for (const auto& [A, C] :
+           {std::pair{h_.upper_axle, h_.upper_chassis}, std::pair{h_.lower_axle, h_.lower_chassis}})
         keep(side(A, s), tube_point(st, side(A, s)), side(C, s), side(C, s));
       if (heights[s]) r.push_back(st.wheel_centre[s].z() - (h_.wheel_centre.z() + *heights[s]));
     }
-    if (h_.trackbar) keep(h_.trackbar->first, tube_point(st, h_.trackbar->first), h_.trackbar->second, h_.trackbar->second);
-    keep(h_.draglink_crank, crank_point(st, h_.draglink_crank), h_.draglink_chassis, h_.draglink_chassis + draglink_shift);
+    if (h_.trackbar)
+      keep(h_.trackbar->first, tube_point(st, h_.trackbar->first), h_.trackbar->second, h_.trackbar->second);
+    keep(h_.draglink_crank, crank_point(st, h_.draglink_crank), h_.draglink_chassis,
+         h_.draglink_chassis + draglink_shift);
     const Vec3 tl0 = h_.tierod_knuckle, tr0 = mirrored(h_.tierod_knuckle);
     const Vec3 tl = knuckle_point(st, 0, tl0), tr = knuckle_point(st, 1, tr0);
     keep(tl0, tl, tr0, tr);
@@ -226,7 +229,8 @@ class SolidAxleGeometry {
     return r;
   }
 
-  SolidAxleState solve(const std::array<std::optional<double>, 2>& heights, const Vec3& draglink_shift = Vec3::Zero()) const {
+  SolidAxleState solve(const std::array<std::optional<double>, 2>& heights,
+                       const Vec3& draglink_shift = Vec3::Zero()) const {
     using V9 = Eigen::Matrix<double, 9, 1>;
     V9 x = V9::Zero();
     const auto F = [&](const V9& y) {

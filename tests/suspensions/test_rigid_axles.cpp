@@ -65,8 +65,8 @@ TEST_F(RigidAxleCorpus, RigidSuspensionHasZeroTravelAndFreeWheels) {
     for (Side s : {Side::Left, Side::Right}) {
       const Vec3 expected = s == Side::Left ? wc : test::mirrored(wc);
       EXPECT_LT((rig.spindle(s).p_W - expected).norm(), 1e-9);
-      EXPECT_NEAR(rig.system.shaft(rig.suspension().axle(s)).speed, torque * (1.0 - h / 2) / (axle_inertia + spindle_iyy),
-                  1e-6 * torque / (axle_inertia + spindle_iyy));
+      EXPECT_NEAR(rig.system.shaft(rig.suspension().axle(s)).speed,
+                  torque * (1.0 - h / 2) / (axle_inertia + spindle_iyy), 1e-6 * torque / (axle_inertia + spindle_iyy));
     }
   }
 }
@@ -122,8 +122,9 @@ TEST(RigidAxles, AWheelOnTheCentrePlaneIsRefused) {
   EXPECT_EQ(m.rfind("bad.json:", 0), 0u) << m;
   EXPECT_NE(m.find("/Spindle/COM: expected a left-side point (y > 0 m)"), std::string::npos) << m;
   EXPECT_NE(m.find("[Suspension RigidSuspension]"), std::string::npos) << m;
-  m = refusal(R"({"Name": "P", "Type": "Suspension", "Template": "RigidPinnedAxle", )" + spindle +
-              R"( "Tube": { "Mass": 10, "COM": [0, 0, 0], "Inertia": [0.006, 0.003, 0.006], "Pin Location": [0, 0, 0.15] },
+  m = refusal(
+      R"({"Name": "P", "Type": "Suspension", "Template": "RigidPinnedAxle", )" + spindle +
+      R"( "Tube": { "Mass": 10, "COM": [0, 0, 0], "Inertia": [0.006, 0.003, 0.006], "Pin Location": [0, 0, 0.15] },
                   "Axle": { "Inertia": 0.4 } })");
   EXPECT_NE(m.find("/Spindle/COM: expected a left-side point (y > 0 m)"), std::string::npos) << m;
 }
@@ -131,7 +132,8 @@ TEST(RigidAxles, AWheelOnTheCentrePlaneIsRefused) {
 // Chrono's vehicle with the rigid rear axle given a Steering Index: refused
 // when the vehicle is built (before anything runs), naming the suspension.
 TEST_F(RigidAxleCorpus, ASteeringIndexOnARigidAxleIsRefused) {
-  for (const char* vehicle : {"generic/vehicle/Vehicle_RigidSuspension.json", "generic/vehicle/Vehicle_RigidPinnedAxle.json"}) {
+  for (const char* vehicle :
+       {"generic/vehicle/Vehicle_RigidSuspension.json", "generic/vehicle/Vehicle_RigidPinnedAxle.json"}) {
     SCOPED_TRACE(vehicle);
     std::ifstream in(test::corpus_dir() / vehicle);
     std::string text((std::istreambuf_iterator<char>(in)), {});

@@ -56,6 +56,19 @@ TEST_F(SolidAxleCorpus, EveryFileValidatesAssemblesAndRunsOneSecond) {
     // crank (and trackbar), plus the rig's sliders
     EXPECT_EQ(rig.subsystem->built().bodies, 12 + (one ? 1 : 0));
     EXPECT_LT(rig.system.position_violation(), 1e-9);
+    // at design every right-side body is its left twin's mirror image
+    const Mat3 M = Vec3(1, -1, 1).asDiagonal();
+    int pairs = 0;
+    for (int b = 1; b < rig.system.num_bodies(); ++b) {
+      const std::string& n = rig.system.body_name(BodyId{b});
+      if (n.size() < 2 || n.substr(n.size() - 2) != "_L" || n.rfind("slider", 0) == 0) continue;
+      const auto r = rig.system.find_body(n.substr(0, n.size() - 2) + "_R");
+      ASSERT_TRUE(r) << n;
+      EXPECT_LT((rig.system.body(*r).p_W - M * rig.system.body(BodyId{b}).p_W).norm(), 1e-12) << n;
+      EXPECT_EQ(rig.system.body_mass(*r), rig.system.body_mass(BodyId{b})) << n;
+      ++pairs;
+    }
+    EXPECT_EQ(pairs, 4);  // spindle, knuckle, upper and lower link
     double worst = 0;
     for (int i = 0; i < 400; ++i) {
       rig.system.step(2.5e-3);
@@ -93,8 +106,8 @@ TEST_F(SolidAxleCorpus, WheelTravelFollowsTheLinkageGeometry) {
       for (Side s : {Side::Left, Side::Right}) {
         const int i = static_cast<int>(s);
         const BodyKinematics& sp = rig.spindle(s);
-        EXPECT_LT((sp.p_W - ref.wheel_centre[i]).norm(), 1e-6) << i << ": " << sp.p_W.transpose() << " vs "
-                                                               << ref.wheel_centre[i].transpose();
+        EXPECT_LT((sp.p_W - ref.wheel_centre[i]).norm(), 1e-6)
+            << i << ": " << sp.p_W.transpose() << " vs " << ref.wheel_centre[i].transpose();
         EXPECT_NEAR(test::camber(sp.R_WB.col(1), s), test::camber(ref.spin_axis[i], s), 1e-6) << i;
         EXPECT_NEAR(test::toe(sp.R_WB.col(1), s), test::toe(ref.spin_axis[i], s), 1e-6) << i;
       }

@@ -1,14 +1,12 @@
 // Chrono's generic vehicles on solid and rigid axles (Vehicle_SolidAxles,
 // the multi-steer Vehicle_DualFront_Independent / _Shared,
-// Vehicle_RigidSuspension, Vehicle_RigidPinnedAxle) through
-// `motive run`: on the generic folder's Fiala tires and shafts powertrain,
-// parked 2 s then driven straight at 40 % throttle.  Parked, the tires'
-// normal loads sum to the weight that the files' masses give by hand (every
-// "Mass" of every file the vehicle uses, a suspension's mirrored bodies
-// twice, plus one tire per wheel) within
-// 0.5 %; driving, the vehicle speeds up and keeps its heading.
-#include "motive/registry/config_tree.h"
-
+// Vehicle_RigidSuspension, Vehicle_RigidPinnedAxle) through `motive run`:
+// on the generic folder's Fiala tires and shafts powertrain, parked 2 s then
+// driven straight at 40 % throttle.  Parked, the tires' normal loads sum to
+// the weight that the files' masses give by hand (every "Mass" of every
+// file the vehicle uses, a suspension's mirrored bodies twice, plus one tire
+// per wheel) within 0.5 %; driving, the vehicle speeds up and keeps its
+// heading.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +15,7 @@
 #include <set>
 
 #include "cli_run.h"
+#include "motive/registry/config_tree.h"
 
 namespace fs = std::filesystem;
 
@@ -59,31 +58,30 @@ double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
 
 TEST(AxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
   if (!fs::exists(kCorpus / "generic/vehicle/Vehicle_SolidAxles.json")) GTEST_SKIP() << "no Chrono corpus";
-  for (const char* vehicle : {"generic/vehicle/Vehicle_SolidAxles.json",
-                              "generic/vehicle_multisteer/Vehicle_DualFront_Independent.json",
-                              "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json",
-                              "generic/vehicle/Vehicle_RigidSuspension.json",
-                              "generic/vehicle/Vehicle_RigidPinnedAxle.json"}) {
+  for (const char* vehicle :
+       {"generic/vehicle/Vehicle_SolidAxles.json", "generic/vehicle_multisteer/Vehicle_DualFront_Independent.json",
+        "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json", "generic/vehicle/Vehicle_RigidSuspension.json",
+        "generic/vehicle/Vehicle_RigidPinnedAxle.json"}) {
     SCOPED_TRACE(vehicle);
     const fs::path dir = fs::temp_directory_path() / ("motive-axle-vehicle-" + fs::path(vehicle).stem().string());
     fs::create_directories(dir);
     std::ofstream(dir / "drive.txt") << "0 0 0 0\n2 0 0 0\n3 0 0.4 0\n6 0 0.4 0\n";
     std::ofstream(dir / "drive.json")
         << R"({"Name": "park, then straight", "Type": "Driver", "Template": "DataDriver", "Data File": "drive.txt"})";
-    std::ofstream(dir / "scenario.yaml") << "Name: straight\n"
-                                         << "Vehicle Input File: " << vehicle << "\n"
-                                         << "Tire Input File: generic/tire/FialaTire.json\n"
-                                         << "Engine Input File: generic/powertrain/EngineShafts.json\n"
-                                         << "Transmission Input File: generic/powertrain/AutomaticTransmissionShafts.json\n"
-                                         << "Terrain Input File: terrain/flat_300x20.yaml\n"
-                                         << "Driver Input File: " << (dir / "drive.json").string() << "\n"
-                                         << "Initial Location [m]: [-100, 0, 0.5]\n"
-                                         << "Duration [s]: 6\n"
-                                         << "Vehicle Step [s]: 2.0e-3\n";
-    const std::string roots = "--data-root " + kCorpus.string() + " --data-root " +
-                              (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
-    ASSERT_EQ(test::run_scenario(dir / "scenario.yaml", dir, "out.csv", roots), 0)
-        << test::slurp(dir / "out.csv.log");
+    std::ofstream(dir / "scenario.yaml")
+        << "Name: straight\n"
+        << "Vehicle Input File: " << vehicle << "\n"
+        << "Tire Input File: generic/tire/FialaTire.json\n"
+        << "Engine Input File: generic/powertrain/EngineShafts.json\n"
+        << "Transmission Input File: generic/powertrain/AutomaticTransmissionShafts.json\n"
+        << "Terrain Input File: terrain/flat_300x20.yaml\n"
+        << "Driver Input File: " << (dir / "drive.json").string() << "\n"
+        << "Initial Location [m]: [-100, 0, 0.5]\n"
+        << "Duration [s]: 6\n"
+        << "Vehicle Step [s]: 2.0e-3\n";
+    const std::string roots =
+        "--data-root " + kCorpus.string() + " --data-root " + (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
+    ASSERT_EQ(test::run_scenario(dir / "scenario.yaml", dir, "out.csv", roots), 0) << test::slurp(dir / "out.csv.log");
     const test::Csv csv = test::read_csv(dir / "out.csv");
     ASSERT_GT(csv.rows.size(), 250u);
 

@@ -70,8 +70,8 @@ Status RotaryArm::initialize(const BuildContext& ctx) noexcept {
     arm_ = system.add_body(spec);
     ++summary_.bodies;
     setpoint_ = {};
-    system.add_rotation_actuator(name_ + "_revolute", chassis, arm_, frame_from_z_axis(X_WR * p.pivot_R, R_WR * p.axis_R),
-                                 setpoint_.function());
+    system.add_rotation_actuator(name_ + "_revolute", chassis, arm_,
+                                 frame_from_z_axis(X_WR * p.pivot_R, R_WR * p.axis_R), setpoint_.function());
     ++summary_.joints;
     draglink_B_ = R_WR.transpose() * (X_WR * p.draglink_R - spec.position_W);
   });

@@ -29,11 +29,11 @@ class RotaryArm final : public SteeringSubsystem {
   static std::span<const motive_param> parameters();
 
   struct Params {
-    double mass = 0;                                          // kg
-    Mat3 inertia = Mat3::Zero();                              // kg m^2 about the centre, R's axes
-    Vec3 pivot_R = Vec3::Zero(), axis_R = Vec3::UnitZ();      // "Point of Rotation", unit "Axis of Rotation"
-    Vec3 draglink_R = Vec3::Zero();                           // "Point to Draglink"
-    double max_angle = 0;                                     // rad, in (0, pi)
+    double mass = 0;                                      // kg
+    Mat3 inertia = Mat3::Zero();                          // kg m^2 about the centre, R's axes
+    Vec3 pivot_R = Vec3::Zero(), axis_R = Vec3::UnitZ();  // "Point of Rotation", unit "Axis of Rotation"
+    Vec3 draglink_R = Vec3::Zero();                       // "Point to Draglink"
+    double max_angle = 0;                                 // rad, in (0, pi)
   };
 
   RotaryArm(const ConfigValue& config, const CreateContext& context);

@@ -39,8 +39,8 @@ DiagBody read_diag_body(const ConfigValue& node) {
   return b;
 }
 
-BodyId add_body(System& system, const std::string& name, const DiagBody& b, const Vec3& position_W,
-                const Mat3& R_WB, BuildSummary& summary) {
+BodyId add_body(System& system, const std::string& name, const DiagBody& b, const Vec3& position_W, const Mat3& R_WB,
+                BuildSummary& summary) {
   BodySpec spec;
   spec.name = name;
   spec.mass = b.mass;
@@ -89,8 +89,7 @@ void require_unsteered(const BuildContext& ctx, const std::string& what) {
 }
 
 void require_left(const wishbone::NamedPoint& p) {
-  if (!(p.p_R.y() > 0))
-    throw ConfigError(p.where->where, "expected a left-side point (y > 0 m), got " + format(p.p_R));
+  if (!(p.p_R.y() > 0)) throw ConfigError(p.where->where, "expected a left-side point (y > 0 m), got " + format(p.p_R));
 }
 
 }  // namespace motive::plugins::axle

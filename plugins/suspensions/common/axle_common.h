@@ -33,8 +33,8 @@ struct DiagBody {
 // "Mass" (> 0) and "Inertia" (each moment > 0) of an object.
 DiagBody read_diag_body(const ConfigValue& node);
 
-BodyId add_body(System& system, const std::string& name, const DiagBody& b, const Vec3& position_W,
-                const Mat3& R_WB, BuildSummary& summary);
+BodyId add_body(System& system, const std::string& name, const DiagBody& b, const Vec3& position_W, const Mat3& R_WB,
+                BuildSummary& summary);
 
 // Axes with z along w and y along v x w's complement: Chrono's
 // SetFromDirectionAxes(u, v, w) with v = normalize(v_hint), w = normalize(w),

@@ -9,8 +9,7 @@ using namespace motive::param;
 constexpr motive_param kSpindleParams[] = {
     number("Mass", "kg", "mass of the spindle").greater_than(0),
     vector3("COM", "m", "spindle centre (wheel centre), left side, in the suspension frame"),
-    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)")
-        .greater_than(0),
+    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)").greater_than(0),
     number("Radius", "m", "for display only").optional(),
     number("Width", "m", "for display only").optional(),
 };
@@ -57,12 +56,11 @@ Status RigidPinnedAxle::initialize(const BuildContext& ctx) noexcept {
     const Mat3 R_WR = X_WR.rotation();
     tube_ = axle::add_body(system, name_ + "_axleTube", params_.tube, X_WR * params_.tube_com_R, R_WR, summary_);
     // the pin: a revolute about R's x
-    system.add_revolute(name_ + "_axlePin", tube_, ctx.attach_to,
-                        frame_from_z_axis(X_WR * params_.pin_R, R_WR.col(0)));
+    system.add_revolute(name_ + "_axlePin", tube_, ctx.attach_to, frame_from_z_axis(X_WR * params_.pin_R, R_WR.col(0)));
     ++summary_.joints;
     for (Side s : wishbone::kSides) {
-      const axle::SpindleBodies sb = axle::build_spindle(system, name_, X_WR, params_.spindle, 0, 0,
-                                                         params_.axle_inertia, tube_, s, summary_);
+      const axle::SpindleBodies sb =
+          axle::build_spindle(system, name_, X_WR, params_.spindle, 0, 0, params_.axle_inertia, tube_, s, summary_);
       spindle_[wishbone::index(s)] = sb.spindle;
       axle_[wishbone::index(s)] = sb.axle;
     }

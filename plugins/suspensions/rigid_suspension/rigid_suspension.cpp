@@ -9,8 +9,7 @@ using namespace motive::param;
 constexpr motive_param kSpindleParams[] = {
     number("Mass", "kg", "mass of the spindle").greater_than(0),
     vector3("COM", "m", "spindle centre (wheel centre), left side, in the suspension frame"),
-    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)")
-        .greater_than(0),
+    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)").greater_than(0),
     number("Radius", "m", "for display only").optional(),
     number("Width", "m", "for display only").optional(),
 };

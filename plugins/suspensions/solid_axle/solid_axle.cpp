@@ -12,8 +12,7 @@ using wishbone::NamedPoint;
 constexpr motive_param kSpindleParams[] = {
     number("Mass", "kg", "mass of the spindle").greater_than(0),
     vector3("COM", "m", "spindle centre (wheel centre), left side, in the suspension frame"),
-    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)")
-        .greater_than(0),
+    vector3("Inertia", "kg m^2", "principal moments about the centre, spindle axes (y: spin axis)").greater_than(0),
     number("Radius", "m", "for display only").optional(),
     number("Width", "m", "for display only").optional(),
 };
@@ -152,18 +151,17 @@ SolidAxle::SolidAxle(const ConfigValue& config, const CreateContext&)
   const NamedPoint db = wishbone::point(config, "Draglink", "Location Bell Crank");
   const NamedPoint bt = wishbone::point(config, "Bell Crank", "Location Tierod");
   const NamedPoint ba = wishbone::point(config, "Bell Crank", "Location Axle");
-  wishbone::require_distinct({{ku, kl},
-                              {ula, ulc},
-                              {lla, llc},
-                              {ula, lla},
-                              {dc, db},
-                              {ba, db},
-                              {ba, bt},
-                              {db, bt},
-                              {wishbone::point(config, "Spring", "Location Chassis"),
-                               wishbone::point(config, "Spring", "Location Axle")},
-                              {wishbone::point(config, "Shock", "Location Chassis"),
-                               wishbone::point(config, "Shock", "Location Axle")}});
+  wishbone::require_distinct(
+      {{ku, kl},
+       {ula, ulc},
+       {lla, llc},
+       {ula, lla},
+       {dc, db},
+       {ba, db},
+       {ba, bt},
+       {db, bt},
+       {wishbone::point(config, "Spring", "Location Chassis"), wishbone::point(config, "Spring", "Location Axle")},
+       {wishbone::point(config, "Shock", "Location Chassis"), wishbone::point(config, "Shock", "Location Axle")}});
   wishbone::require_not_collinear(lla, ula, ulc, "the upper link and the lower link's axle point");
   wishbone::require_not_collinear(ula, llc, lla, "the lower link and the upper link's axle point");
   wishbone::require_not_collinear(lla, db, dc, "the draglink and the lower link's axle point");
@@ -199,7 +197,8 @@ Status SolidAxle::initialize(const BuildContext& ctx) noexcept {
     tube_ = axle::add_body(system, name_ + "_axleTube", p.tube, W(p.tube_com_R), R_WR, summary_);
     if (p.trackbar) {
       const Vec3 a_W = W(p.trackbar->axle_R), c_W = W(p.trackbar->chassis_R);
-      const BodyId bar = axle::add_body(system, name_ + "_trackbar", p.trackbar->body, 0.5 * (a_W + c_W), R_WR, summary_);
+      const BodyId bar =
+          axle::add_body(system, name_ + "_trackbar", p.trackbar->body, 0.5 * (a_W + c_W), R_WR, summary_);
       system.add_spherical(name_ + "_sphericalTrackbarAxle", bar, tube_, wishbone::make_frame(a_W, R_WR));
       system.add_spherical(name_ + "_sphericalTrackbarChassis", bar, chassis, wishbone::make_frame(c_W, R_WR));
       summary_.joints += 2;
@@ -252,7 +251,8 @@ void SolidAxle::build_side(const BuildContext& ctx, Side s) {
   // kingpin: the knuckle turns on the axle about the line from the upper to
   // the lower point
   const Vec3 ku_W = W(p.kingpin_upper_R), kl_W = W(p.kingpin_lower_R);
-  system.add_revolute(name_ + "_revoluteKingpin" + sfx, tube_, knuckle_[i], frame_from_z_axis(0.5 * (ku_W + kl_W), kl_W - ku_W));
+  system.add_revolute(name_ + "_revoluteKingpin" + sfx, tube_, knuckle_[i],
+                      frame_from_z_axis(0.5 * (ku_W + kl_W), kl_W - ku_W));
   ++summary_.joints;
 
   // tierod: spherical on the left knuckle, universal on the right one with
@@ -263,7 +263,8 @@ void SolidAxle::build_side(const BuildContext& ctx, Side s) {
   } else {
     Mat3 R_RX;  // Chrono's chassis rotation times a quarter turn about x
     R_RX << Vec3::UnitX(), Vec3::UnitZ(), -Vec3::UnitY();
-    system.add_universal(name_ + "_universalTierod" + sfx, tierod_, knuckle_[i], wishbone::make_frame(tk_W, R_WR * R_RX));
+    system.add_universal(name_ + "_universalTierod" + sfx, tierod_, knuckle_[i],
+                         wishbone::make_frame(tk_W, R_WR * R_RX));
   }
   ++summary_.joints;
 
@@ -282,7 +283,8 @@ void SolidAxle::build_steering_linkage(const BuildContext& ctx) {
   // draglink and the lower link's left axle point, z from the crank to the
   // steering end
   const Mat3 R_RD = axle::direction_axes((db - p.lower.axle_R).cross(dc - p.lower.axle_R), dc - db);
-  const BodyId draglink = axle::add_body(system, name_ + "_draglink", p.draglink, W(0.5 * (dc + db)), R_WR * R_RD, summary_);
+  const BodyId draglink =
+      axle::add_body(system, name_ + "_draglink", p.draglink, W(0.5 * (dc + db)), R_WR * R_RD, summary_);
   system.add_spherical(name_ + "_sphericalDraglink", draglink, ctx.tierod_anchor(), wishbone::make_frame(W(dc), R_WR));
   const BodyId crank = axle::add_body(system, name_ + "_bellCrank", p.crank,
                                       W((db + p.crank_axle_R + p.crank_tierod_R) / 3.0), R_WR * R_RD, summary_);
@@ -291,7 +293,8 @@ void SolidAxle::build_steering_linkage(const BuildContext& ctx) {
   // the crank's tierod point stays in the tierod's plane normal to R's y
   Mat3 R_RP;
   R_RP << Vec3::UnitX(), Vec3::UnitZ(), -Vec3::UnitY();
-  system.add_point_on_plane(name_ + "_pointPlaneBellCrank", tierod_, crank, wishbone::make_frame(W(p.crank_tierod_R), R_WR * R_RP));
+  system.add_point_on_plane(name_ + "_pointPlaneBellCrank", tierod_, crank,
+                            wishbone::make_frame(W(p.crank_tierod_R), R_WR * R_RP));
   summary_.joints += 4;
 }
 

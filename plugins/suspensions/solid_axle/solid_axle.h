@@ -62,7 +62,7 @@ class SolidAxle final : public SuspensionSubsystem {
 
   struct Link {
     axle::DiagBody body;
-    Vec3 p_RBo_R = Vec3::Zero();                          // centre of mass, left side, m
+    Vec3 p_RBo_R = Vec3::Zero();                           // centre of mass, left side, m
     Vec3 axle_R = Vec3::Zero(), chassis_R = Vec3::Zero();  // left side, m
   };
   struct Params {
