@@ -16,13 +16,14 @@ motive_add_test(test_suspensions_wishbone_common suspensions/test_wishbone_commo
 target_link_libraries(test_suspensions_wishbone_common PRIVATE motive_plugin_api)
 
 # The solid axles (plugins/suspensions/solid_axle, ...).
-foreach(t solid_axle rigid_axles leafspring_axle)
+foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
   motive_add_test(test_suspensions_${t} suspensions/test_${t}.cpp)
   target_link_libraries(test_suspensions_${t} PRIVATE motive_registry)
   target_compile_definitions(test_suspensions_${t} PRIVATE
     MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
   add_dependencies(test_suspensions_${t} motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle motive_leafspring_axle
+    motive_toebar_leafspring_axle motive_rotary_arm
     motive_rack_pinion motive_wheeled_vehicle motive_rigid_chassis motive_double_wishbone motive_pitman_arm
     motive_wheel motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()

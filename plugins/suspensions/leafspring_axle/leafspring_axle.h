@@ -21,8 +21,7 @@
 
 #include <span>
 
-#include "../common/axle_common.h"
-#include "../common/chrono_tsda.h"
+#include "../common/leafspring_common.h"
 
 namespace motive::plugins {
 
@@ -33,14 +32,7 @@ class LeafspringAxle final : public SuspensionSubsystem {
       "solid axle on leaf springs (a spring and a shock per side), guided to roll and rise";
   static std::span<const motive_param> parameters();
 
-  struct Params {
-    double camber_rad = 0, toe_rad = 0;
-    axle::SpindleParams spindle;
-    axle::DiagBody tube;
-    Vec3 tube_com_R = Vec3::Zero();
-    axle::ChronoTsdaParams spring, shock;
-    double axle_inertia = 0;  // kg m^2
-  };
+  using Params = leafspring::LeafParams;
 
   LeafspringAxle(const ConfigValue& config, const CreateContext& context);
 
