@@ -52,9 +52,10 @@ target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
 
-# Chrono's generic solid- and rigid-axle vehicles through `motive run` (about 1 s of CPU each, five runs)
+# Chrono's generic solid- and rigid-axle vehicles through `motive run` (about 1 s of CPU each, seven runs)
 motive_add_test(test_vehicles_axle_vehicles vehicles/test_axle_vehicles.cpp)
 target_link_libraries(test_vehicles_axle_vehicles PRIVATE motive_registry)
 target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
-add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle)
+add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
+  motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
