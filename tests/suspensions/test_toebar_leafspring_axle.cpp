@@ -5,10 +5,12 @@
 // the wheel angles the arm geometry gives by hand (the arm turned by minus
 // the input times its maximum angle, the left knuckle turned about its
 // kingpin until the draglink has its length again, the right one until the
-// toe bar has); the axle's vertical rate is the leaf spring's.
+// toe bar has); the axle's vertical rate is the leaf spring's; a
+// coincident kingpin is refused naming file and key.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "axle_test_util.h"
 #include "steering/steering_test_util.h"
@@ -153,6 +155,45 @@ TEST_F(ToeBarCorpus, TheUazRotaryArmsSteerTheWheelsAsTheArmGeometryGivesByHand) 
                   h.left, h.right);
     }
   }
+}
+
+// Parallel travel of +-10 mm on the UAZBUS front axle (its springs stand
+// vertical; the stops cancel there, see test_leafspring_axle.cpp): the
+// vertical rate per wheel is the file's spring rate, the steering linkage
+// adding none.
+TEST_F(ToeBarCorpus, VerticalRateIsTheFilesSpringRate) {
+  const LoadedConfig config(test::corpus_dir(), "uaz/suspension/UAZBUS_FrontLeafspringAxle.json");
+  const auto levels = [] {
+    return TimeFunction::table(Table1D({{0, 0}, {0.1, -0.01}, {0.4, -0.01}, {0.5, 0.01}, {0.8, 0.01}}));
+  };
+  AxleRig rig;
+  rig.build(config, {levels(), levels()});
+  if (HasFatalFailure()) return;
+  double load[2];
+  for (int j = 0; j < 2; ++j) {
+    while (rig.system.time() < (j ? 0.78 : 0.38) - 1e-12) rig.system.step(2.5e-3);
+    load[j] = rig.system.reaction(*rig.plane[0]).force_W.z();
+  }
+  const double k = config.value().find("Spring")->find("Spring Coefficient")->number;
+  EXPECT_NEAR((load[1] - load[0]) / 0.02, k, 0.02 * k);
+}
+
+TEST_F(ToeBarCorpus, ACoincidentKingpinIsRefusedNamingFileAndKey) {
+  std::ifstream in(test::corpus_dir() / "uaz/suspension/UAZBUS_FrontLeafspringAxle.json");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string lower = "[0.0, 0.672305806756909, -0.1]";
+  const std::size_t at = text.find(lower);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, lower.size(), "[0.0, 0.652694193243091, 0.1]");
+  test::TempFolder dir;
+  dir.write("bad_toebar.json", text);
+  const LoadedConfig config(dir.path(), "bad_toebar.json");
+  Diagnostics d;
+  EXPECT_FALSE(test::registry().instantiate(config.node(), {}, config.data(), d));
+  const std::string m = d.to_string();
+  EXPECT_EQ(m.rfind("bad_toebar.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Knuckle/Location Lower: coincides with /Knuckle/Location Upper"), std::string::npos) << m;
+  EXPECT_NE(m.find("[Suspension ToeBarLeafspringAxle]"), std::string::npos) << m;
 }
 
 }  // namespace
