@@ -85,6 +85,11 @@ std::vector<std::string> channel_names(std::size_t num_tires) {
     const std::string w = std::to_string(k / 2) + corner[k % 2];
     n.push_back("Fz_" + w), n.push_back("slip_" + w), n.push_back("slip_angle_" + w);
   }
+  // after the per-wheel triples, so the columns before keep their places
+  for (std::size_t k = 0; k < num_tires; ++k) {
+    const std::string w = std::to_string(k / 2) + corner[k % 2];
+    n.push_back("Fx_" + w), n.push_back("spin_" + w);
+  }
   return n;
 }
 
@@ -128,6 +133,13 @@ std::vector<double> channel_row(const RunAssembly& a, const VehicleState& state,
   for (const auto& t : a.tires) {
     const TireSubsystem::Report r = static_cast<const TireSubsystem*>(t.get())->report();
     row.push_back(r.force_K.z()), row.push_back(r.longitudinal_slip), row.push_back(r.slip_angle);
+  }
+  // the longitudinal tire force (contact frame) and the wheel's spin about
+  // its spindle's y axis, for momentum balances and drive ratios
+  for (std::size_t k = 0; k < a.tires.size(); ++k) {
+    const TireSubsystem::Report r = static_cast<const TireSubsystem*>(a.tires[k].get())->report();
+    row.push_back(r.force_K.x());
+    row.push_back(k < a.spindles.size() ? a.system.body(a.spindles[k]).w_B.y() : 0.0);
   }
   return row;
 }

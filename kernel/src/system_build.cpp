@@ -363,6 +363,19 @@ void System::set_shaft_speed(ShaftId id, double speed) {
   s.shafts[id.index].speed = speed;
 }
 
+void System::set_shaft_inertia(ShaftId id, double inertia) {
+  auto& s = *impl_;
+  s.require_not_finalized("set_shaft_inertia");
+  if (id.index < 0 || id.index >= static_cast<int>(s.shafts.size()))
+    throw ModelError("set_shaft_inertia: no shaft " + std::to_string(id.index));
+  ShaftModel& model = s.shaft_models[id.index];
+  const std::string label = "shaft '" + model.name + "'";
+  if (model.fixed) throw ModelError(label + ": a fixed shaft has no inertia to set");
+  if (!(inertia > 0) || !std::isfinite(inertia))
+    throw ModelError(label + ": inertia must be a finite number > 0 kg m^2, got " + fmt(inertia));
+  model.inertia = inertia;
+}
+
 namespace {
 std::unique_ptr<Constraint> joint(SystemImpl& s, detail::JointType type, const char* kind, const std::string& name,
                                   BodyId a, BodyId c, const JointFrames& f) {

@@ -1,6 +1,6 @@
 # Tests of plugins/powertrain/, included by tests/CMakeLists.txt.  They load
 # the powertrain plugins through the registry from the build's plugin folder.
-foreach(t engines transmissions corpus)
+foreach(t engines transmissions corpus launch)
   motive_add_test(test_powertrain_${t} powertrain/test_${t}.cpp)
   target_link_libraries(test_powertrain_${t} PRIVATE motive_registry)
   target_include_directories(test_powertrain_${t} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/powertrain)

@@ -286,9 +286,12 @@ TEST(AutomaticTransmissionShafts, FreeChassisKeepsZeroAngularMomentum) {
   ctx.output_shaft = load;
   test::expect_ok(tr_s.initialize(ctx));
   rig.system.finalize();
-  const std::pair<ShaftId, double> shafts_[] = {{engine.crankshaft(), 1.1}, {engine.block(), 10.5}, {tr.pump(), 0.5},
-                                                {tr.turbine(), 0.3},        {tr.driveshaft(), 0.5},  {tr.block(), 10.5},
-                                                {load, 10}};
+  // the transmission's pump is the crankshaft, carrying its "Motorshaft
+  // Inertia" (Chrono's co-simulated powertrain), and its driveshaft the load
+  ASSERT_EQ(tr.pump().index, engine.crankshaft().index);
+  ASSERT_EQ(tr.driveshaft().index, load.index);
+  const std::pair<ShaftId, double> shafts_[] = {{engine.crankshaft(), 0.5}, {engine.block(), 10.5}, {tr.turbine(), 0.3},
+                                                {tr.block(), 10.5},         {load, 10}};
   int max_gear = 1;
   for (int i = 0; i < 4000; ++i) {
     rig.system.clear_external_loads();

@@ -51,3 +51,10 @@ motive_add_test(test_vehicles_hmmwv_dlc_tires vehicles/test_hmmwv_dlc_tires.cpp)
 target_compile_definitions(test_vehicles_hmmwv_dlc_tires PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_tires motive)
+
+# issue 14: full throttle to top gear through `motive run` (shift jolts,
+# momentum balance of the launch; about 3 s of CPU)
+motive_add_test(test_vehicles_hmmwv_launch vehicles/test_hmmwv_launch.cpp)
+target_compile_definitions(test_vehicles_hmmwv_launch PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_hmmwv_launch motive)

@@ -155,9 +155,10 @@ TEST(HmmwvManeuvers, FullThrottleSpeedRisesGearsShiftUpInOrderAndItKeepsItsLine)
   // brakes released at 0.5 s, full throttle from 1 s, 15 s of acceleration
   const test::Csv c = run(write_scenario("throttle", "0 0 0 1\n0.5 0 0 1\n1 0 1 0\n100 0 1 0\n", 16));
   ASSERT_GT(c.rows.size(), 700u);
-  const int T = c.column("t"), V = c.column("forward_speed"), G = c.column("gear"), Y = c.column("y");
+  const int T = c.column("t"), V = c.column("forward_speed"), G = c.column("gear"), Y = c.column("y"),
+            PSI = c.column("yaw");
   std::vector<int> gears{static_cast<int>(c.rows[0][G])};
-  double v_prev = 0, worst_y = 0;
+  double v_prev = 0, worst_y = 0, worst_yaw = 0;
   for (const auto& r : c.rows) {
     if (r[T] > 1.2) {  // once the drive has taken up the slack
       EXPECT_GE(r[V], v_prev - 1e-3) << "speed fell at t = " << r[T];
@@ -165,22 +166,31 @@ TEST(HmmwvManeuvers, FullThrottleSpeedRisesGearsShiftUpInOrderAndItKeepsItsLine)
     }
     if (static_cast<int>(r[G]) != gears.back()) gears.push_back(static_cast<int>(r[G]));
     worst_y = std::max(worst_y, std::abs(r[Y]));
+    worst_yaw = std::max(worst_yaw, std::abs(r[PSI]));
   }
   // each gear once, in order: no hunting
   for (std::size_t i = 1; i < gears.size(); ++i) EXPECT_EQ(gears[i], gears[i - 1] + 1) << "gear sequence";
   EXPECT_GE(gears.size(), 3u);
   EXPECT_GT(c.rows.back()[V], 15.0);
-  // issue 4's bound: the vehicle is symmetric and the steering at zero (0.18 m
-  // before the tires' mass and inertia rode on the spindles and the open
-  // brakes stopped locking in the active set)
-  EXPECT_LT(worst_y, 0.05) << "left its line by " << worst_y << " m";
+  // the vehicle is symmetric and the steering at zero: it keeps its heading.
+  // Since the crankshaft runs up as in Chrono (issue 14: 548 rpm 0.1 s after
+  // the throttle, not 168), the converter's stall torque, some 15 kN m at
+  // the wheels, meets the tires at once, and the front right wheel, lightened
+  // by the engine's roll reaction and the pitch, spins through its open
+  // differential for 0.8 s: the heading turns by 0.011 rad and stays, about
+  // 1.4 m off the line after 16 s (issue 4's 0.05 m bound held with the slow
+  // run-up).  A heading within 0.02 rad.
+  EXPECT_LT(worst_yaw, 0.02) << "heading turned by " << worst_yaw << " rad";
+  EXPECT_LT(worst_y, 0.02 * c.rows.back()[c.column("x")]) << "left its line by " << worst_y << " m";
   std::printf("full throttle: %zu gears, %.2f m/s at 16 s, worst lateral offset %.3f m\n", gears.size(),
               c.rows.back()[V], worst_y);
 }
 
 TEST(HmmwvManeuvers, FullSteeringAtLowSpeedTurnsOnTheMinimumTurningRadius) {
-  // full left steering from 1 s, a little throttle: about 1.3 m/s
-  const test::Csv c = run(write_scenario("circle", "0 0 0 1\n0.5 0 0 1\n1 1 0 0\n3 1 0.15 0\n100 1 0.15 0\n", 25));
+  // full left steering from 1 s, a little throttle: about 1 m/s (0.14: at
+  // 0.15 the engine, running up as in Chrono since issue 14, passes the
+  // torque map's steep rise near 900 rpm within the run and leaves 3 m/s)
+  const test::Csv c = run(write_scenario("circle", "0 0 0 1\n0.5 0 0 1\n1 1 0 0\n3 1 0.14 0\n100 1 0.14 0\n", 25));
   const int T = c.column("t"), X = c.column("x"), Y = c.column("y"), PSI = c.column("yaw"),
             V = c.column("forward_speed");
   // HMMWV_Vehicle_4WD: front suspension 1.688965 m ahead of the reference

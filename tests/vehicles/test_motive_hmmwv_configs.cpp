@@ -146,10 +146,11 @@ struct Hmmwv {
 
 // Counts of `motive validate` on Chrono's HMMWV_Vehicle_4WD.json (19 bodies:
 // the wheels ride on the spindles; 11 shafts), plus the ground, the engine's 2
-// shafts and the transmission's 4.
+// shafts and the transmission's 2 (turbine and block: its pump and
+// driveshaft are the engine's crankshaft and the driveline's driveshaft).
 void expect_hmmwv_counts(const System& s) {
   EXPECT_EQ(s.num_bodies(), 1 + 19);
-  EXPECT_EQ(s.num_shafts(), 11 + 2 + 4);
+  EXPECT_EQ(s.num_shafts(), 11 + 2 + 2);
   EXPECT_LT(s.position_violation(), 1e-9);
   double mass = 0;
   for (int b = 1; b < s.num_bodies(); ++b) mass += s.body_mass(BodyId{b});

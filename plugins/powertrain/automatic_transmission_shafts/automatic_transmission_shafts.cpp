@@ -23,13 +23,24 @@ constexpr motive_param kGearBox[] = {
     number("Upshift RPM", "rpm", "turbine speed above which it shifts up").greater_than(0),
     number("Downshift RPM", "rpm", "turbine speed below which it shifts down (< Upshift RPM)").at_least(0),
     number("Shift Latency", "s", "a new gear is held this long before the next shift").at_least(0).optional("0.5"),
+    number("Shift Duration", "s",
+           "Motive: the ratio passes smoothly from the old gear's to the new one's in this time (a powershift's "
+           "inertia phase); 0: at once, as Chrono")
+        .at_least(0)
+        .optional("0"),
 };
 
 constexpr motive_param kParams[] = {
     number("Transmission Block Inertia", "kg m^2", "transmission housing (converter stator) inertia").greater_than(0),
     number("Input Shaft Inertia", "kg m^2", "turbine and gear input shaft inertia").greater_than(0),
-    number("Motorshaft Inertia", "kg m^2", "pump (converter input) inertia").greater_than(0).optional("0.5"),
-    number("Driveshaft Inertia", "kg m^2", "gear box output shaft inertia").greater_than(0).optional("0.5"),
+    number("Motorshaft Inertia", "kg m^2",
+           "crankshaft and pump inertia: set on the engine's crankshaft, whose own inertia does not act (Chrono)")
+        .greater_than(0)
+        .optional("0.5"),
+    number("Driveshaft Inertia", "kg m^2",
+           "gear box output shaft inertia, only without a driveline (Chrono: the driveline's driveshaft acts)")
+        .greater_than(0)
+        .optional("0.5"),
     object("Torque Converter", kConverter, "the hydrodynamic torque converter"),
     object("Gear Box", kGearBox, "gear ratios and shift speeds"),
 };
@@ -66,6 +77,7 @@ AutomaticTransmissionShafts::AutomaticTransmissionShafts(const ConfigValue& conf
   down_.assign(params_.ratios.forward.size(), params_.downshift);
   up_.assign(params_.ratios.forward.size(), params_.upshift);
   if (box.find("Shift Latency")) params_.latency = read_bounded(box, "Shift Latency", 0, true, "s");
+  if (box.find("Shift Duration")) params_.shift_duration = read_bounded(box, "Shift Duration", 0, true, "s");
 }
 
 Status AutomaticTransmissionShafts::initialize(const BuildContext& ctx) noexcept {
@@ -83,26 +95,34 @@ Status AutomaticTransmissionShafts::initialize(const BuildContext& ctx) noexcept
     };
     const BodyId chassis = powertrain::reaction_body(ctx);
     const Vec3 axis_W = powertrain::longitudinal_axis_W(ctx);
-    pump_ = shaft("motorshaft", params_.pump_inertia);
+    // Chrono's powertrain exchanges speeds and torques between engine,
+    // transmission and driveline once a step (ChPowertrainAssembly::
+    // Synchronize): the engine's crankshaft takes the speed of the
+    // transmission's motorshaft, the transmission's driveshaft the speed of
+    // the driveline's.  So the inertias that move are this file's
+    // "Motorshaft Inertia" on the engine side and the driveline's own
+    // driveshaft on the other; the engine's crankshaft inertia and this
+    // file's "Driveshaft Inertia" never act.  Here the shafts given are
+    // the pump and the driveshaft themselves, the crankshaft carrying the
+    // motorshaft inertia (without the doubled 1.1 + 0.5 kg m^2 of the
+    // HMMWV's files the engine runs up as in Chrono).
+    if (ctx.input_shaft.index >= 0) {
+      pump_ = ctx.input_shaft;
+      sys.set_shaft_inertia(pump_, params_.pump_inertia);
+    } else {
+      pump_ = shaft("motorshaft", params_.pump_inertia);
+    }
     turbine_ = shaft("ingear", params_.turbine_inertia);
-    driveshaft_ = shaft("driveshaft", params_.driveshaft_inertia);
+    driveshaft_ = ctx.output_shaft.index >= 0 ? ctx.output_shaft : shaft("driveshaft", params_.driveshaft_inertia);
     block_fixed_ = chassis == kGround;
     block_ = shaft("block", params_.block_inertia, block_fixed_);
     if (!block_fixed_) {
       sys.add_shaft_body_coupling(name_ + "_block_mount", block_, chassis, kGround, axis_W);
       ++summary_.joints;
     }
-    // the engine's crankshaft and the driveline's driveshaft, 1:1
-    if (ctx.input_shaft.index >= 0) {
-      sys.add_gear(name_ + "_input", ctx.input_shaft, pump_, 1.0);
-      ++summary_.joints;
-    }
-    if (ctx.output_shaft.index >= 0) {
-      sys.add_gear(name_ + "_output", driveshaft_, ctx.output_shaft, 1.0);
-      ++summary_.joints;
-    }
     // the gear box, carried by the chassis
     const Vec3 axis_B = sys.body(chassis).R_WB.transpose() * axis_W;
+    ratio_from_ = current_ratio();
     auto g = std::make_unique<powertrain::RatioCoupling>(name_ + "_gearbox", turbine_, driveshaft_, chassis, axis_B,
                                                          current_ratio());
     gearbox_ = g.get();
@@ -131,26 +151,39 @@ AutomaticTransmissionShafts::ConverterState AutomaticTransmissionShafts::convert
   return s;
 }
 
-void AutomaticTransmissionShafts::apply_ratio() noexcept {
-  if (gearbox_) gearbox_->set_ratio(current_ratio());
+double AutomaticTransmissionShafts::coupling_ratio(double time) const noexcept {
+  const double target = current_ratio();
+  const double T = params_.shift_duration;
+  if (!(T > 0) || time - last_shift_ >= T) return target;
+  // smoothstep: the turbine's speed, hence the box's reaction torque, starts
+  // and ends the shift without a jump
+  const double s = std::clamp((time - last_shift_) / T, 0.0, 1.0);
+  return ratio_from_ + (target - ratio_from_) * s * s * (3 - 2 * s);
+}
+
+void AutomaticTransmissionShafts::apply_ratio(double time) noexcept {
+  if (gearbox_) gearbox_->set_ratio(coupling_ratio(time));
 }
 
 bool AutomaticTransmissionShafts::select_gear(int gear) noexcept {
   if (gear == 0 || gear < -1 || gear > params_.ratios.num_forward()) return false;
   gear_ = gear;
-  apply_ratio();
+  ratio_from_ = current_ratio();  // by hand: at once
+  apply_ratio(system_ ? system_->time() : 0.0);
   return true;
 }
 
 void AutomaticTransmissionShafts::save_state(double* out) const noexcept {
   out[0] = gear_;
   out[1] = last_shift_;
+  out[2] = ratio_from_;
 }
 
 void AutomaticTransmissionShafts::restore_state(const double* in) noexcept {
   gear_ = static_cast<int>(std::lround(in[0]));
   last_shift_ = in[1];
-  apply_ratio();
+  ratio_from_ = in[2];
+  apply_ratio(system_ ? system_->time() : 0.0);
 }
 
 Status AutomaticTransmissionShafts::synchronize(double time, const DriverInputs&) noexcept {
@@ -165,13 +198,15 @@ Status AutomaticTransmissionShafts::synchronize(double time, const DriverInputs&
     if (!block_fixed_) system_->add_shaft_torque(block_, tc_.stator_torque);
 
     // a new gear is held for the latency
-    if (time - last_shift_ < params_.latency) return;
-    const int g = powertrain::automatic_shift(params_.ratios, down_, up_, gear_, w_turbine);
-    if (g != gear_) {
-      gear_ = g;
-      last_shift_ = time;
-      apply_ratio();
+    if (time - last_shift_ >= params_.latency) {
+      const int g = powertrain::automatic_shift(params_.ratios, down_, up_, gear_, w_turbine);
+      if (g != gear_) {
+        ratio_from_ = gearbox_->ratio();  // where the coupling is now, even mid-shift
+        gear_ = g;
+        last_shift_ = time;
+      }
     }
+    apply_ratio(time);
   });
 }
 

@@ -2,15 +2,23 @@
 // automatic transmission, read from Chrono's JSON files as they are.
 //
 // Shafts (inertias in kg m^2):
-//   pump      "Motorshaft Inertia"  tied 1:1 to BuildContext::input_shaft
-//                                   (the engine's crankshaft) when given;
+//   pump      "Motorshaft Inertia": BuildContext::input_shaft (the engine's
+//                                   crankshaft) when given, its inertia set
+//                                   to this value; else a shaft of its own;
 //   turbine   "Input Shaft Inertia" everything between converter and gears
 //                                   (Chrono's "ingear" shaft);
-//   driveshaft "Driveshaft Inertia" tied 1:1 to output_shaft (the
-//                                   driveline's driveshaft) when given;
+//   driveshaft output_shaft (the driveline's driveshaft) when given; else a
+//                                   shaft of "Driveshaft Inertia";
 //   block     "Transmission Block Inertia", the converter's stator, turning
 //                                   with the chassis about the reference
 //                                   frame's x axis (fixed without a chassis).
+// This is what Chrono's co-simulated powertrain integrates: each step its
+// engine's crankshaft takes the speed of the transmission's motorshaft and
+// the transmission's driveshaft the speed of the driveline's
+// (ChPowertrainAssembly::Synchronize, Chrono::Vehicle release 9), so the
+// engine file's "Motorshaft Inertia" and this file's "Driveshaft Inertia"
+// never act on the motion.  Tying them on 1:1 instead (1.1 + 0.5 kg m^2 at
+// the HMMWV's crankshaft) made the engine run up three times slower.
 //
 // Torque converter ("Torque Converter": "Capacity Factor Map" K(R) in
 // (rad/s)/sqrt(N m), "Torque Ratio Map" TR(R), both over the speed ratio
@@ -36,8 +44,17 @@
 // that would land beyond the opposite threshold.  "Shift Latency" (s,
 // Chrono's meaning): after a shift the new gear is held that long before
 // another is considered, so shifts cannot come in bursts while the
-// converter settles.  It starts in first gear.  State outside the kernel:
-// the gear and the time of the last shift (num_states 2).
+// converter settles.  "Shift Duration" (s, a Motive key, 0 by default as in
+// Chrono): the ratio passes from the old gear's to the new gear's along a
+// smoothstep in that time, as the oncoming clutch pulls the turbine from one
+// synchronous speed to the other in a powershift's inertia phase.  An
+// instantaneous shift makes the turbine's speed jump within one step, and
+// its change of angular momentum about x (0.3 kg m^2 x 130 rad/s at the
+// HMMWV's 1-2 upshift) reaches the chassis, the gear box's carrier, as one
+// step's impulse: a roll-rate jump of 0.03 rad/s, a lateral acceleration
+// spike at the driver.  It starts in first gear.  State outside the kernel:
+// the gear, the time of the last shift and the ratio it began from
+// (num_states 3).
 #pragma once
 
 #include <span>
@@ -61,6 +78,7 @@ class AutomaticTransmissionShafts final : public TransmissionSubsystem {
     powertrain::GearRatios ratios;
     double upshift = 0, downshift = 0;  // rad/s of the turbine
     double latency = 0.5;               // s
+    double shift_duration = 0;          // s, 0: instantaneous (Chrono)
   };
 
   // What the converter did in the last synchronize().
@@ -79,7 +97,7 @@ class AutomaticTransmissionShafts final : public TransmissionSubsystem {
   Status synchronize(double time, const DriverInputs& inputs) noexcept override;
   Status advance(double) noexcept override { return {}; }
   BuildSummary built() const noexcept override { return summary_; }
-  int num_states() const noexcept override { return 2; }
+  int num_states() const noexcept override { return 3; }
   void save_state(double* out) const noexcept override;
   void restore_state(const double* in) noexcept override;
 
@@ -100,7 +118,10 @@ class AutomaticTransmissionShafts final : public TransmissionSubsystem {
   const Params& params() const noexcept { return params_; }
 
  private:
-  void apply_ratio() noexcept;
+  // The gear box's ratio at `time`: the gear's, or during a shift the
+  // blend from ratio_from_ ("Shift Duration").
+  double coupling_ratio(double time) const noexcept;
+  void apply_ratio(double time) noexcept;
 
   Params params_;
   System* system_ = nullptr;
@@ -110,6 +131,7 @@ class AutomaticTransmissionShafts final : public TransmissionSubsystem {
   ConstraintId gear_id_;
   int gear_ = 1;
   double last_shift_ = -1e300;  // s; the first shift is not delayed
+  double ratio_from_ = 0;       // the coupling's ratio when the last shift began
   std::vector<double> down_, up_;  // the shift speeds per forward gear, rad/s
   ConverterState tc_;
   BuildSummary summary_;

@@ -16,7 +16,7 @@ constexpr motive_param kParams[] = {
     table("Map Zero Throttle", "rpm -> N m", "crankshaft torque at zero throttle (drag) vs engine speed"),
     number("Motorshaft Inertia", "kg m^2", "crankshaft inertia (Motive; Chrono's model has none)")
         .greater_than(0)
-        .optional("0.05"),
+        .optional("0.001"),
 };
 
 }  // namespace

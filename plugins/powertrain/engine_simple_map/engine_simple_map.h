@@ -13,7 +13,10 @@
 // whose simple map engine is kinematic (its speed is the driveshaft's over
 // the gear ratio).  Chrono's model has no crankshaft inertia either; Motive
 // needs a shaft, and gives it "Motorshaft Inertia" (a Motive key, optional,
-// small by default so that the engine stays nearly kinematic).
+// 1e-3 kg m^2 by default so that the engine stays kinematic: reflected
+// through the Audi's first gear and final drive, 1 / 0.0588^2, it adds
+// 0.3 kg m^2 at the wheels, 0.2 % of the car's; the former 0.05 added 7 %
+// and slowed the launch, whose torque grows with speed).
 #pragma once
 
 #include <span>
@@ -31,7 +34,7 @@ class EngineSimpleMap final : public EngineSubsystem {
   struct Params {
     double max_speed = 0;          // rad/s
     powertrain::Curve full, zero;  // N m vs rad/s
-    double crank_inertia = 0.05;   // kg m^2
+    double crank_inertia = 1e-3;   // kg m^2
   };
 
   EngineSimpleMap(const ConfigValue& config, const CreateContext& context);

@@ -162,6 +162,11 @@ class System {
   // the constraints.  Refused for fixed bodies and shafts.
   void set_body_velocity(BodyId b, const Vec3& v_W, const Vec3& w_B);
   void set_shaft_speed(ShaftId s, double speed);
+  // Replaces a free shaft's inertia (kg m^2, finite, > 0) before finalize():
+  // for a subsystem that models the inertia of a shaft another one made (a
+  // transmission whose file gives the crankshaft's inertia as its engine
+  // side sees it, Chrono's AutomaticTransmissionShafts "Motorshaft Inertia").
+  void set_shaft_inertia(ShaftId s, double inertia);
   // Adds a rigidly attached part's mass and inertia (about the body's centre
   // of mass, body axes; the part's own centre of mass there too) to a free
   // body before finalize(): a wheel or tire carried by its spindle, with no
