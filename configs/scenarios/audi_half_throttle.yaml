@@ -11,7 +11,7 @@ Transmission Input File: audi/json/audi_AutomaticTransmissionSimpleMap.json
 Terrain Input File: terrain/flat_1km.yaml
 Driver Input File: drivers/DataDriver_HalfThrottle.json
 
-Initial Location [m]: [-480, 0, 0.5]
+Initial Location [m]: [-480, 0, 0.2]   # settles at 0.17
 Initial Yaw (deg): 0
 Initial Forward Speed [m/s]: 0
 
