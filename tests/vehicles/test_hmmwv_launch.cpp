@@ -5,7 +5,8 @@
 //  - the shifts do not jolt the chassis: no lateral acceleration at the
 //    driver above 1.5 m/s^2 (a straight run has no lateral load; issue 14
 //    measured 8.4 m/s^2 at the 1-2 upshift), and the roll rate does not
-//    jump at a shift by 0.01 rad/s or more;
+//    jump at a shift by 0.01 rad/s or more; nor at the 3-2 and 2-1
+//    downshifts when it then brakes;
 //  - Newton's second law for the whole vehicle over the first 2 s of the
 //    launch: the sum of the tires' longitudinal forces integrated over time
 //    equals the mass times the change of speed within 2 %, the mass taken
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -88,6 +90,33 @@ TEST(HmmwvLaunch, ShiftsToTopGearWithoutJoltingTheChassis) {
     EXPECT_LT(jump, 0.01) << "shift at t = " << ts << ", largest jump at t = " << jump_t;
     EXPECT_LT(step_jump, 0.002) << "shift at t = " << ts;
   }
+}
+
+TEST(HmmwvLaunch, DownshiftsUnderBrakingDoNotJoltTheChassis) {
+  // the same scenario, its driver replaced: full throttle to 12 s (top gear),
+  // then braking 0.4 to a stop through the 3-2 and 2-1 downshifts
+  const fs::path dir = fs::path(test_support::process_temp_dir()) / "hmmwv_accel_brake";
+  fs::create_directories(dir);
+  std::ofstream(dir / "inputs.txt") << "0 0 0 1\n2 0 0 1\n2.001 0 1 0\n12 0 1 0\n12.5 0 0 0.4\n100 0 0 0.4\n";
+  std::ofstream(dir / "driver.json") << R"({ "Name": "throttle then brake", "Type": "Driver",
+    "Template": "DataDriver", "Data File": "inputs.txt" })";
+  std::string scenario = test::slurp(kConfigs / "scenarios/hmmwv_accel.yaml");
+  const std::string key = "drivers/DataDriver_FullThrottle.json";
+  scenario.replace(scenario.find(key), key.size(), (dir / "driver.json").string());
+  std::ofstream(dir / "scenario.yaml") << scenario;
+  ASSERT_EQ(test::run_scenario(dir / "scenario.yaml", dir, "out.csv", "--data-root " + kConfigs.string()), 0)
+      << test::slurp(dir / "out.csv.log");
+  const test::Csv c = test::read_csv(dir / "out.csv");
+  const int T = c.column("t"), G = c.column("gear"), AY = c.column("lateral_acceleration");
+  int downshifts = 0;
+  double worst = 0, worst_t = 0;
+  for (std::size_t i = 1; i < c.rows.size(); ++i) {
+    const auto& r = c.rows[i];
+    if (r[G] < c.rows[i - 1][G]) ++downshifts;
+    if (r[T] > kThrottleAt && std::abs(r[AY]) > worst) worst = std::abs(r[AY]), worst_t = r[T];
+  }
+  EXPECT_EQ(downshifts, 2);
+  EXPECT_LT(worst, 1.5) << "at t = " << worst_t;
 }
 
 TEST(HmmwvLaunch, MomentumBalanceOverTheFirstTwoSeconds) {
