@@ -321,6 +321,8 @@ TEST(TransmissionMaps, BadMapsAreRefusedWithFileAndKey) {
       {simple_map("[2800, 2700]"), "/Gear Box/Shift Points Map RPM/5", "downshift rpm < upshift rpm"},
       {with(kSimpleMap, ", LAST", ""), "/Gear Box/Shift Points Map RPM", "one per forward gear"},
       {with(shafts(), "[0.25, 15.00]", "[0.00, 15.00]"), "/Torque Converter/Capacity Factor Map/1", "increasing"},
+      {with(shafts(), "\"Shift Latency\": 1.0", "\"Shift Latency\": 1.0, \"Shift Duration\": -0.3"),
+       "/Gear Box/Shift Duration", ">= 0 s"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.pointer);
