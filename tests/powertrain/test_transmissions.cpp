@@ -311,6 +311,47 @@ TEST(AutomaticTransmissionShafts, FreeChassisKeepsZeroAngularMomentum) {
   EXPECT_LT(rig.system.body(rig.chassis).w_B.x(), 0);
 }
 
+// "Shift Duration" (0.3 s): driven by a constant torque into a load, the
+// 1-2 upshift passes the gear relation from first gear's ratio to second's;
+// 0.3 s after it, out = ratio(2) x turbine holds with the file's second
+// ratio; and the state block is a checkpoint mid-shift: saved 0.1 s into
+// the shift (kernel and transmission), run on, restored and run again, the
+// speeds repeat to the last digit.
+TEST(AutomaticTransmissionShafts, ShiftDurationPassesTheRatioAndIsCheckpointState) {
+  const std::string text = with(shafts(), "\"Shift Latency\": 1.0", "\"Shift Latency\": 1.0, \"Shift Duration\": 0.3");
+  auto b = build(text, 0.5, 20.0, false);
+  ASSERT_TRUE(b);
+  auto& tr = static_cast<AutomaticTransmissionShafts&>(*b->subsystem);
+  TransmissionSubsystem& t = b->transmission();
+  System& sys = b->rig.system;
+  sys.finalize();
+  const double h = 1e-3;
+  auto step = [&] {
+    sys.clear_external_loads();
+    sys.add_shaft_torque(b->crank, 300);
+    test::expect_ok(t.synchronize(sys.time(), {0, 1, 0, 0}));
+    sys.step(h);
+  };
+  while (t.current_gear() == 1 && sys.time() < 20) step();
+  ASSERT_EQ(t.current_gear(), 2);
+  const double shift_t = sys.time();
+  const double r1 = 0.2, r2 = 0.4;  // the file's first two "Forward Gear Ratios"
+  const double w_out = sys.shaft(tr.driveshaft()).speed, w_t = sys.shaft(tr.turbine()).speed;
+  EXPECT_NEAR(w_out / w_t, r1, 0.02 * r1);  // the first step still in first gear's relation
+  while (sys.time() < shift_t + 0.1 - 1e-9) step();
+  std::vector<double> kernel = sys.save_state(), mine(static_cast<std::size_t>(t.num_states()));
+  ASSERT_EQ(t.num_states(), 3);
+  t.save_state(mine.data());
+  while (sys.time() < shift_t + 0.35 - 1e-9) step();
+  const double after_out = sys.shaft(tr.driveshaft()).speed, after_t = sys.shaft(tr.turbine()).speed;
+  EXPECT_NEAR(after_out, r2 * after_t, 1e-9 * after_t);
+  sys.restore_state(kernel);
+  t.restore_state(mine.data());
+  while (sys.time() < shift_t + 0.35 - 1e-9) step();
+  EXPECT_EQ(sys.shaft(tr.driveshaft()).speed, after_out);
+  EXPECT_EQ(sys.shaft(tr.turbine()).speed, after_t);
+}
+
 TEST(TransmissionMaps, BadMapsAreRefusedWithFileAndKey) {
   struct Case {
     std::string text, pointer, words;
