@@ -40,6 +40,32 @@ TEST(Shafts, GearKinematicsAndReflectedInertia) {
   EXPECT_NEAR(std::abs(sys.multipliers(gear)[0]), I2 * r * alpha, 1e-9);
 }
 
+// set_shaft_inertia replaces the inertia before finalize (T / I_new, not
+// T / I_old) and refuses a fixed shaft, a non-positive value and a
+// finalized system.
+TEST(Shafts, SetShaftInertiaReplacesItBeforeFinalize) {
+  const double T = 3, I_new = 0.5;
+  System sys;
+  const ShaftId s = shaft(sys, "crank", 1.1);
+  ShaftSpec fixed_spec;
+  fixed_spec.name = "fixed";
+  fixed_spec.fixed = true;
+  const ShaftId fixed = sys.add_shaft(fixed_spec);
+  EXPECT_THROW(sys.set_shaft_inertia(fixed, 1), ModelError);
+  EXPECT_THROW(sys.set_shaft_inertia(s, 0), ModelError);
+  EXPECT_THROW(sys.set_shaft_inertia(s, std::nan("")), ModelError);
+  sys.set_shaft_inertia(s, I_new);
+  sys.add_shaft_torque(s, T);
+  sys.finalize();
+  EXPECT_THROW(sys.set_shaft_inertia(s, 1), ModelError);
+  for (int i = 0; i < 100; ++i) {
+    sys.clear_external_loads();
+    sys.add_shaft_torque(s, T);
+    sys.step(1e-3);
+  }
+  EXPECT_NEAR(sys.shaft(s).speed, T / I_new * sys.time(), 1e-9);
+}
+
 TEST(Shafts, OpenDifferentialSplitsTorqueEqually) {
   const double Ic = 0.1, IL = 0.3, IR = 0.7, T = 50;
   System sys;
