@@ -12,7 +12,9 @@ using powertrain::kRpmToRadPerS;
 
 constexpr motive_param kParams[] = {
     number("Motor Block Inertia", "kg m^2", "engine block inertia about the crankshaft axis").greater_than(0),
-    number("Motorshaft Inertia", "kg m^2", "crankshaft and flywheel inertia").greater_than(0),
+    number("Motorshaft Inertia", "kg m^2",
+           "crankshaft and flywheel inertia; an AutomaticTransmissionShafts connected sets its own (as Chrono)")
+        .greater_than(0),
     table("Torque Map", "rpm -> N m", "crankshaft torque at full throttle vs engine speed"),
     table("Losses Map", "rpm -> N m", "friction and pumping torque (signed) vs engine speed"),
 };

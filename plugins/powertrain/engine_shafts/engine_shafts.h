@@ -1,7 +1,10 @@
 // Engine EngineShafts: Chrono::Vehicle's shaft engine, read from Chrono's
 // JSON files as they are.  Two shafts:
 //   - the crankshaft ("Motorshaft Inertia", kg m^2), crankshaft plus
-//     flywheel, which the transmission couples to;
+//     flywheel, which the transmission couples to.  A transmission that
+//     models the crankshaft's inertia itself replaces it (Chrono's
+//     AutomaticTransmissionShafts: its engine shaft follows the
+//     transmission's motorshaft, so only that inertia acts);
 //   - the engine block ("Motor Block Inertia", kg m^2), coupled to the
 //     chassis body (BuildContext::chassis, else attach_to) about the
 //     reference frame's x axis (Chrono's dir_motor_block (1, 0, 0): a
