@@ -86,3 +86,16 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
+# issue 14: full throttle to top gear through `motive run` (shift jolts,
+# momentum balance of the launch; about 3 s of CPU)
+motive_add_test(test_vehicles_hmmwv_launch vehicles/test_hmmwv_launch.cpp)
+target_compile_definitions(test_vehicles_hmmwv_launch PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_hmmwv_launch motive)
+
+# issue 14: Chrono's Audi at half throttle through `motive run` (drive
+# ratio in first gear, momentum balance; skipped without the corpus)
+motive_add_test(test_vehicles_audi_launch vehicles/test_audi_launch.cpp)
+target_compile_definitions(test_vehicles_audi_launch PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_audi_launch motive)
