@@ -489,14 +489,14 @@ TEST(ScmGrid, StoresOnlyTheTouchedNodes) {
 
 // A deterministic scene: three wheels and a sphere moving over the soil.
 std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double bekker_kc = 2e4,
-                              std::size_t min_task_nodes = SoilGrid::kMinTaskNodes) {
+                              std::size_t piece_nodes = 0) {
   Params s = soil_params();
   s.spacing = 0.02;
   s.bekker_kc = bekker_kc;
   SoilGrid soil(s);
   soil.set_threads(threads);
   soil.set_parallel_min_nodes(parallel_min_nodes);  // 0: parallel loops whatever the domains' size
-  soil.set_min_task_nodes(min_task_nodes);          // 1: every body cut into rows, each with its halo
+  soil.set_piece_nodes(piece_nodes);                // 1: every body cut into rows, each with its halo
   const ContactShape wheel = ContactShape::cylinder(0.45, 0.12);
   const ContactShape ball = ContactShape::sphere(0.3);
   const Mat3 R_axle = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();

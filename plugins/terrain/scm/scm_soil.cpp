@@ -2,13 +2,13 @@
 
 #include "vertical_ray.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
-#include <tbb/task_arena.h>
+#include "motive/kernel/thread_team.h"
+
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +17,8 @@ namespace motive::plugins::scm {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One row of nodes under one shape's footprint: nodes (i0..i1, j), their
@@ -65,18 +67,21 @@ struct RowSum {
 // Buffers of one update, kept between updates so that a step allocates
 // nothing once they have grown to the footprints' size.
 struct SoilGrid::Work {
-  std::unique_ptr<tbb::task_arena> arena;
+  std::unique_ptr<ThreadTeam> team;  // threads > 1 only
   int threads = 1;
   std::vector<Row> rows;
   std::vector<BodyRows> body_rows;
   std::vector<Task> tasks;
   bool split = false;                   // whether a body is split into pieces
   bool disjoint = true;                 // whether no two bodies' footprints share a node
-  bool write_in_tasks = false;          // whether whole-body tasks write their nodes back
   std::vector<double> contact_z;        // per slot: the body's underside where in contact, +inf elsewhere
   std::vector<double> halo_z;           // as contact_z, for the tasks' halo rows
   std::vector<SoilNode*> stored;        // per slot in contact: the stored node, nullptr when new
-  std::vector<SoilNode*> contacts;      // the nodes in contact, being gathered
+  std::vector<std::vector<ContactRef>> lists;     // per body: its nodes in contact, being gathered
+  std::vector<std::vector<ContactRef>> deferred;  // per body: nodes that left it, inside another's box
+  std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
+  std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
+  std::vector<double> task_seconds;     // per task: its wall time (timings on)
   std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
   std::vector<double> b_of;             // per body: Bekker's b
@@ -85,6 +90,17 @@ struct SoilGrid::Work {
   std::vector<RowRayCaster> casters;    // per body, for the other shapes
   std::vector<Footprint> footprints;
   std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max of its rows
+  // per body: the tiles under its rows, tile (ti, tj) at (tj - tj0) * ni + ti - ti0
+  // (nullptr where no row is); last step's kept, to find most of them again
+  struct Tiles {
+    int ti0 = 0, tj0 = 0, ni = 0, nj = 0;
+    std::vector<NodeStore::Tile*> at;
+    NodeStore::Tile* find(int ti, int tj) const {
+      if (ti < ti0 || tj < tj0 || ti >= ti0 + ni || tj >= tj0 + nj) return nullptr;
+      return at[static_cast<std::size_t>((tj - tj0) * ni + (ti - ti0))];
+    }
+  };
+  std::vector<Tiles> tiles, old_tiles;
   double tan_phi = 0;                   // of the friction angle, once
 
   bool hit(std::size_t k, int i, int j) const {
@@ -95,7 +111,8 @@ struct SoilGrid::Work {
   }
 };
 
-SoilGrid::SoilGrid(const Params& params) : params_(params), work_(std::make_unique<Work>()) {
+SoilGrid::SoilGrid(const Params& params)
+    : params_(params), store_(params.center_W.z()), work_(std::make_unique<Work>()) {
   nx_ = static_cast<int>(std::floor(params_.length / params_.spacing + 1e-9));
   ny_ = static_cast<int>(std::floor(params_.width / params_.spacing + 1e-9));
   x_min_ = params_.center_W.x() - params_.length / 2;
@@ -109,15 +126,16 @@ SoilGrid::~SoilGrid() = default;
 SoilGrid::SoilGrid(SoilGrid&&) noexcept = default;
 
 void SoilGrid::set_threads(int threads) {
-  work_->arena = threads > 0 ? std::make_unique<tbb::task_arena>(threads) : std::make_unique<tbb::task_arena>();
-  work_->arena->initialize();
-  work_->threads = work_->arena->max_concurrency();
+  // 0: TBB's limit, which `motive run --threads N` sets (a global_control)
+  if (threads <= 0)
+    threads = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  threads = std::clamp(threads, 1, 256);
+  work_->team.reset();
+  if (threads > 1) work_->team = std::make_unique<ThreadTeam>(threads);
+  work_->threads = threads;
 }
 
-const SoilNode* SoilGrid::node(int i, int j) const noexcept {
-  const auto it = nodes_.find(key(i, j));
-  return it == nodes_.end() ? nullptr : &it->second;
-}
+int SoilGrid::threads() const noexcept { return work_->threads; }
 
 bool SoilGrid::on_patch(double x, double y) const noexcept {
   return x >= x_min_ && x <= x_of(nx_) && y >= y_min_ && y <= y_of(ny_);
@@ -202,12 +220,45 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
       const std::array<int, 4>&p = w.box[a], &q = w.box[c];
       if (p[1] >= p[0] && q[1] >= q[0] && p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3]) w.disjoint = false;
     }
+  if (w.tiles.size() < nb) w.tiles.resize(nb), w.old_tiles.resize(nb);
+  for (std::size_t k = 0; k < nb; ++k) map_tiles(k);
   last_visited_ = static_cast<long>(slots);
   w.contact_z.resize(slots);
   w.stored.resize(slots);
   w.next.resize(slots);
   w.sums.assign(w.rows.size(), RowSum{});
   plan_tasks();
+}
+
+// The tiles under body k's rows, made where they were not (before the
+// parallel work: only this thread changes the store), most of them found in
+// the body's table of the last step rather than in the store's hash map.
+void SoilGrid::map_tiles(std::size_t k) {
+  Work& w = *work_;
+  std::swap(w.tiles[k], w.old_tiles[k]);
+  Work::Tiles& t = w.tiles[k];
+  const Work::Tiles& old = w.old_tiles[k];
+  const std::array<int, 4>& b = w.box[k];
+  if (b[1] < b[0]) {
+    t.ni = t.nj = 0;
+    t.at.clear();
+    return;
+  }
+  t.ti0 = NodeStore::tile_of(b[0]), t.tj0 = NodeStore::tile_of(b[2]);
+  t.ni = NodeStore::tile_of(b[1]) - t.ti0 + 1, t.nj = NodeStore::tile_of(b[3]) - t.tj0 + 1;
+  t.at.assign(static_cast<std::size_t>(t.ni * t.nj), nullptr);
+  const BodyRows& br = w.body_rows[k];
+  for (std::size_t r = br.first; r < br.last; ++r) {
+    const Row& row = w.rows[r];
+    if (row.size() <= 0) continue;
+    const int tj = NodeStore::tile_of(row.j);
+    for (int ti = NodeStore::tile_of(row.i0); ti <= NodeStore::tile_of(row.i1); ++ti) {
+      NodeStore::Tile*& e = t.at[static_cast<std::size_t>((tj - t.tj0) * t.ni + (ti - t.ti0))];
+      if (e) continue;
+      e = old.find(ti, tj);
+      if (!e) e = &store_.tile(ti, tj);
+    }
+  }
 }
 
 // Tasks: a body each, large bodies cut into pieces of about an equal share
@@ -218,8 +269,9 @@ void SoilGrid::plan_tasks() {
   const std::size_t nb = w.body_rows.size(), slots = static_cast<std::size_t>(last_visited_);
   w.tasks.clear();
   w.split = false;
-  const std::size_t target =
-      std::max<std::size_t>(min_task_nodes_, (slots + 2 * std::max(1, w.threads) - 1) / (2 * std::max(1, w.threads)));
+  const std::size_t share = (slots + static_cast<std::size_t>(w.threads) - 1) / static_cast<std::size_t>(w.threads);
+  const std::size_t target = piece_nodes_ > 0 ? piece_nodes_ : std::max(kMinPieceNodes, share);
+  w.in_task.assign(nb, 0);
   std::size_t halo = 0;
   for (std::size_t k = 0; k < nb; ++k) {
     const BodyRows& br = w.body_rows[k];
@@ -246,8 +298,10 @@ void SoilGrid::plan_tasks() {
     }
     w.split = w.split || pieces > 1;
     w.body_rows[k].whole = pieces == 1;
+    w.in_task[k] = pieces == 1 && w.disjoint;
   }
   w.halo_z.resize(halo);
+  w.task_new.assign(w.tasks.size(), 0);
 }
 
 // Vertical rays along one row: a node is in contact where the body's
@@ -265,19 +319,20 @@ void SoilGrid::cast_rays(std::span<const SoilContactBody> bodies, std::size_t r,
     w.casters[k].cast_row(y, x_min_, params_.spacing, row.i0, n, z);
   }
   const double z0 = params_.center_W.z();
+  const Work::Tiles& tiles = w.tiles[k];
+  const int tj = NodeStore::tile_of(row.j);
   for (int a = 0; a < n; ++a) {
-    // no surface lies above top_: only those rays look the node up
+    // no surface lies above top_: only those rays read the node
     if (!(z[a] < top_)) {
       z[a] = kInf;
       continue;
     }
-    const auto it = nodes_.find(key(row.i0 + a, row.j));
-    SoilNode* stored = it == nodes_.end() ? nullptr : &it->second;
-    const double surface = z0 - (stored ? stored->plastic_sinkage : 0.0);
-    if (!(z[a] < surface))
+    const int i = row.i0 + a;
+    SoilNode* node = &NodeStore::in_tile(*tiles.find(NodeStore::tile_of(i), tj), i, row.j);
+    if (!(z[a] < z0 - node->plastic_sinkage))
       z[a] = kInf;
     else if (stored_out)
-      stored_out[a] = stored;
+      stored_out[a] = node;
   }
 }
 
@@ -345,13 +400,62 @@ void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std:
   }
   // a whole body alone on its nodes writes their new states back here, on
   // the thread that has them in cache (a piece may not: the next piece's
-  // halo reads its edge row); new nodes wait for the serial insertion
-  if (task.whole_body && w.write_in_tasks)
-    for (std::size_t r = task.begin; r < task.end; ++r) {
-      const Row& row = w.rows[r];
-      for (std::size_t at = row.offset; at < row.offset + static_cast<std::size_t>(std::max(0, row.size())); ++at)
-        if (w.contact_z[at] < kInf && w.stored[at]) *w.stored[at] = w.next[at];
+  // halo reads its edge row), and lets go of the nodes that left it
+  if (w.in_task[task.body]) {
+    w.lists[task.body].clear();
+    write_back(t);
+    release(task.body);
+  }
+}
+
+// Task t's new node states into the store, and its nodes in contact into
+// its body's list.
+void SoilGrid::write_back(std::size_t t) {
+  Work& w = *work_;
+  const Task& task = w.tasks[t];
+  std::vector<ContactRef>& list = w.lists[task.body];
+  std::size_t made = 0;
+  for (std::size_t r = task.begin; r < task.end; ++r) {
+    const Row& row = w.rows[r];
+    for (int i = row.i0; i <= row.i1; ++i) {
+      const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
+      if (!(w.contact_z[at] < kInf)) continue;
+      SoilNode* n = w.stored[at];
+      made += !n->stored;
+      *n = w.next[at];
+      list.push_back({n, i, row.j});
     }
+  }
+  w.task_new[t] += made;
+}
+
+// The nodes that were in contact with body k at the last update and are
+// not now spring back to their plastic surface; those inside another body's
+// box of rows wait for the end of the update (that body may be writing
+// them).  Runs in k's task, after its write-back.
+void SoilGrid::release(std::size_t k) {
+  Work& w = *work_;
+  std::vector<ContactRef>& later = w.deferred[k];
+  later.clear();
+  if (k >= contacts_.size() || !contacts_disjoint_) return;  // all at the end
+  const double z0 = params_.center_W.z();
+  const std::size_t nb = w.box.size();
+  for (const ContactRef& c : contacts_[k]) {
+    bool elsewhere = false;
+    for (std::size_t o = 0; o < nb && !elsewhere; ++o) {
+      const std::array<int, 4>& b = w.box[o];
+      elsewhere = o != k && c.i >= b[0] && c.i <= b[1] && c.j >= b[2] && c.j <= b[3];
+    }
+    if (elsewhere) {
+      later.push_back(c);
+      continue;
+    }
+    SoilNode& n = *c.node;
+    if (n.update == update_count_) continue;  // in contact again
+    n.in_contact = false;
+    n.level = z0 - n.plastic_sinkage;
+    n.shear_displacement = n.pressure = n.shear = 0;
+  }
 }
 
 // Pressure and shear of each contact node of one row, and the row's load.
@@ -370,9 +474,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
     const double z = w.contact_z[at];
     if (!(z < kInf)) continue;
-    const SoilNode* old = w.stored[at];
-    SoilNode n = old ? *old : SoilNode{};
-    if (!old) n.level = z0;
+    SoilNode n = *w.stored[at];
     // elastic-plastic normal pressure
     // (soil heaped above z0 by bulldozing yields without resistance)
     const double sinkage = z0 - z;
@@ -398,7 +500,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     const double tau = (params_.cohesion + p * tan_phi) * (1 - std::exp(-n.shear_displacement / params_.janosi_k));
     Vec3 f(0, 0, p * cell);
     if (v_slide > 1e-12) f.head<2>() = -(tau * cell / v_slide) * v.head<2>();
-    n.pressure = p, n.shear = tau, n.level = z, n.in_contact = true, n.update = update_count_;
+    n.pressure = p, n.shear = tau, n.level = z, n.in_contact = true, n.stored = true, n.update = update_count_;
     n.peak_pressure = std::max(n.peak_pressure, static_cast<float>(p));
     w.next[at] = n;
     s.force += f;
@@ -419,9 +521,12 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   const double z0 = params_.center_W.z();
   const std::size_t nb = bodies.size();
   ++update_count_;
+  const bool timed = timings_ != nullptr;
+  const Clock::time_point started = timed ? Clock::now() : Clock::time_point{};
   find_rows(bodies);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
+  if (w.lists.size() < nb) w.lists.resize(nb), w.deferred.resize(nb);
 
   // Bekker's b of each body's patch from its rows' counts
   w.b_of.assign(nb, 0.0);
@@ -447,68 +552,96 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, w.b_of[task.body], r);
   };
   const std::size_t num_tasks = w.tasks.size();
-  const bool parallel = last_visited_ >= parallel_min_nodes_ && num_tasks > 1 && w.threads > 1;
-  // (serially, one pass over the slots at the end costs less)
-  w.write_in_tasks = parallel && w.disjoint;
-  if (parallel) {
-    // one entry into the arena; tasks handed out one at a time
-    w.arena->execute([&] {
-      const auto each_task = [&](auto&& per_task) {
-        tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, num_tasks, 1),
-            [&](const tbb::blocked_range<std::size_t>& range) {
-              for (std::size_t t = range.begin(); t != range.end(); ++t) per_task(t);
-            },
-            tbb::simple_partitioner());
-      };
-      each_task([&](std::size_t t) { run_task(bodies, dt, t); });
-      patch_sizes();
-      if (second_pass) each_task(pieces_forces);
+  const bool parallel = w.team && last_visited_ >= parallel_min_nodes_ && num_tasks > 1;
+  // task t on part t mod 1024: the team keeps a part on one thread from
+  // step to step while all its threads run
+  const auto each_task = [&](auto&& per_task) {
+    if (!parallel) {
+      for (std::size_t t = 0; t < num_tasks; ++t) per_task(t);
+      return;
+    }
+    constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
+    const int parts = static_cast<int>(std::min(num_tasks, kParts));
+    w.team->run(parts, [&](int p) {
+      for (std::size_t t = static_cast<std::size_t>(p); t < num_tasks; t += kParts) per_task(t);
     });
-  } else {
-    for (std::size_t t = 0; t < num_tasks; ++t) run_task(bodies, dt, t);
-    patch_sizes();
-    if (second_pass)
-      for (std::size_t t = 0; t < num_tasks; ++t) pieces_forces(t);
+  };
+  Clock::time_point tasks_start{};
+  if (timed) {
+    tasks_start = Clock::now();
+    w.task_seconds.assign(num_tasks, 0.0);
   }
+  each_task([&](std::size_t t) {
+    const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
+    run_task(bodies, dt, t);
+    if (timed) w.task_seconds[t] += seconds_since(t0);
+  });
+  patch_sizes();
+  if (second_pass) each_task(pieces_forces);
+  Clock::time_point tasks_end{};
+  if (timed) tasks_end = Clock::now();
 
-  // in order: loads per body, node states back into the sparse grid (where
-  // the tasks did not; where footprints overlap, the later body's state
-  // wins), then the nodes that left contact spring back to their plastic
-  // surface (stored nodes keep their address when the map grows)
-  const std::vector<SoilNode*>& before = in_contact_;
-  w.contacts.clear();
+  // in order: loads per body, then the node states the tasks did not write
+  // back (pieces of a body, and bodies whose rows' boxes meet; where
+  // footprints overlap, the later body's state wins)
+  for (std::size_t k = 0; k < nb; ++k)
+    if (!w.in_task[k]) w.lists[k].clear();
+  std::size_t made = 0;
+  for (std::size_t t = 0; t < num_tasks; ++t) made += w.task_new[t];
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
     const Row& row = w.rows[r];
-    SoilLoad& l = loads[static_cast<std::size_t>(row.body)];
+    const std::size_t k = static_cast<std::size_t>(row.body);
+    SoilLoad& l = loads[k];
     l.force_W += w.sums[r].force;
     l.torque_W += w.sums[r].torque;
     l.point_W += w.sums[r].pressure_moment;  // divided by the normal force below
     l.stiffness_z += w.sums[r].stiffness;
     l.damping_z += w.sums[r].damping;
     l.max_sinkage = std::max(l.max_sinkage, w.sums[r].max_sinkage);
-    const bool written = w.write_in_tasks && w.body_rows[static_cast<std::size_t>(row.body)].whole;
+    if (w.in_task[k]) continue;
     for (int i = row.i0; i <= row.i1; ++i) {
       const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
       if (!(w.contact_z[at] < kInf)) continue;
       SoilNode* n = w.stored[at];
-      if (!n) {
-        n = &nodes_.try_emplace(key(i, row.j)).first->second;
-        *n = w.next[at];
-      } else if (!written) {
-        *n = w.next[at];
-      }
-      w.contacts.push_back(n);
+      made += !n->stored;
+      *n = w.next[at];
+      w.lists[k].push_back({n, i, row.j});
     }
   }
+  store_.add_stored(made);
   for (SoilLoad& l : loads) l.point_W = l.force_W.z() > 0 ? Vec3(l.point_W / l.force_W.z()) : Vec3::Zero();
-  for (SoilNode* n : before) {
-    if (n->update == update_count_) continue;  // in contact again
-    n->in_contact = false;
-    n->level = z0 - n->plastic_sinkage;
-    n->shear_displacement = n->pressure = n->shear = 0;
+  // the nodes that left contact and were not let go in a task spring back
+  // to their plastic surface
+  const auto let_go = [&](const std::vector<ContactRef>& list) {
+    for (const ContactRef& c : list) {
+      SoilNode& n = *c.node;
+      if (n.update == update_count_) continue;  // in contact again
+      n.in_contact = false;
+      n.level = z0 - n.plastic_sinkage;
+      n.shear_displacement = n.pressure = n.shear = 0;
+    }
+  };
+  for (std::size_t k = 0; k < contacts_.size(); ++k)
+    if (!(k < nb && w.in_task[k] && contacts_disjoint_)) let_go(contacts_[k]);
+  for (std::size_t k = 0; k < nb; ++k)
+    if (w.in_task[k]) let_go(w.deferred[k]);
+  // this update's lists are the next one's
+  contacts_.resize(std::max(contacts_.size(), nb));
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    if (k < nb) contacts_[k].swap(w.lists[k]);
+    else contacts_[k].clear();
   }
-  in_contact_.swap(w.contacts);
+  contacts_disjoint_ = w.disjoint;
+  if (timed) {
+    UpdateTimings& u = *timings_;
+    ++u.updates;
+    u.parallel_updates += parallel;
+    u.visited += last_visited_;
+    u.prepare += std::chrono::duration<double>(tasks_start - started).count();
+    u.tasks += std::chrono::duration<double>(tasks_end - tasks_start).count();
+    u.finish += seconds_since(tasks_end);
+    for (double t : w.task_seconds) u.task_work += t;
+  }
   if (params_.bulldozing) {
     std::vector<double> displaced(nb, 0);
     for (std::size_t r = 0; r < w.rows.size(); ++r) displaced[static_cast<std::size_t>(w.rows[r].body)] += w.sums[r].displaced;
@@ -541,18 +674,19 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
 // deterministic.
 void SoilGrid::bulldoze(std::vector<std::uint64_t>& rim, double volume) {
   const double dx = params_.spacing, cell = dx * dx, z0 = params_.center_W.z();
+  const auto find = [&](std::uint64_t k) {
+    return store_.find(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
+  };
   std::sort(rim.begin(), rim.end());
   rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
   // nodes under another body stay as they are
   std::erase_if(rim, [&](std::uint64_t k) {
-    const auto it = nodes_.find(k);
-    return it != nodes_.end() && it->second.in_contact;
+    const SoilNode* n = find(k);
+    return n && n->in_contact;
   });
   if (rim.empty()) return;
   auto raise = [&](std::uint64_t k, double dh) {
-    auto [it, inserted] = nodes_.try_emplace(k);
-    SoilNode& n = it->second;
-    if (inserted) n.level = z0;
+    SoilNode& n = store_.store(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
     n.plastic_sinkage -= dh;
     n.level = z0 - n.plastic_sinkage;
     top_ = std::max(top_, n.level);
@@ -570,11 +704,11 @@ void SoilGrid::bulldoze(std::vector<std::uint64_t>& rim, double volume) {
       for (const auto& [a, b] : next_to) {
         if (a < 0 || a > nx_ || b < 0 || b > ny_) continue;
         const std::uint64_t kb = key(a, b);
-        const SoilNode& na = nodes_[ka];
+        const SoilNode& na = *find(ka);  // raised: stored
         if (na.in_contact) break;
-        const auto it = nodes_.find(kb);
-        if (it != nodes_.end() && it->second.in_contact) continue;
-        const double hb = it == nodes_.end() ? z0 : it->second.level;
+        const SoilNode* nb = find(kb);
+        if (nb && nb->in_contact) continue;
+        const double hb = nb ? nb->level : z0;
         const double excess = na.level - hb - max_rise;
         if (!(excess > 0)) continue;
         raise(ka, -excess / 5);

@@ -25,19 +25,27 @@
 // is moved to the rim of the contact patch and eroded down to the erosion
 // angle (SoilGrid::bulldoze).
 //
-// Storage: only nodes ever touched are stored, in a hash map keyed by grid
-// index, so memory follows the touched area.  Work: only the nodes under each
-// shape's footprint (its active domain: the rows of nodes under the part of
-// the shape below the soil's highest level, vertical_ray.h Footprint) are
-// visited, each looked up once a step into flat per-step buffers.  Their ray
-// casts, patch counts and forces run in parallel with TBB, one task per body
-// (large bodies cut into pieces of rows); every row is summed in node order
-// and rows are combined in row order after the tasks, so results are
-// bitwise identical for any number of threads and any cut.
+// Storage: only nodes ever touched are stored, in tiles of 8 x 8 nodes found
+// by a hash map keyed by tile index (node_store.h), so memory follows the
+// touched area.  Work: only the nodes under each shape's footprint (its
+// active domain: the rows of nodes under the part of the shape below the
+// soil's highest level, vertical_ray.h Footprint) are visited; the tiles
+// under a footprint are made before the parallel work and each body keeps
+// its tiles from the last step, so the tasks look nothing up in the map.
+// Threads: one task per body (large bodies cut into pieces of rows) on a
+// spinning thread team (motive/kernel/thread_team.h), which keeps task t on
+// the same thread from step to step, so a body's nodes stay in one core's
+// cache: a body whose footprint meets no other's does its rays, patch
+// counts, forces, the write-back of its nodes and the release of the nodes
+// that left it in its task, and only the per-row sums cross cores.  Every
+// row is summed in node order and rows are combined in row order after the
+// tasks, so results are bitwise identical for any number of threads and
+// any cut.
 //
 // Frames: W world (the soil surface is horizontal, at height center_W.z).
 #pragma once
 
+#include "node_store.h"
 #include "scm_params.h"
 
 #include "motive/kernel/contact.h"
@@ -49,7 +57,6 @@
 #include <cstdint>
 #include <memory>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 
@@ -79,16 +86,14 @@ struct SoilLoad {
   double max_sinkage = 0;        // m, largest total sinkage under it
 };
 
-// State of one stored node.
-struct SoilNode {
-  double plastic_sinkage = 0;     // m, permanent sinkage z_p (< 0 where bulldozing heaped soil)
-  double level = 0;               // m, surface height (the body's underside while in contact)
-  double shear_displacement = 0;  // m, Janosi j, reset when contact ends
-  double pressure = 0;            // Pa, last normal pressure
-  double shear = 0;               // Pa, last shear stress magnitude
-  bool in_contact = false;
-  float peak_pressure = 0;        // Pa, the largest normal pressure of the run (kept after contact)
-  std::uint32_t update = 0;  // the grid's update that last found it in contact (internal)
+// Where an update's time goes, summed over updates (SoilGrid::set_timings).
+struct UpdateTimings {
+  long updates = 0, parallel_updates = 0;
+  long visited = 0;      // nodes visited, summed
+  double prepare = 0;    // s, serial: footprints, rows, tiles, tasks
+  double tasks = 0;      // s, wall time of the tasks (rays, patch, forces, write-back; parallel or not)
+  double task_work = 0;  // s, the tasks' own times summed (over threads: tasks x threads - task_work is idle or overhead)
+  double finish = 0;     // s, serial: loads, the rest of the write-back, released nodes, bulldozing
 };
 
 class SoilGrid {
@@ -115,32 +120,43 @@ class SoilGrid {
   double x_of(int i) const noexcept { return x_min_ + i * params_.spacing; }
   double y_of(int j) const noexcept { return y_min_ + j * params_.spacing; }
   // The stored node, or nullptr when never touched.
-  const SoilNode* node(int i, int j) const noexcept;
-  std::size_t num_stored_nodes() const noexcept { return nodes_.size(); }
+  const SoilNode* node(int i, int j) const noexcept { return store_.find(i, j); }
+  std::size_t num_stored_nodes() const noexcept { return store_.num_stored(); }
+  // Tiles of 8 x 8 nodes made so far (memory: each holds 64 nodes).
+  std::size_t num_tiles() const noexcept { return store_.num_tiles(); }
   // Nodes visited by the last update (all active domains).
   long last_visited() const noexcept { return last_visited_; }
   const Params& params() const noexcept { return params_; }
   template <class F>
   void for_each_node(F&& f) const {
-    for (const auto& [key, n] : nodes_) f(static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu), n);
+    store_.for_each(f);
   }
 
-  // Worker threads for the parallel loops (0: TBB's default), in one
-  // task arena kept for the grid's life.
+  // Threads for the parallel tasks: the caller and threads - 1 spinning
+  // helpers; 0: as many as TBB may use (all cores, or `motive run
+  // --threads N`, a tbb::global_control).
   void set_threads(int threads);
-  // The loops run in parallel when the active domains hold at least this
-  // many nodes and more than one task; the result is the same either way.
-  // Below it, waking a TBB worker (measured 5 to 7 us on the 2-core VM this
-  // was tuned on) costs more than half the work: the HMMWV on 5 cm soil
-  // visits about 220 nodes a step, some 6 us of work.
+  int threads() const noexcept;
+  // The tasks run in parallel when the active domains hold at least this
+  // many nodes and there is more than one task; the result is the same
+  // either way.  Below it a fork-join costs more than it saves: on the
+  // 2-core VM this was tuned on a cache line moves between the cores in
+  // ~0.25 us and a fork-join on a spinning team costs ~1 us, and the HMMWV
+  // on 5 cm soil visits about 220 nodes a step, some 6 us of work.
   void set_parallel_min_nodes(long nodes) noexcept { parallel_min_nodes_ = nodes; }
   static constexpr long kDefaultParallelMinNodes = 2048;
-  // Parallel tasks hold a whole body, or a piece of a large one of at least
-  // this many nodes (1: a row each; a piece casts its two neighbour rows
-  // again, so small pieces cost more than they balance); the result is the
+  // A body is cut into pieces of rows only when it holds more than a
+  // thread's share of the visited nodes (a piece casts its two neighbour
+  // rows again, and a cut body's write-back waits for all its pieces), and
+  // never below this many nodes a piece.
+  static constexpr std::size_t kMinPieceNodes = 256;
+  // Tests: cut every body into pieces of about this many nodes (at least a
+  // row each) whatever the thread count; 0: as above.  The result is the
   // same either way.
-  static constexpr std::size_t kMinTaskNodes = 256;
-  void set_min_task_nodes(std::size_t nodes) noexcept { min_task_nodes_ = std::max<std::size_t>(1, nodes); }
+  void set_piece_nodes(std::size_t nodes) noexcept { piece_nodes_ = nodes; }
+
+  // Accumulate where the updates' time goes into *t (nullptr: off, the default).
+  void set_timings(UpdateTimings* t) noexcept { timings_ = t; }
 
   static std::uint64_t key(int i, int j) noexcept {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
@@ -156,16 +172,26 @@ class SoilGrid {
   void run_task(std::span<const SoilContactBody> bodies, double dt, std::size_t task);
   void contact_forces(std::span<const SoilContactBody> bodies, double dt, double b, std::size_t row);
   void bulldoze(std::vector<std::uint64_t>& rim, double volume);
+  void map_tiles(std::size_t body);
+  void write_back(std::size_t task);
+  void release(std::size_t body);
+  // A node found in contact, with its grid index.
+  struct ContactRef {
+    SoilNode* node;
+    int i, j;
+  };
   Params params_;
   double top_ = 0;  // highest surface level anywhere (z0 unless bulldozing heaped soil)
   int nx_ = 0, ny_ = 0;
   double x_min_ = 0, y_min_ = 0;
-  std::unordered_map<std::uint64_t, SoilNode> nodes_;
-  std::vector<SoilNode*> in_contact_;  // the nodes in contact after the last update (in nodes_)
-  std::uint32_t update_count_ = 0;     // updates so far
+  NodeStore store_;
+  std::vector<std::vector<ContactRef>> contacts_;  // per body: its nodes in contact after the last update
+  bool contacts_disjoint_ = true;                  // whether no node is in two of those lists
+  std::uint32_t update_count_ = 0;                 // updates so far
   long last_visited_ = 0;
   long parallel_min_nodes_ = kDefaultParallelMinNodes;
-  std::size_t min_task_nodes_ = kMinTaskNodes;
+  std::size_t piece_nodes_ = 0;
+  UpdateTimings* timings_ = nullptr;
   std::unique_ptr<Work> work_;
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -33,12 +34,29 @@ SCMTerrain::SCMTerrain(const ConfigValue& config, const CreateContext&) : SCMTer
 
 SCMTerrain::SCMTerrain(const scm::Params& params) : TerrainSubsystem(params.name), soil_(params) {
   soil_.set_threads(thread_count(params.threads));
+  // MOTIVE_SCM_PROFILE=1: where the soil's time went, on stderr at the end
+  if (const char* env = std::getenv("MOTIVE_SCM_PROFILE"); env && std::atoi(env) > 0) {
+    timings_ = std::make_unique<scm::UpdateTimings>();
+    soil_.set_timings(timings_.get());
+  }
+}
+
+void SCMTerrain::print_timings() const {
+  const scm::UpdateTimings& t = *timings_;
+  if (t.updates == 0) return;
+  const double n = static_cast<double>(t.updates), us = 1e6 / n;
+  std::fprintf(stderr,
+               "SCMTerrain '%s': %ld updates on %d thread(s) (%ld parallel), %.0f nodes visited an update; "
+               "us an update: prepare %.2f, tasks %.2f (their work %.2f), finish %.2f, total %.2f\n",
+               name_.c_str(), t.updates, soil_.threads(), t.parallel_updates, static_cast<double>(t.visited) / n,
+               t.prepare * us, t.tasks * us, t.task_work * us, t.finish * us, (t.prepare + t.tasks + t.finish) * us);
 }
 
 // The sinkage files are written once, at the end of a run (not when the
 // terrain was only built, as by `motive validate`).
 SCMTerrain::~SCMTerrain() {
   if (!started_) return;
+  if (timings_) print_timings();
   try {
     // the grid file and the images the terrain file's "Output" names (scm_output.h)
     for (const std::string& problem : scm::write_output_files(soil_))

@@ -26,6 +26,7 @@
 #include "motive/plugin_api/subsystem.h"
 
 #include <deque>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -68,6 +69,7 @@ class SCMTerrain : public TerrainSubsystem {
 
  private:
   void find_shapes();
+  void print_timings() const;
 
   scm::SoilGrid soil_;
   System* system_ = nullptr;
@@ -82,6 +84,7 @@ class SCMTerrain : public TerrainSubsystem {
   bool started_ = false;
   // the soil element of each body with shapes (owned by the System)
   std::vector<std::pair<BodyId, scm::SoilElement*>> elements_;
+  std::unique_ptr<scm::UpdateTimings> timings_;  // MOTIVE_SCM_PROFILE set
 };
 
 }  // namespace motive::plugins
