@@ -11,6 +11,11 @@
 // covers a quarter of its world bounding box.
 // BM_ScmSoilUpdateParallel: the first case with the parallel loops forced
 // on whatever the domain size (the default runs small domains serially).
+// The update cases also report where an update's time goes (UpdateTimings,
+// wall time, us): prep_us (serial: footprints, rows, tiles, tasks), tasks_us
+// (the tasks' wall time; work_us their summed own times: on 2 threads
+// tasks_us near work_us / 2 means they ran side by side), finish_us (serial:
+// loads, the nodes left for the end).
 // BM_ScmSoilPlate/<side mm>/<threads>: a square plate 2 cm deep at 5 cm
 // spacing, side 0.25 to 4 m (25 to 6400 nodes in contact, all of them
 // visited): how the cost grows with the number of active nodes ("per_node"
@@ -50,6 +55,8 @@ void run_update(benchmark::State& state, bool force_parallel, double heading = 0
   SoilGrid grid(soil(spacing));
   grid.set_threads(static_cast<int>(state.range(1)));
   if (force_parallel) grid.set_parallel_min_nodes(0);
+  UpdateTimings timings;
+  grid.set_timings(&timings);
   const ContactShape wheel = ContactShape::cylinder(0.467, 0.127);
   const Mat3 R_heading = Eigen::AngleAxisd(heading, Vec3::UnitZ()).toRotationMatrix();
   const Mat3 R_axle = R_heading * Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
@@ -73,6 +80,13 @@ void run_update(benchmark::State& state, bool force_parallel, double heading = 0
   }
   state.counters["nodes"] = static_cast<double>(grid.last_visited());
   state.counters["stored"] = static_cast<double>(grid.num_stored_nodes());
+  // the update's phases (UpdateTimings), us: serial preparation, the tasks'
+  // wall time and their summed work, serial finish
+  const double per = 1e6 / static_cast<double>(std::max(1L, timings.updates));
+  state.counters["prep_us"] = timings.prepare * per;
+  state.counters["tasks_us"] = timings.tasks * per;
+  state.counters["work_us"] = timings.task_work * per;
+  state.counters["finish_us"] = timings.finish * per;
   state.counters["soil_rtf"] = benchmark::Counter(dt, benchmark::Counter::kIsIterationInvariantRate |
                                                               benchmark::Counter::kInvert);
 }

@@ -14,3 +14,10 @@ target_compile_definitions(test_scm_terrain PRIVATE
   MOTIVE_CONFIGS="${PROJECT_SOURCE_DIR}/configs"
   MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
 add_dependencies(test_scm_terrain motive_scm_terrain)
+
+# the 1 cm scenario through `motive run`, cut to 2.5 s, on 1 and 2 threads:
+# the same bytes (about 2 s of CPU)
+motive_add_test(test_scm_scenario terrain/test_scm_scenario.cpp)
+target_compile_definitions(test_scm_scenario PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_scm_scenario motive motive_scm_terrain)

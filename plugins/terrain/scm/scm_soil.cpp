@@ -101,6 +101,14 @@ struct SoilGrid::Work {
     }
   };
   std::vector<Tiles> tiles, old_tiles;
+  struct MissingTile {
+    std::size_t at;
+    int ti, tj;
+  };
+  std::vector<std::vector<MissingTile>> missing;  // per body: tiles under its rows not made yet
+  std::vector<std::vector<char>> seen;            // per body: its table's entries looked up this step
+  std::vector<std::vector<Row>> own_rows;         // per body: its rows, slots counted from 0
+  std::vector<std::size_t> own_slots;             // per body: its rows' slots
   double tan_phi = 0;                   // of the friction angle, once
 
   bool hit(std::size_t k, int i, int j) const {
@@ -157,82 +165,117 @@ double SoilGrid::height(double x, double y) const noexcept {
 }
 
 // The rows of nodes under each shape's footprint (the part of the shape
-// below the soil's highest level), their buffer slots, and the tasks.
-void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
+// below the soil's highest level), their buffer slots, their tiles, and the
+// tasks.  Each body's rows and tiles are found in parallel when `parallel`
+// (find_body_rows); joining them and making the missing tiles is serial.
+void SoilGrid::find_rows(std::span<const SoilContactBody> bodies, bool parallel) {
   Work& w = *work_;
-  const double dx = params_.spacing;
   const std::size_t nb = bodies.size();
-  if (w.meshes.size() < nb) w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
-  w.body_rows.assign(nb, BodyRows{});
+  if (w.meshes.size() < nb) {
+    w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
+    w.own_rows.resize(nb), w.own_slots.resize(nb), w.missing.resize(nb), w.seen.resize(nb);
+    w.tiles.resize(nb), w.old_tiles.resize(nb);
+  }
+  w.body_rows.resize(nb);
+  w.box.resize(nb);
+  if (parallel) {
+    constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
+    w.team->run(static_cast<int>(std::min(nb, kParts)), [&](int p) {
+      for (std::size_t k = static_cast<std::size_t>(p); k < nb; k += kParts) find_body_rows(bodies, k);
+    });
+  } else {
+    for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
+  }
+  // the bodies' rows in body order, their slots one after the other
   w.rows.clear();
   std::size_t slots = 0;
-  // grid indices clamped as doubles first: a body far off the patch must not overflow an int
-  auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
-  constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
   for (std::size_t k = 0; k < nb; ++k) {
-    const SoilContactBody& b = bodies[k];
     BodyRows& br = w.body_rows[k];
     br.first = w.rows.size();
-    if (!ray_castable(b.shape->kind)) continue;
-    const Vec3 c = b.X_WS.translation();
-    if (c.z() - world_half_extents(*b.shape, b.X_WS.linear()).z() > top_) continue;
-    Footprint& fp = w.footprints[k];
-    if (b.shape->kind == ShapeKind::Mesh) {
-      // a mesh: its triangles below the soil's top, binned; the footprint is their bounds
-      w.meshes[k].prepare(*b.shape, b.X_WS, top_, 2 * dx);
-      if (w.meshes[k].empty()) continue;
-      fp.set_box(w.meshes[k].lower(), w.meshes[k].upper());
-    } else {
-      if (!fp.prepare(*b.shape, b.X_WS, top_)) continue;
-      w.casters[k].prepare(*b.shape, b.X_WS);
-    }
-    br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
-    br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
-    for (int j = br.j0; j <= br.j1; ++j) {
-      Row row;
-      row.body = static_cast<int>(k), row.j = j, row.offset = slots;
-      double lo = 0, hi = 0;
-      if (fp.x_range(std::clamp(y_of(j), fp.y_min(), fp.y_max()), lo, hi)) {
-        row.i0 = std::max(0, index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
-        row.i1 = std::min(nx_, index(std::floor((hi + kMargin - x_min_) / dx), nx_));
-      }
-      if (row.i1 < row.i0) row.i0 = 0, row.i1 = -1;
-      slots += static_cast<std::size_t>(std::max(0, row.size()));
+    for (Row row : w.own_rows[k]) {
+      row.offset += slots;
       w.rows.push_back(row);
     }
+    br.last = w.rows.size();
+    slots += w.own_slots[k];
+    // tiles no body had made yet
+    for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
   }
-  for (BodyRows& br : w.body_rows) br.last = br.first + static_cast<std::size_t>(std::max(0, br.j1 - br.j0 + 1));
-  // footprints' bounding boxes in node indices, pairwise: whether a task may
-  // write its body's nodes back without meeting another body's
-  w.box.assign(nb, {0, -1, 0, -1});
-  for (std::size_t k = 0; k < nb; ++k) {
-    const BodyRows& br = w.body_rows[k];
-    std::array<int, 4>& b = w.box[k];
-    for (std::size_t r = br.first; r < br.last; ++r)
-      if (w.rows[r].size() > 0) {
-        if (b[1] < b[0]) b = {w.rows[r].i0, w.rows[r].i1, w.rows[r].j, w.rows[r].j};
-        b = {std::min(b[0], w.rows[r].i0), std::max(b[1], w.rows[r].i1), std::min(b[2], w.rows[r].j), std::max(b[3], w.rows[r].j)};
-      }
-  }
+  // footprints' bounding boxes pairwise: whether a task may write its
+  // body's nodes back without meeting another body's
   w.disjoint = true;
   for (std::size_t a = 0; a < nb && w.disjoint; ++a)
     for (std::size_t c = a + 1; c < nb && w.disjoint; ++c) {
       const std::array<int, 4>&p = w.box[a], &q = w.box[c];
       if (p[1] >= p[0] && q[1] >= q[0] && p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3]) w.disjoint = false;
     }
-  if (w.tiles.size() < nb) w.tiles.resize(nb), w.old_tiles.resize(nb);
-  for (std::size_t k = 0; k < nb; ++k) map_tiles(k);
   last_visited_ = static_cast<long>(slots);
   w.contact_z.resize(slots);
   w.stored.resize(slots);
   w.next.resize(slots);
-  w.sums.assign(w.rows.size(), RowSum{});
+  w.sums.resize(w.rows.size());  // every field set by the tasks
   plan_tasks();
 }
 
-// The tiles under body k's rows, made where they were not (before the
-// parallel work: only this thread changes the store), most of them found in
-// the body's table of the last step rather than in the store's hash map.
+// Body k's rows (slots counted from 0), the bounding box of their nodes, and
+// the tiles under them that exist; the others go to Work::missing.
+void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size_t k) {
+  Work& w = *work_;
+  const double dx = params_.spacing;
+  std::vector<Row>& rows = w.own_rows[k];
+  rows.clear();
+  w.missing[k].clear();
+  w.own_slots[k] = 0;
+  BodyRows& br = w.body_rows[k];
+  br = BodyRows{};
+  std::array<int, 4>& box = w.box[k];
+  box = {0, -1, 0, -1};
+  // grid indices clamped as doubles first: a body far off the patch must not overflow an int
+  auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
+  constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
+  const SoilContactBody& b = bodies[k];
+  const auto no_rows = [&] { map_tiles(k); };
+  if (!ray_castable(b.shape->kind)) return no_rows();
+  const Vec3 c = b.X_WS.translation();
+  if (c.z() - world_half_extents(*b.shape, b.X_WS.linear()).z() > top_) return no_rows();
+  Footprint& fp = w.footprints[k];
+  if (b.shape->kind == ShapeKind::Mesh) {
+    // a mesh: its triangles below the soil's top, binned; the footprint is their bounds
+    w.meshes[k].prepare(*b.shape, b.X_WS, top_, 2 * dx);
+    if (w.meshes[k].empty()) return no_rows();
+    fp.set_box(w.meshes[k].lower(), w.meshes[k].upper());
+  } else {
+    if (!fp.prepare(*b.shape, b.X_WS, top_)) return no_rows();
+    w.casters[k].prepare(*b.shape, b.X_WS);
+  }
+  br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
+  br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
+  std::size_t slots = 0;
+  for (int j = br.j0; j <= br.j1; ++j) {
+    Row row;
+    row.body = static_cast<int>(k), row.j = j, row.offset = slots;
+    double lo = 0, hi = 0;
+    if (fp.x_range(std::clamp(y_of(j), fp.y_min(), fp.y_max()), lo, hi)) {
+      row.i0 = std::max(0, index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
+      row.i1 = std::min(nx_, index(std::floor((hi + kMargin - x_min_) / dx), nx_));
+    }
+    if (row.i1 < row.i0) {
+      row.i0 = 0, row.i1 = -1;
+    } else {
+      if (box[1] < box[0]) box = {row.i0, row.i1, j, j};
+      box = {std::min(box[0], row.i0), std::max(box[1], row.i1), std::min(box[2], j), std::max(box[3], j)};
+    }
+    slots += static_cast<std::size_t>(std::max(0, row.size()));
+    rows.push_back(row);
+  }
+  w.own_slots[k] = slots;
+  map_tiles(k);
+}
+
+// The tiles under body k's rows, most of them found in the body's table of
+// the last step (a wheel moves a node or two a step), the others in the
+// store's map (read only: several bodies at once); those not made yet go to
+// Work::missing, made after on one thread.
 void SoilGrid::map_tiles(std::size_t k) {
   Work& w = *work_;
   std::swap(w.tiles[k], w.old_tiles[k]);
@@ -247,16 +290,19 @@ void SoilGrid::map_tiles(std::size_t k) {
   t.ti0 = NodeStore::tile_of(b[0]), t.tj0 = NodeStore::tile_of(b[2]);
   t.ni = NodeStore::tile_of(b[1]) - t.ti0 + 1, t.nj = NodeStore::tile_of(b[3]) - t.tj0 + 1;
   t.at.assign(static_cast<std::size_t>(t.ni * t.nj), nullptr);
-  const BodyRows& br = w.body_rows[k];
-  for (std::size_t r = br.first; r < br.last; ++r) {
-    const Row& row = w.rows[r];
+  std::vector<char>& seen = w.seen[k];
+  seen.assign(t.at.size(), 0);
+  for (const Row& row : w.own_rows[k]) {
     if (row.size() <= 0) continue;
     const int tj = NodeStore::tile_of(row.j);
     for (int ti = NodeStore::tile_of(row.i0); ti <= NodeStore::tile_of(row.i1); ++ti) {
-      NodeStore::Tile*& e = t.at[static_cast<std::size_t>((tj - t.tj0) * t.ni + (ti - t.ti0))];
-      if (e) continue;
-      e = old.find(ti, tj);
-      if (!e) e = &store_.tile(ti, tj);
+      const std::size_t at = static_cast<std::size_t>((tj - t.tj0) * t.ni + (ti - t.ti0));
+      if (seen[at]) continue;
+      seen[at] = 1;
+      NodeStore::Tile* e = old.find(ti, tj);
+      if (!e) e = store_.find_tile(ti, tj);
+      if (e) t.at[at] = e;
+      else w.missing[k].push_back({at, ti, tj});
     }
   }
 }
@@ -523,7 +569,8 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   ++update_count_;
   const bool timed = timings_ != nullptr;
   const Clock::time_point started = timed ? Clock::now() : Clock::time_point{};
-  find_rows(bodies);
+  // (by the last update's size: this one's is not known yet)
+  find_rows(bodies, w.team && last_visited_ >= parallel_min_nodes_ && nb > 1);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
   if (w.lists.size() < nb) w.lists.resize(nb), w.deferred.resize(nb);
