@@ -36,12 +36,14 @@ struct SoilNode {
   double level = 0;               // m, surface height (the body's underside while in contact)
   double shear_displacement = 0;  // m, Janosi j, reset when contact ends
   double pressure = 0;            // Pa, last normal pressure
-  double shear = 0;               // Pa, last shear stress magnitude
-  bool in_contact = false;
-  bool stored = false;            // touched by a body (or raised by bulldozing) at least once
+  float shear = 0;                // Pa, last shear stress magnitude (kept for inspection only)
   float peak_pressure = 0;        // Pa, the largest normal pressure of the run (kept after contact)
   std::uint32_t update = 0;       // the grid's update that last found it in contact (internal)
+  bool in_contact = false;
+  bool stored = false;            // touched by a body (or raised by bulldozing) at least once
 };
+// 48 bytes: a tile of 64 nodes is 3 kB (the memory per node, bench_scm_memory)
+static_assert(sizeof(SoilNode) == 48);
 
 class NodeStore {
  public:
@@ -97,7 +99,7 @@ class NodeStore {
   static std::uint64_t key(int ti, int tj) noexcept {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ti)) << 32) | static_cast<std::uint32_t>(tj);
   }
-  static constexpr std::size_t kBlockTiles = 64;  // 64 x 3.6 kB
+  static constexpr std::size_t kBlockTiles = 64;  // 64 x 3 kB
   double level_ = 0;
   std::unordered_map<std::uint64_t, Tile*> index_;
   std::vector<Tile*> blocks_;  // calloc'd, kBlockTiles each

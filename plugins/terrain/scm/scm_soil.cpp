@@ -111,6 +111,32 @@ struct SoilGrid::Work {
   std::vector<std::size_t> own_slots;             // per body: its rows' slots
   double tan_phi = 0;                   // of the friction angle, once
 
+  // f(t) for t in [0, n) on the team, dealt to the threads back and forth
+  // (2 threads: t = 0, 3, 4, 7, ... on the caller, 1, 2, 5, 6, ... on the
+  // helper), the same way every step while all threads run (ThreadTeam
+  // keeps part p on thread p mod size), so that a body's nodes stay in one
+  // core's cache.  Back and forth because bodies come in axle order, left
+  // then right: each thread gets one front and one rear wheel of opposite
+  // sides, whose sinkage (and nodes) a turn's or a launch's load transfer
+  // changes in opposite directions.
+  template <class F>
+  void deal(std::size_t n, F&& f) {
+    const std::size_t size = static_cast<std::size_t>(threads);
+    constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
+    const std::size_t parts = (n + size - 1) / size * size;
+    if (parts > kParts) {
+      team->run(static_cast<int>(kParts), [&](int p) {
+        for (std::size_t t = static_cast<std::size_t>(p); t < n; t += kParts) f(t);
+      });
+      return;
+    }
+    team->run(static_cast<int>(parts), [&](int p) {
+      const std::size_t round = static_cast<std::size_t>(p) / size, q = static_cast<std::size_t>(p) % size;
+      const std::size_t t = round * size + (round % 2 ? size - 1 - q : q);
+      if (t < n) f(t);
+    });
+  }
+
   bool hit(std::size_t k, int i, int j) const {
     const BodyRows& br = body_rows[k];
     if (j < br.j0 || j > br.j1) return false;
@@ -179,10 +205,7 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies, bool parallel)
   w.body_rows.resize(nb);
   w.box.resize(nb);
   if (parallel) {
-    constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
-    w.team->run(static_cast<int>(std::min(nb, kParts)), [&](int p) {
-      for (std::size_t k = static_cast<std::size_t>(p); k < nb; k += kParts) find_body_rows(bodies, k);
-    });
+    w.deal(nb, [&](std::size_t k) { find_body_rows(bodies, k); });
   } else {
     for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
   }
@@ -500,7 +523,8 @@ void SoilGrid::release(std::size_t k) {
     if (n.update == update_count_) continue;  // in contact again
     n.in_contact = false;
     n.level = z0 - n.plastic_sinkage;
-    n.shear_displacement = n.pressure = n.shear = 0;
+    n.shear_displacement = n.pressure = 0;
+    n.shear = 0;
   }
 }
 
@@ -546,7 +570,7 @@ void SoilGrid::contact_forces(std::span<const SoilContactBody> bodies, double dt
     const double tau = (params_.cohesion + p * tan_phi) * (1 - std::exp(-n.shear_displacement / params_.janosi_k));
     Vec3 f(0, 0, p * cell);
     if (v_slide > 1e-12) f.head<2>() = -(tau * cell / v_slide) * v.head<2>();
-    n.pressure = p, n.shear = tau, n.level = z, n.in_contact = true, n.stored = true, n.update = update_count_;
+    n.pressure = p, n.shear = static_cast<float>(tau), n.level = z, n.in_contact = true, n.stored = true, n.update = update_count_;
     n.peak_pressure = std::max(n.peak_pressure, static_cast<float>(p));
     w.next[at] = n;
     s.force += f;
@@ -600,18 +624,13 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   };
   const std::size_t num_tasks = w.tasks.size();
   const bool parallel = w.team && last_visited_ >= parallel_min_nodes_ && num_tasks > 1;
-  // task t on part t mod 1024: the team keeps a part on one thread from
-  // step to step while all its threads run
+  // (Work::deal: a task on the same thread from step to step)
   const auto each_task = [&](auto&& per_task) {
     if (!parallel) {
       for (std::size_t t = 0; t < num_tasks; ++t) per_task(t);
       return;
     }
-    constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
-    const int parts = static_cast<int>(std::min(num_tasks, kParts));
-    w.team->run(parts, [&](int p) {
-      for (std::size_t t = static_cast<std::size_t>(p); t < num_tasks; t += kParts) per_task(t);
-    });
+    w.deal(num_tasks, per_task);
   };
   Clock::time_point tasks_start{};
   if (timed) {
@@ -665,7 +684,8 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
       if (n.update == update_count_) continue;  // in contact again
       n.in_contact = false;
       n.level = z0 - n.plastic_sinkage;
-      n.shear_displacement = n.pressure = n.shear = 0;
+      n.shear_displacement = n.pressure = 0;
+      n.shear = 0;
     }
   };
   for (std::size_t k = 0; k < contacts_.size(); ++k)
