@@ -82,6 +82,7 @@ struct SoilGrid::Work {
   std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
   std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
   std::vector<double> task_seconds;     // per task: its wall time (timings on)
+  SoilLoad* loads = nullptr;            // the update's loads, one per body
   std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
   std::vector<double> b_of;             // per body: Bekker's b
@@ -475,6 +476,30 @@ void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std:
     write_back(t);
     release(task.body);
   }
+  if (task.whole_body) sum_load(t);
+}
+
+// A whole body's load from its rows' sums, in row order as the serial sum
+// of pieces does (the point is divided by the normal force at the end), so
+// that only the load crosses to the caller's core.
+void SoilGrid::sum_load(std::size_t t) {
+  Work& w = *work_;
+  const Task& task = w.tasks[t];
+  SoilLoad& l = w.loads[task.body];
+  long edges = 0;
+  for (std::size_t r = task.begin; r < task.end; ++r) {
+    const RowSum& s = w.sums[r];
+    l.nodes += s.nodes;
+    edges += s.boundary_edges;
+    l.force_W += s.force;
+    l.torque_W += s.torque;
+    l.point_W += s.pressure_moment;
+    l.stiffness_z += s.stiffness;
+    l.damping_z += s.damping;
+    l.max_sinkage = std::max(l.max_sinkage, s.max_sinkage);
+  }
+  l.area = l.nodes * params_.spacing * params_.spacing;
+  l.b = bekker_b(l.nodes, edges);
 }
 
 // Task t's new node states into the store, and its nodes in contact into
@@ -597,6 +622,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   find_rows(bodies, w.team && last_visited_ >= parallel_min_nodes_ && nb > 1);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
+  w.loads = loads.data();
   if (w.lists.size() < nb) w.lists.resize(nb), w.deferred.resize(nb);
 
   // Bekker's b of each body's patch from its rows' counts
@@ -604,12 +630,15 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   const auto patch_sizes = [&] {
     std::vector<long>& edges = w.edges;
     edges.assign(nb, 0);
+    // (whole bodies: in their task, sum_load)
     for (std::size_t r = 0; r < w.rows.size(); ++r) {
       const std::size_t k = static_cast<std::size_t>(w.rows[r].body);
+      if (w.body_rows[k].whole) continue;
       loads[k].nodes += w.sums[r].nodes;
       edges[k] += w.sums[r].boundary_edges;
     }
     for (std::size_t k = 0; k < nb; ++k) {
+      if (w.body_rows[k].whole) continue;
       loads[k].area = loads[k].nodes * params_.spacing * params_.spacing;
       w.b_of[k] = loads[k].b = bekker_b(loads[k].nodes, edges[k]);
     }
@@ -657,13 +686,15 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
     const Row& row = w.rows[r];
     const std::size_t k = static_cast<std::size_t>(row.body);
-    SoilLoad& l = loads[k];
-    l.force_W += w.sums[r].force;
-    l.torque_W += w.sums[r].torque;
-    l.point_W += w.sums[r].pressure_moment;  // divided by the normal force below
-    l.stiffness_z += w.sums[r].stiffness;
-    l.damping_z += w.sums[r].damping;
-    l.max_sinkage = std::max(l.max_sinkage, w.sums[r].max_sinkage);
+    if (!w.body_rows[k].whole) {
+      SoilLoad& l = loads[k];
+      l.force_W += w.sums[r].force;
+      l.torque_W += w.sums[r].torque;
+      l.point_W += w.sums[r].pressure_moment;  // divided by the normal force below
+      l.stiffness_z += w.sums[r].stiffness;
+      l.damping_z += w.sums[r].damping;
+      l.max_sinkage = std::max(l.max_sinkage, w.sums[r].max_sinkage);
+    }
     if (w.in_task[k]) continue;
     for (int i = row.i0; i <= row.i1; ++i) {
       const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);

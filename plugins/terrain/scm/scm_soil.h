@@ -176,6 +176,7 @@ class SoilGrid {
   void map_tiles(std::size_t body);
   void write_back(std::size_t task);
   void release(std::size_t body);
+  void sum_load(std::size_t task);
   // A node found in contact, with its grid index.
   struct ContactRef {
     SoilNode* node;
