@@ -12,7 +12,8 @@
 // BM_ScmSoilUpdateParallel: the first case with the parallel loops forced
 // on whatever the domain size (the default runs small domains serially).
 // The update cases also report where an update's time goes (UpdateTimings,
-// wall time, us): prep_us (serial: footprints, rows, tiles, tasks), tasks_us
+// wall time, us): prep_us (footprints, rows, tiles, tasks; rows_us of it
+// each body's rows, parallel on 2 threads, the rest serial), tasks_us
 // (the tasks' wall time; work_us their summed own times: on 2 threads
 // tasks_us near work_us / 2 means they ran side by side), finish_us (serial:
 // loads, the nodes left for the end).
@@ -84,6 +85,7 @@ void run_update(benchmark::State& state, bool force_parallel, double heading = 0
   // wall time and their summed work, serial finish
   const double per = 1e6 / static_cast<double>(std::max(1L, timings.updates));
   state.counters["prep_us"] = timings.prepare * per;
+  state.counters["rows_us"] = timings.rows * per;
   state.counters["tasks_us"] = timings.tasks * per;
   state.counters["work_us"] = timings.task_work * per;
   state.counters["finish_us"] = timings.finish * per;

@@ -1,19 +1,23 @@
 #include "node_store.h"
 
-#include <cstdlib>
+#include <sys/mman.h>
+
 #include <new>
 #include <type_traits>
 #include <utility>
 
 namespace motive::plugins::scm {
 
-// calloc creates the tiles (C++20 implicit object creation: a Tile is an
-// aggregate of implicit-lifetime types), and their zero bytes are the
-// untouched nodes' state.
+// Blocks of tiles are anonymous mappings: their pages read as zero, the
+// untouched nodes' state, and cost nothing until first touched (calloc
+// cleared them with memset, page by page, on the thread making the tile).
+// The tiles are objects of an implicit-lifetime type (an aggregate), which
+// mapping the memory creates (C++20 [intro.object]).
 static_assert(std::is_trivially_destructible_v<NodeStore::Tile>);
+constexpr std::size_t kBlockBytes = NodeStore::kBlockTiles * sizeof(NodeStore::Tile);
 
 NodeStore::~NodeStore() {
-  for (Tile* b : blocks_) std::free(b);
+  for (Tile* b : blocks_) ::munmap(b, kBlockBytes);
 }
 
 NodeStore::NodeStore(NodeStore&& o) noexcept
@@ -33,8 +37,8 @@ NodeStore::Tile& NodeStore::tile(int ti, int tj) {
   if (Tile* t = find_tile(ti, tj)) return *t;
   if (made_ == blocks_.size() * kBlockTiles) {
     blocks_.reserve(blocks_.size() + 1);
-    void* block = std::calloc(kBlockTiles, sizeof(Tile));
-    if (!block) throw std::bad_alloc();
+    void* block = ::mmap(nullptr, kBlockBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (block == MAP_FAILED) throw std::bad_alloc();
     blocks_.push_back(static_cast<Tile*>(block));
   }
   Tile& t = blocks_[made_ / kBlockTiles][made_ % kBlockTiles];

@@ -15,10 +15,10 @@
 // heaps soil on it): the untouched nodes of a tile are the undisturbed
 // surface, all zero (their level is not read before they are stored, when
 // it is set), and are left out of find(), for_each() and num_stored().
-// Tiles come in blocks from calloc, so that making one writes nothing: the
-// pages are zero until the first node is stored, on the thread of the body
-// that stores it, rather than in the serial part of an update (a page's
-// first touch costs microseconds on a virtual machine).  Tiles never move
+// Tiles come in blocks of anonymous memory (mmap), so that making one
+// writes nothing: the pages are zero until the first node is stored, on the
+// thread of the body that stores it, rather than in the serial part of an
+// update (a page's first touch costs a microsecond or more on a VM).  Tiles never move
 // once made, so pointers to nodes stay valid.
 #pragma once
 
@@ -49,6 +49,7 @@ class NodeStore {
  public:
   static constexpr int kTileBits = 3;
   static constexpr int kTileSide = 1 << kTileBits;  // nodes along a tile's side
+  static constexpr std::size_t kBlockTiles = 64;    // tiles a block of memory: 64 x 3 kB = 48 pages
   // Tile (ti, tj) holds the nodes i >> kTileBits = ti, j >> kTileBits = tj.
   struct Tile {
     std::array<SoilNode, kTileSide * kTileSide> nodes;  // node (i, j) at (j mod 8) * 8 + i mod 8
@@ -99,10 +100,9 @@ class NodeStore {
   static std::uint64_t key(int ti, int tj) noexcept {
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ti)) << 32) | static_cast<std::uint32_t>(tj);
   }
-  static constexpr std::size_t kBlockTiles = 64;  // 64 x 3 kB
   double level_ = 0;
   std::unordered_map<std::uint64_t, Tile*> index_;
-  std::vector<Tile*> blocks_;  // calloc'd, kBlockTiles each
+  std::vector<Tile*> blocks_;  // mapped, kBlockTiles each
   std::size_t made_ = 0;       // tiles in use, in the order made
   std::vector<std::pair<int, int>> coords_;  // per tile made: (ti, tj) (apart: making a tile writes none of it)
   std::size_t stored_ = 0;

@@ -205,11 +205,13 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies, bool parallel)
   }
   w.body_rows.resize(nb);
   w.box.resize(nb);
+  const Clock::time_point started = timings_ ? Clock::now() : Clock::time_point{};
   if (parallel) {
     w.deal(nb, [&](std::size_t k) { find_body_rows(bodies, k); });
   } else {
     for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
   }
+  if (timings_) timings_->rows += seconds_since(started);
   // the bodies' rows in body order, their slots one after the other
   w.rows.clear();
   std::size_t slots = 0;

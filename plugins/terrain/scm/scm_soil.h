@@ -90,7 +90,8 @@ struct SoilLoad {
 struct UpdateTimings {
   long updates = 0, parallel_updates = 0;
   long visited = 0;      // nodes visited, summed
-  double prepare = 0;    // s, serial: footprints, rows, tiles, tasks
+  double prepare = 0;    // s, footprints, rows, tiles, tasks (includes `rows`)
+  double rows = 0;       // s, each body's footprint, rows and tiles (parallel when the last update was large)
   double tasks = 0;      // s, wall time of the tasks (rays, patch, forces, write-back; parallel or not)
   double task_work = 0;  // s, the tasks' own times summed (over threads: tasks x threads - task_work is idle or overhead)
   double finish = 0;     // s, serial: loads, the rest of the write-back, released nodes, bulldozing
