@@ -99,6 +99,10 @@ void BM_ScmMemoryLongDrive(benchmark::State& state) {
     state.counters["rss_after_MB"] = after;
     state.counters["peak_rss_MB"] = peak_mb();
     state.counters["bytes_per_node"] = nodes > 0 ? (after - before) * 1024 * 1024 / nodes : 0;
+    // tiles of 8 x 8 nodes (node_store.h): their share of the nodes that are stored
+    const double tiles = static_cast<double>(soil.num_tiles());
+    state.counters["tiles"] = tiles;
+    state.counters["tile_fill"] = tiles > 0 ? nodes / (tiles * 64) : 0;
     if (const char* prefix = std::getenv("MOTIVE_SCM_BENCH_OUTPUT")) {
       const Params& p = soil.params();
       const std::vector<std::string> problems = write_field_files(node_samples(soil), GridFrame{soil.x_of(0), soil.y_of(0), p.spacing},
