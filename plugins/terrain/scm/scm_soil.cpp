@@ -166,7 +166,14 @@ void SoilGrid::set_threads(int threads) {
     threads = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   threads = std::clamp(threads, 1, 256);
   work_->team.reset();
-  if (threads > 1) work_->team = std::make_unique<ThreadTeam>(threads);
+  if (threads > 1) {
+    work_->team = std::make_unique<ThreadTeam>(threads);
+    // the helpers wait for the next update spinning for 250 us, then sleep:
+    // a vehicle's step between two updates takes ~40 us on an idle machine,
+    // and on a busy one a helper spinning for longer only takes the caller's
+    // share of the cores (the team's default, 2 ms, is for a large model's step)
+    work_->team->set_spin_limit_us(250);
+  }
   work_->threads = threads;
 }
 
