@@ -7,10 +7,13 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <time.h>
+
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace motive::plugins::scm {
 
@@ -19,6 +22,12 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// the calling thread's CPU time, s (not its wall time: immune to preemption on a busy machine)
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One row of nodes under one shape's footprint: nodes (i0..i1, j), their
@@ -82,6 +91,8 @@ struct SoilGrid::Work {
   std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
   std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
   std::vector<double> task_seconds;     // per task: its wall time (timings on)
+  std::vector<double> task_cpu;         // per task: its thread's CPU time in it (timings on)
+  std::vector<char> task_on_caller;     // per task: whether the calling thread ran it (timings on)
   SoilLoad* loads = nullptr;            // the update's loads, one per body
   std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
@@ -120,6 +131,11 @@ struct SoilGrid::Work {
   // then right: each thread gets one front and one rear wheel of opposite
   // sides, whose sinkage (and nodes) a turn's or a launch's load transfer
   // changes in opposite directions.
+  // The thread deal() means task t for (with at most 1024 parts).
+  std::size_t thread_of(std::size_t t) const {
+    const std::size_t size = static_cast<std::size_t>(threads), round = t / size, q = t % size;
+    return round % 2 ? size - 1 - q : q;
+  }
   template <class F>
   void deal(std::size_t n, F&& f) {
     const std::size_t size = static_cast<std::size_t>(threads);
@@ -674,11 +690,18 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   if (timed) {
     tasks_start = Clock::now();
     w.task_seconds.assign(num_tasks, 0.0);
+    w.task_cpu.assign(num_tasks, 0.0);
+    w.task_on_caller.assign(num_tasks, 1);
   }
+  const std::thread::id caller = std::this_thread::get_id();
   each_task([&](std::size_t t) {
-    const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
+    if (!timed) return run_task(bodies, dt, t);
+    const Clock::time_point t0 = Clock::now();
+    const double cpu0 = thread_cpu_seconds();
     run_task(bodies, dt, t);
-    if (timed) w.task_seconds[t] += seconds_since(t0);
+    w.task_seconds[t] += seconds_since(t0);
+    w.task_cpu[t] = thread_cpu_seconds() - cpu0;
+    w.task_on_caller[t] = std::this_thread::get_id() == caller;
   });
   patch_sizes();
   if (second_pass) each_task(pieces_forces);
@@ -748,6 +771,15 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     u.tasks += std::chrono::duration<double>(tasks_end - tasks_start).count();
     u.finish += seconds_since(tasks_end);
     for (double t : w.task_seconds) u.task_work += t;
+    double on_caller = 0, on_helpers = 0;
+    for (std::size_t t = 0; t < w.task_cpu.size(); ++t) (w.task_on_caller[t] ? on_caller : on_helpers) += w.task_cpu[t];
+    u.task_cpu_caller += on_caller;
+    u.task_cpu_helpers += on_helpers;
+    u.task_cpu_busier += std::max(on_caller, on_helpers);
+    // as the deal means them to run (every thread running): the busiest thread's share
+    std::array<double, 256> dealt{};
+    for (std::size_t t = 0; t < w.task_cpu.size(); ++t) dealt[w.thread_of(t)] += w.task_cpu[t];
+    u.task_cpu_dealt += *std::max_element(dealt.begin(), dealt.begin() + w.threads);
   }
   if (params_.bulldozing) {
     std::vector<double> displaced(nb, 0);

@@ -95,6 +95,13 @@ struct UpdateTimings {
   double tasks = 0;      // s, wall time of the tasks (rays, patch, forces, write-back; parallel or not)
   double task_work = 0;  // s, the tasks' own times summed (over threads: tasks x threads - task_work is idle or overhead)
   double finish = 0;     // s, serial: loads, the rest of the write-back, released nodes, bulldozing
+  // the tasks' CPU time (thread clocks), s: on the calling thread, on the
+  // helpers, and each update's larger of the two summed (with the serial
+  // parts, about an update's wall time on an idle machine)
+  double task_cpu_caller = 0, task_cpu_helpers = 0, task_cpu_busier = 0;
+  // the same for the threads the tasks are dealt to (what the busiest of
+  // them would do with every thread running, whoever ran them here)
+  double task_cpu_dealt = 0;
 };
 
 class SoilGrid {

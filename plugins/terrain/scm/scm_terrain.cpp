@@ -47,9 +47,11 @@ void SCMTerrain::print_timings() const {
   const double n = static_cast<double>(t.updates), us = 1e6 / n;
   std::fprintf(stderr,
                "SCMTerrain '%s': %ld updates on %d thread(s) (%ld parallel), %.0f nodes visited an update; "
-               "us an update: prepare %.2f (bodies' rows %.2f), tasks %.2f (their work %.2f), finish %.2f, total %.2f\n",
+               "us an update: prepare %.2f (bodies' rows %.2f), tasks %.2f (their work %.2f), finish %.2f, total %.2f; "
+               "tasks' CPU on the caller %.2f, on helpers %.2f, the busier thread's %.2f, the busiest as dealt %.2f\n",
                name_.c_str(), t.updates, soil_.threads(), t.parallel_updates, static_cast<double>(t.visited) / n,
-               t.prepare * us, t.rows * us, t.tasks * us, t.task_work * us, t.finish * us, (t.prepare + t.tasks + t.finish) * us);
+               t.prepare * us, t.rows * us, t.tasks * us, t.task_work * us, t.finish * us, (t.prepare + t.tasks + t.finish) * us,
+               t.task_cpu_caller * us, t.task_cpu_helpers * us, t.task_cpu_busier * us, t.task_cpu_dealt * us);
 }
 
 // The sinkage files are written once, at the end of a run (not when the
