@@ -4,8 +4,8 @@
 # damping 3e4 Pa s/m (terrain/scm_50x50.yaml).  Starts at (-20, -20, 0.7)
 # rotated 45 deg about z; after 1 s the throttle ramps to 0.7 over 0.2 s,
 # steering 0 for 2 s then 0.6 sin(2 pi (t - 2) / 6) (drivers/DataDriver_SCM.json).
-# Threads of the soil's ray casts: "Threads" in the terrain file, or the
-# environment variable MOTIVE_SCM_THREADS (e.g. MOTIVE_SCM_THREADS=1).
+# Threads of the soil: `motive run --threads N`, "Threads" in the terrain
+# file, or the environment variable MOTIVE_SCM_THREADS (e.g. MOTIVE_SCM_THREADS=1).
 Name: HMMWV on SCM soil
 Vehicle Input File: vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml
 Tire Input File: vehicles/hmmwv/HMMWV_RigidTire.yaml

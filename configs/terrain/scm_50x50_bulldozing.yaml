@@ -21,7 +21,7 @@ Soil parameters:
   Elastic stiffness: 2.0e+8        # Pa/m
   Damping: 3.0e+4                  # Pa s/m
 
-# TBB workers for the soil's ray casts (0: all cores); MOTIVE_SCM_THREADS overrides
+# threads for the soil (0: all cores, or `motive run --threads N`); MOTIVE_SCM_THREADS overrides
 Threads: 0
 
 Bulldozing:

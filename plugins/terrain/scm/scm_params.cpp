@@ -55,7 +55,7 @@ constexpr motive_param kParams[] = {
     object("Soil parameters", kSoil, "Bekker-Wong, Mohr-Coulomb, Janosi-Hanamoto and elastic parameters"),
     any("Simulation settings", "Chrono's co-simulation proxy settings; not used").optional(),
     vector3("Location", "m", "centre of the undisturbed soil surface, world").optional("[0, 0, 0]"),
-    integer("Threads", "TBB workers for the soil; 0 = TBB's default (MOTIVE_SCM_THREADS overrides)")
+    integer("Threads", "threads of the soil's team; 0 = all cores, or motive run --threads N (MOTIVE_SCM_THREADS overrides)")
         .at_least(0).optional("0"),
     object("Bulldozing", kBulldozing, "soil pushed to the rim of the ruts, with erosion; absent: none").optional(),
     object("Output", kOutput, "sinkage, height, pressure and footprint files, written at the end").optional(),

@@ -16,7 +16,7 @@
 //
 // Motive's additions, all optional:
 //   "Location": [x, y, z]     centre of the undisturbed soil surface, world, m (default 0)
-//   "Threads": 2              TBB worker count for the soil (0: TBB's default, all cores);
+//   "Threads": 2              threads of the soil's team (0: all cores, or `motive run --threads N`);
 //                             the environment variable MOTIVE_SCM_THREADS overrides it
 //   "Bulldozing": { "Erosion Angle (deg)": 40, "Flow Factor": 1, "Erosion Iterations": 3 }
 //                             soil pushed out of the ruts to their rim, then slopes steeper
@@ -52,7 +52,7 @@ struct Params {
   double janosi_k = 0;           // m
   double elastic_stiffness = 0;  // Pa/m
   double damping = 0;            // Pa s/m
-  int threads = 0;               // 0: TBB's default
+  int threads = 0;               // 0: all cores (TBB's limit, which --threads sets)
   bool bulldozing = false;
   double erosion_angle = 0.7;    // rad, steepest slope of the rut's rim
   double flow_factor = 1;        // -, share of the displaced volume moved to the rim

@@ -41,7 +41,7 @@ class SCMTerrain : public TerrainSubsystem {
  public:
   static constexpr const char* kTemplate = "SCMTerrain";
   static constexpr const char* kMeaning =
-      "SCM deformable soil: Bekker-Wong pressure, Mohr-Coulomb/Janosi shear, sparse grid, TBB ray casts";
+      "SCM deformable soil: Bekker-Wong pressure, Mohr-Coulomb/Janosi shear, sparse tiled grid, per-body tasks on a thread team";
   static std::span<const motive_param> parameters() { return scm::parameter_description(); }
 
   SCMTerrain(const ConfigValue& config, const CreateContext& context);
