@@ -5,6 +5,10 @@ set(_scm_chrono_data ${PROJECT_SOURCE_DIR}/../shared/chrono-vehicle-data)
 motive_add_test(test_scm_soil terrain/test_scm_soil.cpp)
 target_link_libraries(test_scm_soil PRIVATE motive_scm_model)
 
+# the tiled node store against a std::map of the stored nodes
+motive_add_test(test_scm_node_store terrain/test_scm_node_store.cpp)
+target_link_libraries(test_scm_node_store PRIVATE motive_scm_model)
+
 # parameters (Chrono's SCM JSON, bad input), the plugin through the registry,
 # leaving the patch, a rigid wheel's rut
 motive_add_test(test_scm_terrain terrain/test_scm_terrain.cpp)
