@@ -129,8 +129,9 @@ struct SoilGrid::Work {
   // keeps part p on thread p mod size), so that a body's nodes stay in one
   // core's cache.  Back and forth because bodies come in axle order, left
   // then right: each thread gets one front and one rear wheel of opposite
-  // sides, whose sinkage (and nodes) a turn's or a launch's load transfer
-  // changes in opposite directions.
+  // sides.  (On hmmwv_scm_1cm the four wheels' tasks cost within 4 % of
+  // each other over the run, and the three pairings gave the same busier
+  // half, 54 % of a step's task time: what is left is step-to-step jitter.)
   // The thread deal() means task t for (with at most 1024 parts).
   std::size_t thread_of(std::size_t t) const {
     const std::size_t size = static_cast<std::size_t>(threads), round = t / size, q = t % size;
