@@ -2,12 +2,15 @@
 # validation, and plugin discovery and instantiation.
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(motive_registry SHARED
   src/config_tree.cpp
   src/data_path.cpp
   src/diagnostics.cpp
+  src/config_file.cpp
   src/json_reader.cpp
+  src/json_syntax.cpp
   src/plugin_registry.cpp
   src/text.cpp
   src/validate.cpp
@@ -18,7 +21,7 @@ target_include_directories(motive_registry PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(motive_registry
   PUBLIC motive_plugin_api
-  PRIVATE Boost::filesystem yaml-cpp ${CMAKE_DL_LIBS})
+  PRIVATE Boost::filesystem yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 set_target_properties(motive_registry PROPERTIES
   EXPORT_NAME registry
   VERSION ${PROJECT_VERSION}

@@ -220,9 +220,7 @@ int run_validate(const Args& args) {
             << count(total.bodies, "body", "bodies") << ", " << count(total.shafts, "shaft", "shafts") << ", "
             << count(total.joints, "joint", "joints") << ", "
             << count(total.forces, "force element", "force elements") << "\n";
-  if (tree.nodes().empty() && !tree.files().empty())
-    d.warning({std::make_shared<const std::string>(tree.files()[0]->display), 0, 0, ""},
-              "no node names a \"Type\" and a \"Template\"; nothing to build");
+  require_something_to_build(tree, d);
   std::cerr << d.to_string();
   if (d.has_errors()) {
     std::cerr << args.positional[0] << ": " << d.num_errors() << " error(s), " << d.num_warnings()

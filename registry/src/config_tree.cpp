@@ -153,4 +153,10 @@ ConfigTree ConfigTree::load(const std::string& name, const DataPath& data, Diagn
   return tree;
 }
 
+void require_something_to_build(const ConfigTree& tree, Diagnostics& diagnostics) {
+  if (tree.nodes().empty() && !tree.files().empty())
+    diagnostics.error({std::make_shared<const std::string>(tree.files()[0]->display), 0, 0, ""},
+                      "no node names a \"Type\" and a \"Template\"; nothing to build");
+}
+
 }  // namespace motive

@@ -1,328 +1,321 @@
-// A recursive-descent JSON reader with comments and positions (RFC 8259 plus
-// `//` and `/* */` comments, as RapidJSON's kParseCommentsFlag accepts).
+// JSON into the located ConfigValue tree: nlohmann-json's SAX parser
+// (json::sax_parse with ignore_comments) builds the tree event by event; an
+// input that counts the bytes the parser has read gives each value's offset,
+// and a cursor that only moves forward turns offsets into line and column.
 #include "motive/registry/config_reader.h"
 
+#include "json_syntax.h"
+
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
-#include <charconv>
-#include <fstream>
+#include <cmath>
+#include <cstring>
+#include <iterator>
 #include <memory>
-#include <sstream>
+#include <unordered_map>
 
 namespace motive {
 
 namespace {
 
-constexpr int kMaxDepth = 200;
+using json = nlohmann::json;
+using json_syntax::Expect;
 
-struct SyntaxError {
-  std::size_t offset;
-  std::string message;
+// The document's bytes as nlohmann-json reads them, recording how far it has
+// read (the parser reads each byte once, and one byte past a number).
+class CountedChars {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  CountedChars(const char* p, const char** read_to) : p_(p), read_to_(read_to) {}
+  reference operator*() const { return *p_; }
+  CountedChars& operator++() {
+    *read_to_ = ++p_;
+    return *this;
+  }
+  CountedChars operator++(int) {
+    CountedChars before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const CountedChars& o) const { return p_ == o.p_; }
+  bool operator!=(const CountedChars& o) const { return p_ != o.p_; }
+
+ private:
+  const char* p_;
+  const char** read_to_;
 };
 
-class JsonParser {
+// Line and column (1-based; columns count characters, not UTF-8
+// continuation bytes) of byte offsets asked in increasing order.
+class LineCursor {
  public:
-  JsonParser(const std::string& text, std::shared_ptr<const std::string> file, Diagnostics& d)
-      : s_(text), file_(std::move(file)), diagnostics_(d) {
-    line_starts_.push_back(0);
-    for (std::size_t i = 0; i < s_.size(); ++i)
-      if (s_[i] == '\n') line_starts_.push_back(i + 1);
-    // a UTF-8 byte order mark is not part of the document
-    if (s_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
-  }
-
-  std::optional<ConfigValue> run() {
-    try {
-      skip_space();
-      ConfigValue root = value("", 0);
-      skip_space();
-      if (pos_ < s_.size()) throw SyntaxError{pos_, "expected the end of the document, got " + token_here()};
-      return root;
-    } catch (const SyntaxError& e) {
-      diagnostics_.error(location(e.offset, ""), "JSON syntax error: " + e.message);
-      return std::nullopt;
+  explicit LineCursor(const std::string& s) : s_(s) {}
+  std::pair<int, int> at(std::size_t offset) {
+    if (offset < offset_) offset_ = 0, line_ = 1, column_ = 1;  // only error messages look back
+    for (const std::size_t end = std::min(offset, s_.size()); offset_ < end; ++offset_) {
+      const unsigned char c = static_cast<unsigned char>(s_[offset_]);
+      if (c == '\n') {
+        ++line_;
+        column_ = 1;
+      } else if ((c & 0xC0) != 0x80) {
+        ++column_;
+      }
     }
+    return {line_, column_};
   }
 
  private:
-  SourceLocation location(std::size_t offset, const std::string& pointer) const {
-    const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-    const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());
-    const std::size_t start = line_starts_[line - 1];
-    // columns count characters, not UTF-8 continuation bytes
-    int column = 1;
-    for (std::size_t i = start; i < offset && i < s_.size(); ++i)
-      if ((static_cast<unsigned char>(s_[i]) & 0xC0) != 0x80) ++column;
-    return {file_, static_cast<int>(line), column, pointer};
-  }
+  const std::string& s_;
+  std::size_t offset_ = 0;
+  int line_ = 1, column_ = 1;
+};
 
-  std::string token_here() const {
-    if (pos_ >= s_.size()) return "the end of the file";
-    const char c = s_[pos_];
-    if (c == '"') return "a string";
-    if (c == '\n') return "a new line";
-    std::string t(1, c);
-    return "'" + t + "'";
-  }
+// Thrown out of the builder when a limit is passed (the message is already
+// in the diagnostics).
+struct LimitPassed {};
 
-  void skip_space() {
-    while (pos_ < s_.size()) {
-      const char c = s_[pos_];
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-        ++pos_;
-      } else if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '/') {
-        while (pos_ < s_.size() && s_[pos_] != '\n') ++pos_;
-      } else if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '*') {
-        const std::size_t end = s_.find("*/", pos_ + 2);
-        if (end == std::string::npos) throw SyntaxError{pos_, "unterminated /* comment"};
-        pos_ = end + 2;
-      } else {
-        break;
-      }
+class TreeBuilder {
+ public:
+  TreeBuilder(const std::string& text, std::shared_ptr<const std::string> file, Diagnostics& d,
+              const ReadLimits& limits)
+      : s_(text), file_(std::move(file)), diagnostics_(d), limits_(limits), cursor_(text) {}
+
+  std::optional<ConfigValue> run() {
+    const char* begin = s_.data();
+    read_to_ = begin;
+    bool ok = false;
+    try {
+      ok = json::sax_parse(CountedChars(begin, &read_to_), CountedChars(begin + s_.size(), &read_to_), this,
+                           json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);
+    } catch (const LimitPassed&) {
+      return std::nullopt;
     }
+    if (!ok || !root_) return std::nullopt;
+    return std::move(root_);
   }
 
-  void expect(char c, const std::string& what) {
-    if (pos_ >= s_.size() || s_[pos_] != c)
-      throw SyntaxError{pos_, "expected " + what + ", got " + token_here()};
-    ++pos_;
-  }
-
-  ConfigValue value(const std::string& pointer, int depth) {
-    if (depth > kMaxDepth) throw SyntaxError{pos_, "nesting deeper than 200"};
-    if (pos_ >= s_.size()) throw SyntaxError{pos_, "expected a value, got the end of the file"};
+  // nlohmann-json's SAX interface
+  bool null() { return scalar(ConfigValue{}, read() - 4); }
+  bool boolean(bool b) {
     ConfigValue v;
-    v.where = location(pos_, pointer);
-    const char c = s_[pos_];
-    if (c == '{') {
-      object(v, pointer, depth);
-    } else if (c == '[') {
-      array(v, pointer, depth);
-    } else if (c == '"') {
-      v.kind = ConfigValue::Kind::String;
-      v.string = string();
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      number(v);
-    } else if (s_.compare(pos_, 4, "true") == 0) {
-      v.kind = ConfigValue::Kind::Boolean;
-      v.boolean = true;
-      pos_ += 4;
-    } else if (s_.compare(pos_, 5, "false") == 0) {
-      v.kind = ConfigValue::Kind::Boolean;
-      pos_ += 5;
-    } else if (s_.compare(pos_, 4, "null") == 0) {
-      pos_ += 4;
+    v.kind = ConfigValue::Kind::Boolean;
+    v.boolean = b;
+    return scalar(std::move(v), read() - (b ? 4 : 5));
+  }
+  bool number_integer(json::number_integer_t x) { return number(static_cast<double>(x)); }
+  bool number_unsigned(json::number_unsigned_t x) { return number(static_cast<double>(x)); }
+  bool number_float(json::number_float_t x, const json::string_t&) { return number(x); }
+  bool string(json::string_t& text) {
+    ConfigValue v;
+    v.kind = ConfigValue::Kind::String;
+    v.string = std::move(text);
+    return scalar(std::move(v), string_start(read() - 1));
+  }
+  bool binary(json::binary_t&) { return false; }  // not produced by the JSON format
+  bool start_object(std::size_t) { return open(ConfigValue::Kind::Object); }
+  bool start_array(std::size_t) { return open(ConfigValue::Kind::Array); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& k) {
+    Frame& f = frames_.back();
+    const std::size_t at = string_start(read() - 1);
+    f.key = std::move(k);
+    f.child_pointer = f.value.where.pointer + "/" + json_pointer_token(f.key);
+    f.replaces = find_member(f, f.key);
+    if (f.replaces != kNone)
+      diagnostics_.warning(location(at, f.child_pointer), "duplicate key \"" + f.key + "\"; the last one is used");
+    resume_ = read();
+    next_ = Expect::Colon;
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    std::string key;
+    if (!frames_.empty() && frames_.back().value.is_object()) {
+      const Frame& f = frames_.back();
+      key = next_ == Expect::Colon ? f.key : (f.value.members.empty() ? "" : f.value.members.back().first);
+    }
+    if (auto p = json_syntax::find_problem(s_, resume_, next_, key)) {
+      diagnostics_.error(location(p->offset, ""), "JSON syntax error: " + p->message);
     } else {
-      throw SyntaxError{pos_, "expected a value, got " + token_here()};
+      // a rule only nlohmann-json states (a control character or invalid
+      // UTF-8 in a string): its own words, at the byte it stopped at
+      std::string what = e.what();
+      if (const std::size_t dash = what.find(" - "); dash != std::string::npos) what = what.substr(dash + 3);
+      diagnostics_.error(location(position ? position - 1 : 0, ""), "JSON syntax error: " + what);
     }
-    return v;
+    return false;
   }
 
-  void object(ConfigValue& v, const std::string& pointer, int depth) {
-    v.kind = ConfigValue::Kind::Object;
-    ++pos_;
-    skip_space();
-    if (pos_ < s_.size() && s_[pos_] == '}') {
-      ++pos_;
-      return;
-    }
-    for (;;) {
-      skip_space();
-      if (pos_ >= s_.size() || s_[pos_] != '"')
-        throw SyntaxError{pos_, "expected a key in double quotes, got " + token_here()};
-      const std::size_t key_offset = pos_;
-      std::string key = string();
-      skip_space();
-      expect(':', "':' after the key \"" + key + "\"");
-      skip_space();
-      const std::string child_pointer = pointer + "/" + json_pointer_token(key);
-      if (v.find(key))
-        diagnostics_.warning(location(key_offset, child_pointer),
-                             "duplicate key \"" + key + "\"; the last one is used");
-      ConfigValue child = value(child_pointer, depth + 1);
-      auto same = std::find_if(v.members.begin(), v.members.end(),
-                               [&](const ConfigValue::Member& m) { return m.first == key; });
-      if (same != v.members.end())
-        same->second = std::move(child);
-      else
-        v.members.emplace_back(std::move(key), std::move(child));
-      skip_space();
-      if (pos_ < s_.size() && s_[pos_] == ',') {
-        ++pos_;
-        skip_space();
-        if (pos_ < s_.size() && s_[pos_] == '}') throw SyntaxError{pos_, "trailing ',' before '}'"};
-        continue;
-      }
-      if (pos_ < s_.size() && s_[pos_] == '}') {
-        ++pos_;
-        return;
-      }
-      throw SyntaxError{pos_, "expected ',' or '}' after the value of \"" + v.members.back().first +
-                                  "\", got " + token_here()};
-    }
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // objects with more members than this find keys by a hash index
+  static constexpr std::size_t kIndexFrom = 16;
+
+  struct Frame {
+    ConfigValue value;
+    std::string key;            // the member being read (objects)
+    std::string child_pointer;  // its pointer
+    std::size_t replaces = kNone;  // index of the member of the same key, or kNone
+    std::unique_ptr<std::unordered_map<std::string, std::size_t>> index;
+  };
+
+  std::size_t read() const { return static_cast<std::size_t>(read_to_ - s_.data()); }
+
+  SourceLocation location(std::size_t offset, std::string pointer) {
+    const auto [line, column] = cursor_.at(offset);
+    return {file_, line, column, std::move(pointer)};
   }
 
-  void array(ConfigValue& v, const std::string& pointer, int depth) {
-    v.kind = ConfigValue::Kind::Array;
-    ++pos_;
-    skip_space();
-    if (pos_ < s_.size() && s_[pos_] == ']') {
-      ++pos_;
-      return;
+  // The opening quote of the string whose closing quote is at `close`: the
+  // first quote before it that no backslash escapes.
+  std::size_t string_start(std::size_t close) const {
+    std::size_t i = close;
+    while (i > 0) {
+      --i;
+      if (s_[i] != '"') continue;
+      std::size_t slashes = 0;
+      while (i > slashes && s_[i - 1 - slashes] == '\\') ++slashes;
+      if (slashes % 2 == 0) return i;
     }
-    for (;;) {
-      skip_space();
-      v.elements.push_back(value(pointer + "/" + std::to_string(v.elements.size()), depth + 1));
-      skip_space();
-      if (pos_ < s_.size() && s_[pos_] == ',') {
-        ++pos_;
-        skip_space();
-        if (pos_ < s_.size() && s_[pos_] == ']') throw SyntaxError{pos_, "trailing ',' before ']'"};
-        continue;
-      }
-      if (pos_ < s_.size() && s_[pos_] == ']') {
-        ++pos_;
-        return;
-      }
-      throw SyntaxError{pos_, "expected ',' or ']' in an array, got " + token_here()};
-    }
+    return 0;
   }
 
-  void number(ConfigValue& v) {
-    const std::size_t start = pos_;
-    auto digits = [&] {
-      const std::size_t d = pos_;
-      while (pos_ < s_.size() && s_[pos_] >= '0' && s_[pos_] <= '9') ++pos_;
-      return pos_ > d;
+  bool number(double x) {
+    // the parser has read the number and the byte after it, if there is one
+    auto is_number_char = [](char c) {
+      return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
     };
-    if (s_[pos_] == '-') ++pos_;
-    if (!digits()) throw SyntaxError{pos_, "expected digits in a number, got " + token_here()};
-    bool integral = true;
-    if (pos_ < s_.size() && s_[pos_] == '.') {
-      ++pos_;
-      integral = false;
-      if (!digits()) throw SyntaxError{pos_, "expected digits after '.', got " + token_here()};
+    std::size_t end = read();
+    if (end < s_.size() || (end > 0 && !is_number_char(s_[end - 1]))) --end;
+    std::size_t start = end;
+    while (start > 0 && is_number_char(s_[start - 1])) --start;
+    const char* b = s_.data() + start;
+    const char* e = s_.data() + end;
+    // an underflow to zero or a subnormal is out of range, as before
+    if ((x == 0 || !std::isnormal(x)) && !json_syntax::number_in_range(b, e)) {
+      diagnostics_.error(location(start, ""), "JSON syntax error: number out of range");
+      throw LimitPassed{};
     }
-    if (pos_ < s_.size() && (s_[pos_] == 'e' || s_[pos_] == 'E')) {
-      ++pos_;
-      integral = false;
-      if (pos_ < s_.size() && (s_[pos_] == '+' || s_[pos_] == '-')) ++pos_;
-      if (!digits()) throw SyntaxError{pos_, "expected digits in an exponent, got " + token_here()};
-    }
-    double x = 0;
-    const auto r = std::from_chars(s_.data() + start, s_.data() + pos_, x);
-    if (r.ec != std::errc()) throw SyntaxError{start, "number out of range"};
+    ConfigValue v;
     v.kind = ConfigValue::Kind::Number;
     v.number = x;
-    v.integral = integral;
+    // written without fraction or exponent (integers beyond 64 bits too)
+    v.integral = std::find_if(b, e, [](char c) { return c == '.' || c == 'e' || c == 'E'; }) == e;
+    const bool ok = scalar(std::move(v), start);
+    resume_ = end;
+    return ok;
   }
 
-  static void put_utf8(std::string& out, unsigned cp) {
-    if (cp < 0x80) {
-      out += static_cast<char>(cp);
-    } else if (cp < 0x800) {
-      out += static_cast<char>(0xC0 | (cp >> 6));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    } else if (cp < 0x10000) {
-      out += static_cast<char>(0xE0 | (cp >> 12));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
+  // Where the next value goes: its pointer, and the depth check.
+  std::string place(std::size_t at) {
+    if (frames_.empty()) return "";
+    if (static_cast<int>(frames_.size()) > limits_.max_depth) {
+      diagnostics_.error(location(at, ""),
+                         "JSON syntax error: nesting deeper than " + std::to_string(limits_.max_depth));
+      throw LimitPassed{};
+    }
+    const Frame& f = frames_.back();
+    if (f.value.is_object()) return f.child_pointer;
+    return f.value.where.pointer + "/" + std::to_string(f.value.elements.size());
+  }
+
+  bool scalar(ConfigValue v, std::size_t at) {
+    v.where = location(at, place(at));
+    add(std::move(v));
+    resume_ = read();
+    return true;
+  }
+
+  bool open(ConfigValue::Kind kind) {
+    const std::size_t at = read() - 1;
+    Frame f;
+    f.value.kind = kind;
+    f.value.where = location(at, place(at));
+    frames_.push_back(std::move(f));
+    resume_ = read();
+    next_ = kind == ConfigValue::Kind::Object ? Expect::KeyOrObjectEnd : Expect::ValueOrArrayEnd;
+    return true;
+  }
+
+  bool close() {
+    ConfigValue v = std::move(frames_.back().value);
+    frames_.pop_back();
+    // no spare capacity kept: large tables are most of a file's memory
+    v.elements.shrink_to_fit();
+    v.members.shrink_to_fit();
+    add(std::move(v));
+    resume_ = read();
+    return true;
+  }
+
+  std::size_t find_member(Frame& f, const std::string& key) const {
+    auto& members = f.value.members;
+    if (f.index) {
+      const auto it = f.index->find(key);
+      return it == f.index->end() ? kNone : it->second;
+    }
+    for (std::size_t i = 0; i < members.size(); ++i)
+      if (members[i].first == key) return i;
+    return kNone;
+  }
+
+  void add(ConfigValue v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      next_ = Expect::DocumentEnd;
+      return;
+    }
+    Frame& f = frames_.back();
+    if (f.value.is_array()) {
+      if (f.value.elements.size() >= limits_.max_array_values) {
+        diagnostics_.error(f.value.where, "more than " + std::to_string(limits_.max_array_values) +
+                                              " values in one array (the reader's limit on table and curve points)");
+        throw LimitPassed{};
+      }
+      f.value.elements.push_back(std::move(v));
+      next_ = Expect::CommaOrArrayEnd;
+      return;
+    }
+    auto& members = f.value.members;
+    if (f.replaces != kNone) {
+      members[f.replaces].second = std::move(v);
     } else {
-      out += static_cast<char>(0xF0 | (cp >> 18));
-      out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-  }
-
-  unsigned hex4() {
-    if (pos_ + 4 > s_.size()) throw SyntaxError{pos_, "expected 4 hex digits after \\u"};
-    unsigned cp = 0;
-    for (int i = 0; i < 4; ++i) {
-      const char c = s_[pos_++];
-      cp <<= 4;
-      if (c >= '0' && c <= '9') cp |= c - '0';
-      else if (c >= 'a' && c <= 'f') cp |= c - 'a' + 10;
-      else if (c >= 'A' && c <= 'F') cp |= c - 'A' + 10;
-      else throw SyntaxError{pos_ - 1, "expected a hex digit after \\u"};
-    }
-    return cp;
-  }
-
-  std::string string() {
-    const std::size_t start = pos_;
-    ++pos_;
-    std::string out;
-    for (;;) {
-      if (pos_ >= s_.size()) throw SyntaxError{start, "unterminated string"};
-      const char c = s_[pos_++];
-      if (c == '"') return out;
-      if (c == '\n') throw SyntaxError{start, "unterminated string (new line inside)"};
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (pos_ >= s_.size()) throw SyntaxError{start, "unterminated string"};
-      const char e = s_[pos_++];
-      switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': {
-          unsigned cp = hex4();
-          if (cp >= 0xD800 && cp < 0xDC00 && s_.compare(pos_, 2, "\\u") == 0) {
-            pos_ += 2;
-            const unsigned lo = hex4();
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          }
-          put_utf8(out, cp);
-          break;
-        }
-        default: throw SyntaxError{pos_ - 2, std::string("invalid escape \\") + e};
+      members.emplace_back(std::move(f.key), std::move(v));
+      if (f.index) {
+        f.index->emplace(members.back().first, members.size() - 1);
+      } else if (members.size() > kIndexFrom) {
+        f.index = std::make_unique<std::unordered_map<std::string, std::size_t>>();
+        for (std::size_t i = 0; i < members.size(); ++i) f.index->emplace(members[i].first, i);
       }
     }
+    next_ = Expect::CommaOrObjectEnd;
   }
 
   const std::string& s_;
   std::shared_ptr<const std::string> file_;
   Diagnostics& diagnostics_;
-  std::vector<std::size_t> line_starts_;
-  std::size_t pos_ = 0;
+  const ReadLimits& limits_;
+  LineCursor cursor_;
+  const char* read_to_ = nullptr;
+  std::vector<Frame> frames_;
+  std::optional<ConfigValue> root_;
+  // where the last accepted token ends and what may follow it (for the
+  // wording of a syntax error)
+  std::size_t resume_ = 0;
+  Expect next_ = Expect::RootValue;
 };
 
 }  // namespace
 
-std::string json_pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
-
-std::optional<ConfigValue> parse_json(const std::string& text, const std::string& file,
-                                      Diagnostics& diagnostics) {
-  return JsonParser(text, std::make_shared<const std::string>(file), diagnostics).run();
-}
-
-std::optional<ConfigValue> read_config_file(const std::filesystem::path& path, const std::string& display,
-                                            Diagnostics& diagnostics) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.error({std::make_shared<const std::string>(display), 0, 0, ""}, "cannot open the file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string ext = path.extension().string();
-  if (ext == ".yaml" || ext == ".yml") return parse_yaml(text.str(), display, diagnostics);
-  return parse_json(text.str(), display, diagnostics);
+std::optional<ConfigValue> parse_json(const std::string& text, const std::string& file, Diagnostics& diagnostics,
+                                      const ReadLimits& limits) {
+  return TreeBuilder(text, std::make_shared<const std::string>(file), diagnostics, limits).run();
 }
 
 }  // namespace motive

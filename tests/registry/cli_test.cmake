@@ -65,6 +65,26 @@ Driver Position:
 ]=])
 check(0 stdout "valid (0 warning(s))" ${M} validate ${tmp}/chassis.yaml)
 
+# issue 17: a file that names no template is an error, not "valid"; nested
+# YAML aliases stop at the reader's budget, naming the file
+file(WRITE ${tmp}/nothing.json "{\"Name\": \"no template\", \"Mass\": 3}\n")
+check(1 stderr "${tmp}/nothing.json: no node names a \"Type\" and a \"Template\"; nothing to build"
+      ${M} validate ${tmp}/nothing.json)
+check(1 stderr "${tmp}/nothing.json: no node names a \"Type\" and a \"Template\"; nothing to build"
+      ${M} run ${tmp}/nothing.json)
+file(WRITE ${tmp}/laughs.yaml [=[a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]
+b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]
+c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]
+d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]
+e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]
+f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]
+g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f]
+h: &h [*g, *g, *g, *g, *g, *g, *g, *g, *g]
+i: &i [*h, *h, *h, *h, *h, *h, *h, *h, *h]
+]=])
+check(1 stderr "${tmp}/laughs.yaml:1:8 /g/0/4/8/3/1/7/0: the YAML expands to more than 1000000 values, each use of an alias counted (the reader's limit)"
+      ${M} validate ${tmp}/laughs.yaml)
+
 # validate: malformed, missing, relative to --data-root and MOTIVE_DATA_PATH
 file(WRITE ${tmp}/bad.json "{\n  \"Type\": \"Chassis\"\n  \"Template\": \"RigidChassis\"\n}\n")
 check(1 stderr "${tmp}/bad.json:3:3: JSON syntax error: expected ',' or '}'" ${M} validate ${tmp}/bad.json)

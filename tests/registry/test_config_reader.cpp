@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 namespace motive {
 namespace {
 
@@ -105,6 +108,100 @@ TEST(ConfigReader, MalformedYamlNamesLineAndColumn) {
   Diagnostics d2;
   EXPECT_FALSE(parse_yaml("Name: x\n  Mass: 3\n", "bad2.yaml", d2));
   EXPECT_TRUE(d2.contains("bad2.yaml:2:7: YAML syntax error: illegal map value")) << d2.to_string();
+}
+
+// Issue 17: nine levels of aliases, nine uses each ("billion laughs") stand
+// for 9^9 values; the read stops at the budget instead of running out of
+// memory, naming the file and where the budget ran out.
+TEST(ConfigReader, NestedYamlAliasesStopAtTheValueBudget) {
+  std::string text = "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (char level = 'b'; level <= 'i'; ++level) {
+    text += std::string(1, level) + ": &" + level + " [";
+    for (int i = 0; i < 9; ++i) text += std::string(i ? ", " : "") + "*" + static_cast<char>(level - 1);
+    text += "]\n";
+  }
+  Diagnostics d;
+  EXPECT_FALSE(parse_yaml(text, "laughs.yaml", d));
+  ASSERT_EQ(d.num_errors(), 1) << d.to_string();
+  // values counted in file order: root 1, a 10, b 91, c 820, d 7381, e 66430,
+  // f 597871 (672604 in all), then g's own node; the 1000001st value is the
+  // 327396th of g's first copy of f, which by the same sizes is
+  // /g/0/4/8/3/1/7/0, the first "lol" of a (line 1, column 8)
+  EXPECT_EQ(d.items()[0].to_string(),
+            "laughs.yaml:1:8 /g/0/4/8/3/1/7/0: the YAML expands to more than 1000000 values, each use of an alias "
+            "counted (the reader's limit)");
+  // the same budget, smaller, in one place
+  ReadLimits small;
+  small.max_yaml_values = 20;
+  Diagnostics d2;
+  EXPECT_FALSE(parse_yaml(text, "laughs.yaml", d2, small));
+  // root 1, a 1 + 9, b 1, b's first copy of a 1 + 9: the 21st value is that
+  // copy's 8th "lol", at column 8 + 7 * 5 of line 1
+  EXPECT_TRUE(d2.contains("laughs.yaml:1:43 /b/0/7: the YAML expands to more than 20 values")) << d2.to_string();
+}
+
+// Issue 17: a spring curve of one million points on one line (19 MB) reads,
+// and its last point's column is its byte offset on the line (all ASCII).
+TEST(ConfigReader, MillionPointCurveOnOneLineKeepsColumns) {
+  std::string text = "{\"Name\": \"long curve\", \"Spring Curve Data\": [";
+  const int n = 1000000;
+  std::size_t last = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i) text += ", ";
+    last = text.size();
+    text += "[" + std::to_string(i * 1e-6) + ", " + std::to_string(1000.0 + i) + "]";
+  }
+  text += "]}\n";
+  ASSERT_GT(text.size(), 18u << 20);
+  Diagnostics d;
+  const auto root = parse_json(text, "curve.json", d);
+  ASSERT_TRUE(root) << d.to_string();
+  const ConfigValue& curve = *root->find("Spring Curve Data");
+  ASSERT_EQ(curve.elements.size(), static_cast<std::size_t>(n));
+  const ConfigValue& point = curve.elements.back();
+  EXPECT_EQ(point.where.line, 1);
+  EXPECT_EQ(point.where.column, static_cast<int>(last) + 1);
+  EXPECT_EQ(point.where.pointer, "/Spring Curve Data/999999");
+  EXPECT_DOUBLE_EQ(point.elements[1].number, 1000.0 + (n - 1));
+}
+
+TEST(ConfigReader, LimitsNameTheFileAndPosition) {
+  ReadLimits limits;
+  limits.max_array_values = 3;
+  ReadLimits shallow;
+  shallow.max_depth = 2;
+  Diagnostics d;
+  EXPECT_FALSE(parse_json("{\"Curve\":\n  [[0, 1], [1, 2], [2, 3], [3, 4]]}", "c.json", d, limits));
+  EXPECT_EQ(d.to_string(),
+            "c.json:2:3 /Curve: more than 3 values in one array (the reader's limit on table and curve points)\n");
+  Diagnostics d2;
+  // the 1 is at depth 3 (root 0), column 19
+  EXPECT_FALSE(parse_json("{\"a\": {\"b\": {\"c\": 1}}}", "deep.json", d2, shallow));
+  EXPECT_EQ(d2.to_string(), "deep.json:1:19: JSON syntax error: nesting deeper than 2\n");
+  Diagnostics d3;
+  EXPECT_FALSE(parse_yaml("Curve: [[0, 1], [1, 2], [2, 3], [3, 4]]\n", "c.yaml", d3, limits));
+  EXPECT_EQ(d3.to_string(),
+            "c.yaml:1:8 /Curve: more than 3 values in one array (the reader's limit on table and curve points)\n");
+  Diagnostics d4;
+  EXPECT_FALSE(parse_yaml("a: {b: {c: 1}}\n", "deep.yaml", d4, shallow));
+  EXPECT_EQ(d4.to_string(), "deep.yaml:1:12 /a/b/c: YAML nesting deeper than 2\n");
+  // the default depth, as before
+  Diagnostics d5;
+  EXPECT_FALSE(parse_json(std::string(202, '[') + std::string(202, ']'), "d.json", d5));
+  EXPECT_EQ(d5.to_string(), "d.json:1:202: JSON syntax error: nesting deeper than 200\n");
+}
+
+TEST(ConfigReader, FileSizeLimitNamesTheFile) {
+  const auto path = std::filesystem::temp_directory_path() / "motive_size_limit_test.json";
+  { std::ofstream(path) << "{\"Type\": \"Chassis\", \"Template\": \"RigidChassis\"}\n"; }
+  ReadLimits limits;
+  limits.max_file_bytes = 16;
+  Diagnostics d;
+  EXPECT_FALSE(read_config_file(path, "big.json", d, limits));
+  EXPECT_EQ(d.to_string(), "big.json: the file is 48 bytes, more than the reader's limit of 16 bytes\n");
+  Diagnostics d2;
+  EXPECT_TRUE(read_config_file(path, "big.json", d2)) << d2.to_string();
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -42,6 +42,11 @@ struct ConfigNode {
 // Whether a key refers to another config file.
 bool is_file_reference_key(const std::string& key);
 
+class ConfigTree;
+// An error naming the top file when no file of the tree names a template
+// (no "Type"): nothing would be built (`validate` and `run` exit 1).
+void require_something_to_build(const ConfigTree& tree, Diagnostics& diagnostics);
+
 class ConfigTree {
  public:
   // Reads `name` (resolved through `data`) and, when follow_references, every
