@@ -34,8 +34,13 @@ std::optional<ConfigValue> read_config_file(const std::filesystem::path& path, c
     return std::nullopt;
   }
   std::string text;
-  if (!ec) text.reserve(static_cast<std::size_t>(size));
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return parse_yaml(text, display, diagnostics, limits);
   return parse_json(text, display, diagnostics, limits);

@@ -138,7 +138,7 @@ class TreeBuilder {
     std::string key;
     if (!frames_.empty() && frames_.back().value.is_object()) {
       const Frame& f = frames_.back();
-      key = next_ == Expect::Colon ? f.key : (f.value.members.empty() ? "" : f.value.members.back().first);
+      key = next_ == Expect::Colon ? f.key : (f.size ? member_scratch_[f.first + f.size - 1].first : "");
     }
     if (auto p = json_syntax::find_problem(s_, resume_, next_, key)) {
       diagnostics_.error(location(p->offset, ""), "JSON syntax error: " + p->message);
@@ -157,11 +157,17 @@ class TreeBuilder {
   // objects with more members than this find keys by a hash index
   static constexpr std::size_t kIndexFrom = 16;
 
+  // A container being read.  Its children wait in scratch_ / member_scratch_
+  // (shared by all frames, from `first` on) and move to a vector of exactly
+  // their number when it closes: one allocation per container, no spare
+  // capacity kept (large tables are most of a file's memory).
   struct Frame {
     ConfigValue value;
+    std::size_t first = 0;      // its first child's index in the scratch
+    std::size_t size = 0;       // children so far
     std::string key;            // the member being read (objects)
     std::string child_pointer;  // its pointer
-    std::size_t replaces = kNone;  // index of the member of the same key, or kNone
+    std::size_t replaces = kNone;  // index (from first) of the member of the same key, or kNone
     std::unique_ptr<std::unordered_map<std::string, std::size_t>> index;
   };
 
@@ -222,7 +228,7 @@ class TreeBuilder {
     }
     const Frame& f = frames_.back();
     if (f.value.is_object()) return f.child_pointer;
-    return f.value.where.pointer + "/" + std::to_string(f.value.elements.size());
+    return f.value.where.pointer + "/" + std::to_string(f.size);
   }
 
   bool scalar(ConfigValue v, std::size_t at) {
@@ -237,6 +243,7 @@ class TreeBuilder {
     Frame f;
     f.value.kind = kind;
     f.value.where = location(at, place(at));
+    f.first = kind == ConfigValue::Kind::Object ? member_scratch_.size() : scratch_.size();
     frames_.push_back(std::move(f));
     resume_ = read();
     next_ = kind == ConfigValue::Kind::Object ? Expect::KeyOrObjectEnd : Expect::ValueOrArrayEnd;
@@ -244,24 +251,30 @@ class TreeBuilder {
   }
 
   bool close() {
-    ConfigValue v = std::move(frames_.back().value);
+    Frame& f = frames_.back();
+    ConfigValue v = std::move(f.value);
+    if (v.is_array()) {
+      const auto first = scratch_.begin() + static_cast<std::ptrdiff_t>(f.first);
+      v.elements.assign(std::make_move_iterator(first), std::make_move_iterator(scratch_.end()));
+      scratch_.erase(first, scratch_.end());
+    } else {
+      const auto first = member_scratch_.begin() + static_cast<std::ptrdiff_t>(f.first);
+      v.members.assign(std::make_move_iterator(first), std::make_move_iterator(member_scratch_.end()));
+      member_scratch_.erase(first, member_scratch_.end());
+    }
     frames_.pop_back();
-    // no spare capacity kept: large tables are most of a file's memory
-    v.elements.shrink_to_fit();
-    v.members.shrink_to_fit();
     add(std::move(v));
     resume_ = read();
     return true;
   }
 
-  std::size_t find_member(Frame& f, const std::string& key) const {
-    auto& members = f.value.members;
+  std::size_t find_member(const Frame& f, const std::string& key) const {
     if (f.index) {
       const auto it = f.index->find(key);
       return it == f.index->end() ? kNone : it->second;
     }
-    for (std::size_t i = 0; i < members.size(); ++i)
-      if (members[i].first == key) return i;
+    for (std::size_t i = 0; i < f.size; ++i)
+      if (member_scratch_[f.first + i].first == key) return i;
     return kNone;
   }
 
@@ -273,25 +286,26 @@ class TreeBuilder {
     }
     Frame& f = frames_.back();
     if (f.value.is_array()) {
-      if (f.value.elements.size() >= limits_.max_array_values) {
+      if (f.size >= limits_.max_array_values) {
         diagnostics_.error(f.value.where, "more than " + std::to_string(limits_.max_array_values) +
                                               " values in one array (the reader's limit on table and curve points)");
         throw LimitPassed{};
       }
-      f.value.elements.push_back(std::move(v));
+      scratch_.push_back(std::move(v));
+      ++f.size;
       next_ = Expect::CommaOrArrayEnd;
       return;
     }
-    auto& members = f.value.members;
     if (f.replaces != kNone) {
-      members[f.replaces].second = std::move(v);
+      member_scratch_[f.first + f.replaces].second = std::move(v);
     } else {
-      members.emplace_back(std::move(f.key), std::move(v));
+      member_scratch_.emplace_back(std::move(f.key), std::move(v));
+      ++f.size;
       if (f.index) {
-        f.index->emplace(members.back().first, members.size() - 1);
-      } else if (members.size() > kIndexFrom) {
+        f.index->emplace(member_scratch_.back().first, f.size - 1);
+      } else if (f.size > kIndexFrom) {
         f.index = std::make_unique<std::unordered_map<std::string, std::size_t>>();
-        for (std::size_t i = 0; i < members.size(); ++i) f.index->emplace(members[i].first, i);
+        for (std::size_t i = 0; i < f.size; ++i) f.index->emplace(member_scratch_[f.first + i].first, i);
       }
     }
     next_ = Expect::CommaOrObjectEnd;
@@ -304,6 +318,8 @@ class TreeBuilder {
   LineCursor cursor_;
   const char* read_to_ = nullptr;
   std::vector<Frame> frames_;
+  std::vector<ConfigValue> scratch_;
+  std::vector<ConfigValue::Member> member_scratch_;
   std::optional<ConfigValue> root_;
   // where the last accepted token ends and what may follow it (for the
   // wording of a syntax error)

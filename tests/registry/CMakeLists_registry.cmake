@@ -28,11 +28,6 @@ foreach(t plugin_api config_reader config_tree validate plugin_registry chrono_c
   target_link_libraries(test_registry_${t} PRIVATE motive_registry)
   target_compile_definitions(test_registry_${t} PRIVATE ${_reg_defs})
 endforeach()
-# the nlohmann-json reader against the former one (kept for this test only)
-motive_add_test(test_registry_json_reader_equivalence registry/test_json_reader_equivalence.cpp
-  registry/legacy_json_reader.cpp)
-target_link_libraries(test_registry_json_reader_equivalence PRIVATE motive_registry)
-target_compile_definitions(test_registry_json_reader_equivalence PRIVATE ${_reg_defs})
 # the registry tests load these at run time
 add_dependencies(test_registry_plugin_registry motive_rigid_chassis wrong_api_plugin
   wrong_fingerprint_plugin not_a_plugin duplicate_chassis_plugin composite_plugin)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -60,6 +61,138 @@ TEST(ConfigReader, TrailingDataAndCommasAreErrors) {
   Diagnostics d3;
   EXPECT_FALSE(parse_json("{\"a\": 1 /* open", "z.json", d3));
   EXPECT_TRUE(d3.contains("unterminated /* comment")) << d3.to_string();
+}
+
+// The wording and position of each kind of syntax error, as Motive's former
+// recursive-descent reader gave them (this table is its output; the
+// nlohmann-json reader was checked against it, and against it over all of
+// Chrono's corpus, before it was removed).
+TEST(ConfigReader, SyntaxErrorsKeepTheirWordingAndPosition) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"",
+       "e.json:1:1: JSON syntax error: expected a value, got the end of the file"},
+      {"   ",
+       "e.json:1:4: JSON syntax error: expected a value, got the end of the file"},
+      {"// only a comment\n",
+       "e.json:2:1: JSON syntax error: expected a value, got the end of the file"},
+      {"{",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got the end of the file"},
+      {"[",
+       "e.json:1:2: JSON syntax error: expected a value, got the end of the file"},
+      {"}",
+       "e.json:1:1: JSON syntax error: expected a value, got '}'"},
+      {"]",
+       "e.json:1:1: JSON syntax error: expected a value, got ']'"},
+      {"{\"a\"}",
+       "e.json:1:5: JSON syntax error: expected ':' after the key \"a\", got '}'"},
+      {"{\"a\" 1}",
+       "e.json:1:6: JSON syntax error: expected ':' after the key \"a\", got '1'"},
+      {"{\"a\": }",
+       "e.json:1:7: JSON syntax error: expected a value, got '}'"},
+      {"{\"a\": 1,}",
+       "e.json:1:9: JSON syntax error: trailing ',' before '}'"},
+      {"[1,]",
+       "e.json:1:4: JSON syntax error: trailing ',' before ']'"},
+      {"[1 2]",
+       "e.json:1:4: JSON syntax error: expected ',' or ']' in an array, got '2'"},
+      {"{\"a\": 1 \"b\": 2}",
+       "e.json:1:9: JSON syntax error: expected ',' or '}' after the value of \"a\", got a string"},
+      {"{1: 2}",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got '1'"},
+      {"{,}",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got ','"},
+      {"[,]",
+       "e.json:1:2: JSON syntax error: expected a value, got ','"},
+      {"{\"a\": [1, 2]} }",
+       "e.json:1:15: JSON syntax error: expected the end of the document, got '}'"},
+      {"[1] x",
+       "e.json:1:5: JSON syntax error: expected the end of the document, got 'x'"},
+      {"{\"a\": tru}",
+       "e.json:1:7: JSON syntax error: expected a value, got 't'"},
+      {"{\"a\": nul}",
+       "e.json:1:7: JSON syntax error: expected a value, got 'n'"},
+      {"{\"a\": -}",
+       "e.json:1:8: JSON syntax error: expected digits in a number, got '}'"},
+      {"{\"a\": 1.}",
+       "e.json:1:9: JSON syntax error: expected digits after '.', got '}'"},
+      {"{\"a\": 1e}",
+       "e.json:1:9: JSON syntax error: expected digits in an exponent, got '}'"},
+      {"{\"a\": 1e+}",
+       "e.json:1:10: JSON syntax error: expected digits in an exponent, got '}'"},
+      {"{\"a\": .5}",
+       "e.json:1:7: JSON syntax error: expected a value, got '.'"},
+      {"{\"a\": +1}",
+       "e.json:1:7: JSON syntax error: expected a value, got '+'"},
+      {"[1e400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[-1e400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[1e-400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[\"abc",
+       "e.json:1:2: JSON syntax error: unterminated string"},
+      {"[\"ab\nc\"]",
+       "e.json:1:2: JSON syntax error: unterminated string (new line inside)"},
+      {"[\"a\\x\"]",
+       "e.json:1:4: JSON syntax error: invalid escape \\x"},
+      {"[\"\\u12\"]",
+       "e.json:1:7: JSON syntax error: expected a hex digit after \\u"},
+      {"[\"\\u12g4\"]",
+       "e.json:1:7: JSON syntax error: expected a hex digit after \\u"},
+      {"{\"a\": 1 /* open",
+       "e.json:1:9: JSON syntax error: unterminated /* comment"},
+      {"{\"a\": 1 / 2}",
+       "e.json:1:9: JSON syntax error: expected ',' or '}' after the value of \"a\", got '/'"},
+      {"\xEF" "\xBB" "\xBF" "{\"a\": x}",
+       "e.json:1:8: JSON syntax error: expected a value, got 'x'"},
+      {"{\"\xC3" "\xA9" "\": [1, \"\xC3" "\xBC" "\", x]}",
+       "e.json:1:16: JSON syntax error: expected a value, got 'x'"},
+      {"{\"a\": {\"b\": [1, {\"c\": }]}}",
+       "e.json:1:23: JSON syntax error: expected a value, got '}'"},
+      {"{\"a\":\n  [1,\n   2,\n   ]\n}",
+       "e.json:4:4: JSON syntax error: trailing ',' before ']'"},
+      {"{\"a\": 1, \"a\": 2, \"b\" 3}",
+       "warning: e.json:1:10 /a: duplicate key \"a\"; the last one is used\ne.json:1:22: JSON syntax error: expected ':' after the key \"b\", got '3'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    Diagnostics d;
+    EXPECT_FALSE(parse_json(text, "e.json", d)) << text;
+    EXPECT_EQ(d.to_string(), expected + "\n") << text;
+  }
+}
+
+// Values as RFC 8259 defines them; "integral" means written without
+// fraction or exponent, also past 64 bits.
+TEST(ConfigReader, JsonValuesAndEscapes) {
+  Diagnostics d;
+  const auto root = parse_json("\xEF\xBB\xBF{\"v\": [true, false, null, 0, -0, 1.5e3, 12345678901234567890123],\n"
+                               " \"s\": \"\\ud83d\\ude00 \\u00e9\\t\\\"\"}",
+                               "v.json", d);
+  ASSERT_TRUE(root) << d.to_string();
+  const auto& v = root->find("v")->elements;
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_TRUE(v[0].is_boolean() && v[0].boolean);
+  EXPECT_TRUE(v[1].is_boolean() && !v[1].boolean);
+  EXPECT_TRUE(v[2].is_null());
+  EXPECT_TRUE(v[3].integral && v[4].integral && v[6].integral);
+  EXPECT_FALSE(v[5].integral);
+  EXPECT_EQ(v[5].number, 1500);
+  EXPECT_EQ(v[6].number, 1.2345678901234567890123e22);
+  // U+1F600 from its surrogate pair, U+00E9, a tab, a quote: UTF-8
+  EXPECT_EQ(root->find("s")->string, "\xF0\x9F\x98\x80 \xC3\xA9\t\"");
+  // the byte order mark is no character of the document but takes a column
+  // (as before); the string on line 2 starts at column 7
+  EXPECT_EQ(root->where.column, 2);
+  EXPECT_EQ(root->find("s")->where.line, 2);
+  EXPECT_EQ(root->find("s")->where.column, 7);
+}
+
+// A leading zero, which the former reader read as 1: an error, as in
+// RFC 8259 (section 6) and Chrono's RapidJSON.
+TEST(ConfigReader, LeadingZeroIsAnError) {
+  Diagnostics d;
+  EXPECT_FALSE(parse_json("[01]", "z.json", d));
+  EXPECT_EQ(d.to_string(), "z.json:1:3: JSON syntax error: expected ',' or ']' in an array, got '1'\n");
 }
 
 TEST(ConfigReader, DuplicateKeyIsAWarning) {
@@ -149,7 +282,9 @@ TEST(ConfigReader, MillionPointCurveOnOneLineKeepsColumns) {
   for (int i = 0; i < n; ++i) {
     if (i) text += ", ";
     last = text.size();
-    text += "[" + std::to_string(i * 1e-6) + ", " + std::to_string(1000.0 + i) + "]";
+    char point[64];
+    std::snprintf(point, sizeof point, "[%.6f, %.1f]", i * 1e-6, 1000.0 + i);
+    text += point;
   }
   text += "]}\n";
   ASSERT_GT(text.size(), 18u << 20);
