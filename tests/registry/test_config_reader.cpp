@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 namespace motive {
 namespace {
 
@@ -59,6 +63,138 @@ TEST(ConfigReader, TrailingDataAndCommasAreErrors) {
   EXPECT_TRUE(d3.contains("unterminated /* comment")) << d3.to_string();
 }
 
+// The wording and position of each kind of syntax error, as Motive's former
+// recursive-descent reader gave them (this table is its output; the
+// nlohmann-json reader was checked against it, and against it over all of
+// Chrono's corpus, before it was removed).
+TEST(ConfigReader, SyntaxErrorsKeepTheirWordingAndPosition) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"",
+       "e.json:1:1: JSON syntax error: expected a value, got the end of the file"},
+      {"   ",
+       "e.json:1:4: JSON syntax error: expected a value, got the end of the file"},
+      {"// only a comment\n",
+       "e.json:2:1: JSON syntax error: expected a value, got the end of the file"},
+      {"{",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got the end of the file"},
+      {"[",
+       "e.json:1:2: JSON syntax error: expected a value, got the end of the file"},
+      {"}",
+       "e.json:1:1: JSON syntax error: expected a value, got '}'"},
+      {"]",
+       "e.json:1:1: JSON syntax error: expected a value, got ']'"},
+      {"{\"a\"}",
+       "e.json:1:5: JSON syntax error: expected ':' after the key \"a\", got '}'"},
+      {"{\"a\" 1}",
+       "e.json:1:6: JSON syntax error: expected ':' after the key \"a\", got '1'"},
+      {"{\"a\": }",
+       "e.json:1:7: JSON syntax error: expected a value, got '}'"},
+      {"{\"a\": 1,}",
+       "e.json:1:9: JSON syntax error: trailing ',' before '}'"},
+      {"[1,]",
+       "e.json:1:4: JSON syntax error: trailing ',' before ']'"},
+      {"[1 2]",
+       "e.json:1:4: JSON syntax error: expected ',' or ']' in an array, got '2'"},
+      {"{\"a\": 1 \"b\": 2}",
+       "e.json:1:9: JSON syntax error: expected ',' or '}' after the value of \"a\", got a string"},
+      {"{1: 2}",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got '1'"},
+      {"{,}",
+       "e.json:1:2: JSON syntax error: expected a key in double quotes, got ','"},
+      {"[,]",
+       "e.json:1:2: JSON syntax error: expected a value, got ','"},
+      {"{\"a\": [1, 2]} }",
+       "e.json:1:15: JSON syntax error: expected the end of the document, got '}'"},
+      {"[1] x",
+       "e.json:1:5: JSON syntax error: expected the end of the document, got 'x'"},
+      {"{\"a\": tru}",
+       "e.json:1:7: JSON syntax error: expected a value, got 't'"},
+      {"{\"a\": nul}",
+       "e.json:1:7: JSON syntax error: expected a value, got 'n'"},
+      {"{\"a\": -}",
+       "e.json:1:8: JSON syntax error: expected digits in a number, got '}'"},
+      {"{\"a\": 1.}",
+       "e.json:1:9: JSON syntax error: expected digits after '.', got '}'"},
+      {"{\"a\": 1e}",
+       "e.json:1:9: JSON syntax error: expected digits in an exponent, got '}'"},
+      {"{\"a\": 1e+}",
+       "e.json:1:10: JSON syntax error: expected digits in an exponent, got '}'"},
+      {"{\"a\": .5}",
+       "e.json:1:7: JSON syntax error: expected a value, got '.'"},
+      {"{\"a\": +1}",
+       "e.json:1:7: JSON syntax error: expected a value, got '+'"},
+      {"[1e400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[-1e400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[1e-400]",
+       "e.json:1:2: JSON syntax error: number out of range"},
+      {"[\"abc",
+       "e.json:1:2: JSON syntax error: unterminated string"},
+      {"[\"ab\nc\"]",
+       "e.json:1:2: JSON syntax error: unterminated string (new line inside)"},
+      {"[\"a\\x\"]",
+       "e.json:1:4: JSON syntax error: invalid escape \\x"},
+      {"[\"\\u12\"]",
+       "e.json:1:7: JSON syntax error: expected a hex digit after \\u"},
+      {"[\"\\u12g4\"]",
+       "e.json:1:7: JSON syntax error: expected a hex digit after \\u"},
+      {"{\"a\": 1 /* open",
+       "e.json:1:9: JSON syntax error: unterminated /* comment"},
+      {"{\"a\": 1 / 2}",
+       "e.json:1:9: JSON syntax error: expected ',' or '}' after the value of \"a\", got '/'"},
+      {"\xEF" "\xBB" "\xBF" "{\"a\": x}",
+       "e.json:1:8: JSON syntax error: expected a value, got 'x'"},
+      {"{\"\xC3" "\xA9" "\": [1, \"\xC3" "\xBC" "\", x]}",
+       "e.json:1:16: JSON syntax error: expected a value, got 'x'"},
+      {"{\"a\": {\"b\": [1, {\"c\": }]}}",
+       "e.json:1:23: JSON syntax error: expected a value, got '}'"},
+      {"{\"a\":\n  [1,\n   2,\n   ]\n}",
+       "e.json:4:4: JSON syntax error: trailing ',' before ']'"},
+      {"{\"a\": 1, \"a\": 2, \"b\" 3}",
+       "warning: e.json:1:10 /a: duplicate key \"a\"; the last one is used\ne.json:1:22: JSON syntax error: expected ':' after the key \"b\", got '3'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    Diagnostics d;
+    EXPECT_FALSE(parse_json(text, "e.json", d)) << text;
+    EXPECT_EQ(d.to_string(), expected + "\n") << text;
+  }
+}
+
+// Values as RFC 8259 defines them; "integral" means written without
+// fraction or exponent, also past 64 bits.
+TEST(ConfigReader, JsonValuesAndEscapes) {
+  Diagnostics d;
+  const auto root = parse_json("\xEF\xBB\xBF{\"v\": [true, false, null, 0, -0, 1.5e3, 12345678901234567890123],\n"
+                               " \"s\": \"\\ud83d\\ude00 \\u00e9\\t\\\"\"}",
+                               "v.json", d);
+  ASSERT_TRUE(root) << d.to_string();
+  const auto& v = root->find("v")->elements;
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_TRUE(v[0].is_boolean() && v[0].boolean);
+  EXPECT_TRUE(v[1].is_boolean() && !v[1].boolean);
+  EXPECT_TRUE(v[2].is_null());
+  EXPECT_TRUE(v[3].integral && v[4].integral && v[6].integral);
+  EXPECT_FALSE(v[5].integral);
+  EXPECT_EQ(v[5].number, 1500);
+  EXPECT_EQ(v[6].number, 1.2345678901234567890123e22);
+  // U+1F600 from its surrogate pair, U+00E9, a tab, a quote: UTF-8
+  EXPECT_EQ(root->find("s")->string, "\xF0\x9F\x98\x80 \xC3\xA9\t\"");
+  // the byte order mark is no character of the document but takes a column
+  // (as before); the string on line 2 starts at column 7
+  EXPECT_EQ(root->where.column, 2);
+  EXPECT_EQ(root->find("s")->where.line, 2);
+  EXPECT_EQ(root->find("s")->where.column, 7);
+}
+
+// A leading zero, which the former reader read as 1: an error, as in
+// RFC 8259 (section 6) and Chrono's RapidJSON.
+TEST(ConfigReader, LeadingZeroIsAnError) {
+  Diagnostics d;
+  EXPECT_FALSE(parse_json("[01]", "z.json", d));
+  EXPECT_EQ(d.to_string(), "z.json:1:3: JSON syntax error: expected ',' or ']' in an array, got '1'\n");
+}
+
 TEST(ConfigReader, DuplicateKeyIsAWarning) {
   Diagnostics d;
   const auto root = parse_json("{\"Mass\": 1,\n \"Mass\": 2}", "d.json", d);
@@ -105,6 +241,102 @@ TEST(ConfigReader, MalformedYamlNamesLineAndColumn) {
   Diagnostics d2;
   EXPECT_FALSE(parse_yaml("Name: x\n  Mass: 3\n", "bad2.yaml", d2));
   EXPECT_TRUE(d2.contains("bad2.yaml:2:7: YAML syntax error: illegal map value")) << d2.to_string();
+}
+
+// Issue 17: nine levels of aliases, nine uses each ("billion laughs") stand
+// for 9^9 values; the read stops at the budget instead of running out of
+// memory, naming the file and where the budget ran out.
+TEST(ConfigReader, NestedYamlAliasesStopAtTheValueBudget) {
+  std::string text = "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (char level = 'b'; level <= 'i'; ++level) {
+    text += std::string(1, level) + ": &" + level + " [";
+    for (int i = 0; i < 9; ++i) text += std::string(i ? ", " : "") + "*" + static_cast<char>(level - 1);
+    text += "]\n";
+  }
+  Diagnostics d;
+  EXPECT_FALSE(parse_yaml(text, "laughs.yaml", d));
+  ASSERT_EQ(d.num_errors(), 1) << d.to_string();
+  // values counted in file order: root 1, a 10, b 91, c 820, d 7381, e 66430,
+  // f 597871 (672604 in all), then g's own node; the 1000001st value is the
+  // 327396th of g's first copy of f, which by the same sizes is
+  // /g/0/4/8/3/1/7/0, the first "lol" of a (line 1, column 8)
+  EXPECT_EQ(d.items()[0].to_string(),
+            "laughs.yaml:1:8 /g/0/4/8/3/1/7/0: the YAML expands to more than 1000000 values, each use of an alias "
+            "counted (the reader's limit)");
+  // the same budget, smaller, in one place
+  ReadLimits small;
+  small.max_yaml_values = 20;
+  Diagnostics d2;
+  EXPECT_FALSE(parse_yaml(text, "laughs.yaml", d2, small));
+  // root 1, a 1 + 9, b 1, b's first copy of a 1 + 9: the 21st value is that
+  // copy's 8th "lol", at column 8 + 7 * 5 of line 1
+  EXPECT_TRUE(d2.contains("laughs.yaml:1:43 /b/0/7: the YAML expands to more than 20 values")) << d2.to_string();
+}
+
+// Issue 17: a spring curve of one million points on one line (19 MB) reads,
+// and its last point's column is its byte offset on the line (all ASCII).
+TEST(ConfigReader, MillionPointCurveOnOneLineKeepsColumns) {
+  std::string text = "{\"Name\": \"long curve\", \"Spring Curve Data\": [";
+  const int n = 1000000;
+  std::size_t last = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i) text += ", ";
+    last = text.size();
+    char point[64];
+    std::snprintf(point, sizeof point, "[%.6f, %.1f]", i * 1e-6, 1000.0 + i);
+    text += point;
+  }
+  text += "]}\n";
+  ASSERT_GT(text.size(), 18u << 20);
+  Diagnostics d;
+  const auto root = parse_json(text, "curve.json", d);
+  ASSERT_TRUE(root) << d.to_string();
+  const ConfigValue& curve = *root->find("Spring Curve Data");
+  ASSERT_EQ(curve.elements.size(), static_cast<std::size_t>(n));
+  const ConfigValue& point = curve.elements.back();
+  EXPECT_EQ(point.where.line, 1);
+  EXPECT_EQ(point.where.column, static_cast<int>(last) + 1);
+  EXPECT_EQ(point.where.pointer, "/Spring Curve Data/999999");
+  EXPECT_DOUBLE_EQ(point.elements[1].number, 1000.0 + (n - 1));
+}
+
+TEST(ConfigReader, LimitsNameTheFileAndPosition) {
+  ReadLimits limits;
+  limits.max_array_values = 3;
+  ReadLimits shallow;
+  shallow.max_depth = 2;
+  Diagnostics d;
+  EXPECT_FALSE(parse_json("{\"Curve\":\n  [[0, 1], [1, 2], [2, 3], [3, 4]]}", "c.json", d, limits));
+  EXPECT_EQ(d.to_string(),
+            "c.json:2:3 /Curve: more than 3 values in one array (the reader's limit on table and curve points)\n");
+  Diagnostics d2;
+  // the 1 is at depth 3 (root 0), column 19
+  EXPECT_FALSE(parse_json("{\"a\": {\"b\": {\"c\": 1}}}", "deep.json", d2, shallow));
+  EXPECT_EQ(d2.to_string(), "deep.json:1:19: JSON syntax error: nesting deeper than 2\n");
+  Diagnostics d3;
+  EXPECT_FALSE(parse_yaml("Curve: [[0, 1], [1, 2], [2, 3], [3, 4]]\n", "c.yaml", d3, limits));
+  EXPECT_EQ(d3.to_string(),
+            "c.yaml:1:8 /Curve: more than 3 values in one array (the reader's limit on table and curve points)\n");
+  Diagnostics d4;
+  EXPECT_FALSE(parse_yaml("a: {b: {c: 1}}\n", "deep.yaml", d4, shallow));
+  EXPECT_EQ(d4.to_string(), "deep.yaml:1:12 /a/b/c: YAML nesting deeper than 2\n");
+  // the default depth, as before
+  Diagnostics d5;
+  EXPECT_FALSE(parse_json(std::string(202, '[') + std::string(202, ']'), "d.json", d5));
+  EXPECT_EQ(d5.to_string(), "d.json:1:202: JSON syntax error: nesting deeper than 200\n");
+}
+
+TEST(ConfigReader, FileSizeLimitNamesTheFile) {
+  const auto path = std::filesystem::temp_directory_path() / "motive_size_limit_test.json";
+  { std::ofstream(path) << "{\"Type\": \"Chassis\", \"Template\": \"RigidChassis\"}\n"; }
+  ReadLimits limits;
+  limits.max_file_bytes = 16;
+  Diagnostics d;
+  EXPECT_FALSE(read_config_file(path, "big.json", d, limits));
+  EXPECT_EQ(d.to_string(), "big.json: the file is 48 bytes, more than the reader's limit of 16 bytes\n");
+  Diagnostics d2;
+  EXPECT_TRUE(read_config_file(path, "big.json", d2)) << d2.to_string();
+  std::filesystem::remove(path);
 }
 
 }  // namespace
