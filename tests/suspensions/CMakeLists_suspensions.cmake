@@ -32,3 +32,8 @@ foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
     motive_wheeled_vehicle motive_rigid_chassis motive_double_wishbone motive_pitman_arm motive_wheel
     motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()
+
+# The three-link solid axles (plugins/suspensions/solid_three_link_axle,
+# solid_bellcrank_three_link_axle); the refusal of a steering uses RotaryArm.
+motive_add_suspension_test(three_link_axles motive_solid_three_link_axle motive_solid_bellcrank_three_link_axle
+  motive_rotary_arm)
