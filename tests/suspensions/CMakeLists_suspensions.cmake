@@ -37,3 +37,8 @@ endforeach()
 # solid_bellcrank_three_link_axle); the refusal of a steering uses RotaryArm.
 motive_add_suspension_test(three_link_axles motive_solid_three_link_axle motive_solid_bellcrank_three_link_axle
   motive_rotary_arm)
+
+# The rigid Panhard axles (plugins/suspensions/rigid_panhard_axle,
+# toebar_rigid_panhard_axle); the refusal of a steering uses RotaryArm.
+motive_add_suspension_test(rigid_panhard_axles motive_rigid_panhard_axle motive_toebar_rigid_panhard_axle
+  motive_rotary_arm)
