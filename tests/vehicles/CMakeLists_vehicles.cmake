@@ -86,3 +86,11 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
+# Chrono's MAN trucks and 6x4 truck on three-link solid axles, and the G500 on rigid Panhard axles,
+# through `motive run` (five runs)
+motive_add_test(test_vehicles_three_link_axle_vehicles vehicles/test_three_link_axle_vehicles.cpp)
+target_link_libraries(test_vehicles_three_link_axle_vehicles PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_three_link_axle_vehicles PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_three_link_axle_vehicles motive motive_solid_three_link_axle
+  motive_solid_bellcrank_three_link_axle motive_rigid_panhard_axle motive_toebar_rigid_panhard_axle motive_rotary_arm)
