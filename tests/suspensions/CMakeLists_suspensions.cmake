@@ -37,6 +37,9 @@ endforeach()
 # solid_bellcrank_three_link_axle); the refusal of a steering uses RotaryArm.
 motive_add_suspension_test(three_link_axles motive_solid_three_link_axle motive_solid_bellcrank_three_link_axle
   motive_rotary_arm)
+# the spring and shock laws (chrono_tsda), compiled into the test directly
+target_sources(test_suspensions_three_link_axles PRIVATE
+  ${PROJECT_SOURCE_DIR}/plugins/suspensions/common/chrono_tsda.cpp)
 
 # The rigid Panhard axles (plugins/suspensions/rigid_panhard_axle,
 # toebar_rigid_panhard_axle); the refusal of a steering uses RotaryArm.

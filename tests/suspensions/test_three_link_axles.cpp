@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 
+#include "../../plugins/suspensions/common/chrono_tsda.h"
 #include "axle_test_util.h"
 
 namespace motive {
@@ -287,6 +288,32 @@ TEST_F(ThreeLinkCorpus, OppositeTravelCambersTheWheelsByTheRoll) {
     EXPECT_NEAR(test::camber(rig.spindle(Side::Left).R_WB.col(1), Side::Left), -roll, 1e-9);
     EXPECT_NEAR(test::camber(rig.spindle(Side::Right).R_WB.col(1), Side::Right), roll, 1e-9);
   }
+}
+
+// The MAN files' spring and shock are curves with Chrono's stops: the law
+// equals the file's table interpolated by hand (tension vs extension from the
+// free length, vs rate), plus Chrono's ADAMS stop table by hand (1000 N at
+// 10 mm past a stop, 2500 N at 20 mm) beyond "Minimum Length" / "Maximum
+// Length".
+TEST_F(ThreeLinkCorpus, SpringAndShockCurvesWithChronosStops) {
+  const LoadedConfig config(test::corpus_dir(), "MAN_Kat1/suspension/MAN_5t_FrontSolidThreeLinkAxle.json");
+  const ConfigValue& spring = *config.value().find("Spring");
+  const ConfigValue& shock = *config.value().find("Shock");
+  const plugins::axle::ChronoTsdaParams k = plugins::axle::read_chrono_tsda(spring, "Location Axle", true, false);
+  const plugins::axle::ChronoTsdaParams c = plugins::axle::read_chrono_tsda(shock, "Location Axle", false, true);
+  // between the stops (0.38 .. 0.649925 m): the curve alone; -29182.584 N at
+  // 0.5 m by hand from the rows at -0.2 and -0.1 m
+  EXPECT_NEAR(plugins::axle::evaluate(k, 0.5, 0).tension, -29182.584, 1e-6);
+  EXPECT_NEAR(plugins::axle::evaluate(k, 0.45, 0).tension, test::spring_tension(spring, 0.45), 1e-6);
+  // 10 mm into the bump stop: 1000 N more pushing apart
+  EXPECT_NEAR(plugins::axle::evaluate(k, 0.37, 0).tension, test::spring_tension(spring, 0.37) - 1000, 1e-6);
+  // 10.075 mm past the rebound stop: 1000 + 0.0075 * 1500 N pulling together
+  EXPECT_NEAR(plugins::axle::evaluate(k, 0.66, 0).tension, test::spring_tension(spring, 0.66) + 1011.25, 1e-6);
+  // the shock's curve: 8387.72 N at 0.15 m/s, -7429.745 N at -0.25 m/s
+  EXPECT_NEAR(plugins::axle::evaluate(c, 0.5, 0.15).tension, 8387.72, 1e-6);
+  EXPECT_NEAR(plugins::axle::evaluate(c, 0.5, -0.25).tension, -7429.745, 1e-6);
+  // held at the table's ends beyond it
+  EXPECT_NEAR(plugins::axle::evaluate(c, 0.5, 3.0).tension, 17082.3, 1e-6);
 }
 
 // ---- bad input -----------------------------------------------------------------

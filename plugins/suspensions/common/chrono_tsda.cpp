@@ -66,6 +66,35 @@ class ChronoTsda final : public ForceElement {
   ChronoTsdaParams t_;
 };
 
+// A table's value at x and its slope, held at the end values outside.
+double interpolate(const std::vector<std::pair<double, double>>& table, double x, double& slope) {
+  slope = 0;
+  if (x <= table.front().first) return table.front().second;
+  if (x >= table.back().first) return table.back().second;
+  std::size_t i = 1;
+  while (table[i].first < x) ++i;
+  const auto [x0, y0] = table[i - 1];
+  const auto [x1, y1] = table[i];
+  slope = (y1 - y0) / (x1 - x0);
+  return y0 + slope * (x - x0);
+}
+
+// A curve of [x, y] rows, x strictly increasing.
+std::vector<std::pair<double, double>> read_curve(const ConfigValue& node, const std::string& key) {
+  const ConfigValue& c = require(node, key);
+  std::vector<std::pair<double, double>> table;
+  for (const ConfigValue& row : c.elements) {
+    if (row.elements.size() != 2 || !row.elements[0].is_number() || !row.elements[1].is_number())
+      throw ConfigError(row.where, "expected a row [x, y] of two numbers");
+    if (!table.empty() && !(row.elements[0].number > table.back().first))
+      throw ConfigError(row.where, "expected x to increase from row to row, got " + format(row.elements[0].number) +
+                                       " after " + format(table.back().first));
+    table.emplace_back(row.elements[0].number, row.elements[1].number);
+  }
+  if (table.size() < 2) throw ConfigError(c.where, "expected at least two rows [x, y], got " + format(table.size()));
+  return table;
+}
+
 }  // namespace
 
 double stop_force(double x, double* slope) {
@@ -83,8 +112,12 @@ double stop_force(double x, double* slope) {
 
 TsdaLaw evaluate(const ChronoTsdaParams& t, double l, double v) {
   TsdaLaw r;
-  r.tension = t.stiffness * (l - t.free_length) - t.preload;
-  r.dT_dl = t.stiffness;
+  if (t.spring_curve.empty()) {
+    r.tension = t.stiffness * (l - t.free_length) - t.preload;
+    r.dT_dl = t.stiffness;
+  } else {
+    r.tension = interpolate(t.spring_curve, l - t.free_length, r.dT_dl) - t.preload;
+  }
   if (t.min_length && t.max_length) {
     double s = 0;
     if (l < *t.min_length) {  // bump: pushes apart
@@ -96,7 +129,11 @@ TsdaLaw evaluate(const ChronoTsdaParams& t, double l, double v) {
       r.dT_dl += s;
     }
   }
-  // the damper, degressive when the file says so
+  // the damper: a curve, or degressive when the file says so
+  if (!t.damping_curve.empty()) {
+    r.tension += interpolate(t.damping_curve, v, r.dT_dv);
+    return r;
+  }
   const double d = v >= 0 ? 1 + t.degressivity_expansion * v : 1 - t.degressivity_compression * v;
   r.tension += t.damping * v / d;
   r.dT_dv = t.damping / (d * d);
@@ -108,14 +145,20 @@ ChronoTsdaParams read_chrono_tsda(const ConfigValue& node, const std::string& ot
   ChronoTsdaParams t;
   t.p_chassis_R = read_vec3(node, "Location Chassis");
   t.p_other_R = read_vec3(node, other_key);
-  for (const char* unsupported : {"Spring Curve Data", "Damping Curve Data", "Map Data"})
-    if (const ConfigValue* v = node.find(unsupported))
-      throw ConfigError(v->where, std::string(unsupported) + " is not supported by this template yet");
-  const bool k = node.find("Spring Coefficient"), c = node.find("Damping Coefficient");
-  if (needs_spring && !k) throw ConfigError(node.where, "expected \"Spring Coefficient\", found none");
-  if (needs_damper && !c) throw ConfigError(node.where, "expected \"Damping Coefficient\", found none");
+  if (const ConfigValue* v = node.find("Map Data"))
+    throw ConfigError(v->where, "Map Data is not supported by this template yet");
+  // Chrono's ReadTSDAFunctorJSON: a rate or a curve for the spring, a
+  // coefficient or a curve for the damper
+  const bool kc = node.find("Spring Curve Data"), cc = node.find("Damping Curve Data");
+  const bool k = node.find("Spring Coefficient") || kc, c = node.find("Damping Coefficient") || cc;
+  if (needs_spring && !k)
+    throw ConfigError(node.where, "expected \"Spring Coefficient\" or \"Spring Curve Data\", found neither");
+  if (needs_damper && !c)
+    throw ConfigError(node.where, "expected \"Damping Coefficient\" or \"Damping Curve Data\", found neither");
+  if (kc) t.spring_curve = read_curve(node, "Spring Curve Data");
+  if (cc) t.damping_curve = read_curve(node, "Damping Curve Data");
   if (k) {
-    t.stiffness = non_negative(node, "Spring Coefficient");
+    if (!kc) t.stiffness = non_negative(node, "Spring Coefficient");
     t.free_length = read_number(node, "Free Length");
     if (!(t.free_length > 0))
       throw ConfigError(require(node, "Free Length").where, "expected a number > 0 m, got " + format(t.free_length));
@@ -125,7 +168,7 @@ ChronoTsdaParams read_chrono_tsda(const ConfigValue& node, const std::string& ot
     t.min_length = non_negative(node, "Minimum Length");
     t.max_length = non_negative(node, "Maximum Length");
   }
-  if (c) {
+  if (c && !cc) {
     t.damping = non_negative(node, "Damping Coefficient");
     if (node.find("Degressivity Compression") && node.find("Degressivity Expansion")) {
       t.degressivity_compression = non_negative(node, "Degressivity Compression");

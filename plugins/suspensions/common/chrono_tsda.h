@@ -9,6 +9,8 @@
 //     the maximum pulls together, and both act at once when the file's
 //     minimum exceeds its maximum (Chrono's leaf-spring files: they then
 //     cancel within 60 mm of both and form hard stops outside);
+//   - "Spring Curve Data" and "Damping Curve Data" (Chrono's
+//     NonlinearSpringForce / NonlinearDamperForce), with the same stops;
 //   - "Degressivity Compression" and "Degressivity Expansion" (both given)
 //     make the damper degressive: force c v / (1 + d_e v) in extension,
 //     c v / (1 - d_c v) in compression.
@@ -21,6 +23,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "motive/plugin_api/plugin_api.h"
 
@@ -34,6 +38,12 @@ struct ChronoTsdaParams {
   std::optional<double> min_length, max_length;                     // m, both or neither
   double damping = 0;                                               // N s/m
   double degressivity_compression = 0, degressivity_expansion = 0;  // s/m
+  // Chrono's nonlinear laws, when the file gives them: "Spring Curve Data"
+  // (tension N vs extension m from the free length) replaces the rate,
+  // "Damping Curve Data" (tension N vs extension rate m/s) the damper; both
+  // piecewise linear, held at the end values beyond the table
+  // (ChFunctionInterp without extrapolation).
+  std::vector<std::pair<double, double>> spring_curve, damping_curve;
 };
 
 // Reads a "Spring" or "Shock" object: "Location Chassis", `other_key`, and

@@ -18,8 +18,8 @@ ThreeLinkParams read_three_link(const ConfigValue& config) {
   p.tube_com_R = read_vec3(tube, "COM");
   p.triangle = axle::read_diag_body(require(config, "Triangular Link"));
   p.link = axle::read_diag_body(require(config, "Longitudinal Link"));
-  p.spring = wishbone::read_tsda(require(config, "Spring"), "Location Axle", true, false);
-  p.shock = wishbone::read_tsda(require(config, "Shock"), "Location Axle", false, true);
+  p.spring = axle::read_chrono_tsda(require(config, "Spring"), "Location Axle", true, false);
+  p.shock = axle::read_chrono_tsda(require(config, "Shock"), "Location Axle", false, true);
   p.axle_inertia = wishbone::read_positive(require(config, "Axle"), "Inertia");
 
   const NamedPoint sc = wishbone::point(config, "Spindle", "COM");
@@ -75,8 +75,12 @@ BodyId build_located_tube(System& system, const std::string& name, const Eigen::
     system.add_universal(name + "_universalLinkToChassis" + sfx, link, chassis,
                          wishbone::make_frame(W(c_R), R_WR * R_RJ));
     summary.joints += 2;
-    wishbone::add_tsda(system, name + "_spring" + sfx, chassis, tube, X_WR, p.spring, s, summary);
-    wishbone::add_tsda(system, name + "_shock" + sfx, chassis, tube, X_WR, p.shock, s, summary);
+    for (const auto& [tag, t] : {std::pair{"_spring", &p.spring}, std::pair{"_shock", &p.shock}}) {
+      system.add_force_element(axle::make_chrono_tsda(system, name + tag + sfx, chassis,
+                                                      X_WR * on_side(t->p_chassis_R, s), tube,
+                                                      X_WR * on_side(t->p_other_R, s), *t));
+      ++summary.forces;
+    }
   }
   return tube;
 }

@@ -20,8 +20,10 @@
 //     point, its y along (chassis - axle) x R's y (Chrono crosses with the
 //     world's Y: the same for a vehicle that starts level), its cross the
 //     link's x and the chassis's y (Chrono's ChLinkUniversal);
-//   - per side a spring and a shock, chassis to tube (Chrono's TSDA keys,
-//     wishbone_common.h), "Location Chassis" to "Location Axle".
+//   - per side a spring and a shock, chassis to tube, "Location Chassis" to
+//     "Location Axle", with the laws Chrono's ReadTSDAFunctorJSON builds for
+//     these keys (chrono_tsda.h: a rate or a curve, Chrono's stops when both
+//     lengths are given; a coefficient, degressive or a curve).
 // Mobility: the triangle leaves the tube's apex one arc (1) and the tube its
 // three rotations; each longitudinal link keeps one distance: the axle
 // bounces and rolls (two motions), as in Chrono.
@@ -30,6 +32,7 @@
 #include <string>
 
 #include "axle_common.h"
+#include "chrono_tsda.h"
 
 namespace motive::plugins::three_link {
 
@@ -59,7 +62,25 @@ inline constexpr motive_param kLinkParams[] = {
 inline constexpr motive_param kSpringParams[] = {
     vector3("Location Chassis", "m", "end on the chassis, left side"),
     vector3("Location Axle", "m", "end on the axle tube, left side"),
-    MOTIVE_WISHBONE_TSDA_LAWS,
+    number("Free Length", "m", "length at which the spring force is zero").greater_than(0),
+    number("Spring Coefficient", "N/m", "spring rate (or Spring Curve Data)").at_least(0).optional(),
+    table("Spring Curve Data", "m -> N", "tension vs extension from the free length (or a rate)").optional(),
+    number("Preload", "N", "force pushing the ends apart").optional("0"),
+    number("Minimum Length", "m", "with Maximum Length: Chrono's bump stop engages below").at_least(0).optional(),
+    number("Maximum Length", "m", "with Minimum Length: Chrono's rebound stop engages above").at_least(0).optional(),
+};
+
+inline constexpr motive_param kShockParams[] = {
+    vector3("Location Chassis", "m", "end on the chassis, left side"),
+    vector3("Location Axle", "m", "end on the axle tube, left side"),
+    number("Damping Coefficient", "N s/m", "damping at low speed (or Damping Curve Data)").at_least(0).optional(),
+    table("Damping Curve Data", "m/s -> N", "tension vs extension rate (or a coefficient)").optional(),
+    number("Degressivity Compression", "s/m", "with Degressivity Expansion: force c v / (1 - d v) compressing")
+        .at_least(0)
+        .optional("0"),
+    number("Degressivity Expansion", "s/m", "with Degressivity Compression: force c v / (1 + d v) extending")
+        .at_least(0)
+        .optional("0"),
 };
 
 inline constexpr motive_param kAxleParams[] = {
@@ -76,7 +97,7 @@ struct ThreeLinkParams {
   Vec3 triangle_chassis_R = Vec3::Zero(), triangle_axle_R = Vec3::Zero();  // left side
   axle::DiagBody link;
   Vec3 link_chassis_R = Vec3::Zero(), link_axle_R = Vec3::Zero();  // left side
-  wishbone::TsdaParams spring, shock;
+  axle::ChronoTsdaParams spring, shock;
   double axle_inertia = 0;  // kg m^2
 };
 

@@ -49,7 +49,7 @@ constexpr motive_param kParams[] = {
     object("Longitudinal Link", kLinkParams, "per side a link, chassis (universal) to the tube (ball joint)"),
     object("Tierod", kTierodParams, "per side a rod, bell crank to knuckle (ball joints)"),
     object("Spring", kSpringParams, "spring between chassis and axle tube"),
-    object("Shock", kSpringParams, "damper between chassis and axle tube"),
+    object("Shock", kShockParams, "damper between chassis and axle tube"),
     object("Axle", kAxleParams, "the axle shaft driving the spindle"),
 };
 

@@ -15,7 +15,7 @@ constexpr motive_param kParams[] = {
     object("Triangular Link", kTriangleParams, "A-arm, chassis (lateral pivot) to the tube (ball joint)"),
     object("Longitudinal Link", kLinkParams, "per side a link, chassis (universal) to the tube (ball joint)"),
     object("Spring", kSpringParams, "spring between chassis and axle tube"),
-    object("Shock", kSpringParams, "damper between chassis and axle tube"),
+    object("Shock", kShockParams, "damper between chassis and axle tube"),
     object("Axle", kAxleParams, "the axle shaft driving the spindle"),
 };
 
