@@ -41,6 +41,7 @@ class PanhardCorpus : public ::testing::Test {
 };
 
 struct PanhardState {
+  Vec3 translation = Vec3::Zero();  // of the tube's centre
   Mat3 R_tube = Mat3::Identity();
   Vec3 wheel_centre[2], spin_axis[2];
 };
@@ -68,6 +69,7 @@ class PanhardGeometry {
     t_ = Vec3(0, x[0], x[1]);
     R_ = Eigen::AngleAxisd(x[2], Vec3::UnitX()).toRotationMatrix();
     PanhardState st;
+    st.translation = t_;
     st.R_tube = R_;
     for (int s = 0; s < 2; ++s) {
       const double steer = toebar_ ? x[3 + s] : 0;
@@ -243,6 +245,48 @@ TEST_F(PanhardCorpus, OppositeTravelCambersTheWheelsByTheRoll) {
   EXPECT_NEAR(test::camber(rig.spindle(Side::Left).R_WB.col(1), Side::Left), -roll, 1e-9);
   EXPECT_NEAR(test::camber(rig.spindle(Side::Right).R_WB.col(1), Side::Right), roll, 1e-9);
   EXPECT_NEAR(test::toe(rig.spindle(Side::Left).R_WB.col(1), Side::Left), 0, 1e-9);
+}
+
+// The anti-roll bar in opposite travel: each half turns about the lateral
+// axis through the bar's centre until its arm's axle point lies in the
+// tube's plane (normal to the tube's z) through the tube's own point there;
+// a one-unknown Newton solution per side, from the reference tube pose,
+// gives each half's angle, and the twist between them is what the torsion
+// spring sees.
+TEST_F(PanhardCorpus, TheAntiRollBarTwistsAsItsArmsGeometryGives) {
+  const LoadedConfig config(test::corpus_dir(), kRear);
+  AxleRig rig;
+  const double h = 0.05;
+  rig.build(config, {TimeFunction::table(Table1D({{0, 0}, {0.2, h}, {0.5, h}})),
+                     TimeFunction::table(Table1D({{0, 0}, {0.2, -h}, {0.5, -h}}))});
+  if (HasFatalFailure()) return;
+  for (int i = 0; i < 160; ++i) rig.system.step(2.5e-3);
+  const double z0 = test::vec3(config.value(), "Spindle", "COM").z();
+  const PanhardState ref = PanhardGeometry(config.value())
+                               .solve({rig.spindle(Side::Left).p_W.z() - z0, rig.spindle(Side::Right).p_W.z() - z0});
+  const Vec3 com = test::vec3(config.value(), "Axle Tube", "COM");
+  const Vec3 ac = test::vec3(config.value(), "Anti Roll Bar", "Location Chassis");
+  const Vec3 aa = test::vec3(config.value(), "Anti Roll Bar", "Location Axle");
+  const Vec3 centre(ac.x(), 0, ac.z());
+  const auto about_y = [](double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); };
+  double angle[2];
+  for (int s = 0; s < 2; ++s) {
+    const Vec3 a0 = s == 0 ? aa : mirrored(aa);
+    const Vec3 a_tube = com + ref.translation + ref.R_tube * (a0 - com);
+    const Vec3 n = ref.R_tube.col(2);
+    const auto f = [&](double t) { return (centre + about_y(t) * (a0 - centre) - a_tube).dot(n); };
+    double t = 0;
+    for (int it = 0; it < 50 && std::abs(f(t)) > 1e-15; ++it) t -= f(t) / ((f(t + 1e-7) - f(t - 1e-7)) / 2e-7);
+    angle[s] = t;
+    const Mat3 R = rig.body(rig.subsystem->name() + (s == 0 ? "_arb_L" : "_arb_R")).R_WB;
+    EXPECT_NEAR(std::atan2(R(0, 2), R(0, 0)), t, 1e-6) << s;
+    EXPECT_LT((R - about_y(t)).norm(), 1e-6) << s;  // a turn about the lateral axis only
+  }
+  // the halves turn opposite ways: the bar twists
+  EXPECT_LT(angle[0] * angle[1], 0);
+  EXPECT_GT(std::abs(angle[1] - angle[0]), 0.1);
+  std::printf("anti-roll bar at +-%.2f m: halves %+.5f / %+.5f rad, twist %.5f rad\n", h, angle[0], angle[1],
+              angle[1] - angle[0]);
 }
 
 // ---- bad input -----------------------------------------------------------------
