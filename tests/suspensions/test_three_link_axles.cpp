@@ -41,6 +41,9 @@ constexpr const char* kBellcrank[] = {"MAN_Kat1/suspension/MAN_5t_FrontSolidThre
                                       "MAN_Kat1/suspension/MAN_10t_Front2SolidThreeLinkAxle.json",
                                       "truck/json/truck_FrontSolidThreeLinkAxle.json"};
 
+constexpr const char* kRear = "MAN_Kat1/suspension/MAN_5t_RearSolidThreeLinkAxle.json";
+constexpr const char* kFront = "MAN_Kat1/suspension/MAN_5t_FrontSolidThreeLinkAxle.json";
+
 class ThreeLinkCorpus : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -110,7 +113,9 @@ class ThreeLinkGeometry {
     return c + Eigen::AngleAxisd(angle, R_.col(2)) * (tube_point(p) - c);
   }
 
-  Eigen::VectorXd residual(const Eigen::VectorXd& x, const std::array<double, 2>& heights) const {
+  // draglink_shift: how far the draglink's steering end has moved
+  Eigen::VectorXd residual(const Eigen::VectorXd& x, const std::array<double, 2>& heights,
+                           const Vec3& draglink_shift = Vec3::Zero()) const {
     at(x);
     std::vector<double> r;
     const auto keep = [&](const Vec3& a0, const Vec3& a, const Vec3& c) { r.push_back((a - c).norm() - (a0 - c).norm()); };
@@ -131,25 +136,25 @@ class ThreeLinkGeometry {
         const Vec3 k = knuckle_point(s, x[6 + s], side(kt_, s)), b = crank_point(crank, side(bt_, s));
         r.push_back((k - b).norm() - (side(kt_, s) - side(bt_, s)).norm());
       }
-      keep(db_, crank_point(crank, db_), ds_);
+      r.push_back((crank_point(crank, db_) - (ds_ + draglink_shift)).norm() - (db_ - ds_).norm());
     }
     return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());
   }
 
-  ThreeLinkState solve(const std::array<double, 2>& heights) const {
+  ThreeLinkState solve(const std::array<double, 2>& heights, const Vec3& draglink_shift = Vec3::Zero()) const {
     const int n = unknowns();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd r = residual(x, heights);
+    Eigen::VectorXd r = residual(x, heights, draglink_shift);
     EXPECT_EQ(r.size(), n) << "the reference needs as many conditions as unknowns";
     for (int it = 0; it < 60 && r.norm() > 1e-14; ++it) {
       Eigen::MatrixXd J(r.size(), n);
       for (int j = 0; j < n; ++j) {
         Eigen::VectorXd dx = Eigen::VectorXd::Zero(n);
         dx[j] = 1e-7;
-        J.col(j) = (residual(x + dx, heights) - residual(x - dx, heights)) / 2e-7;
+        J.col(j) = (residual(x + dx, heights, draglink_shift) - residual(x - dx, heights, draglink_shift)) / 2e-7;
       }
       x -= J.fullPivLu().solve(r);
-      r = residual(x, heights);
+      r = residual(x, heights, draglink_shift);
     }
     EXPECT_LT(r.norm(), 1e-11) << "reference geometry did not converge";
     return at(x);
@@ -316,6 +321,41 @@ TEST_F(ThreeLinkCorpus, SpringAndShockCurvesWithChronosStops) {
   EXPECT_NEAR(plugins::axle::evaluate(c, 0.5, 3.0).tension, 17082.3, 1e-6);
 }
 
+// Steering through Chrono's MAN 5t RotaryArm: wherever the arm carries the
+// draglink's steering end (followed as a point of the steering link), the
+// knuckles turn as the linkage reference gives for that end (both wheel
+// centres held at design height), and the two tierods turn both wheels the
+// same way.
+TEST_F(ThreeLinkCorpus, TheRotaryArmSteersTheKnucklesAsTheLinkageGives) {
+  const LoadedConfig axle(test::corpus_dir(), kFront);
+  const LoadedConfig arm(test::corpus_dir(), "MAN_Kat1/steering/MAN_5t_RotaryArm.json");
+  for (double input : {1.0, -1.0, 0.5}) {
+    SCOPED_TRACE("input " + std::to_string(input));
+    AxleRig rig;
+    rig.build(axle, {TimeFunction::constant(0), TimeFunction::constant(0)}, &arm);
+    if (HasFatalFailure()) return;
+    EXPECT_LT(rig.system.position_violation(), 1e-9);
+    const BodyId link = static_cast<SteeringSubsystem&>(*rig.steering).steering_link();
+    const Vec3 ds = test::vec3(axle.value(), "Draglink", "Location Steering");
+    const Vec3 ds_L = rig.system.body(link).R_WB.transpose() * (ds - rig.system.body(link).p_W);
+    rig.run(0.6, 1e-3, [&](double t) { return input * std::min(1.0, t / 0.4); });
+    const Vec3 shift = rig.system.body(link).point_W(ds_L) - ds;
+    EXPECT_GT(shift.norm(), 0.01);  // the arm has moved the draglink's end
+    const ThreeLinkState ref = ThreeLinkGeometry(axle.value()).solve({0.0, 0.0}, shift);
+    for (Side s : {Side::Left, Side::Right}) {
+      const int i = static_cast<int>(s);
+      const Vec3 a = rig.spindle(s).R_WB.col(1);
+      EXPECT_NEAR(test::toe(a, s), test::toe(ref.spin_axis[i], s), 1e-6) << i;
+      EXPECT_NEAR(test::camber(a, s), test::camber(ref.spin_axis[i], s), 1e-6) << i;
+      EXPECT_LT((rig.spindle(s).p_W - ref.wheel_centre[i]).norm(), 1e-6) << i;
+    }
+    EXPECT_GT(ref.steer[0] * ref.steer[1], 0);
+    EXPECT_GT(std::abs(ref.steer[0]), 0.05);
+    std::printf("input %+.1f: draglink end moved %.4f m, knuckles L %+.4f R %+.4f rad\n", input, shift.norm(),
+                ref.steer[0], ref.steer[1]);
+  }
+}
+
 // ---- bad input -----------------------------------------------------------------
 
 std::string corpus_with(const char* file, const std::string& key, const std::string& replacement) {
@@ -339,8 +379,6 @@ std::string refusal(const std::string& text) {
   return d.to_string();
 }
 
-constexpr const char* kRear = "MAN_Kat1/suspension/MAN_5t_RearSolidThreeLinkAxle.json";
-constexpr const char* kFront = "MAN_Kat1/suspension/MAN_5t_FrontSolidThreeLinkAxle.json";
 
 TEST_F(ThreeLinkCorpus, ALinkWithoutLengthNamesFileAndKey) {
   // the longitudinal link's chassis end moved onto its axle end
