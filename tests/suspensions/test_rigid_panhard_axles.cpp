@@ -89,7 +89,9 @@ class PanhardGeometry {
     return k + knuckle_rotation(s, steer) * (tube_point(p) - k);
   }
 
-  Eigen::VectorXd residual(const Eigen::VectorXd& x, const std::array<double, 2>& heights) const {
+  // draglink_shift: how far the draglink's steering end has moved
+  Eigen::VectorXd residual(const Eigen::VectorXd& x, const std::array<double, 2>& heights,
+                           const Vec3& draglink_shift = Vec3::Zero()) const {
     at(x);
     std::vector<double> r;
     r.push_back((tube_point(rod_axle_) - rod_chassis_).norm() - (rod_axle_ - rod_chassis_).norm());
@@ -100,25 +102,25 @@ class PanhardGeometry {
     if (toebar_) {
       const Vec3 tl = knuckle_point(0, x[3], tk_), tr = knuckle_point(1, x[4], mirrored(tk_));
       r.push_back((tl - tr).norm() - (tk_ - mirrored(tk_)).norm());
-      r.push_back((knuckle_point(0, x[3], kd_) - dc_).norm() - (kd_ - dc_).norm());
+      r.push_back((knuckle_point(0, x[3], kd_) - (dc_ + draglink_shift)).norm() - (kd_ - dc_).norm());
     }
     return Eigen::Map<const Eigen::VectorXd>(r.data(), r.size());
   }
 
-  PanhardState solve(const std::array<double, 2>& heights) const {
+  PanhardState solve(const std::array<double, 2>& heights, const Vec3& draglink_shift = Vec3::Zero()) const {
     const int n = unknowns();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd r = residual(x, heights);
+    Eigen::VectorXd r = residual(x, heights, draglink_shift);
     EXPECT_EQ(r.size(), n) << "the reference needs as many conditions as unknowns";
     for (int it = 0; it < 60 && r.norm() > 1e-14; ++it) {
       Eigen::MatrixXd J(r.size(), n);
       for (int j = 0; j < n; ++j) {
         Eigen::VectorXd dx = Eigen::VectorXd::Zero(n);
         dx[j] = 1e-7;
-        J.col(j) = (residual(x + dx, heights) - residual(x - dx, heights)) / 2e-7;
+        J.col(j) = (residual(x + dx, heights, draglink_shift) - residual(x - dx, heights, draglink_shift)) / 2e-7;
       }
       x -= J.fullPivLu().solve(r);
-      r = residual(x, heights);
+      r = residual(x, heights, draglink_shift);
     }
     EXPECT_LT(r.norm(), 1e-11) << "reference geometry did not converge";
     return at(x);
@@ -287,6 +289,43 @@ TEST_F(PanhardCorpus, TheAntiRollBarTwistsAsItsArmsGeometryGives) {
   EXPECT_GT(std::abs(angle[1] - angle[0]), 0.1);
   std::printf("anti-roll bar at +-%.2f m: halves %+.5f / %+.5f rad, twist %.5f rad\n", h, angle[0], angle[1],
               angle[1] - angle[0]);
+}
+
+// Steering through Chrono's G500 RotaryArm: wherever the arm carries the
+// draglink's steering end (followed as a point of the steering link), the
+// knuckles turn as the linkage reference gives for that end (wheel centres
+// held at design height); the toe bar turns both wheels the same way.
+TEST_F(PanhardCorpus, TheRotaryArmSteersTheKnucklesAsTheLinkageGives) {
+  const LoadedConfig axle(test::corpus_dir(), kFront);
+  const LoadedConfig arm(test::corpus_dir(), "gclass/steering/G500_RotaryArm.json");
+  for (double input : {1.0, -1.0, 0.5}) {
+    SCOPED_TRACE("input " + std::to_string(input));
+    AxleRig rig;
+    rig.build(axle, {TimeFunction::constant(0), TimeFunction::constant(0)}, &arm);
+    if (HasFatalFailure()) return;
+    EXPECT_LT(rig.system.position_violation(), 1e-9);
+    const BodyId link = static_cast<SteeringSubsystem&>(*rig.steering).steering_link();
+    const Vec3 dc = test::vec3(axle.value(), "Draglink", "Location Chassis");
+    const Vec3 dc_L = rig.system.body(link).R_WB.transpose() * (dc - rig.system.body(link).p_W);
+    rig.run(0.6, 1e-3, [&](double t) { return input * std::min(1.0, t / 0.4); });
+    const Vec3 shift = rig.system.body(link).point_W(dc_L) - dc;
+    EXPECT_GT(shift.norm(), 0.01);
+    const PanhardState ref = PanhardGeometry(axle.value()).solve({0.0, 0.0}, shift);
+    double toe_l = 0, toe_r = 0;
+    for (Side s : {Side::Left, Side::Right}) {
+      const int i = static_cast<int>(s);
+      const Vec3 a = rig.spindle(s).R_WB.col(1);
+      EXPECT_NEAR(test::toe(a, s), test::toe(ref.spin_axis[i], s), 1e-6) << i;
+      EXPECT_NEAR(test::camber(a, s), test::camber(ref.spin_axis[i], s), 1e-6) << i;
+      EXPECT_LT((rig.spindle(s).p_W - ref.wheel_centre[i]).norm(), 1e-6) << i;
+      (s == Side::Left ? toe_l : toe_r) = test::toe(a, s);
+    }
+    // both wheels turn the same way: toe (positive inward) of opposite signs
+    EXPECT_LT(toe_l * toe_r, 0);
+    EXPECT_GT(std::abs(toe_l), 0.05);
+    std::printf("input %+.1f: draglink end moved %.4f m, toe L %+.4f R %+.4f rad\n", input, shift.norm(), toe_l,
+                toe_r);
+  }
 }
 
 // ---- bad input -----------------------------------------------------------------
