@@ -32,3 +32,16 @@ foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
     motive_wheeled_vehicle motive_rigid_chassis motive_double_wishbone motive_pitman_arm motive_wheel
     motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()
+
+# The three-link solid axles (plugins/suspensions/solid_three_link_axle,
+# solid_bellcrank_three_link_axle); the refusal of a steering uses RotaryArm.
+motive_add_suspension_test(three_link_axles motive_solid_three_link_axle motive_solid_bellcrank_three_link_axle
+  motive_rotary_arm)
+# the spring and shock laws (chrono_tsda), compiled into the test directly
+target_sources(test_suspensions_three_link_axles PRIVATE
+  ${PROJECT_SOURCE_DIR}/plugins/suspensions/common/chrono_tsda.cpp)
+
+# The rigid Panhard axles (plugins/suspensions/rigid_panhard_axle,
+# toebar_rigid_panhard_axle); the refusal of a steering uses RotaryArm.
+motive_add_suspension_test(rigid_panhard_axles motive_rigid_panhard_axle motive_toebar_rigid_panhard_axle
+  motive_rotary_arm)
