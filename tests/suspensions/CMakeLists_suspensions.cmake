@@ -32,3 +32,6 @@ foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
     motive_wheeled_vehicle motive_rigid_chassis motive_double_wishbone motive_pitman_arm motive_wheel
     motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()
+
+# The De Dion axles (plugins/suspensions/dedion_axle, toebar_dedion_axle).
+motive_add_suspension_test(dedion_axles motive_dedion_axle motive_toebar_dedion_axle motive_rotary_arm)
