@@ -33,5 +33,7 @@ foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
     motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()
 
-# The De Dion axles (plugins/suspensions/dedion_axle, toebar_dedion_axle).
-motive_add_suspension_test(dedion_axles motive_dedion_axle motive_toebar_dedion_axle motive_rotary_arm)
+# The axles on a push bar's ball joint (plugins/suspensions/dedion_axle,
+# toebar_dedion_axle, push_pipe_axle, toebar_push_pipe_axle).
+motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_axle motive_push_pipe_axle
+  motive_toebar_push_pipe_axle motive_rotary_arm)

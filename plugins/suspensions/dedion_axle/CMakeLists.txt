@@ -1,3 +1,3 @@
-motive_plugin(motive_dedion_axle dedion_axle.cpp ../common/dedion_common.cpp ../common/leafspring_common.cpp
+motive_plugin(motive_dedion_axle dedion_axle.cpp ../common/ball_axle_common.cpp ../common/leafspring_common.cpp
               ../common/chrono_tsda.cpp ../common/axle_common.cpp ../common/wishbone_common.cpp
               ../common/map_spring_damper.cpp)

@@ -11,8 +11,8 @@ constexpr motive_param kParams[] = {
     number("Camber Angle (deg)", "deg", "static camber, positive: wheel top outward").optional("0"),
     number("Toe Angle (deg)", "deg", "static toe, positive: wheel front inward").optional("0"),
     object("Spindle", kSpindleParams, "the wheel carrier turning on the axle tube"),
-    object("Axle Tube", dedion::param_tables::kTubeParams, "the beam, on the push bar's joint and the Watt linkage"),
-    object("Watt Mechanism", dedion::param_tables::kWattParams, "the lateral guide: a centre link and two side links"),
+    object("Axle Tube", ball_axle::param_tables::kDeDionTubeParams, "the beam, on its push bar"),
+    object("Watt Mechanism", ball_axle::param_tables::kWattParams, "lateral guide: a centre link, two side links"),
     object("Spring", kSpringParams, "spring between chassis and axle tube"),
     object("Shock", kShockParams, "damper between chassis and axle tube"),
     object("Axle", kAxleParams, "the axle shaft driving the spindle"),
@@ -24,7 +24,7 @@ std::span<const motive_param> DeDionAxle::parameters() { return kParams; }
 
 DeDionAxle::DeDionAxle(const ConfigValue& config, const CreateContext&)
     : SuspensionSubsystem(read_string(config, "Name", "dedion_axle")),
-      params_(dedion::read_dedion(config, dedion::WattPivot::ChronoDeDion)) {}
+      params_(ball_axle::read_dedion(config, ball_axle::WattPivot::ChronoDeDion)) {}
 
 Status DeDionAxle::initialize(const BuildContext& ctx) noexcept {
   return guarded([&] {
@@ -34,7 +34,7 @@ Status DeDionAxle::initialize(const BuildContext& ctx) noexcept {
     const Eigen::Isometry3d X_WR = ctx.X_WR();
     const BodyId chassis = ctx.attach_to;
     const Params& p = params_;
-    tube_ = dedion::build_guided_tube(system, name_, X_WR, chassis, p, summary_);
+    tube_ = ball_axle::build_guided_tube(system, name_, X_WR, chassis, p, summary_);
     for (Side s : wishbone::kSides) {
       const int i = wishbone::index(s);
       const axle::SpindleBodies sb = axle::build_spindle(system, name_, X_WR, p.leaf.spindle, p.leaf.camber_rad,

@@ -1,6 +1,6 @@
 // Suspension DeDionAxle: Chrono::Vehicle's De Dion axle (ChDeDionAxle /
 // DeDionAxle.cpp, release 9/10): a rigid axle tube guided by a push bar's
-// spherical joint and a Watt linkage (dedion_common.h), a spring and a shock
+// spherical joint and a Watt linkage (ball_axle_common.h), a spring and a shock
 // per side from the chassis to the tube (Chrono's laws, chrono_tsda.h), and
 // per side a spindle at "Spindle"/"COM" turning on the tube about its y axis
 // (oriented by "Camber Angle (deg)" and "Toe Angle (deg)"), with its axle
@@ -14,7 +14,7 @@
 
 #include <span>
 
-#include "../common/dedion_common.h"
+#include "../common/ball_axle_common.h"
 
 namespace motive::plugins {
 
@@ -25,7 +25,7 @@ class DeDionAxle final : public SuspensionSubsystem {
       "De Dion axle: a tube on a push bar's spherical joint and a Watt linkage, a spring and a shock per side";
   static std::span<const motive_param> parameters();
 
-  using Params = dedion::DeDionParams;
+  using Params = ball_axle::BallAxleParams;
 
   DeDionAxle(const ConfigValue& config, const CreateContext& context);
 

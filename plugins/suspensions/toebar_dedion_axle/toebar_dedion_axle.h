@@ -2,7 +2,7 @@
 // a toe bar (ChToeBarDeDionAxle / ToeBarDeDionAxle.cpp, release 9/10): the
 // DeDionAxle's tube, push bar joint, Watt linkage (its centre link turning
 // at the midpoint of its two link points, as ChToeBarDeDionAxle computes
-// it), springs and shocks (dedion_common.h), and
+// it), springs and shocks (ball_axle_common.h), and
 //   - per side a knuckle at "Knuckle"/"COM", revolute to the tube about the
 //     kingpin from "Location Upper" to "Location Lower"; the spindle turns on
 //     it (camber, toe as in the DeDionAxle);
@@ -21,7 +21,7 @@
 
 #include <span>
 
-#include "../common/dedion_common.h"
+#include "../common/ball_axle_common.h"
 
 namespace motive::plugins {
 
@@ -33,17 +33,9 @@ class ToeBarDeDionAxle final : public SuspensionSubsystem {
   static std::span<const motive_param> parameters();
 
   struct Params {
-    dedion::DeDionParams dedion;
-    axle::DiagBody knuckle;
-    Vec3 knuckle_com_R = Vec3::Zero(), kingpin_lower_R = Vec3::Zero(), kingpin_upper_R = Vec3::Zero();
-    Vec3 knuckle_draglink_R = Vec3::Zero();  // on the actuated knuckle, in its side's coordinates (y > 0)
-    Side actuated = Side::Left;
-    axle::DiagBody tierod;
-    Vec3 tierod_knuckle_R = Vec3::Zero();  // left side
-    axle::DiagBody draglink;
-    Vec3 draglink_chassis_R = Vec3::Zero();
+    ball_axle::BallAxleParams axle;
+    ball_axle::ToeBarParams toe_bar;
   };
-
   ToeBarDeDionAxle(const ConfigValue& config, const CreateContext& context);
 
   Status initialize(const BuildContext& ctx) noexcept override;

@@ -1,11 +1,12 @@
-// Suspensions DeDionAxle and ToeBarDeDionAxle: every corpus file that names
-// them validates with every key known, assembles (joint equations within
-// 1e-9) and runs 1 s of wheel travel.  Their Watt linkage is one-sided (its
-// side links are not mirror images), so the wheels' toe and camber are
-// checked side by side against an independent solution of the geometry from
-// the file's points (the tube turning about the push bar's ball joint, the
-// Watt centre link about the tube's x, the knuckles about their kingpins;
-// Newton on the side links', draglink's and toe bar's lengths and the wheel
+// Suspensions on a push bar's ball joint, DeDionAxle, ToeBarDeDionAxle,
+// PushPipeAxle and ToeBarPushPipeAxle: every corpus file that names them
+// validates with every key known, assembles (joint equations within 1e-9)
+// and runs 1 s of wheel travel.  Their lateral guides (a Watt linkage, a
+// Panhard rod) are one-sided, so the wheels' toe and camber are checked side
+// by side against an independent solution of the geometry from the file's
+// points (the tube turning about the ball joint, the Watt centre link about
+// the tube's x, the knuckles about their kingpins; Newton on the side
+// links', Panhard rod's, draglink's and toe bar's lengths and the wheel
 // centres' heights), over parallel and opposite travel; the vertical rate
 // per wheel is the spring rate times the squared motion ratio by hand (the
 // tube pitching about the ball joint); the DeDionAxle cannot be steered; a
@@ -28,8 +29,10 @@ using test::vec3;
 constexpr const char* kDeDionFiles[] = {"duro/suspension/duro_dedion_axle.json", "generic/suspension/DeDionAxle.json"};
 constexpr const char* kToeBarFiles[] = {"duro/suspension/duro_toebar_dedion.json",
                                         "generic/suspension/ToeBarDeDionAxle.json"};
+constexpr const char* kPushPipeFile = "uaz/suspension/UAZBUS_RearPushPipeAxle.json";
+constexpr const char* kToeBarPushPipeFile = "uaz/suspension/UAZBUS_FrontPushPipeAxle.json";
 
-class DeDionCorpus : public ::testing::Test {
+class BallAxleCorpus : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::is_directory(test::corpus_dir()))
@@ -43,18 +46,25 @@ Mat3 rotation(const Vec3& r) {
 }
 
 // The reference geometry.  Unknowns: the tube's rotation vector about the
-// ball joint (3), the Watt centre link's angle about the tube's x (1) and,
-// with knuckles, the two knuckles' angles about their kingpins (2).
-class DeDionGeometry {
+// ball joint (3), with a Watt linkage its centre link's angle about the
+// tube's x (1) and, with knuckles, the two knuckles' angles about their
+// kingpins (2).
+class BallAxleGeometry {
  public:
-  DeDionGeometry(const ConfigValue& n, bool chrono_pivot) : n_(n), toe_bar_(n.find("Knuckle") != nullptr) {
+  BallAxleGeometry(const ConfigValue& n, bool chrono_pivot)
+      : n_(n), toe_bar_(n.find("Knuckle") != nullptr), watt_(n.find("Watt Mechanism") != nullptr) {
     ball_ = vec3(n, "Axle Tube", "Location Connector Chassis");
     wheel_ = vec3(n, "Spindle", "COM");
-    lc_ = vec3(n, "Watt Mechanism", "Location Left Link to Center");
-    rc_ = vec3(n, "Watt Mechanism", "Location Right Link to Center");
-    lch_ = vec3(n, "Watt Mechanism", "Location Left Link to Chassis");
-    rch_ = vec3(n, "Watt Mechanism", "Location Right Link to Chassis");
-    pivot_ = chrono_pivot ? Vec3(lc_ + rc_ / 2) : Vec3((lc_ + rc_) / 2);
+    if (watt_) {
+      lc_ = vec3(n, "Watt Mechanism", "Location Left Link to Center");
+      rc_ = vec3(n, "Watt Mechanism", "Location Right Link to Center");
+      lch_ = vec3(n, "Watt Mechanism", "Location Left Link to Chassis");
+      rch_ = vec3(n, "Watt Mechanism", "Location Right Link to Chassis");
+      pivot_ = chrono_pivot ? Vec3(lc_ + rc_ / 2) : Vec3((lc_ + rc_) / 2);
+    } else {
+      lc_ = vec3(n, "Panhard Rod", "Location Connector Axle");
+      lch_ = vec3(n, "Panhard Rod", "Location Connector Chassis");
+    }
     if (toe_bar_) {
       ku_ = vec3(n, "Knuckle", "Location Upper");
       kl_ = vec3(n, "Knuckle", "Location Lower");
@@ -63,7 +73,8 @@ class DeDionGeometry {
       dc_ = vec3(n, "Draglink", "Location Chassis");
     }
   }
-  int unknowns() const { return toe_bar_ ? 6 : 4; }
+  int unknowns() const { return k0() + (toe_bar_ ? 2 : 0); }
+  int k0() const { return watt_ ? 4 : 3; }  // the first knuckle angle's index
 
   struct State {
     Mat3 R_tube, R_side[2];  // the spindles' rotations from design
@@ -76,7 +87,7 @@ class DeDionGeometry {
       st.R_side[s] = st.R_tube;
       Vec3 w = tube(st, side(wheel_, s));
       if (toe_bar_) {
-        const Mat3 K = knuckle(st, s, x[4 + s]);
+        const Mat3 K = knuckle(st, s, x[k0() + s]);
         w = tube(st, side(ku_, s)) + K * (w - tube(st, side(ku_, s)));
         st.R_side[s] = K * st.R_tube;
       }
@@ -87,18 +98,22 @@ class DeDionGeometry {
   std::vector<double> residual(const Eigen::VectorXd& x, const std::array<double, 2>& heights) const {
     const State st = at(x);
     std::vector<double> r;
-    const Vec3 p_W = tube(st, pivot_);
-    const Mat3 C = Eigen::AngleAxisd(x[3], st.R_tube.col(0)).toRotationMatrix();
-    for (const auto& [c, ch] : {std::pair{lc_, lch_}, std::pair{rc_, rch_}})
-      r.push_back((rotated(tube(st, c), p_W, C) - ch).norm() - (c - ch).norm());
+    if (watt_) {
+      const Vec3 p_W = tube(st, pivot_);
+      const Mat3 C = Eigen::AngleAxisd(x[3], st.R_tube.col(0)).toRotationMatrix();
+      for (const auto& [c, ch] : {std::pair{lc_, lch_}, std::pair{rc_, rch_}})
+        r.push_back((rotated(tube(st, c), p_W, C) - ch).norm() - (c - ch).norm());
+    } else {
+      r.push_back((tube(st, lc_) - lch_).norm() - (lc_ - lch_).norm());  // the Panhard rod
+    }
     for (int s = 0; s < 2; ++s) r.push_back(st.wheel[s].z() - wheel_.z() - heights[s]);
     if (toe_bar_) {
       // the draglink's knuckle point is where the file puts it: on the right
       // knuckle when its y is negative
       const int ds = kd_.y() < 0 ? 1 : 0;
-      const Vec3 kd_now = knuckle_point(st, ds, x[4 + ds], kd_);
+      const Vec3 kd_now = knuckle_point(st, ds, x[k0() + ds], kd_);
       r.push_back((kd_now - dc_).norm() - (kd_ - dc_).norm());
-      const Vec3 tl = knuckle_point(st, 0, x[4], tk_), tr = knuckle_point(st, 1, x[5], mirrored(tk_));
+      const Vec3 tl = knuckle_point(st, 0, x[k0()], tk_), tr = knuckle_point(st, 1, x[k0() + 1], mirrored(tk_));
       r.push_back((tl - tr).norm() - 2 * tk_.y());
     }
     return r;
@@ -137,7 +152,7 @@ class DeDionGeometry {
     return k + knuckle(st, s, angle) * (tube(st, p) - k);
   }
   const ConfigValue& n_;
-  bool toe_bar_;
+  bool toe_bar_, watt_;
   Vec3 ball_, wheel_, lc_, rc_, lch_, rch_, pivot_, ku_, kl_, kd_, tk_, dc_;
 };
 
@@ -161,7 +176,7 @@ void follows_reference(const char* file, bool chrono_pivot, int bodies) {
   if (::testing::Test::HasFatalFailure()) return;
   EXPECT_EQ(rig.subsystem->built().bodies, bodies);
   EXPECT_LT(rig.system.position_violation(), 1e-9);
-  const DeDionGeometry ref(config.value(), chrono_pivot);
+  const BallAxleGeometry ref(config.value(), chrono_pivot);
   const TimeFunction l = left(), r = right();
   double worst = 0, worst_angle = 0, moved = 0;
   for (int i = 1; i <= 400; ++i) {
@@ -187,21 +202,28 @@ void follows_reference(const char* file, bool chrono_pivot, int bodies) {
               worst_angle, moved);
 }
 
-TEST_F(DeDionCorpus, DeDionFilesAssembleRunAndFollowTheReferenceGeometry) {
+TEST_F(BallAxleCorpus, DeDionFilesAssembleRunAndFollowTheReferenceGeometry) {
   // tube, Watt centre and side links, 2 spindles
   for (const char* f : kDeDionFiles) follows_reference(f, true, 6);
 }
 
-TEST_F(DeDionCorpus, ToeBarDeDionFilesAssembleRunAndFollowTheReferenceGeometry) {
+TEST_F(BallAxleCorpus, ToeBarDeDionFilesAssembleRunAndFollowTheReferenceGeometry) {
   // the above, 2 knuckles, toe bar, draglink
   for (const char* f : kToeBarFiles) follows_reference(f, false, 10);
+}
+
+TEST_F(BallAxleCorpus, PushPipeFilesAssembleRunAndFollowTheReferenceGeometry) {
+  // tube, Panhard rod, 2 spindles; with the toe bar 2 knuckles, toe bar,
+  // draglink more
+  follows_reference(kPushPipeFile, false, 4);
+  follows_reference(kToeBarPushPipeFile, false, 8);
 }
 
 // Parallel travel of +-10 mm: the load on a wheel changes by k (dl/dz)^2 per
 // metre, dl/dz the spring's stretch per wheel travel with the tube pitching
 // about the ball joint (the Watt linkage and the steering adding none).
-TEST_F(DeDionCorpus, VerticalRateIsTheSpringRateTimesTheMotionRatioSquared) {
-  for (const char* file : {kDeDionFiles[0], kToeBarFiles[0]}) {
+TEST_F(BallAxleCorpus, VerticalRateIsTheSpringRateTimesTheMotionRatioSquared) {
+  for (const char* file : {kDeDionFiles[0], kToeBarFiles[0], kPushPipeFile, kToeBarPushPipeFile}) {
     SCOPED_TRACE(file);
     const LoadedConfig config(test::corpus_dir(), file);
     const ConfigValue& n = config.value();
@@ -229,30 +251,33 @@ TEST_F(DeDionCorpus, VerticalRateIsTheSpringRateTimesTheMotionRatioSquared) {
   }
 }
 
-TEST_F(DeDionCorpus, ADeDionAxleRefusesASteeringLink) {
-  const LoadedConfig config(test::corpus_dir(), kDeDionFiles[0]);
-  const LoadedConfig steering(test::corpus_dir(), "duro/steering/duro_steering.json");
-  Diagnostics d;
-  SubsystemPtr su = test::registry().instantiate(config.node(), {}, config.data(), d);
-  SubsystemPtr st = test::registry().instantiate(steering.node(), {}, steering.data(), d);
-  ASSERT_TRUE(su && st) << d.to_string();
-  System system;
-  BodySpec c;
-  c.name = "chassis";
-  c.fixed = true;
-  const BodyId chassis = system.add_body(c);
-  BuildContext sc{system};
-  sc.attach_to = sc.chassis = chassis;
-  ASSERT_TRUE(st->initialize(sc).ok);
-  BuildContext ac{system};
-  ac.attach_to = ac.chassis = chassis;
-  ac.steering_link = static_cast<SteeringSubsystem&>(*st).steering_link();
-  const Status built = su->initialize(ac);
-  EXPECT_FALSE(built.ok);
-  EXPECT_NE(built.message.find("cannot be steered"), std::string::npos) << built.message;
+TEST_F(BallAxleCorpus, DeDionAndPushPipeAxlesRefuseASteeringLink) {
+  for (const char* file : {kDeDionFiles[0], kPushPipeFile}) {
+    SCOPED_TRACE(file);
+    const LoadedConfig config(test::corpus_dir(), file);
+    const LoadedConfig steering(test::corpus_dir(), "duro/steering/duro_steering.json");
+    Diagnostics d;
+    SubsystemPtr su = test::registry().instantiate(config.node(), {}, config.data(), d);
+    SubsystemPtr st = test::registry().instantiate(steering.node(), {}, steering.data(), d);
+    ASSERT_TRUE(su && st) << d.to_string();
+    System system;
+    BodySpec c;
+    c.name = "chassis";
+    c.fixed = true;
+    const BodyId chassis = system.add_body(c);
+    BuildContext sc{system};
+    sc.attach_to = sc.chassis = chassis;
+    ASSERT_TRUE(st->initialize(sc).ok);
+    BuildContext ac{system};
+    ac.attach_to = ac.chassis = chassis;
+    ac.steering_link = static_cast<SteeringSubsystem&>(*st).steering_link();
+    const Status built = su->initialize(ac);
+    EXPECT_FALSE(built.ok);
+    EXPECT_NE(built.message.find("cannot be steered"), std::string::npos) << built.message;
+  }
 }
 
-TEST_F(DeDionCorpus, AWattSideLinkOfNoLengthIsRefusedNamingFileAndKey) {
+TEST_F(BallAxleCorpus, AWattSideLinkOfNoLengthIsRefusedNamingFileAndKey) {
   std::ifstream in(test::corpus_dir() / kDeDionFiles[0]);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   const std::string chassis_end = "[-0.2, 0.44, 0.05]";
@@ -271,6 +296,26 @@ TEST_F(DeDionCorpus, AWattSideLinkOfNoLengthIsRefusedNamingFileAndKey) {
             std::string::npos)
       << m;
   EXPECT_NE(m.find("[Suspension DeDionAxle]"), std::string::npos) << m;
+}
+
+TEST_F(BallAxleCorpus, APanhardRodOfNoLengthIsRefusedNamingFileAndKey) {
+  std::ifstream in(test::corpus_dir() / kToeBarPushPipeFile);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string axle_end = "[0.1, -0.5, 0]";
+  const std::size_t at = text.find(axle_end);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, axle_end.size(), "[0.1, 0.5, 0]");
+  test::TempFolder dir;
+  dir.write("bad_push_pipe.json", text);
+  const LoadedConfig config(dir.path(), "bad_push_pipe.json");
+  Diagnostics d;
+  EXPECT_FALSE(test::registry().instantiate(config.node(), {}, config.data(), d));
+  const std::string m = d.to_string();
+  EXPECT_EQ(m.rfind("bad_push_pipe.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Panhard Rod/Location Connector Axle: coincides with /Panhard Rod/Location Connector Chassis"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("[Suspension ToeBarPushPipeAxle]"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+#include "push_pipe_axle.h"
+
+namespace motive::plugins {
+
+namespace {
+
+using namespace motive::param;
+using namespace leafspring::param_tables;
+
+constexpr motive_param kParams[] = {
+    number("Camber Angle (deg)", "deg", "static camber, positive: wheel top outward").optional("0"),
+    number("Toe Angle (deg)", "deg", "static toe, positive: wheel front inward").optional("0"),
+    object("Spindle", kSpindleParams, "the wheel carrier turning on the axle tube"),
+    object("Axle Tube", ball_axle::param_tables::kPushPipeTubeParams, "the beam and its push pipe"),
+    object("Panhard Rod", ball_axle::param_tables::kPanhardParams, "the lateral guide, tube to chassis"),
+    object("Spring", kSpringParams, "spring between chassis and axle tube"),
+    object("Shock", kShockParams, "damper between chassis and axle tube"),
+    object("Axle", kAxleParams, "the axle shaft driving the spindle"),
+};
+
+}  // namespace
+
+std::span<const motive_param> PushPipeAxle::parameters() { return kParams; }
+
+PushPipeAxle::PushPipeAxle(const ConfigValue& config, const CreateContext&)
+    : SuspensionSubsystem(read_string(config, "Name", "push_pipe_axle")),
+      params_(ball_axle::read_push_pipe(config)) {}
+
+Status PushPipeAxle::initialize(const BuildContext& ctx) noexcept {
+  return guarded([&] {
+    summary_ = {};
+    axle::require_unsteered(ctx, "a PushPipeAxle");
+    System& system = ctx.system;
+    const Eigen::Isometry3d X_WR = ctx.X_WR();
+    const BodyId chassis = ctx.attach_to;
+    const Params& p = params_;
+    tube_ = ball_axle::build_guided_tube(system, name_, X_WR, chassis, p, summary_);
+    for (Side s : wishbone::kSides) {
+      const int i = wishbone::index(s);
+      const axle::SpindleBodies sb = axle::build_spindle(system, name_, X_WR, p.leaf.spindle, p.leaf.camber_rad,
+                                                         p.leaf.toe_rad, p.leaf.axle_inertia, tube_, s, summary_);
+      spindle_[i] = sb.spindle;
+      axle_[i] = sb.axle;
+      leafspring::add_spring_and_shock(system, name_, X_WR, chassis, tube_, p.leaf, s, summary_);
+    }
+  });
+}
+
+}  // namespace motive::plugins
+
+MOTIVE_REGISTER_PLUGIN("motive_push_pipe_axle", "0.1.0", motive::plugins::PushPipeAxle)
