@@ -87,9 +87,11 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
 
-# Chrono's Duro on its De Dion axles through `motive run`.
-motive_add_test(test_vehicles_dedion_vehicles vehicles/test_dedion_vehicles.cpp)
-target_link_libraries(test_vehicles_dedion_vehicles PRIVATE motive_registry)
-target_compile_definitions(test_vehicles_dedion_vehicles PRIVATE
+# Chrono's Duro (De Dion axles) and UAZBUS_VehicleT (push-pipe axles)
+# through `motive run`.
+motive_add_test(test_vehicles_ball_axle_vehicles vehicles/test_ball_axle_vehicles.cpp)
+target_link_libraries(test_vehicles_ball_axle_vehicles PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_ball_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
-add_dependencies(test_vehicles_dedion_vehicles motive motive_dedion_axle motive_toebar_dedion_axle motive_rotary_arm)
+add_dependencies(test_vehicles_ball_axle_vehicles motive motive_dedion_axle motive_toebar_dedion_axle
+  motive_push_pipe_axle motive_toebar_push_pipe_axle motive_rotary_arm)

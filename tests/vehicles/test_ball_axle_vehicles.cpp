@@ -1,7 +1,8 @@
-// Chrono's Duro (ToeBarDeDionAxle in front, steered by its RotaryArm;
-// DeDionAxle behind; BrakeShafts; ShaftsDriveline4WD) through `motive run`
-// on its TMeasy tires and simple-map powertrain: parked 2 s then driven
-// straight at 80 % throttle.  Parked, the tires' normal loads sum to the
+// Chrono's vehicles on axles with a push bar's ball joint through `motive
+// run`: the Duro (ToeBarDeDionAxle in front, steered by its RotaryArm;
+// DeDionAxle behind; BrakeShafts; ShaftsDriveline4WD) and the UAZBUS_VehicleT
+// (ToeBarPushPipeAxle, PushPipeAxle), each on its TMeasy tires and
+// simple-map powertrain: parked 3 s then driven straight at 80 % throttle.  Parked, the tires' normal loads sum to the
 // weight the files' masses give by hand (every "Mass" of every file the
 // vehicle uses, a suspension's mirrored bodies twice, plus one tire per
 // wheel) within 0.5 %; driving, the vehicle speeds up and keeps its heading.
@@ -31,7 +32,7 @@ double masses(const ConfigValue& v) {
 }
 
 // Every "Mass" of every use of every file, a suspension's mirrored bodies
-// twice (the De Dion axles' tube, Watt linkage, toe bar and draglink are
+// twice (the tube, Watt linkage, Panhard rod, toe bar and draglink are
 // single bodies; the Watt object's two side links are counted by hand),
 // and `tire_mass` on each wheel.
 double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
@@ -43,7 +44,7 @@ double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
   for (const ConfigNode& n : tree.nodes()) {
     m += masses(n.value());
     if (n.type == "Suspension") {
-      const std::set<std::string> centre = {"Axle Tube", "Tierod", "Draglink", "Watt Mechanism"};
+      const std::set<std::string> centre = {"Axle Tube", "Tierod", "Draglink", "Watt Mechanism", "Panhard Rod"};
       for (const auto& [key, child] : n.value().members)
         if (child.is_object() && !centre.count(key)) m += masses(child);
       // the Watt object gives one side link's mass for two
@@ -54,25 +55,30 @@ double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
   return m + wheels * tire_mass;
 }
 
-TEST(DeDionVehicles, TheDuroParkedWeighsWhatItsFilesSayAndDrivesStraight) {
-  const char* vehicle = "duro/vehicle/duro_vehicle.json";
-  const char* tire = "duro/tires/duro_tmeasy_tire.json";
+struct Case {
+  const char *vehicle, *tire, *engine, *transmission;
+  bool straight;  // whether it keeps its heading open-loop (see below)
+};
+
+class BallAxleVehicles : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BallAxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
+  const auto [vehicle, tire, engine, transmission, straight] = GetParam();
   if (!fs::exists(kCorpus / vehicle)) GTEST_SKIP() << "no Chrono corpus";
-  const fs::path dir = fs::temp_directory_path() / "motive-dedion-vehicle-duro";
+  const fs::path dir = fs::temp_directory_path() / ("motive-ball-axle-vehicle-" + fs::path(vehicle).stem().string());
   fs::create_directories(dir);
-  std::ofstream(dir / "drive.txt") << "0 0 0 0\n2 0 0 0\n3 0 0.8 0\n6 0 0.8 0\n";
+  std::ofstream(dir / "drive.txt") << "0 0 0 0\n3 0 0 0\n4 0 0.8 0\n7 0 0.8 0\n";
   std::ofstream(dir / "drive.json")
       << R"({"Name": "park, then straight", "Type": "Driver", "Template": "DataDriver", "Data File": "drive.txt"})";
   std::ofstream(dir / "scenario.yaml") << "Name: straight\n"
                                        << "Vehicle Input File: " << vehicle << "\n"
                                        << "Tire Input File: " << tire << "\n"
-                                       << "Engine Input File: duro/powertrain/duro_engine_simple_map.json\n"
-                                       << "Transmission Input File: "
-                                          "duro/powertrain/duro_automatic_transmission_simple_map.json\n"
+                                       << "Engine Input File: " << engine << "\n"
+                                       << "Transmission Input File: " << transmission << "\n"
                                        << "Terrain Input File: terrain/flat_300x20.yaml\n"
                                        << "Driver Input File: " << (dir / "drive.json").string() << "\n"
                                        << "Initial Location [m]: [-100, 0, 0.7]\n"
-                                       << "Duration [s]: 6\n"
+                                       << "Duration [s]: 7\n"
                                        << "Vehicle Step [s]: 2.0e-3\n";
   const std::string roots =
       "--data-root " + kCorpus.string() + " --data-root " + (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
@@ -94,7 +100,7 @@ TEST(DeDionVehicles, TheDuroParkedWeighsWhatItsFilesSayAndDrivesStraight) {
   double load = 0;
   int n = 0;
   for (const auto& row : csv.rows)
-    if (row[0] >= 1.5 && row[0] <= 2.0) {
+    if (row[0] >= 2.5 && row[0] <= 3.0) {
       for (int c : fz) load += row[c];
       ++n;
     }
@@ -108,18 +114,34 @@ TEST(DeDionVehicles, TheDuroParkedWeighsWhatItsFilesSayAndDrivesStraight) {
       if (row[t] >= time - 1e-9) return row;
     return csv.rows.back();
   };
-  const auto start = at(2.0), end = csv.rows.back();
+  const auto start = at(3.0), end = csv.rows.back();
   EXPECT_GT(end[v], 2.0);
   const double distance = end[x] - start[x];
   EXPECT_GT(distance, 2.0);
   // the one-sided Watt linkages and draglink steer a little as the body
-  // squats: the heading within 2 mrad per metre, sideways within 3 %
-  EXPECT_LT(std::abs(end[yaw] - start[yaw]), 2e-3 * distance);
-  EXPECT_LT(std::abs(end[y] - start[y]), 0.03 * distance);
+  // squats: the heading within 2 mrad per metre, sideways within 3 %.  The
+  // UAZBUS_VehicleT's front axle pitches about its push pipe's ball joint 1 m
+  // behind it as the body rises under drive, which moves the draglink's
+  // knuckle end (0.2 m above the axle) along x and steers the wheels (the
+  // toe follows the reference geometry in test_ball_axles.cpp): it turns
+  // open-loop, so only its drive is checked.
+  if (straight) {
+    EXPECT_LT(std::abs(end[yaw] - start[yaw]), 2e-3 * distance);
+    EXPECT_LT(std::abs(end[y] - start[y]), 0.03 * distance);
+  }
   std::printf("%s: weight %.1f N, parked load %.1f N; %.2f m straight, yaw change %.2e rad, sideways %.3f m\n",
               vehicle, weight, load, distance, end[yaw] - start[yaw], end[y] - start[y]);
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, BallAxleVehicles,
+    ::testing::Values(Case{"duro/vehicle/duro_vehicle.json", "duro/tires/duro_tmeasy_tire.json",
+                           "duro/powertrain/duro_engine_simple_map.json",
+                           "duro/powertrain/duro_automatic_transmission_simple_map.json", true},
+                      Case{"uaz/vehicle/UAZBUS_VehicleT.json", "uaz/tire/UAZBUS_TMeasyTireFront.json",
+                           "uaz/powertrain/UAZBUS_EngineSimpleMap.json",
+                           "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json", false}));
 
 }  // namespace
 }  // namespace motive
