@@ -9,14 +9,18 @@
 // links', Panhard rod's, draglink's and toe bar's lengths and the wheel
 // centres' heights), over parallel and opposite travel; the vertical rate
 // per wheel is the spring rate times the squared motion ratio by hand (the
-// tube pitching about the ball joint); the DeDionAxle cannot be steered; a
-// Watt side link of no length is refused naming file and key.
+// tube pitching about the ball joint); on the Duro and the UAZBUS the
+// RotaryArm steers the toe-bar axles to the wheel angles the arm geometry
+// gives by hand (the Duro's draglink drives the right knuckle); the
+// DeDionAxle and PushPipeAxle cannot be steered; a Watt side link or a
+// Panhard rod of no length is refused naming file and key.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
 #include "axle_test_util.h"
+#include "steering/steering_test_util.h"
 
 namespace motive {
 namespace {
@@ -248,6 +252,105 @@ TEST_F(BallAxleCorpus, VerticalRateIsTheSpringRateTimesTheMotionRatioSquared) {
     const double rate = std::abs(load[1] - load[0]) / 0.02;
     EXPECT_NEAR(rate, expected, 0.02 * expected);
     std::printf("%s: rate %.0f N/m, by hand %.0f N/m (k %.0f, motion ratio %.4f)\n", file, rate, expected, k, ratio);
+  }
+}
+
+// p turned by `angle` about the unit axis through `at`.
+Vec3 turned(const Vec3& p, const Vec3& at, const Vec3& axis, double angle) {
+  return at + Eigen::AngleAxisd(angle, axis) * (p - at);
+}
+
+// The root of f near 0 (Newton, numerical slope).
+double root(const std::function<double(double)>& f) {
+  double x = 0;
+  for (int i = 0; i < 50 && std::abs(f(x)) > 1e-15; ++i) x -= f(x) / ((f(x + 1e-7) - f(x - 1e-7)) / 2e-7);
+  EXPECT_LT(std::abs(f(x)), 1e-12);
+  return x;
+}
+
+// The wheels' steer angles (left, right) for a steering input by hand from
+// the two files (both frames at the vehicle's origin, as the vehicle files
+// put them): the arm turned by minus the input times its maximum angle; the
+// knuckle the draglink drives (the right one when its point's y is negative)
+// turned about its kingpin until the draglink has its length again, the
+// other until the toe bar has.
+std::pair<double, double> by_hand(const ConfigValue& axle, const ConfigValue& arm, double input) {
+  const Vec3 c = vec3(arm, "Pitman Arm", "Point of Rotation");
+  const Vec3 axis = vec3(arm, "Pitman Arm", "Axis of Rotation").normalized();
+  const double max_angle = arm.find("Pitman Arm")->find("Maximum Angle (deg)")->number * test::kDeg;
+  const Vec3 dc = vec3(axle, "Draglink", "Location Chassis");
+  const Vec3 dc_now = turned(dc, c, axis, -input * max_angle);
+  const Vec3 kd = vec3(axle, "Knuckle", "Location Draglink"), tk = vec3(axle, "Tierod", "Location Knuckle");
+  const int driven = kd.y() < 0 ? 1 : 0;
+  Vec3 ku[2], a[2], t[2];
+  ku[0] = vec3(axle, "Knuckle", "Location Upper"), ku[1] = mirrored(ku[0]);
+  a[0] = (vec3(axle, "Knuckle", "Location Lower") - ku[0]).normalized();
+  a[1] = (mirrored(vec3(axle, "Knuckle", "Location Lower")) - ku[1]).normalized();
+  t[0] = tk, t[1] = mirrored(tk);
+  const double draglink = (dc - kd).norm(), toe_bar = (t[0] - t[1]).norm();
+  double angle[2];
+  const int d = driven, o = 1 - driven;
+  angle[d] = root([&](double x) { return (dc_now - turned(kd, ku[d], a[d], x)).norm() - draglink; });
+  const Vec3 t_d = turned(t[d], ku[d], a[d], angle[d]);
+  angle[o] = root([&](double x) { return (t_d - turned(t[o], ku[o], a[o], x)).norm() - toe_bar; });
+  return {test::steer_angle(Eigen::AngleAxisd(angle[0], a[0]) * Vec3::UnitY()),
+          test::steer_angle(Eigen::AngleAxisd(angle[1], a[1]) * Vec3::UnitY())};
+}
+
+TEST_F(BallAxleCorpus, TheRotaryArmsSteerTheToeBarAxlesAsTheArmGeometryGivesByHand) {
+  for (const auto& [suspension, steering] :
+       {std::pair{kToeBarFiles[0], "duro/steering/duro_steering.json"},
+        std::pair{kToeBarPushPipeFile, "uaz/steering/UAZBUS_RotaryArm.json"}}) {
+    for (double input : {1.0, -1.0, 0.5}) {
+      SCOPED_TRACE(std::string(suspension) + ", input " + std::to_string(input));
+      const LoadedConfig axle(test::corpus_dir(), suspension), arm(test::corpus_dir(), steering);
+      Diagnostics d;
+      const SubsystemPtr st = test::registry().instantiate(arm.node(), {}, arm.data(), d);
+      const SubsystemPtr su = test::registry().instantiate(axle.node(), {}, axle.data(), d);
+      ASSERT_TRUE(st && su) << d.to_string();
+      System system;
+      system.set_gravity(Vec3::Zero());
+      BodySpec c;
+      c.name = "chassis";
+      c.fixed = true;
+      const BodyId chassis = system.add_body(c);
+      BuildContext sc{system};
+      sc.attach_to = sc.chassis = chassis;
+      ASSERT_TRUE(st->initialize(sc).ok);
+      BuildContext ac{system};
+      ac.attach_to = ac.chassis = chassis;
+      ac.steering_link = static_cast<SteeringSubsystem&>(*st).steering_link();
+      const Status built = su->initialize(ac);
+      ASSERT_TRUE(built.ok) << built.message;
+      // the axle held: its centre's height and its roll
+      const BodyId tube = *system.find_body(su->name() + "_axleTube");
+      int k = 0;
+      for (const Vec3& p : {system.body(tube).p_W, Vec3(system.body(tube).p_W + Vec3(0, 0.5, 0))}) {
+        Frame f;
+        f.origin_W = p;
+        system.add_point_on_plane("hold" + std::to_string(k++), chassis, tube, f);
+      }
+      system.finalize();
+      EXPECT_LT(system.position_violation(), 1e-9);
+      while (system.time() < 0.6 - 1e-12) {
+        DriverInputs in;
+        in.steering = input * std::min(1.0, system.time() / 0.4);
+        ASSERT_TRUE(st->synchronize(system.time(), in).ok);
+        system.step(1e-3);
+      }
+      auto& s = static_cast<SuspensionSubsystem&>(*su);
+      const double left = test::steer_angle(system.body(s.spindle(Side::Left)).R_WB.col(1));
+      const double right = test::steer_angle(system.body(s.spindle(Side::Right)).R_WB.col(1));
+      const auto [hand_left, hand_right] = by_hand(axle.value(), arm.value(), input);
+      EXPECT_NEAR(left, hand_left, 1e-6);
+      EXPECT_NEAR(right, hand_right, 1e-6);
+      EXPECT_GT(std::abs(hand_left), 0.05 * std::abs(input));
+      // ISO 8855: a positive input turns both wheels left
+      EXPECT_GT(left * input, 0);
+      EXPECT_GT(right * input, 0);
+      std::printf("%s input %+.1f: wheels L %+.4f R %+.4f rad (by hand %+.4f %+.4f)\n", suspension, input, left, right,
+                  hand_left, hand_right);
+    }
   }
 }
 
