@@ -8,6 +8,7 @@
 // wheel) within 0.5 %; driving, the vehicle speeds up and keeps its heading.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,7 @@ struct Case {
   const char *vehicle, *tire, *engine, *transmission;
   bool straight;  // whether it keeps its heading open-loop (see below)
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.vehicle; }
 
 class BallAxleVehicles : public ::testing::TestWithParam<Case> {};
 
@@ -141,7 +143,13 @@ INSTANTIATE_TEST_SUITE_P(
                            "duro/powertrain/duro_automatic_transmission_simple_map.json", true},
                       Case{"uaz/vehicle/UAZBUS_VehicleT.json", "uaz/tire/UAZBUS_TMeasyTireFront.json",
                            "uaz/powertrain/UAZBUS_EngineSimpleMap.json",
-                           "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json", false}));
+                           "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json", false}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string n = fs::path(info.param.vehicle).stem().string();
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace motive
