@@ -169,9 +169,10 @@ void validates(const LoadedConfig& config) {
 
 // Runs the rig through `left(t)`, `right(t)` and compares each wheel's toe
 // and camber with the reference at every 10th step.
-void follows_reference(const char* file, bool chrono_pivot, int bodies) {
+void follows_reference(const char* file, bool chrono_pivot, int bodies,
+                       const std::filesystem::path& folder = test::corpus_dir()) {
   SCOPED_TRACE(file);
-  const LoadedConfig config(test::corpus_dir(), file);
+  const LoadedConfig config(folder, file);
   validates(config);
   const auto left = [] { return TimeFunction::table(Table1D({{0, 0}, {0.3, 0.04}, {0.7, -0.04}, {1.0, 0}})); };
   const auto right = [] { return TimeFunction::table(Table1D({{0, 0}, {0.3, 0.04}, {0.7, 0.04}, {1.0, -0.03}})); };
@@ -209,6 +210,24 @@ void follows_reference(const char* file, bool chrono_pivot, int bodies) {
 TEST_F(BallAxleCorpus, DeDionFilesAssembleRunAndFollowTheReferenceGeometry) {
   // tube, Watt centre and side links, 2 spindles
   for (const char* f : kDeDionFiles) follows_reference(f, true, 6);
+}
+
+// Motive's opt-in "Watt Pivot At Midpoint" moves the centre link's pivot
+// (and the reference with it): the wheels follow the midpoint geometry, and
+// not Chrono's.
+TEST_F(BallAxleCorpus, TheOptInWattPivotAtMidpointMovesThePivot) {
+  std::ifstream in(test::corpus_dir() / kDeDionFiles[0]);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t at = text.find('{');
+  text.insert(at + 1, "\n  \"Watt Pivot At Midpoint\": true,");
+  test::TempFolder dir;
+  dir.write("midpoint_dedion.json", text);
+  follows_reference("midpoint_dedion.json", false, 6, dir.path());
+  // the two pivots give different axles in opposite travel
+  const LoadedConfig config(dir.path(), "midpoint_dedion.json");
+  const auto a = BallAxleGeometry(config.value(), true).solve({0.04, -0.04});
+  const auto b = BallAxleGeometry(config.value(), false).solve({0.04, -0.04});
+  EXPECT_GT((a.R_side[0] * Vec3::UnitY() - b.R_side[0] * Vec3::UnitY()).norm(), 1e-4);
 }
 
 TEST_F(BallAxleCorpus, ToeBarDeDionFilesAssembleRunAndFollowTheReferenceGeometry) {

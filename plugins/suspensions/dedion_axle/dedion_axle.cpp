@@ -16,6 +16,10 @@ constexpr motive_param kParams[] = {
     object("Spring", kSpringParams, "spring between chassis and axle tube"),
     object("Shock", kShockParams, "damper between chassis and axle tube"),
     object("Axle", kAxleParams, "the axle shaft driving the spindle"),
+    boolean("Watt Pivot At Midpoint",
+            "Motive's opt-in: the Watt centre link turns at the midpoint of its two link points (as "
+            "ToeBarDeDionAxle's does); false: where Chrono's DeDionAxle puts it, left + right / 2")
+        .optional("false"),
 };
 
 }  // namespace
@@ -24,7 +28,9 @@ std::span<const motive_param> DeDionAxle::parameters() { return kParams; }
 
 DeDionAxle::DeDionAxle(const ConfigValue& config, const CreateContext&)
     : SuspensionSubsystem(read_string(config, "Name", "dedion_axle")),
-      params_(ball_axle::read_dedion(config, ball_axle::WattPivot::ChronoDeDion)) {}
+      params_(ball_axle::read_dedion(config, read_bool(config, "Watt Pivot At Midpoint", false)
+                                                 ? ball_axle::WattPivot::Midpoint
+                                                 : ball_axle::WattPivot::ChronoDeDion)) {}
 
 Status DeDionAxle::initialize(const BuildContext& ctx) noexcept {
   return guarded([&] {

@@ -8,6 +8,8 @@
 // The Watt centre link turns at "Left Link to Center" + "Right Link to
 // Center" / 2, as Chrono's ChDeDionAxle computes it (not their midpoint, as
 // ChToeBarDeDionAxle does): a pivot on the axis along x through that point.
+// "Watt Pivot At Midpoint": true (Motive's opt-in) turns it at the midpoint,
+// where a Watt linkage's pivot belongs.
 // Not steerable (Chrono's IsSteerable is false): built with a steering link
 // it refuses before anything runs.
 #pragma once
