@@ -45,3 +45,7 @@ target_sources(test_suspensions_three_link_axles PRIVATE
 # toebar_rigid_panhard_axle); the refusal of a steering uses RotaryArm.
 motive_add_suspension_test(rigid_panhard_axles motive_rigid_panhard_axle motive_toebar_rigid_panhard_axle
   motive_rotary_arm)
+# The axles on a push bar's ball joint (plugins/suspensions/dedion_axle,
+# toebar_dedion_axle, push_pipe_axle, toebar_push_pipe_axle).
+motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_axle motive_push_pipe_axle
+  motive_toebar_push_pipe_axle motive_rotary_arm)

@@ -107,3 +107,12 @@ target_compile_definitions(test_vehicles_three_link_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_three_link_axle_vehicles motive motive_solid_three_link_axle
   motive_solid_bellcrank_three_link_axle motive_rigid_panhard_axle motive_toebar_rigid_panhard_axle motive_rotary_arm)
+
+# Chrono's Duro (De Dion axles) and UAZBUS_VehicleT (push-pipe axles)
+# through `motive run`.
+motive_add_test(test_vehicles_ball_axle_vehicles vehicles/test_ball_axle_vehicles.cpp)
+target_link_libraries(test_vehicles_ball_axle_vehicles PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_ball_axle_vehicles PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_ball_axle_vehicles motive motive_dedion_axle motive_toebar_dedion_axle
+  motive_push_pipe_axle motive_toebar_push_pipe_axle motive_rotary_arm)
