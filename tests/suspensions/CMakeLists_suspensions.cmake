@@ -32,3 +32,6 @@ foreach(t solid_axle rigid_axles leafspring_axle toebar_leafspring_axle)
     motive_wheeled_vehicle motive_rigid_chassis motive_double_wishbone motive_pitman_arm motive_wheel
     motive_brake_simple motive_shafts_driveline_2wd)
 endforeach()
+
+# The data-driven GenericWheeledSuspension, checked against DoubleWishbone.
+motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_suspension motive_double_wishbone)

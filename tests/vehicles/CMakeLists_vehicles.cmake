@@ -86,3 +86,10 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
+# the HMMWV whose front is a GenericWheeledSuspension against the HMMWV
+motive_add_test(test_vehicles_generic_suspension vehicles/test_generic_suspension_vehicles.cpp)
+target_link_libraries(test_vehicles_generic_suspension PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_generic_suspension PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_generic_suspension motive motive_generic_wheeled_suspension)
