@@ -181,5 +181,57 @@ TEST(GenericWheeledSuspension, UnmirroredElementMustNameTheSideOfAMirroredBody) 
   EXPECT_NE(msg.find("must name its side"), std::string::npos) << msg;
 }
 
+// A mirrored RSDA with a preload turns a swing arm to where the preload
+// balances the spring, theta = P / k (Chrono's torque P - k (theta - theta0)
+// turns Body2 positively about the axis), and the right arm, whose axis is
+// the mirror image, swings as the left's mirror image: both wheels rise by
+// r sin(theta), r the wheel's distance from the pivot axis.
+constexpr const char* kSwingArm = R"({
+  "Name": "swing", "Type": "Suspension", "Template": "GenericWheeledSuspension",
+  "Independent": true, "Steerable": false,
+  "Spindle": {"Attachment Body": "Arm", "Mass": 10, "COM": [0, 0.8, 0], "Inertia": [0.1, 0.2, 0.1]},
+  "Bodies": [
+    {"Name": "Arm", "Mirrored": true, "Position": [0, 0.5, 0], "Rotation": [1, 0, 0, 0], "Mass": 5,
+     "Moments of Inertia": [0.1, 0.1, 0.1], "Products of Inertia": [0, 0, 0]}
+  ],
+  "Joints": [
+    {"Name": "Pivot", "Type": "Revolute", "Mirrored": true, "Body1": "Chassis", "Body2": "Arm",
+     "Position": [0, 0.3, 0], "Rotation": [0.7071068, 0, 0.7071068, 0]}
+  ],
+  "RSDAs": [
+    {"Name": "Torsion", "Mirrored": true, "Body1": "Chassis", "Body2": "Arm", "Position": [0, 0.3, 0],
+     "Axis": [1, 0, 0], "Spring Coefficient": 1000, "Damping Coefficient": 50, "Preload": 10, "Free Angle": 0}
+  ],
+  "Antiroll Body": "",
+  "Axle": {"Inertia": 0.4}
+})";
+
+TEST(GenericWheeledSuspension, RsdaPreloadTurnsBothArmsByPreloadOverStiffness) {
+  TempFolder dir;
+  dir.write("swing.json", kSwingArm);
+  const LoadedConfig config(dir.path(), "swing.json");
+  Diagnostics d;
+  SubsystemPtr sub = test::registry().instantiate(config.node(), {}, config.data(), d);
+  ASSERT_TRUE(sub) << d.to_string();
+  System system;
+  system.set_gravity(Vec3::Zero());
+  BodySpec c;
+  c.name = "chassis";
+  c.fixed = true;
+  BuildContext ctx{system};
+  ctx.attach_to = system.add_body(c);
+  ASSERT_TRUE(sub->initialize(ctx).ok);
+  system.finalize();
+  for (int i = 0; i < 1600; ++i) system.step(2.5e-3);
+  const auto& susp = static_cast<SuspensionSubsystem&>(*sub);
+  const double theta = 10.0 / 1000.0, r = 0.8 - 0.3;
+  for (Side s : {Side::Left, Side::Right}) {
+    const Vec3 p = system.body(susp.spindle(s)).p_W;
+    EXPECT_NEAR(p.z(), r * std::sin(theta), 1e-7) << (s == Side::Left ? "left" : "right");
+    EXPECT_NEAR(std::abs(p.y()), 0.3 + r * std::cos(theta), 1e-7);
+  }
+  EXPECT_EQ(susp.antiroll_body(Side::Right).index, susp.upright(Side::Right).index);
+}
+
 }  // namespace
 }  // namespace motive
