@@ -49,3 +49,5 @@ motive_add_suspension_test(rigid_panhard_axles motive_rigid_panhard_axle motive_
 # toebar_dedion_axle, push_pipe_axle, toebar_push_pipe_axle).
 motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_axle motive_push_pipe_axle
   motive_toebar_push_pipe_axle motive_rotary_arm)
+# The data-driven GenericWheeledSuspension, checked against DoubleWishbone.
+motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_suspension motive_double_wishbone)
