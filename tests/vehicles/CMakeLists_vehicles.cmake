@@ -86,3 +86,26 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
+# plugins/chassis/chassis_connector_*: each connector on a two-body rig
+# against its analytic motion (torsion oscillator, hitch pendulum, imposed
+# articulation angle); bad files refused naming file and key
+motive_add_test(test_vehicles_chassis_connectors vehicles/test_chassis_connectors.cpp)
+target_link_libraries(test_vehicles_chassis_connectors PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_chassis_connectors PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_chassis_connectors motive_chassis_connector_articulated motive_chassis_connector_hitch
+  motive_chassis_connector_torsion)
+# Chrono's articulated vehicle (ACV) built as `motive run` builds it: its
+# turning circle at full articulation against the geometry by hand
+motive_add_test(test_vehicles_articulated_vehicle vehicles/test_articulated_vehicle.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+target_include_directories(test_vehicles_articulated_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_vehicles_articulated_vehicle PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_articulated_vehicle PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_articulated_vehicle motive_wheeled_vehicle motive_rigid_chassis
+  motive_rigid_chassis_rear motive_chassis_connector_articulated motive_rigid_suspension motive_wheel
+  motive_brake_simple motive_shafts_driveline_2wd motive_rigid_tire motive_rigid_terrain motive_engine_simple_map
+  motive_automatic_transmission_simple_map motive_data_driver)

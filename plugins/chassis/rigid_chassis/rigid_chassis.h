@@ -37,6 +37,7 @@ class RigidChassis final : public ChassisSubsystem {
   double mass() const noexcept override { return props_.mass; }
   Vec3 com_R() const noexcept override { return props_.com_R; }
   Eigen::Isometry3d driver_position_R() const noexcept override { return params_.X_RD; }
+  Vec3 rear_connector_R() const noexcept override { return params_.p_RRc_R; }
 
  private:
   Params params_;

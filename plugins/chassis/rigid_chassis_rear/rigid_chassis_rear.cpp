@@ -49,6 +49,7 @@ class RigidChassisRear final : public ChassisRearSubsystem {
   double mass() const noexcept override { return props_.mass; }
   Vec3 com_R() const noexcept override { return props_.com_R; }
   Vec3 front_connector_R() const noexcept override { return p_RFc_R_; }
+  Vec3 rear_connector_R() const noexcept override { return p_RRc_R_; }
 
  private:
   std::vector<MassComponent> components_;

@@ -1,4 +1,5 @@
-// Vehicle WheeledVehicle: a chassis, any number of axles (each a suspension
+// Vehicle WheeledVehicle: a chassis, any rear units (rear chassis, each
+// joined to the unit in front by a chassis connector), any number of axles (each a suspension
 // at its location, left and right wheels and brakes, an optional steering
 // index), any number of steering mechanisms, an optional driveline over the
 // listed axles.  Chrono's vehicle JSON as it is (see docs/vehicle_assembly.md
@@ -6,7 +7,11 @@
 //
 // Frames: V the vehicle (chassis) reference frame, R a child's reference
 // frame, placed at X_VR from the "... Location" / "Orientation" keys; the
-// vehicle itself is placed at X_WV by whoever builds it.
+// vehicle itself is placed at X_WV by whoever builds it.  A rear unit's
+// frame U sits at X_VU: the front unit's rear connector on the rear unit's
+// front connector, axes of the front unit (Chrono::Vehicle ChChassisRear::
+// Initialize, release 9).  "Chassis Index" (of an axle, a steering, a rear
+// unit) keeps Chrono's meaning: -1 the main chassis, k >= 0 the k-th rear unit.
 #include "motive/plugin_api/plugin_api.h"
 
 #include <stdexcept>
@@ -18,6 +23,12 @@ namespace motive::plugins {
 namespace {
 
 constexpr motive_param kChassisRef[] = {param::file("Input File", "the chassis")};
+constexpr motive_param kRearChassisParams[] = {
+    param::file("Input File", "the rear unit's chassis (a ChassisRear file)"),
+    param::file("Connector Input File", "the joint to the unit in front (a ChassisConnector file)"),
+    param::integer("Chassis Index", "the unit in front: -1 the main chassis, k an earlier rear unit").at_least(-1),
+    param::boolean("Output", "Chrono's output flag; not used").optional(),
+};
 constexpr motive_param kAxleParams[] = {
     param::file("Suspension Input File", "the axle's suspension"),
     param::vector3("Suspension Location", "m", "the suspension's reference frame origin in V"),
@@ -28,13 +39,18 @@ constexpr motive_param kAxleParams[] = {
     param::file("Right Brake Input File", "right brake").optional(),
     param::file("Antirollbar Input File", "anti-roll bar on this axle's suspension").optional(),
     param::vector3("Antirollbar Location", "m", "anti-roll bar location in V").optional(),
-    param::integer("Chassis Index", "chassis of a multi-unit vehicle (only 0 supported)").optional("0"),
+    param::integer("Chassis Index", "the unit it sits on: -1 the main chassis, k the k-th rear unit")
+        .optional("-1")
+        .at_least(-1),
     param::integer("Subchassis Index", "subchassis (not supported yet)").optional(),
 };
 constexpr motive_param kSteeringParams[] = {
     param::file("Input File", "the steering mechanism"),
     param::vector3("Location", "m", "its reference frame origin in V"),
     param::quaternion("Orientation", "its reference frame orientation in V").optional("[1, 0, 0, 0]"),
+    param::integer("Chassis Index", "the unit it sits on: -1 the main chassis, k the k-th rear unit")
+        .optional("-1")
+        .at_least(-1),
 };
 constexpr motive_param kDrivelineParams[] = {
     param::file("Input File", "the driveline"),
@@ -48,7 +64,8 @@ constexpr motive_param kParams[] = {
     param::number("Wheelbase", "m", "distance between the front and rear axles").optional().greater_than(0),
     param::number("Minimum Turning Radius", "m", "at full steering, for checks").optional().greater_than(0),
     param::number("Maximum Steering Angle (deg)", "deg", "of the inner front wheel").optional().at_least(0),
-    param::any("Rear Chassis", "articulated units (not supported yet)").optional(),
+    param::array("Rear Chassis", kRearChassisParams, "rear units (articulated vehicles, trucks), each with its "
+                 "connector").optional("none"),
     param::any("Subchassis", "subchassis (not supported yet)").optional(),
     // Chrono's co-simulation specifications use this template name for a
     // wrapper naming a vehicle file, its tires and powertrain
@@ -79,8 +96,17 @@ class WheeledVehicle final : public VehicleSubsystem {
   static constexpr const char* kMeaning = "chassis, axles with suspensions, wheels and brakes, steerings, a driveline";
   static std::span<const motive_param> parameters() { return kParams; }
 
+  // A rear unit: its chassis, the connector to the unit in front (index
+  // `front`, -1 the main chassis) and its frame U in V.
+  struct RearUnit {
+    std::shared_ptr<ChassisRearSubsystem> chassis;
+    std::shared_ptr<ChassisConnectorSubsystem> connector;
+    int front = -1;
+    Eigen::Isometry3d X_VU = Eigen::Isometry3d::Identity();
+  };
   struct Axle {
     std::shared_ptr<SuspensionSubsystem> suspension;
+    int unit = -1;  // the chassis it sits on: -1 main, k rear unit k
     Eigen::Isometry3d X_VR = Eigen::Isometry3d::Identity();
     int steering = -1;
     std::shared_ptr<Subsystem> wheel[2], brake[2];
@@ -89,6 +115,7 @@ class WheeledVehicle final : public VehicleSubsystem {
   };
   struct Steering {
     std::shared_ptr<SteeringSubsystem> mechanism;
+    int unit = -1;
     Eigen::Isometry3d X_VR = Eigen::Isometry3d::Identity();
   };
 
@@ -99,19 +126,21 @@ class WheeledVehicle final : public VehicleSubsystem {
     if (const ConfigValue* v = config.find("Vehicle"))
       throw ConfigError(v->where, "the co-simulation wrapper form (Vehicle, Tire, Powertrain Input Files) is not "
                                   "supported yet; simulate the vehicle file it names");
-    for (const char* unsupported : {"Rear Chassis", "Subchassis"})
+    for (const char* unsupported : {"Subchassis"})
       if (const ConfigValue* v = config.find(unsupported))
         throw ConfigError(v->where, std::string(unsupported) + " is not supported yet");
 
     const ConfigValue& chassis = require(config, "Chassis");
     chassis_ = as<ChassisSubsystem>(make.create(chassis, "Input File"), chassis.where, "Chassis");
     order_.push_back(chassis_.get());
+    if (const ConfigValue* list = config.find("Rear Chassis")) read_rear_units(*list, make);
 
     if (const ConfigValue* list = config.find("Steering Subsystems"))
       for (const ConfigValue& s : list->elements) {
         Steering st;
         st.mechanism = as<SteeringSubsystem>(make.create(s, "Input File"), s.where, "Steering");
-        st.X_VR = placement(read_vec3(s, "Location"), read_quat(s, "Orientation", Quat::Identity()));
+        st.unit = unit_index(s);
+        st.X_VR = unit_frame(st.unit) * placement(read_vec3(s, "Location"), read_quat(s, "Orientation", Quat::Identity()));
         order_.push_back(st.mechanism.get());
         steerings_.push_back(std::move(st));
       }
@@ -119,13 +148,12 @@ class WheeledVehicle final : public VehicleSubsystem {
     const ConfigValue& axles = require(config, "Axles");
     if (axles.elements.empty()) throw ConfigError(axles.where, "a wheeled vehicle needs at least one axle");
     for (const ConfigValue& a : axles.elements) {
-      if (read_number(a, "Chassis Index", 0) != 0)
-        throw ConfigError(require(a, "Chassis Index").where, "only chassis 0 is supported yet");
       for (const char* unsupported : {"Subchassis Index"})
         if (const ConfigValue* v = a.find(unsupported)) throw ConfigError(v->where, std::string(unsupported) + " is not supported yet");
       Axle axle;
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
-      axle.X_VR = placement(read_vec3(a, "Suspension Location"));
+      axle.unit = unit_index(a);
+      axle.X_VR = unit_frame(axle.unit) * placement(read_vec3(a, "Suspension Location"));
       if (const ConfigValue* si = a.find("Steering Index")) {
         axle.steering = static_cast<int>(si->number);
         if (axle.steering >= static_cast<int>(steerings_.size()))
@@ -147,7 +175,7 @@ class WheeledVehicle final : public VehicleSubsystem {
       }
       if (a.find("Antirollbar Input File")) {
         axle.antiroll_bar = as<Subsystem>(make.create(a, "Antirollbar Input File"), a.where, "Antirollbar");
-        axle.X_VA = placement(read_vec3(a, "Antirollbar Location"));
+        axle.X_VA = unit_frame(axle.unit) * placement(read_vec3(a, "Antirollbar Location"));
         order_.push_back(axle.antiroll_bar.get());
       }
       axles_.push_back(std::move(axle));
@@ -167,6 +195,41 @@ class WheeledVehicle final : public VehicleSubsystem {
       order_.push_back(driveline_.get());
     }
   }
+
+  void read_rear_units(const ConfigValue& list, SubsystemFactory& make) {
+    for (const ConfigValue& r : list.elements) {
+      RearUnit u;
+      u.chassis = as<ChassisRearSubsystem>(make.create(r, "Input File"), r.where, "ChassisRear");
+      u.connector = as<ChassisConnectorSubsystem>(make.create(r, "Connector Input File"), r.where, "ChassisConnector");
+      const ConfigValue& index = require(r, "Chassis Index");
+      u.front = static_cast<int>(index.number);
+      // the unit in front is placed first (Chrono initializes them in list order)
+      if (!index.integral || u.front >= static_cast<int>(rear_.size()))
+        throw ConfigError(index.where, "the unit in front must be -1 (the main chassis) or an earlier rear unit (" +
+                                           (rear_.empty() ? std::string("none before this one")
+                                                          : "0 to " + std::to_string(rear_.size() - 1)) +
+                                           "), got " + index.describe());
+      const Vec3 front_connector_V = unit_frame(u.front) * rear_connector(u.front);
+      u.X_VU = unit_frame(u.front);
+      u.X_VU.translation() = front_connector_V - u.X_VU.linear() * u.chassis->front_connector_R();
+      order_.push_back(u.chassis.get());
+      order_.push_back(u.connector.get());
+      rear_.push_back(std::move(u));
+    }
+  }
+  // The unit an axle or a steering names with "Chassis Index" (-1 when absent).
+  int unit_index(const ConfigValue& node) const {
+    const ConfigValue* index = node.find("Chassis Index");
+    if (!index) return -1;
+    const int k = static_cast<int>(index->number);
+    if (!index->integral || k < -1 || k >= static_cast<int>(rear_.size()))
+      throw ConfigError(index->where, "chassis index " + index->describe() + " names no unit (-1 the main chassis, " +
+                                          std::to_string(rear_.size()) + " rear unit(s))");
+    return k;
+  }
+  Eigen::Isometry3d unit_frame(int k) const { return k < 0 ? Eigen::Isometry3d::Identity() : rear_[k].X_VU; }
+  Vec3 rear_connector(int k) const { return k < 0 ? chassis_->rear_connector_R() : rear_[k].chassis->rear_connector_R(); }
+  BodyId unit_body(int k) const { return k < 0 ? chassis_->body() : rear_[k].chassis->body(); }
 
   // Wheels and brakes carry their position; a suspension or steering file
   // used twice gets its axle or index.
@@ -193,6 +256,12 @@ class WheeledVehicle final : public VehicleSubsystem {
       if (used_twice(suspension_names[i])) axles_[i].suspension->rename(suspension_names[i] + " [axle " + std::to_string(i) + "]");
     for (std::size_t j = 0; j < steerings_.size(); ++j)
       if (used_twice(steering_names[j])) steerings_[j].mechanism->rename(steering_names[j] + " [steering " + std::to_string(j) + "]");
+    std::vector<std::string> rear_names, connector_names;
+    for (const RearUnit& u : rear_) rear_names.push_back(u.chassis->name()), connector_names.push_back(u.connector->name());
+    for (std::size_t k = 0; k < rear_.size(); ++k) {
+      if (used_twice(rear_names[k])) rear_[k].chassis->rename(rear_names[k] + " [unit " + std::to_string(k) + "]");
+      if (used_twice(connector_names[k])) rear_[k].connector->rename(connector_names[k] + " [unit " + std::to_string(k) + "]");
+    }
   }
 
   Status initialize(const BuildContext& ctx) noexcept override {
@@ -204,8 +273,21 @@ class WheeledVehicle final : public VehicleSubsystem {
         if (!st.ok) throw std::runtime_error(s.name() + ": " + st.message);
       };
       build(*chassis_, BuildContext(ctx.system));
-      const BodyId chassis = chassis_->body();
+      const BodyId main_chassis = chassis_->body();
+      for (RearUnit& u : rear_) {
+        BuildContext c(ctx.system);
+        c.X_VR = u.X_VU;
+        c.attach_to = unit_body(u.front);
+        c.chassis = unit_body(u.front);
+        build(*u.chassis, c);
+        BuildContext j(ctx.system);
+        j.X_VR = u.X_VU * placement(u.chassis->front_connector_R());
+        j.attach_to = u.chassis->body();
+        j.chassis = unit_body(u.front);
+        build(*u.connector, j);
+      }
       for (Steering& st : steerings_) {
+        const BodyId chassis = unit_body(st.unit);
         BuildContext c(ctx.system);
         c.X_VR = st.X_VR;
         c.attach_to = chassis;
@@ -213,6 +295,7 @@ class WheeledVehicle final : public VehicleSubsystem {
         build(*st.mechanism, c);
       }
       for (Axle& a : axles_) {
+        const BodyId chassis = unit_body(a.unit);
         BuildContext c(ctx.system);
         c.X_VR = a.X_VR;
         c.attach_to = chassis;
@@ -238,10 +321,12 @@ class WheeledVehicle final : public VehicleSubsystem {
           build(*a.antiroll_bar, b);
         }
       }
+      // the driveline reacts on the main chassis, whichever unit its axles
+      // sit on (Chrono::Vehicle WheeledVehicle::Initialize, release 9)
       if (driveline_) {
         BuildContext c(ctx.system);
-        c.attach_to = chassis;
-        c.chassis = chassis;
+        c.attach_to = main_chassis;
+        c.chassis = main_chassis;
         for (int k : driven_)
           c.driven_axles.push_back({axles_[k].suspension->axle(Side::Left), axles_[k].suspension->axle(Side::Right)});
         build(*driveline_, c);
@@ -296,11 +381,12 @@ class WheeledVehicle final : public VehicleSubsystem {
 
  private:
   std::shared_ptr<ChassisSubsystem> chassis_;
+  std::vector<RearUnit> rear_;
   std::vector<Steering> steerings_;
   std::vector<Axle> axles_;
   std::shared_ptr<DrivelineSubsystem> driveline_;
   std::vector<int> driven_;
-  std::vector<Subsystem*> order_;  // build order: chassis, steerings, per axle suspension, wheels, brakes; driveline
+  std::vector<Subsystem*> order_;  // build order: chassis, rear units and connectors, steerings, per axle suspension, wheels, brakes; driveline
 };
 
 }  // namespace

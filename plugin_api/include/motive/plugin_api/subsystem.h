@@ -184,6 +184,8 @@ class ChassisSubsystem : public Subsystem {
   virtual double mass() const noexcept = 0;                        // kg
   virtual Vec3 com_R() const noexcept = 0;                          // centre of mass in R, m
   virtual Eigen::Isometry3d driver_position_R() const noexcept = 0; // driver's eye frame in R
+  // Where a rear unit connects (Chrono's "Rear Connector Location"), in R, m.
+  virtual Vec3 rear_connector_R() const noexcept { return Vec3::Zero(); }
 
  protected:
   using Subsystem::Subsystem;
@@ -198,6 +200,23 @@ class ChassisRearSubsystem : public Subsystem {
   virtual double mass() const noexcept = 0;               // kg
   virtual Vec3 com_R() const noexcept = 0;                // centre of mass in R, m
   virtual Vec3 front_connector_R() const noexcept = 0;    // where it joins the unit in front, m
+  virtual Vec3 rear_connector_R() const noexcept { return Vec3::Zero(); }  // where a further unit joins, m
+
+ protected:
+  using Subsystem::Subsystem;
+};
+
+// The joint between a unit and the rear unit behind it (an articulation, a
+// hitch, a torsion joint).  The vehicle builds it with attach_to = the rear
+// unit's body, chassis = the front unit's body, and X_VR = the connector
+// frame: origin at the rear unit's front connector, axes of the rear unit's
+// reference frame (Chrono's ChChassisConnector::Initialize frame).
+// synchronize() may read the driver's steering (an articulated vehicle
+// steers by its connector).
+class ChassisConnectorSubsystem : public Subsystem {
+ public:
+  static constexpr const char* kCategory = "ChassisConnector";
+  const char* category() const noexcept override { return kCategory; }
 
  protected:
   using Subsystem::Subsystem;
@@ -487,7 +506,7 @@ class TrackBrakeSubsystem : public Subsystem {
 
 // The config "Type" of every category above, in declaration order.
 inline constexpr const char* kCategories[] = {
-    "Vehicle",       "Chassis",       "ChassisRear", "Suspension", "Steering", "Driveline",    "Wheel",      "Brake",
+    "Vehicle",       "Chassis",       "ChassisRear", "ChassisConnector", "Suspension", "Steering", "Driveline",    "Wheel",      "Brake",
     "Antirollbar",   "Tire",       "Terrain",  "Engine",       "Transmission", "Driver",
     "TrackAssembly", "TrackShoe",  "Sprocket", "Idler",        "TrackWheel", "TrackSuspension",
     "Roller",        "TrackDriveline", "TrackBrake"};

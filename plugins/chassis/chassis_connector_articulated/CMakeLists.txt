@@ -1,0 +1,1 @@
+motive_plugin(motive_chassis_connector_articulated chassis_connector_articulated.cpp)

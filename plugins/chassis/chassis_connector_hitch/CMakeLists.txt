@@ -1,0 +1,1 @@
+motive_plugin(motive_chassis_connector_hitch chassis_connector_hitch.cpp)
