@@ -109,3 +109,9 @@ add_dependencies(test_vehicles_articulated_vehicle motive_wheeled_vehicle motive
   motive_rigid_chassis_rear motive_chassis_connector_articulated motive_rigid_suspension motive_wheel
   motive_brake_simple motive_shafts_driveline_2wd motive_rigid_tire motive_rigid_terrain motive_engine_simple_map
   motive_automatic_transmission_simple_map motive_data_driver)
+# Chrono's Gator through `motive run`: parked load against the files' masses
+# by hand, a straight run (about 1 s of CPU)
+motive_add_test(test_vehicles_gator vehicles/test_gator_vehicle.cpp)
+target_compile_definitions(test_vehicles_gator PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_gator motive)

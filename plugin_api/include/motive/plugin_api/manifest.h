@@ -31,8 +31,9 @@ extern "C" {
 #endif
 
 /* Raised whenever a struct below or a C++ interface of plugin_api changes. */
-#define MOTIVE_PLUGIN_API_VERSION 3u  /* 2: TerrainSubsystem::load_on; 3: DriverInputs::gear */
-#define MOTIVE_PLUGIN_API_VERSION_TEXT "3"
+#define MOTIVE_PLUGIN_API_VERSION 4u  /* 2: TerrainSubsystem::load_on; 3: DriverInputs::gear;
+                                         4: ChassisConnector, rear_connector_R() */
+#define MOTIVE_PLUGIN_API_VERSION_TEXT "4"
 #define MOTIVE_PLUGIN_MAGIC 0x4D4F5456u /* "MOTV" */
 #define MOTIVE_PLUGIN_ENTRY motive_plugin_entry
 #define MOTIVE_PLUGIN_ENTRY_NAME "motive_plugin_entry"
