@@ -100,6 +100,8 @@ BuildContext harness(System& system, const ConfigNode& node) {
   const BodyId spindle = body("harness spindle", {1.5, 0.9, 0.5});
   const bool on_wheel = type == "Wheel" || type == "Brake" || type == "Tire";
   ctx.attach_to = on_wheel ? spindle : ctx.chassis;
+  // a chassis connector joins the front unit (chassis) to a rear unit
+  if (type == "ChassisConnector") ctx.attach_to = body("harness rear chassis", {-2, 0, 0.5});
   ctx.reaction_body = upright;
   ctx.antiroll_bodies = {body("harness lower arm L", {1.5, 0.7, 0.3}), body("harness lower arm R", {1.5, -0.7, 0.3})};
   ctx.driven_axles = {{shaft("harness axle FL"), shaft("harness axle FR")},

@@ -202,6 +202,26 @@ TEST(ChassisConnectors, BadFilesAreRefusedNamingFileAndKey) {
   EXPECT_NE(big.find("Maximum Steering Angle (deg)"), std::string::npos) << big;
 }
 
+TEST(ChassisConnectors, AConnectorJoiningABodyToItselfIsRefusedWhenBuilt) {
+  for (const char* t : {"ChassisConnectorTorsion", "ChassisConnectorHitch", "ChassisConnectorArticulated"}) {
+    TempFolder dir;
+    dir.write("c.json", std::string(R"json({"Name": "C", "Type": "ChassisConnector", "Template": ")json") + t +
+                            R"json(", "Torsional Stiffness": 100, "Maximum Steering Angle (deg)": 30})json");
+    const LoadedConfig config(dir.path(), "c.json");
+    Diagnostics d;
+    const SubsystemPtr c = test::registry().instantiate(config.node(), {}, config.data(), d);
+    ASSERT_TRUE(c) << t << d.to_string();
+    System system;
+    BodySpec b;
+    b.name = "unit";
+    BuildContext ctx(system);
+    ctx.chassis = ctx.attach_to = system.add_body(b);
+    const Status st = c->initialize(ctx);
+    EXPECT_FALSE(st.ok) << t;
+    EXPECT_NE(st.message.find("same body"), std::string::npos) << t << ": " << st.message;
+  }
+}
+
 TEST(ChassisConnectors, ChronosFilesLoad) {
   if (!std::filesystem::is_directory(test::corpus_dir())) GTEST_SKIP() << "no Chrono corpus";
   for (const char* f : {"articulated_chassis/ACV_Connector.json", "mtv/chassis/MTV_ChassisConnector.json",

@@ -68,6 +68,8 @@ class ChassisConnectorArticulated final : public ChassisConnectorSubsystem {
     return guarded([&] {
       if (ctx.chassis.index < 0 || ctx.attach_to.index < 0)
         throw std::runtime_error("the vehicle gave no front (chassis) or rear (attach_to) unit");
+      if (ctx.chassis.index == ctx.attach_to.index)
+        throw std::runtime_error("the front (chassis) and rear (attach_to) units are the same body");
       const Eigen::Isometry3d X_WR = ctx.X_WR();
       Frame f;
       f.origin_W = X_WR.translation();

@@ -23,6 +23,8 @@ class ChassisConnectorHitch final : public ChassisConnectorSubsystem {
     return guarded([&] {
       if (ctx.chassis.index < 0 || ctx.attach_to.index < 0)
         throw std::runtime_error("the vehicle gave no front (chassis) or rear (attach_to) unit");
+      if (ctx.chassis.index == ctx.attach_to.index)
+        throw std::runtime_error("the front (chassis) and rear (attach_to) units are the same body");
       Frame f;
       f.origin_W = ctx.X_WR().translation();
       ctx.system.add_spherical(name_ + "_spherical", ctx.chassis, ctx.attach_to, f);
