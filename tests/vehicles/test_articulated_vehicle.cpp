@@ -200,5 +200,21 @@ TEST(ArticulatedVehicle, BadChassisIndexesAreRefusedNamingFileAndKey) {
   std::printf("%s%s", self.c_str(), axle.c_str());
 }
 
+// Chrono's dual wheels (the city bus' rear axle) are refused before the run,
+// naming the file and the key, rather than built with two of four wheels.
+TEST(WheeledVehicleAxles, DualWheelsAreRefusedAsNotSupportedYet) {
+  if (!fs::exists(kCorpus / "citybus/vehicle/CityBus_Vehicle.json")) GTEST_SKIP() << "no Chrono corpus";
+  Loaded l;
+  load(l, "citybus", "citybus/vehicle/CityBus_Vehicle.json");
+  PluginRegistry registry({MOTIVE_TEST_PLUGIN_DIR});
+  registry.discover(l.d);
+  cli::RunAssembly a;
+  EXPECT_FALSE(cli::instantiate_subsystems(a, l.tree, registry, l.data, l.d));
+  const std::string m = l.d.to_string();
+  EXPECT_NE(m.find("CityBus_Vehicle.json:24:27 /Axles/1/Wheel Separation: dual wheels"), std::string::npos) << m;
+  EXPECT_NE(m.find("not supported yet"), std::string::npos) << m;
+  fs::remove_all(l.dir);
+}
+
 }  // namespace
 }  // namespace motive

@@ -43,6 +43,14 @@ constexpr motive_param kAxleParams[] = {
         .optional("-1")
         .at_least(-1),
     param::integer("Subchassis Index", "subchassis (not supported yet)").optional(),
+    // Chrono's dual wheels (ChAxle with four wheels, the outer ones at the
+    // separation on the same spindle): refused until the tires can sit off
+    // the spindle's centre
+    param::number("Wheel Separation", "m", "dual wheels: inner to outer wheel (not supported yet)").optional(),
+    param::file("Left Inside Wheel Input File", "dual wheels (not supported yet)").optional(),
+    param::file("Right Inside Wheel Input File", "dual wheels (not supported yet)").optional(),
+    param::file("Left Outside Wheel Input File", "dual wheels (not supported yet)").optional(),
+    param::file("Right Outside Wheel Input File", "dual wheels (not supported yet)").optional(),
 };
 constexpr motive_param kSteeringParams[] = {
     param::file("Input File", "the steering mechanism"),
@@ -150,6 +158,9 @@ class WheeledVehicle final : public VehicleSubsystem {
     for (const ConfigValue& a : axles.elements) {
       for (const char* unsupported : {"Subchassis Index"})
         if (const ConfigValue* v = a.find(unsupported)) throw ConfigError(v->where, std::string(unsupported) + " is not supported yet");
+      if (const ConfigValue* v = a.find("Wheel Separation"))
+        throw ConfigError(v->where, "dual wheels (\"Wheel Separation\", inside and outside wheel files) are not "
+                                    "supported yet");
       Axle axle;
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.unit = unit_index(a);
