@@ -8,123 +8,62 @@
 // per wheel) within 0.5 %; driving, the vehicle speeds up and keeps its
 // heading.  Chrono's UAZBUS and UAZ469 (RotaryArm, ToeBarLeafspringAxle,
 // LeafspringAxle) on their TMeasy tires and simple-map powertrain, too.
+#include "corpus_vehicle_run.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
-
-#include "cli_run.h"
-#include "motive/registry/config_tree.h"
+#include <string>
 
 namespace fs = std::filesystem;
 
 namespace motive {
 namespace {
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+using test::kCorpus;
 
-double masses(const ConfigValue& v) {
-  double m = 0;
-  for (const auto& [key, child] : v.members)
-    m += (key == "Mass" || key == "Mass [kg]") && child.is_number() ? child.number : masses(child);
-  for (const ConfigValue& e : v.elements) m += masses(e);
-  return m;
-}
-
-// The vehicle's mass by hand from its files: every "Mass" of every use of
-// every file, a suspension's left-side bodies twice, and `tire_mass` on each
-// wheel (`wheels` counts them).
-double vehicle_mass(const std::string& file, double tire_mass, int& wheels) {
-  Diagnostics d;
-  const ConfigTree tree = ConfigTree::load(file, DataPath::standard({kCorpus}, false), d);
-  EXPECT_FALSE(d.has_errors()) << d.to_string();
-  double m = 0;
-  wheels = 0;
-  for (const ConfigNode& n : tree.nodes()) {
-    m += masses(n.value());
-    // a suspension's bodies stand for two (Chrono mirrors the left side's),
-    // but for those on the centre line
-    if (n.type == "Suspension") {
-      std::set<std::string> centre;
-      if (n.template_name == "SolidAxle") centre = {"Axle Tube", "Trackbar", "Tierod", "Draglink", "Bell Crank"};
-      if (n.template_name == "RigidPinnedAxle") centre = {"Tube"};
-      if (n.template_name == "LeafspringAxle") centre = {"Axle Tube"};
-      if (n.template_name == "ToeBarLeafspringAxle") centre = {"Axle Tube", "Tierod", "Draglink"};
-      for (const auto& [key, child] : n.value().members)
-        if (child.is_object() && !centre.count(key)) m += masses(child);
-    }
-    wheels += n.type == "Wheel";
-  }
-  return m + wheels * tire_mass;
+// the bodies each axle template builds once, on the centre line
+std::set<std::string> centre_bodies(const ConfigNode& n) {
+  if (n.template_name == "SolidAxle") return {"Axle Tube", "Trackbar", "Tierod", "Draglink", "Bell Crank"};
+  if (n.template_name == "RigidPinnedAxle") return {"Tube"};
+  if (n.template_name == "LeafspringAxle") return {"Axle Tube"};
+  if (n.template_name == "ToeBarLeafspringAxle") return {"Axle Tube", "Tierod", "Draglink"};
+  return {};
 }
 
 TEST(AxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
   if (!fs::exists(kCorpus / "generic/vehicle/Vehicle_SolidAxles.json")) GTEST_SKIP() << "no Chrono corpus";
-  struct Case {
-    const char *vehicle, *tire, *engine, *transmission;
-  };
   const char* generic_tire = "generic/tire/FialaTire.json";
   const char* generic_engine = "generic/powertrain/EngineShafts.json";
   const char* generic_transmission = "generic/powertrain/AutomaticTransmissionShafts.json";
-  for (const auto& [vehicle, tire, engine, transmission] :
-       {Case{"generic/vehicle/Vehicle_SolidAxles.json", generic_tire, generic_engine, generic_transmission},
-        Case{"generic/vehicle_multisteer/Vehicle_DualFront_Independent.json", generic_tire, generic_engine,
-             generic_transmission},
-        Case{"generic/vehicle_multisteer/Vehicle_DualFront_Shared.json", generic_tire, generic_engine,
-             generic_transmission},
-        Case{"generic/vehicle/Vehicle_RigidSuspension.json", generic_tire, generic_engine, generic_transmission},
-        Case{"generic/vehicle/Vehicle_RigidPinnedAxle.json", generic_tire, generic_engine, generic_transmission},
-        Case{"uaz/vehicle/UAZBUS_Vehicle.json", "uaz/tire/UAZBUS_TMeasyTireFront.json",
-             "uaz/powertrain/UAZBUS_EngineSimpleMap.json", "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json"},
-        Case{"uaz/vehicle/UAZ469_Vehicle.json", "uaz/tire/UAZBUS_TMeasyTireFront.json",
-             "uaz/powertrain/UAZBUS_EngineSimpleMap.json",
-             "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json"}}) {
+  const char* uaz_tire = "uaz/tire/UAZBUS_TMeasyTireFront.json";
+  const char* uaz_engine = "uaz/powertrain/UAZBUS_EngineSimpleMap.json";
+  const char* uaz_transmission = "uaz/powertrain/UAZBUS_AutomaticTransmissionSimpleMap.json";
+  for (const char* vehicle :
+       {"generic/vehicle/Vehicle_SolidAxles.json", "generic/vehicle_multisteer/Vehicle_DualFront_Independent.json",
+        "generic/vehicle_multisteer/Vehicle_DualFront_Shared.json", "generic/vehicle/Vehicle_RigidSuspension.json",
+        "generic/vehicle/Vehicle_RigidPinnedAxle.json", "uaz/vehicle/UAZBUS_Vehicle.json",
+        "uaz/vehicle/UAZ469_Vehicle.json"}) {
     SCOPED_TRACE(vehicle);
+    const bool uaz = std::string(vehicle).rfind("uaz/", 0) == 0;
+    test::ParkThenDrive run{vehicle, uaz ? uaz_tire : generic_tire, uaz ? uaz_engine : generic_engine,
+                            uaz ? uaz_transmission : generic_transmission};
+    run.initial_height_m = 0.5;
     const fs::path dir = fs::temp_directory_path() / ("motive-axle-vehicle-" + fs::path(vehicle).stem().string());
-    fs::create_directories(dir);
-    std::ofstream(dir / "drive.txt") << "0 0 0 0\n2 0 0 0\n3 0 0.4 0\n6 0 0.4 0\n";
-    std::ofstream(dir / "drive.json")
-        << R"({"Name": "park, then straight", "Type": "Driver", "Template": "DataDriver", "Data File": "drive.txt"})";
-    std::ofstream(dir / "scenario.yaml") << "Name: straight\n"
-                                         << "Vehicle Input File: " << vehicle << "\n"
-                                         << "Tire Input File: " << tire << "\n"
-                                         << "Engine Input File: " << engine << "\n"
-                                         << "Transmission Input File: " << transmission << "\n"
-                                         << "Terrain Input File: terrain/flat_300x20.yaml\n"
-                                         << "Driver Input File: " << (dir / "drive.json").string() << "\n"
-                                         << "Initial Location [m]: [-100, 0, 0.5]\n"
-                                         << "Duration [s]: 6\n"
-                                         << "Vehicle Step [s]: 2.0e-3\n";
-    const std::string roots =
-        "--data-root " + kCorpus.string() + " --data-root " + (fs::path(MOTIVE_SOURCE_DIR) / "configs").string();
-    ASSERT_EQ(test::run_scenario(dir / "scenario.yaml", dir, "out.csv", roots), 0) << test::slurp(dir / "out.csv.log");
-    const test::Csv csv = test::read_csv(dir / "out.csv");
-    ASSERT_GT(csv.rows.size(), 250u);
+    const auto csv = test::run_park_then_drive(run, dir);
+    ASSERT_TRUE(csv);
+    ASSERT_GT(csv->rows.size(), 250u);
 
-    // the tire file's mass, the wheels counted in the vehicle's files
-    Diagnostics td;
-    const ConfigTree tire_tree = ConfigTree::load(tire, DataPath::standard({kCorpus}, false), td);
-    ASSERT_FALSE(td.has_errors()) << td.to_string();
-    const double tire_mass = masses(tire_tree.nodes().at(0).value());
+    const double tire_mass = test::tire_file_mass(run.tire);
     EXPECT_GT(tire_mass, 0);
     int wheels = 0;
-    const double weight = vehicle_mass(vehicle, tire_mass, wheels) * 9.81;
-    std::vector<int> fz;
-    for (int axle = 0; axle < wheels / 2; ++axle)
-      for (const char* side : {"L", "R"}) fz.push_back(csv.column("Fz_" + std::to_string(axle) + side));
-
+    const double weight = test::vehicle_mass_by_hand(vehicle, tire_mass, centre_bodies, wheels) * 9.81;
     // parked: the mean load over [1.5, 2] s (the Fiala tire's undamped
     // bounce averages out)
-    double load = 0;
-    int n = 0;
-    for (const auto& row : csv.rows)
-      if (row[0] >= 1.5 && row[0] <= 2.0) {
-        for (int c : fz) load += row[c];
-        ++n;
-      }
-    load /= n;
+    const double load = test::mean_total_load(*csv, wheels, 1.5, 2.0);
     EXPECT_NEAR(load, weight, 5e-3 * weight) << wheels << " wheels";
 
     // driving: faster, and straight within what open-loop driving allows:
@@ -132,21 +71,13 @@ TEST(AxleVehicles, ParkedTheyWeighWhatTheirFilesSayAndTheyDriveStraight) {
     // cambering the wheels, and the one-sided draglinks steer both wheels a
     // little as the body squats (bump steer): the heading within 2 mrad per
     // metre travelled, sideways within 3 % of the distance
-    const int t = csv.column("t"), x = csv.column("x"), y = csv.column("y"), yaw = csv.column("yaw"),
-              v = csv.column("forward_speed");
-    const auto at = [&](double time) {
-      for (const auto& row : csv.rows)
-        if (row[t] >= time - 1e-9) return row;
-      return csv.rows.back();
-    };
-    const auto start = at(2.0), end = csv.rows.back();
-    EXPECT_GT(end[v], 2.0);
-    const double distance = end[x] - start[x];
-    EXPECT_GT(distance, 2.0);
-    EXPECT_LT(std::abs(end[yaw] - start[yaw]), 2e-3 * distance);
-    EXPECT_LT(std::abs(end[y] - start[y]), 0.03 * distance);
+    const test::Straightness s = test::straightness_after(*csv, 2.0);
+    EXPECT_GT(s.end_speed, 2.0);
+    EXPECT_GT(s.distance, 2.0);
+    EXPECT_LT(std::abs(s.yaw_change), 2e-3 * s.distance);
+    EXPECT_LT(std::abs(s.sideways), 0.03 * s.distance);
     std::printf("%s: weight %.1f N, parked load %.1f N; %.2f m straight, yaw change %.2e rad, sideways %.3f m\n",
-                vehicle, weight, load, distance, end[yaw] - start[yaw], end[y] - start[y]);
+                vehicle, weight, load, s.distance, s.yaw_change, s.sideways);
     fs::remove_all(dir);
   }
 }

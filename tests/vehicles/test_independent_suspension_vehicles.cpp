@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -152,7 +153,12 @@ TEST_P(IndependentSuspensionVehicle, SettlesOnItsWeightAndDrivesStraight) {
     EXPECT_NEAR(settled[fz[k]], settled[fz[k + 1]], 1e-2 * settled[fz[k]]) << "axle " << k / 2;
 
   // drives straight: it gains speed and keeps the heading and the line it
-  // settled on (the drop may leave it turned by a fraction of a degree)
+  // settled on (the drop may leave it turned by a fraction of a degree);
+  // the heading within 0.02 rad and the line within 2 % of the distance (or
+  // 5 cm), as the HMMWV's full-throttle test allows:
+  // since the engine runs up at Chrono's rate (issue 14), a launch on open
+  // differentials lets a wheel spin for a moment and turns the vehicle (the
+  // three-axle vehicle on its two driven MacPherson axles: 17 mrad)
   const auto& last = csv.rows.back();
   EXPECT_GT(last[v], 3.0);
   EXPECT_GT(last[x] - settled[x], 8.0);
@@ -160,9 +166,9 @@ TEST_P(IndependentSuspensionVehicle, SettlesOnItsWeightAndDrivesStraight) {
   double off_line = 0;
   for (const auto& row : csv.rows) {
     if (row[t] < 5.0) continue;
-    EXPECT_LT(std::abs(row[yaw] - heading), 5e-3) << "t " << row[t];
+    EXPECT_LT(std::abs(row[yaw] - heading), 0.02) << "t " << row[t];
     off_line = -(row[x] - settled[x]) * std::sin(heading) + (row[y] - settled[y]) * std::cos(heading);
-    EXPECT_LT(std::abs(off_line), 0.05) << "t " << row[t];
+    EXPECT_LT(std::abs(off_line), std::max(0.05, 0.02 * (row[x] - settled[x]))) << "t " << row[t];
     if (HasFailure()) break;
   }
   std::printf("%s: mass %.1f kg, settled loads %.1f N (weight %.1f N), pitch %.3f rad, final speed %.2f m/s, "
