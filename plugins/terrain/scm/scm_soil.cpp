@@ -217,9 +217,12 @@ double SoilGrid::height(double x, double y) const noexcept {
 
 // The rows of nodes under each shape's footprint (the part of the shape
 // below the soil's highest level), their buffer slots, their tiles, and the
-// tasks.  Each body's rows and tiles are found in parallel when `parallel`
-// (find_body_rows); joining them and making the missing tiles is serial.
-void SoilGrid::find_rows(std::span<const SoilContactBody> bodies, bool parallel) {
+// tasks, all on the calling thread: dealt to the team, the bodies' rows
+// cost more than they saved (at 1 cm, 7.6 us an update serial, 20.4 us on
+// two threads, the rows and tiles a helper wrote being read back by the
+// caller; the 1 cm scenario's two-thread speed-up went from 1.38 to 1.49
+// with them serial).
+void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   Work& w = *work_;
   const std::size_t nb = bodies.size();
   if (w.meshes.size() < nb) {
@@ -230,11 +233,7 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies, bool parallel)
   w.body_rows.resize(nb);
   w.box.resize(nb);
   const Clock::time_point started = timings_ ? Clock::now() : Clock::time_point{};
-  if (parallel) {
-    w.deal(nb, [&](std::size_t k) { find_body_rows(bodies, k); });
-  } else {
-    for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
-  }
+  for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
   if (timings_) timings_->rows += seconds_since(started);
   // the bodies' rows in body order, their slots one after the other
   w.rows.clear();
@@ -644,8 +643,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   ++update_count_;
   const bool timed = timings_ != nullptr;
   const Clock::time_point started = timed ? Clock::now() : Clock::time_point{};
-  // (by the last update's size: this one's is not known yet)
-  find_rows(bodies, w.team && last_visited_ >= parallel_min_nodes_ && nb > 1);
+  find_rows(bodies);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
   w.loads = loads.data();

@@ -172,7 +172,7 @@ class SoilGrid {
 
  private:
   struct Work;
-  void find_rows(std::span<const SoilContactBody> bodies, bool parallel);
+  void find_rows(std::span<const SoilContactBody> bodies);
   void find_body_rows(std::span<const SoilContactBody> bodies, std::size_t body);
   void plan_tasks();
   void cast_rays(std::span<const SoilContactBody> bodies, std::size_t row, double* z, SoilNode** stored);
