@@ -176,5 +176,48 @@ TEST(PathFollowerControl, StateRoundTripGivesTheSameCommands) {
   }
 }
 
+
+// Past the end of an open path the follower keeps to the end's tangent line
+// (issue 17): a path that ends heading 30 deg left of +x, and a vehicle that
+// drives 60 m beyond its end.  Reference: the extended tangent line itself
+// (the vehicle settles on it, heading along it), and a steering that never
+// jumps (with the end point as the target it flipped from +0.54 to -0.74
+// within 0.02 s on the lane change's path).
+TEST(PathFollowerControl, PastTheEndItFollowsTheLastTangent) {
+  const double a = 30 * kPi / 180;
+  const Vec3 end(60 + 20 * std::cos(a), 20 * std::sin(a), 0), dir(std::cos(a), std::sin(a), 0);
+  // a straight run, then a quarter of a gentle turn onto the 30 deg line
+  const BezierPath path({Vec3(-20, 0, 0), Vec3(40, 0, 0), end}, {Vec3(-25, 0, 0), Vec3(30, 0, 0), end - 10 * dir},
+                        {Vec3(-15, 0, 0), Vec3(50, 0, 0), end + 10 * dir});
+  PathFollowerControl c(params(path, 0.3));
+  Bicycle b;
+  const double h = 0.01;
+  double last = 0, largest_change = 0;
+  for (int i = 0; i <= 1500; ++i) {  // 15 s at 10 m/s: 150 m, some 60 m past the end
+    const DriverInputs u = c.update(i * h, b.X_WV(), b.v);
+    if (i > 0) largest_change = std::max(largest_change, std::abs(u.steering - last));
+    last = u.steering;
+    b.step(u.steering, h);
+  }
+  const Vec3 p(b.x, b.y, 0);
+  ASSERT_GT((p - end).dot(dir), 40.0);  // well past the end
+  const double off_line = dir.cross(p - end).z();
+  EXPECT_LT(std::abs(off_line), 0.05);
+  EXPECT_LT(std::abs(b.yaw - a), 0.01);
+  EXPECT_LT(largest_change, 0.02);  // no jump from one 10 ms update to the next
+}
+
+// Before the start of a path the target is on the first tangent line too.
+TEST(PathFollowerControl, BeforeTheStartTheTargetIsOnTheFirstTangentLine) {
+  PathFollowerControl c(params(BezierPath::interpolating({Vec3(0, 0, 0), Vec3(100, 0, 0)}), 0.8));
+  Bicycle b;
+  b.x = -30;  // sentinel 25 m before the start, 1 m to the left of the line
+  b.y = 1;
+  c.update(0, b.X_WV(), b.v);
+  EXPECT_NEAR(c.report().target_W.x(), -25, 1e-9);
+  EXPECT_NEAR(c.report().target_W.y(), 0, 1e-9);
+  EXPECT_NEAR(c.report().lateral_error, -1, 1e-9);
+}
+
 }  // namespace
 }  // namespace motive::plugins::drivers

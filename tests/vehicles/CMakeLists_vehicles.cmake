@@ -152,3 +152,9 @@ motive_add_test(test_vehicles_gator vehicles/test_gator_vehicle.cpp)
 target_compile_definitions(test_vehicles_gator PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_gator motive)
+# the lane change run on past the end of its path (issue 17; one `motive
+# run` of 24 s, about 0.5 s of CPU)
+motive_add_test(test_vehicles_hmmwv_dlc_past_the_end vehicles/test_hmmwv_dlc_past_the_end.cpp)
+target_compile_definitions(test_vehicles_hmmwv_dlc_past_the_end PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_hmmwv_dlc_past_the_end motive)

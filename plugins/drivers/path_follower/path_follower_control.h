@@ -6,7 +6,8 @@
 // heading (x_V projected on the horizontal plane), the closest point P of the
 // path to S (horizontal distance), and the error
 //   e = +|P - S| when P lies to the left of the heading, -|P - S| to the right,
-// in m.  steering = PID(e), positive turns left, clamped to [-1, 1].
+// in m.  steering = PID(e), positive turns left, clamped to [-1, 1].  Past
+// either end of the path, P is S's foot on the end's tangent line.
 // Speed loop: u = PID(v_target - v_forward); throttle = clamp(u, 0, 1),
 // braking = clamp(-u, 0, 1).
 #pragma once
@@ -52,6 +53,8 @@ class PathFollowerControl {
   void restore_state(const double* in);
 
  private:
+  Vec3 beyond_the_ends(const BezierPath::Closest& c, const Vec3& sentinel) const;
+
   PathFollowerParams params_;
   PathTracker tracker_;
   PidState steer_, speed_;
