@@ -228,6 +228,7 @@ int run_run(const Args& args) {
   auto check = [](const Status& s, const std::string& what) {
     if (!s.ok) throw std::runtime_error(what + ": " + s.message);
   };
+  DriverInputs applied;  // what reached the vehicle last step
   try {
     for (long i = 0; i <= steps; ++i) {
       const VehicleState state = observe(a, com_R, X_VD);
@@ -237,6 +238,9 @@ int run_run(const Args& args) {
         driver->observe(state);
         check(driver->synchronize(state.time, {}), "driver");
         in = driver->inputs();
+        // the first step takes the driver's inputs as they are
+        if (i > 0) in = limit_rates(in, applied, settings.input_rate_limits, h);
+        applied = in;
       }
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);

@@ -75,6 +75,16 @@ RunSettings read_run_settings(const ConfigValue& scenario, const std::string& ou
         d.error(aero->where, "drag coefficient, frontal area and air density must be >= 0");
       s.drag = 0.5 * cd * area * rho;
     }
+    if (const ConfigValue* r = scenario.find("Driver Input Rate Limits")) {
+      // each in 1/s of its range (steering [-1, 1], pedals [0, 1]); > 0
+      cli::InputRateLimits& l = s.input_rate_limits;
+      for (auto [key, rate] : {std::pair{"Steering [1/s]", &l.steering}, std::pair{"Throttle [1/s]", &l.throttle},
+                               std::pair{"Braking [1/s]", &l.braking}, std::pair{"Clutch [1/s]", &l.clutch}}) {
+        if (!r->find(key)) continue;
+        *rate = read_number(*r, key);
+        if (!(*rate > 0)) d.error(require(*r, key).where, std::string("\"") + key + "\" must be > 0");
+      }
+    }
     s.output = output_override;
     if (const ConfigValue* o = scenario.find("Output")) {
       if (s.output.empty()) s.output = read_string(*o, "File", "");

@@ -3,6 +3,7 @@
 // terrain and driver wired as docs/vehicle_assembly.md describes.
 #pragma once
 
+#include "input_rate_limits.h"
 #include "motive/kernel/system.h"
 #include "motive/plugin_api/plugin_api.h"
 #include "motive/registry/plugin_registry.h"
@@ -23,6 +24,7 @@ struct RunSettings {
   double output_rate = 50;    // Hz
   std::string output;         // CSV file
   IntegratorSettings integrator;
+  cli::InputRateLimits input_rate_limits;  // "Driver Input Rate Limits"
 };
 
 // Reads the scenario's keys (docs/cli.md); errors go to `d`.

@@ -158,3 +158,9 @@ motive_add_test(test_vehicles_hmmwv_dlc_past_the_end vehicles/test_hmmwv_dlc_pas
 target_compile_definitions(test_vehicles_hmmwv_dlc_past_the_end PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_hmmwv_dlc_past_the_end motive)
+# the scenario's rate limits on the driver's inputs (issue 17; three short
+# `motive run`s)
+motive_add_test(test_vehicles_driver_rate_limits vehicles/test_driver_rate_limits.cpp)
+target_compile_definitions(test_vehicles_driver_rate_limits PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_driver_rate_limits motive)
