@@ -262,7 +262,9 @@ void check_against_hand_calculation(const BrakingRun& r, double max_brake_torque
                 k, Fz[k], Fz_mean[k], capacity, tire.peak(Fz[k]), locks[k] ? "locks" : "rolls", force[k],
                 100 * locked[k]);
     EXPECT_EQ(locks[k], locked[k] > 0.99) << "wheel " << k;
-    if (!locks[k]) EXPECT_LT(locked[k], 0.01) << "wheel " << k;
+    if (!locks[k]) {
+      EXPECT_LT(locked[k], 0.01) << "wheel " << k;
+    }
   }
   // the axles' loads after the transfer (left and right may differ: the
   // engine's reaction rolls the chassis a little)

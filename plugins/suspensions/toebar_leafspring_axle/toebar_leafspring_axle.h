@@ -22,6 +22,7 @@
 #include <span>
 
 #include "../common/leafspring_common.h"
+#include "../common/toebar_steering.h"
 
 namespace motive::plugins {
 
@@ -34,13 +35,7 @@ class ToeBarLeafspringAxle final : public SuspensionSubsystem {
 
   struct Params {
     leafspring::LeafParams leaf;
-    axle::DiagBody knuckle;
-    Vec3 knuckle_com_R = Vec3::Zero(), kingpin_lower_R = Vec3::Zero(), kingpin_upper_R = Vec3::Zero();
-    Vec3 knuckle_draglink_R = Vec3::Zero();  // left knuckle
-    axle::DiagBody tierod;
-    Vec3 tierod_knuckle_R = Vec3::Zero();  // left side
-    axle::DiagBody draglink;
-    Vec3 draglink_chassis_R = Vec3::Zero();
+    toebar::Params steering;  // knuckles, toe bar, draglink
   };
 
   ToeBarLeafspringAxle(const ConfigValue& config, const CreateContext& context);
@@ -58,7 +53,7 @@ class ToeBarLeafspringAxle final : public SuspensionSubsystem {
 
  private:
   Params params_;
-  BodyId tube_, tierod_;
+  BodyId tube_;
   BodyId spindle_[2], knuckle_[2];
   ShaftId axle_[2];
   BuildSummary summary_;

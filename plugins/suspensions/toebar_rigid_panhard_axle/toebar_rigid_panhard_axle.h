@@ -24,6 +24,7 @@
 #include <span>
 
 #include "../common/rigid_panhard_common.h"
+#include "../common/toebar_steering.h"
 
 namespace motive::plugins {
 
@@ -37,13 +38,7 @@ class ToeBarRigidPanhardAxle final : public SuspensionSubsystem {
 
   struct Params {
     rigid_panhard::PanhardParams located;
-    axle::DiagBody knuckle;
-    Vec3 knuckle_com_R = Vec3::Zero(), kingpin_lower_R = Vec3::Zero(), kingpin_upper_R = Vec3::Zero();
-    Vec3 knuckle_draglink_R = Vec3::Zero();  // left knuckle
-    axle::DiagBody tierod;
-    Vec3 tierod_knuckle_R = Vec3::Zero();  // left side
-    axle::DiagBody draglink;
-    Vec3 draglink_chassis_R = Vec3::Zero();
+    toebar::Params steering;  // knuckles, toe bar, draglink
   };
 
   ToeBarRigidPanhardAxle(const ConfigValue& config, const CreateContext& context);
@@ -61,7 +56,7 @@ class ToeBarRigidPanhardAxle final : public SuspensionSubsystem {
 
  private:
   Params params_;
-  BodyId tube_, tierod_;
+  BodyId tube_;
   BodyId spindle_[2], knuckle_[2];
   ShaftId axle_[2];
   BuildSummary summary_;
