@@ -31,9 +31,11 @@ extern "C" {
 #endif
 
 /* Raised whenever a struct below or a C++ interface of plugin_api changes. */
-#define MOTIVE_PLUGIN_API_VERSION 4u  /* 2: TerrainSubsystem::load_on; 3: DriverInputs::gear;
-                                         4: ChassisConnector, rear_connector_R() */
-#define MOTIVE_PLUGIN_API_VERSION_TEXT "4"
+#define MOTIVE_PLUGIN_API_VERSION 5u  /* 2: TerrainSubsystem::load_on; 3: DriverInputs::gear;
+                                         4: ChassisConnector, rear_connector_R();
+                                         5: the tracked ports (shoes, sprocket
+                                            engagement, wheels, brake split) */
+#define MOTIVE_PLUGIN_API_VERSION_TEXT "5"
 #define MOTIVE_PLUGIN_MAGIC 0x4D4F5456u /* "MOTV" */
 #define MOTIVE_PLUGIN_ENTRY motive_plugin_entry
 #define MOTIVE_PLUGIN_ENTRY_NAME "motive_plugin_entry"

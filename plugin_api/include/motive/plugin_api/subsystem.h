@@ -171,6 +171,15 @@ class VehicleSubsystem : public Subsystem {
   virtual int num_children() const noexcept = 0;
   virtual Subsystem* child(int index) const noexcept = 0;
   virtual BodyId chassis_body() const noexcept = 0;
+  // Channels a vehicle adds to a run's output beyond the common ones (a
+  // tracked vehicle's sprocket speeds and track tensions): name with its
+  // unit, "track_tension_L [N]", and value as of the last step; the same
+  // names in the same order every step.
+  struct Channel {
+    std::string name;
+    double value = 0;
+  };
+  virtual std::vector<Channel> channels() const { return {}; }
 
  protected:
   using Subsystem::Subsystem;
@@ -411,69 +420,197 @@ class DriverSubsystem : public Subsystem {
 };
 
 // ---- tracked vehicles ------------------------------------------------------
+//
+// How a tracked vehicle is put together (Chrono::Vehicle's ChTrackedVehicle
+// and ChTrackAssembly, release 9/10, for the topology and the meaning of the
+// files' keys):
+//   - the vehicle builds its chassis, then each track assembly with
+//     attach_to = chassis and X_VR = the assembly's frame (Chrono's
+//     "Offset" along y_V), then the track driveline with driven_axles =
+//     {{left sprocket axle, right sprocket axle}} and chassis;
+//   - a track assembly builds, in its own frame, the sprocket, the idler,
+//     each road-wheel suspension and each roller at its "Location"
+//     (attach_to = the chassis), its brake (attach_to = the sprocket's gear,
+//     reaction_body = the chassis), then the shoes wrapped around the wheel
+//     circles (each shoe's initialize() gets X_VR = its pose), joins each
+//     shoe to the next (TrackShoeSubsystem::connect), and last hands the
+//     shoes' engagement features to the sprocket (SprocketSubsystem::engage);
+//   - each step the vehicle asks the driveline how the driver's braking and
+//     steering split between the sides (TrackDrivelineSubsystem::
+//     brake_inputs) and synchronizes each assembly with its side's braking.
+//
+// Contact filters of the running gear (the kernel's group/mask convention,
+// contact.h): a shoe's ground-contact shapes collide with the terrain only, its
+// wheel-contact shapes (pad top, guide pin) with the running gear's wheels
+// only, and wheels with shoes only; shoes never collide with each other.
+inline constexpr std::uint32_t kContactGroupTrackShoe = 4u;
+inline constexpr std::uint32_t kContactGroupTrackWheel = 8u;
+inline constexpr std::uint32_t kContactMaskShoeGround = kContactGroupDefault;
+inline constexpr std::uint32_t kContactMaskShoeWheel = kContactGroupTrackWheel;
+inline constexpr std::uint32_t kContactMaskTrackWheel = kContactGroupTrackShoe;
+
+// A pin a sprocket's teeth engage: a cylinder along its body's y axis.
+struct TrackPin {
+  BodyId body{-1};
+  Vec3 center_B = Vec3::Zero();  // m, on the axis, in the body's frame
+  double radius = 0;             // m
+  double half_length = 0;        // m, along y_B
+};
+
+// A tooth of a band track's tread that a band sprocket engages: a trapezoid
+// in the body's x-z plane standing on the tread's inner face, with circular
+// flanks (Chrono's ChTrackShoeBand tooth: tip and base lengths, height, arc
+// radius of the flanks).
+struct TrackTooth {
+  BodyId body{-1};
+  Vec3 base_center_B = Vec3::Zero();  // m, middle of the tooth's base
+  double base_length = 0;             // m, along x_B
+  double tip_length = 0;              // m
+  double height = 0;                  // m, along z_B (into the loop)
+  double width = 0;                   // m, along y_B
+  double arc_radius = 0;              // m, of the flanks
+};
+
+// What of one shoe a sprocket engages, and with which material.
+struct SprocketEngagement {
+  std::vector<TrackPin> pins;
+  std::vector<TrackTooth> teeth;
+  ContactMaterial material;
+};
+
+// How consecutive shoes join, from the track assembly's "Track Shoes" object
+// (Chrono's "Bushing Data" and "RSDA Data"): pins are ideal joints unless
+// bushings are given.
+struct TrackShoeConnection {
+  bool bushings = false;
+  double stiffness_linear = 0;      // N/m
+  double damping_linear = 0;        // N s/m
+  double stiffness_rotational = 0;  // N m/rad, about the axes other than the pin's
+  double damping_rotational = 0;    // N m s/rad
+  double stiffness_pin = 0;         // N m/rad, about the pin (the bushing's free DOF)
+  double damping_pin = 0;           // N m s/rad
+  bool rsda = false;                // a rotational spring-damper about each pin
+  double rsda_stiffness = 0;        // N m/rad
+  double rsda_damping = 0;          // N m s/rad
+};
 
 class TrackAssemblySubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "TrackAssembly";
   const char* category() const noexcept override { return kCategory; }
   virtual int num_shoes() const noexcept = 0;
+  virtual ShaftId sprocket_axle() const noexcept { return ShaftId{-1}; }  // what the driveline drives
+  virtual BodyId shoe_body(int index) const noexcept { (void)index; return BodyId{-1}; }  // 0 <= index < num_shoes()
+  // What the run's output reports per side, as of the last step.
+  struct Report {
+    double sprocket_speed = 0;    // rad/s, of the gear relative to the chassis, positive driving forward
+    double sprocket_torque = 0;   // N m, the driveline's on the sprocket axle
+    double idler_tension = 0;     // N, the tensioner's force
+    int shoes_in_ground_contact = 0;
+  };
+  virtual Report report() const noexcept { return {}; }
 
  protected:
   using Subsystem::Subsystem;
 };
 
+// One shoe (or shoe with its connectors, or tread with its web segments).
+// initialize(ctx): ctx.X_VR is the shoe's frame at assembly in V: x along
+// the belt towards the next shoe, y the track's lateral axis (y_V), z normal
+// to the belt into the loop (towards the wheels; up on the bottom run).
 class TrackShoeSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "TrackShoe";
   const char* category() const noexcept override { return kCategory; }
   virtual double pitch() const noexcept = 0;  // m, pin to pin
+  virtual BodyId body() const noexcept { return BodyId{-1}; }  // the shoe (tread) body
+  // Joins this shoe to the next one along the belt (built after both).
+  virtual Status connect(const TrackShoeSubsystem& next, const TrackShoeConnection& how, System& system) noexcept {
+    (void)next, (void)how, (void)system;
+    return Status::error(name_ + ": this track shoe cannot be connected");
+  }
+  virtual SprocketEngagement engagement() const noexcept { return {}; }
 
  protected:
   using Subsystem::Subsystem;
 };
 
-// Sprocket, idler, road wheel and roller all expose the rotating body.
+// The drive sprocket: the gear body, turning on the chassis, and its axle
+// shaft (the driveline's output; axle sign as a wheeled axle's: the shaft
+// turns with the gear about minus y).
 class SprocketSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "Sprocket";
   const char* category() const noexcept override { return kCategory; }
   virtual BodyId gear() const noexcept = 0;
   virtual ShaftId axle() const noexcept = 0;
+  virtual int num_teeth() const noexcept { return 0; }
+  virtual double assembly_radius() const noexcept { return 0; }  // m, where the pins sit when wrapped
+  // Contact between the gear's tooth profile and these shoes' pins or teeth;
+  // called once, after every shoe is built and connected.
+  virtual Status engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept {
+    (void)shoes, (void)system;
+    return Status::error(name_ + ": this sprocket has no contact with shoes");
+  }
 
  protected:
   using Subsystem::Subsystem;
 };
 
-class IdlerSubsystem : public Subsystem {
- public:
-  static constexpr const char* kCategory = "Idler";
-  const char* category() const noexcept override { return kCategory; }
-  virtual BodyId wheel() const noexcept = 0;
-
- protected:
-  using Subsystem::Subsystem;
-};
-
+// A wheel of the running gear (road wheel, idler wheel, roller).
+// initialize(ctx): attach_to = the body it turns on (an arm, a carrier, the
+// chassis), X_VR = its centre, y its spin axis.  It adds its own contact
+// shapes (group kContactGroupTrackWheel, mask kContactMaskTrackWheel).
 class TrackWheelSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "TrackWheel";
   const char* category() const noexcept override { return kCategory; }
   virtual BodyId wheel() const noexcept = 0;
+  virtual double radius() const noexcept { return 0; }  // m, the rolling circle the shoes wrap
+  virtual double width() const noexcept { return 0; }   // m
 
  protected:
   using Subsystem::Subsystem;
 };
 
+// The idler: a carrier on the chassis, its wheel (a TrackWheel it creates
+// from its file), and the tensioner.
+class IdlerSubsystem : public Subsystem {
+ public:
+  static constexpr const char* kCategory = "Idler";
+  const char* category() const noexcept override { return kCategory; }
+  virtual BodyId wheel() const noexcept = 0;
+  virtual BodyId carrier() const noexcept { return BodyId{-1}; }
+  virtual const TrackWheelSubsystem* idler_wheel() const noexcept { return nullptr; }
+  virtual double tension() const noexcept { return 0; }  // N, the tensioner's force as of the last step
+
+ protected:
+  using Subsystem::Subsystem;
+};
+
+// A road-wheel suspension: an arm on the chassis carrying a road wheel (a
+// TrackWheel it creates from its file).
 class TrackSuspensionSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "TrackSuspension";
   const char* category() const noexcept override { return kCategory; }
   virtual BodyId carrier() const noexcept = 0;  // the arm the road wheel turns on
+  virtual const TrackWheelSubsystem* road_wheel() const noexcept { return nullptr; }
+  // The track assembly's "Has Shock" for this station; before initialize().
+  virtual void set_has_shock(bool has_shock) noexcept { (void)has_shock; }
+  struct Report {
+    double arm_angle = 0;       // rad, from the design position, positive wheel up
+    double spring_torque = 0;   // N m
+    double damper_force = 0;    // N
+  };
+  virtual Report report() const noexcept { return {}; }
 
  protected:
   using Subsystem::Subsystem;
 };
 
+// Kept for plugins written against earlier versions; Chrono's current files
+// describe rollers as TrackWheel templates.
 class RollerSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "Roller";
@@ -489,11 +626,19 @@ class TrackDrivelineSubsystem : public Subsystem {
   static constexpr const char* kCategory = "TrackDriveline";
   const char* category() const noexcept override { return kCategory; }
   virtual ShaftId driveshaft() const noexcept = 0;
+  // The braking each side's brake gets, in [0, 1], from the driver's braking
+  // and steering (Chrono's ChTrackDriveline::CombineDriverInputs: a
+  // driveline that steers by braking brakes the inner side).
+  virtual std::array<double, 2> brake_inputs(const DriverInputs& inputs) const noexcept {
+    return {inputs.braking, inputs.braking};
+  }
 
  protected:
   using Subsystem::Subsystem;
 };
 
+// initialize(ctx): attach_to = the sprocket's gear, reaction_body = the
+// chassis.
 class TrackBrakeSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "TrackBrake";
