@@ -29,6 +29,7 @@ struct Args {
   bool profile = false;                  // --profile (motive run: where the time goes)
   int threads = 0;                       // --threads N (motive run), 0: not given
   bool strict = false;                   // --strict
+  bool trust_config_plugins = false;     // --trust-config-plugins
   bool help = false;                     // --help / -h
 };
 

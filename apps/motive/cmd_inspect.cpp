@@ -41,7 +41,11 @@ together, each as  file:line:col /json/pointer: message [Type Template].
                     folder, and Motive's configs/ folder
   --strict          unknown keys are errors instead of warnings
   --plugin-dir DIR  also search DIR for plugins (repeatable); FILE itself may
-                    list more under "Plugin Folders" (relative to its folder)
+                    list more under "Plugin Folders" (relative to its folder),
+                    used only when they lie under a trusted folder (the
+                    install's, MOTIVE_PLUGIN_PATH, --plugin-dir)
+  --trust-config-plugins
+                    also use FILE's "Plugin Folders" that lie elsewhere
 
 Exit codes: 0 valid, 1 invalid (or a template no plugin provides), 2 bad usage.
 )";
@@ -136,8 +140,9 @@ int run_validate(const Args& args) {
   Diagnostics d;
   const ConfigTree tree = ConfigTree::load(args.positional[0], data, d);
   PluginRegistry registry(plugin_folders(args));
+  const PluginFolderTrust trust{registry.folders(), args.trust_config_plugins};
   if (!tree.files().empty())
-    for (const auto& folder : scenario_plugin_folders(*tree.files()[0], d)) registry.add_folder(folder);
+    for (const auto& folder : scenario_plugin_folders(*tree.files()[0], trust, d)) registry.add_folder(folder);
   Diagnostics plugin_problems;
   registry.discover(plugin_problems);
   std::cerr << plugin_problems.to_string();

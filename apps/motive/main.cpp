@@ -45,6 +45,8 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       out.help = true;
     } else if (a == "--strict") {
       out.strict = true;
+    } else if (a == "--trust-config-plugins") {
+      out.trust_config_plugins = true;
     } else if (a == "--data-root") {
       if (!value(i, v)) return false;
       out.data_roots.push_back(v);

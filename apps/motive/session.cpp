@@ -37,7 +37,13 @@ std::unique_ptr<Session> open_session(const Args& args, const char* command, con
   auto folders = PluginRegistry::default_folders();
   for (const std::string& p : args.plugin_dirs) folders.emplace_back(p);
   s->registry = std::make_unique<PluginRegistry>(folders);
-  for (const auto& f : scenario_plugin_folders(*s->tree.files()[0], s->diagnostics)) s->registry->add_folder(f);
+  const PluginFolderTrust trust{s->registry->folders(), args.trust_config_plugins};
+  for (const auto& f : scenario_plugin_folders(*s->tree.files()[0], trust, s->diagnostics)) s->registry->add_folder(f);
+  if (s->diagnostics.has_errors()) {
+    std::cerr << s->diagnostics.to_string();
+    status = kInvalid;
+    return nullptr;
+  }
   Diagnostics discovery;
   s->registry->discover(discovery);
   std::cerr << discovery.to_string();

@@ -6,9 +6,13 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include <dlfcn.h>
+#include <elf.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <optional>
 
 namespace fs = std::filesystem;
@@ -49,6 +53,61 @@ bool is_under(const fs::path& p, const fs::path& dir) {
 
 std::string str(const char* s) { return s ? s : "(null)"; }
 
+constexpr std::size_t kMaxTemplatesPerPlugin = 4096;
+
+// Why the dynamic loader must not be given this file, or "" when it may:
+// glibc maps a truncated library's segments past the end of the file and the
+// process dies of SIGBUS on first touch, so the ELF header and program
+// headers are checked here first (System V gABI, "ELF Header" and "Program
+// Header"): this machine's class, byte order and architecture, a shared
+// object, and every loadable segment inside the file.
+std::string elf_problem(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  Elf64_Ehdr eh{};
+  if (!in.read(reinterpret_cast<char*>(&eh), sizeof eh)) return "shorter than an ELF header";
+  if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) return "not an ELF file";
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_ident[EI_DATA] != ELFDATA2LSB)
+    return "an ELF file of another word size or byte order";
+#if defined(__x86_64__)
+  constexpr int kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+  constexpr int kMachine = EM_AARCH64;
+#else
+  constexpr int kMachine = -1;
+#endif
+  if (kMachine >= 0 && eh.e_machine != kMachine)
+    return "built for another architecture (ELF machine " + std::to_string(eh.e_machine) + ", this one is " +
+           std::to_string(kMachine) + ")";
+  if (eh.e_type != ET_DYN) return "not a shared library (ELF type " + std::to_string(eh.e_type) + ")";
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) || eh.e_phnum == 0 ||
+      eh.e_phoff + std::uint64_t{eh.e_phnum} * sizeof(Elf64_Phdr) > size)
+    return "its program headers lie outside the file (truncated?)";
+  in.seekg(static_cast<std::streamoff>(eh.e_phoff));
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph)) return "its program headers cannot be read";
+    if (ph.p_type == PT_LOAD && ph.p_offset + ph.p_filesz > size)
+      return "truncated: a segment ends at byte " + std::to_string(ph.p_offset + ph.p_filesz) + " of a " +
+             std::to_string(size) + "-byte file";
+  }
+  return "";
+}
+
+// The loader's own words (dlerror: "file too short", "wrong ELF class")
+// where Boost.DLL gives only a generic error code.
+std::string dlopen_reason(const std::string& file, const boost::system::error_code& ec) {
+  void* h = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (h) {
+    dlclose(h);
+    return ec.message();
+  }
+  const char* why = dlerror();
+  return why ? why : ec.message();
+}
+
 // Why a manifest cannot be used, or "" when it can.  Reads the version first:
 // nothing past it is trusted in a manifest of another version.
 std::string manifest_problem(const motive_plugin_manifest* m) {
@@ -61,6 +120,11 @@ std::string manifest_problem(const motive_plugin_manifest* m) {
     return "manifest struct sizes " + std::to_string(m->manifest_size) + "/" + std::to_string(m->template_size) +
            "/" + std::to_string(m->param_size) + ", needed " + std::to_string(sizeof(motive_plugin_manifest)) +
            "/" + std::to_string(sizeof(motive_template)) + "/" + std::to_string(sizeof(motive_param));
+  // a manifest of the right version and sizes can still be garbage
+  if (m->num_templates > kMaxTemplatesPerPlugin)
+    return "its manifest lists " + std::to_string(m->num_templates) + " templates (at most " +
+           std::to_string(kMaxTemplatesPerPlugin) + ")";
+  if (m->num_templates > 0 && !m->templates) return "its manifest lists templates but gives none";
   if (m->fingerprint != kBuildFingerprint)
     return "build fingerprint mismatch: the plugin was built with \"" + str(m->fingerprint_text) +
            "\", this Motive needs \"" + kBuildFingerprintText + "\"";
@@ -94,7 +158,8 @@ std::vector<fs::path> PluginRegistry::default_folders() {
   return out;
 }
 
-std::vector<fs::path> scenario_plugin_folders(const ConfigFile& scenario, Diagnostics& diagnostics) {
+std::vector<fs::path> scenario_plugin_folders(const ConfigFile& scenario, const PluginFolderTrust& trust,
+                                             Diagnostics& diagnostics) {
   std::vector<fs::path> out;
   const ConfigValue* list = scenario.root.find("Plugin Folders");
   if (!list) return out;
@@ -102,13 +167,35 @@ std::vector<fs::path> scenario_plugin_folders(const ConfigFile& scenario, Diagno
     diagnostics.error(list->where, "expected an array of folder names, got " + list->describe());
     return out;
   }
+  std::error_code ec;
+  std::vector<fs::path> trusted;
+  for (const fs::path& t : trust.trusted) trusted.push_back(fs::weakly_canonical(fs::absolute(t, ec), ec));
   for (const ConfigValue& v : list->elements) {
     if (!v.is_string()) {
       diagnostics.error(v.where, "expected a folder name (a string), got " + v.describe());
       continue;
     }
-    const fs::path p(v.string);
-    out.push_back(p.is_absolute() ? p : (scenario.path.parent_path() / p).lexically_normal());
+    const fs::path given(v.string);
+    const fs::path p = given.is_absolute() ? given : (scenario.path.parent_path() / given).lexically_normal();
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) {
+      diagnostics.error(v.where, "\"" + v.string + "\" is a file: \"Plugin Folders\" lists folders, and no config " +
+                                     "can name a library");
+      continue;
+    }
+    // canonical, so that "trusted/../elsewhere" or a symbolic link cannot
+    // lead out of a trusted folder
+    const fs::path real = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    const bool under_trusted = std::any_of(trusted.begin(), trusted.end(), [&](const fs::path& t) {
+      return real == t || is_under(real, t);
+    });
+    if (!trust.trust_config && !under_trusted) {
+      diagnostics.error(v.where, "plugin folder \"" + real.generic_string() +
+                                     "\" is not under a trusted plugin folder (the install's, MOTIVE_PLUGIN_PATH, " +
+                                     "--plugin-dir): a config cannot load code from elsewhere unless run with " +
+                                     "--trust-config-plugins");
+      continue;
+    }
+    out.push_back(p);
   }
   return out;
 }
@@ -142,11 +229,17 @@ void PluginRegistry::load_library(const fs::path& file, Diagnostics& diagnostics
   lib->file = name;
   // load everything now, so that a missing symbol refuses the library here
   // instead of aborting the process at the first call
+  if (const std::string why = elf_problem(name); !why.empty()) {
+    diagnostics.error(kNowhere, name + ": refused: cannot be loaded (" + why + ")");
+    return;
+  }
   boost::system::error_code ec;
   lib->library.load(boost::dll::fs::path(name), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local,
                     ec);
   if (ec) {
-    diagnostics.warning(kNowhere, name + ": cannot be loaded (" + ec.message() + "); skipped");
+    // a truncated file, another architecture's, or one whose dependencies
+    // are missing: a broken installation the user must hear of
+    diagnostics.error(kNowhere, name + ": refused: cannot be loaded (" + dlopen_reason(name, ec) + ")");
     return;
   }
   if (!lib->library.has(MOTIVE_PLUGIN_ENTRY_NAME)) {

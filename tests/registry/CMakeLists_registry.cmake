@@ -15,13 +15,15 @@ _motive_test_plugin(wrong_fingerprint_plugin refused registry/plugins/wrong_fing
 _motive_test_plugin(not_a_plugin refused registry/plugins/not_a_plugin.cpp)
 _motive_test_plugin(duplicate_chassis_plugin duplicate registry/plugins/duplicate_chassis_plugin.cpp)
 _motive_test_plugin(composite_plugin composite registry/plugins/composite_plugin.cpp)
+_motive_test_plugin(nonsense_manifest_plugin nonsense registry/plugins/nonsense_manifest_plugin.cpp)
 
 set(_reg_defs
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins"
   MOTIVE_TEST_REFUSED_DIR="${_reg_plugins}/refused"
   MOTIVE_TEST_DUPLICATE_DIR="${_reg_plugins}/duplicate"
-  MOTIVE_TEST_COMPOSITE_DIR="${_reg_plugins}/composite")
+  MOTIVE_TEST_COMPOSITE_DIR="${_reg_plugins}/composite"
+  MOTIVE_TEST_NONSENSE_DIR="${_reg_plugins}/nonsense")
 
 foreach(t plugin_api config_reader config_tree validate plugin_registry chrono_corpus)
   motive_add_test(test_registry_${t} registry/test_${t}.cpp)
@@ -30,7 +32,7 @@ foreach(t plugin_api config_reader config_tree validate plugin_registry chrono_c
 endforeach()
 # the registry tests load these at run time
 add_dependencies(test_registry_plugin_registry motive_rigid_chassis wrong_api_plugin
-  wrong_fingerprint_plugin not_a_plugin duplicate_chassis_plugin composite_plugin)
+  wrong_fingerprint_plugin not_a_plugin duplicate_chassis_plugin composite_plugin nonsense_manifest_plugin)
 add_dependencies(test_registry_chrono_corpus motive_rigid_chassis)
 
 # A third party's plugin built against an installed Motive (slow: it

@@ -108,8 +108,23 @@ check(1 stderr "referred to by vehicle/v.json"
       ${CMAKE_COMMAND} -E env MOTIVE_DATA_PATH=${tmp}/root ${M} validate vehicle/v.json)
 
 # a scenario's own plugin folders
+# (only from trusted folders, or when the user says so: a scenario from
+# elsewhere must not run a library of its choice)
 file(WRITE ${tmp}/scenario.json "{\"Type\": \"Brake\", \"Template\": \"ThrowingBrake\", \"Plugin Folders\": [\"${DUPLICATE_DIR}\"]}")
-check(1 stderr "cannot create: ThrowingBrake always throws [Brake ThrowingBrake]" ${M} validate ${tmp}/scenario.json)
+check(1 stderr "scenario.json:1:67 /Plugin Folders/0: plugin folder \"${DUPLICATE_DIR}\" is not under a trusted plugin folder (the install's, MOTIVE_PLUGIN_PATH, --plugin-dir): a config cannot load code from elsewhere unless run with --trust-config-plugins"
+      ${M} validate ${tmp}/scenario.json)
+check(1 stderr "cannot create: ThrowingBrake always throws [Brake ThrowingBrake]" ${M} validate ${tmp}/scenario.json --trust-config-plugins)
+get_filename_component(_dup_parent ${DUPLICATE_DIR} DIRECTORY)
+check(1 stderr "cannot create: ThrowingBrake always throws [Brake ThrowingBrake]" ${M} validate ${tmp}/scenario.json --plugin-dir ${_dup_parent})
+check(1 stderr "cannot create: ThrowingBrake always throws [Brake ThrowingBrake]"
+      ${CMAKE_COMMAND} -E env MOTIVE_PLUGIN_PATH=${_dup_parent} ${M} validate ${tmp}/scenario.json)
+# a way out of a trusted folder is not under it
+file(WRITE ${tmp}/scenario_up.json "{\"Type\": \"Brake\", \"Template\": \"ThrowingBrake\", \"Plugin Folders\": [\"${tmp}/../elsewhere\"]}")
+check(1 stderr "is not under a trusted plugin folder" ${M} validate ${tmp}/scenario_up.json --plugin-dir ${tmp})
+# no config names a library
+file(GLOB _dup_lib ${DUPLICATE_DIR}/*.so)
+file(WRITE ${tmp}/scenario_lib.json "{\"Type\": \"Brake\", \"Template\": \"ThrowingBrake\", \"Plugin Folders\": [\"${_dup_lib}\"]}")
+check(1 stderr "\"Plugin Folders\" lists folders, and no config can name a library" ${M} validate ${tmp}/scenario_lib.json --trust-config-plugins)
 
 # the Chrono corpus, when present
 if(EXISTS ${CORPUS}/hmmwv/chassis/HMMWV_Chassis.json)

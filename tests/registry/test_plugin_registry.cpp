@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 namespace motive {
 namespace {
 
@@ -17,6 +20,7 @@ const std::string kPlugins = MOTIVE_TEST_PLUGIN_DIR;
 const std::string kRefused = MOTIVE_TEST_REFUSED_DIR;
 const std::string kDuplicate = MOTIVE_TEST_DUPLICATE_DIR;
 const std::string kComposite = MOTIVE_TEST_COMPOSITE_DIR;
+const std::string kNonsense = MOTIVE_TEST_NONSENSE_DIR;
 
 constexpr const char* kHmmwvChassis = R"({
   "Name":     "HMMWV chassis",
@@ -219,6 +223,46 @@ TEST(PluginRegistry, SkipsNonPluginLibraryWithAWarning) {
   EXPECT_TRUE(d.contains("warning: " + kRefused + "/libnot_a_plugin.so: not a Motive plugin (no motive_plugin_entry symbol); skipped")) << d.to_string();
   EXPECT_EQ(d.num_warnings(), 1);
   EXPECT_EQ(d.num_errors(), 2);  // the wrong API and the wrong fingerprint
+}
+
+// A copy of a real plugin, changed by `damage`, alone in a folder.
+std::filesystem::path damaged_plugin(const TempDir& dir, void (*damage)(std::string& bytes)) {
+  std::ifstream in(kPlugins + "/libmotive_rigid_chassis.so", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  damage(bytes);
+  const std::filesystem::path p = dir.path() / "libdamaged.so";
+  std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return p;
+}
+
+TEST(PluginRegistry, RefusesATruncatedLibraryNamingIt) {
+  TempDir dir;
+  const auto file = damaged_plugin(dir, [](std::string& b) { b.resize(4096); });
+  PluginRegistry registry({dir.path()});
+  Diagnostics d;
+  registry.discover(d);
+  EXPECT_TRUE(d.contains(file.generic_string() + ": refused: cannot be loaded (")) << d.to_string();
+  EXPECT_EQ(d.num_errors(), 1);
+  EXPECT_TRUE(registry.plugins().empty());
+}
+
+TEST(PluginRegistry, RefusesAnotherArchitecturesLibraryNamingIt) {
+  TempDir dir;
+  // ELF e_machine (bytes 18-19, little endian): 183, AArch64
+  const auto file = damaged_plugin(dir, [](std::string& b) { b[18] = static_cast<char>(183), b[19] = 0; });
+  PluginRegistry registry({dir.path()});
+  Diagnostics d;
+  registry.discover(d);
+  EXPECT_TRUE(d.contains(file.generic_string() + ": refused: cannot be loaded (")) << d.to_string();
+  EXPECT_EQ(d.num_errors(), 1);
+}
+
+TEST(PluginRegistry, RefusesAManifestThatListsNonsense) {
+  PluginRegistry registry({kNonsense});
+  Diagnostics d;
+  registry.discover(d);
+  EXPECT_TRUE(d.contains(kNonsense + "/libnonsense_manifest_plugin.so: refused: its manifest lists 100000 templates (at most 4096)")) << d.to_string();
+  EXPECT_TRUE(registry.plugins().empty());
 }
 
 TEST(PluginRegistry, RefusesDuplicateTemplateNamingBothFiles) {

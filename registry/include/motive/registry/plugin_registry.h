@@ -9,6 +9,10 @@
 //   3. folders added with add_folder: those given with --plugin-dir, and
 //      those the top file of a run (a scenario) names under "Plugin Folders"
 //      (scenario_plugin_folders); files it refers to cannot add folders.
+//      A config's folder is used only when it lies under a folder the user
+//      already trusts (1, 2 and --plugin-dir) or the user says so
+//      (--trust-config-plugins): a scenario from elsewhere must not run a
+//      library of its choice.  No config names a library file.
 // A library is refused, with a diagnostic and without being used, when it is
 // not a Motive plugin (a warning: other libraries may share the folder), when
 // its plugin API version, struct sizes or build fingerprint differ from
@@ -52,9 +56,18 @@ struct PluginInfo {
 // An instance keeps its library loaded; deleting it calls the plugin's destroy.
 using SubsystemPtr = std::shared_ptr<Subsystem>;
 
+// Which of a config's plugin folders may be used.
+struct PluginFolderTrust {
+  std::vector<std::filesystem::path> trusted;  // the default folders and --plugin-dir
+  bool trust_config = false;                   // --trust-config-plugins
+};
+
 // The "Plugin Folders" a scenario file lists (strings, relative to its
-// folder), or none.  Only the file given on the command line is asked.
-std::vector<std::filesystem::path> scenario_plugin_folders(const ConfigFile& scenario, Diagnostics& diagnostics);
+// folder), or none.  Only the file given on the command line is asked.  A
+// folder outside `trust` (or one that names a file) is an error naming the
+// entry, and is not returned.
+std::vector<std::filesystem::path> scenario_plugin_folders(const ConfigFile& scenario, const PluginFolderTrust& trust,
+                                                           Diagnostics& diagnostics);
 
 class PluginRegistry {
  public:
