@@ -38,6 +38,10 @@ factor go to standard error.
                   of its factorization and solves) and TBB's loops (contact
                   pairs, soil nodes); default: the kernel on one thread, TBB
                   on all cores.  The results are the same for any N.
+  --trust-config-plugins
+                  use the scenario's "Plugin Folders" even where they lie
+                  outside the trusted folders (the install's,
+                  MOTIVE_PLUGIN_PATH, --plugin-dir)
 
 Exit codes: 0 done, 1 invalid scenario, 2 bad usage, 4 output not writable,
 5 the simulation failed (the CSV and report written so far stay readable).
@@ -292,6 +296,13 @@ int run_run(const Args& args) {
       status = kIo;
     }
   }
+  // steps the kernel had to take again (System::step): a count that is not
+  // zero says where the run needed shorter steps than it was given
+  const StepStatistics retried = a.system.step_statistics();
+  if (retried.fast_fallbacks + retried.halvings + retried.unconverged_steps > 0)
+    std::fprintf(outcome == "completed" ? stdout : stderr,
+                 "step control: %ld of %ld steps retried with Newton's iterations, %ld halved, %ld kept unconverged\n",
+                 retried.fast_fallbacks, retried.steps, retried.halvings, retried.unconverged_steps);
   if (outcome != "completed") {
     std::cerr << "motive run: the simulation " << outcome << " (results so far in " << settings.output << ")\n";
     return kSimulation;

@@ -415,6 +415,58 @@ void SystemImpl::compute_initial_accelerations() {
 }
 
 void SystemImpl::step(double h) {
+  if (!finalized) throw ModelError("step: finalize() the system first");
+  if (!(h > 0) || !std::isfinite(h)) throw ModelError("step: the step size must be > 0 s, got " + fmt(h));
+  ++step_statistics.steps;
+  step_adaptively(h, 0);
+}
+
+// Newton's iteration that does not converge within its iterations means the
+// step is too long for the motion it has to follow (an input that jumps, an
+// impact): accepting its iterate is how a run diverges.  Such a step is taken
+// again from its start as two half steps, down to 2^-kMaxHalvings of it;
+// fast mode (one linearized iteration) first retries the step with Newton's
+// iterations when its constraint violation or correction says the
+// linearization was poor.  Where even the shortest step fails, its last
+// iterate is kept and counted, and check_state() decides.
+void SystemImpl::step_adaptively(double h, int depth) {
+  if (step_starts.size() <= static_cast<std::size_t>(depth)) step_starts.resize(depth + 1);
+  StepStart& start = step_starts[depth];
+  save_step_start(start);
+  if (settings.fast_mode) {
+    if (attempt_step(h, 1, true, false)) return;
+    ++step_statistics.fast_fallbacks;
+    restore_step_start(start);
+  }
+  if (attempt_step(h, settings.max_iterations, false, depth >= kMaxHalvings)) return;
+  ++step_statistics.halvings;
+  restore_step_start(start);
+  step_adaptively(h / 2, depth + 1);
+  step_adaptively(h / 2, depth + 1);
+}
+
+void SystemImpl::save_step_start(StepStart& s) const {
+  s.time = time;
+  s.bodies = bodies;
+  s.shafts = shafts;
+  s.vdot = vdot;
+  s.accel = accel;
+  s.lambda = lambda;
+  s.slip = slip;
+}
+
+void SystemImpl::restore_step_start(const StepStart& s) {
+  time = s.time;
+  bodies = s.bodies;
+  shafts = s.shafts;
+  vdot = s.vdot;
+  accel = s.accel;
+  lambda = s.lambda;
+  slip = s.slip;
+  gather_velocity(velocity);
+}
+
+bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_resort) {
   if (settings.collect_timings) ++timings.steps;
   // the step's phases, timed only when asked (a timer inside each small
   // function cost 4 % of a vehicle step even when off)
@@ -425,8 +477,6 @@ void SystemImpl::step(double h) {
     f();
     into += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  if (!finalized) throw ModelError("step: finalize() the system first");
-  if (!(h > 0) || !std::isfinite(h)) throw ModelError("step: the step size must be > 0 s, got " + fmt(h));
   const AlphaCoefficients ac = coefficients(settings.rho_infinity);
   const double c = (1 - ac.af) / (1 - ac.am);
   const double beta_p = ac.beta * h * h * c, gamma_p = ac.gamma * h * c;
@@ -454,9 +504,10 @@ void SystemImpl::step(double h) {
     scatter_velocity(velocity);
   };
 
-  const int max_it = settings.fast_mode ? 1 : settings.max_iterations;
   dq_corr.setZero();
   int iterations = 0;
+  bool converged = false;
+  double first_correction = 0, last_correction = 0;
   for (int pass = 0; pass < 4; ++pass) {
     for (int it = 0; it < max_it; ++it) {
       update_kinematics();
@@ -512,10 +563,17 @@ void SystemImpl::step(double h) {
       ++iterations;
       const double correction =
           std::max(position_correction, beta_p * (n ? residual.head(n).lpNorm<Eigen::Infinity>() : 0.0));
-      if (!std::isfinite(correction))
-        throw SimulationError("the Newton iteration diverged at t = " + fmt(time) + " s");
-      if (correction < settings.tolerance) break;
+      if (!std::isfinite(correction)) {
+        last_correction = correction;
+        converged = false;
+        break;
+      }
+      if (it == 0) first_correction = correction;
+      last_correction = correction;
+      converged = correction < settings.tolerance;
+      if (converged) break;
     }
+    if (!std::isfinite(last_correction)) break;
     update_kinematics();
     if (bounded_equations.empty()) break;
     // clutches: lock a slipping one whose slip speed reversed, release a
@@ -539,8 +597,23 @@ void SystemImpl::step(double h) {
     if (!changed) break;
   }
   last_iterations = iterations;
+  if (!std::isfinite(last_correction)) {
+    if (!last_resort) return false;
+    throw SimulationError("the Newton iteration diverged at t = " + fmt(time) + " s");
+  }
   accel = c * vdot + (ac.af * vdot0 - ac.am * accel0) / (1 - ac.am);
+  if (fast_check) {
+    // one linearized iteration is trusted while its correction stays within
+    // the step's ordinary size: kFastCorrectionLimit, in metres (or radians)
+    // of position, is far above what a smooth step's correction is (1e-5 m
+    // at 2 ms for a vehicle) and far below what an input jump gives
+    if (!(first_correction < kFastCorrectionLimit)) return false;
+  } else if (!converged) {
+    if (!last_resort) return false;
+    ++step_statistics.unconverged_steps;
+  }
   check_state(h);
+  return true;
 }
 
 double SystemImpl::kinetic_energy() const {

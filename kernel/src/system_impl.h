@@ -129,6 +129,24 @@ class SystemImpl {
   void solve2(Eigen::VectorXd& a_natural, Eigen::VectorXd& b_natural);
   void solve_refined(Eigen::VectorXd& x_natural);
   void step(double h);
+  // what step() restores when it takes a step again in shorter steps
+  struct StepStart {
+    double time = 0;
+    std::vector<BodyKinematics> bodies;
+    std::vector<ShaftKinematics> shafts;
+    Eigen::VectorXd vdot, accel, lambda;
+    std::vector<SlipMode> slip;
+  };
+  static constexpr int kMaxHalvings = 6;
+  static constexpr double kFastCorrectionLimit = 1e-3;  // m or rad, see attempt_step
+  void step_adaptively(double h, int depth);
+  // false when the step must be taken again (not converged, or fast mode's
+  // check failed); the state is then that of the failed iterate
+  bool attempt_step(double h, int max_iterations, bool fast_check, bool last_resort);
+  std::vector<StepStart> step_starts;  // one per depth of halving, kept for their buffers
+  void save_step_start(StepStart& s) const;
+  void restore_step_start(const StepStart& s);
+  StepStatistics step_statistics;
   void check_state(double h) const;
   double kinetic_energy() const;
 };

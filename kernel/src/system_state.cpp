@@ -224,6 +224,8 @@ double System::velocity_violation() const {
 
 int System::last_iterations() const { return impl_->last_iterations; }
 
+StepStatistics System::step_statistics() const { return impl_->step_statistics; }
+
 KernelTimings System::kernel_timings() const { return impl_->timings; }
 
 SolverStatistics System::solver_statistics() const {

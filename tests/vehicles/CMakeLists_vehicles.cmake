@@ -164,3 +164,9 @@ motive_add_test(test_vehicles_driver_rate_limits vehicles/test_driver_rate_limit
 target_compile_definitions(test_vehicles_driver_rate_limits PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_driver_rate_limits motive)
+# runs that survive a full steering or braking step in one step (issue 17:
+# the kernel's step control; four short `motive run`s)
+motive_add_test(test_vehicles_step_inputs vehicles/test_step_inputs.cpp)
+target_compile_definitions(test_vehicles_step_inputs PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_step_inputs motive)

@@ -67,9 +67,8 @@ TEST(DriverInputRateLimits, StepsBecomeRampsAtTheGivenRates) {
 }
 
 // Without the key the driver's inputs reach the vehicle as they are (here
-// ramps of 5/s and 10/s: the run's CSV gives the data's own values).  (A
-// full steering step in one step at 5 m/s still makes the HMMWV's run
-// diverge without limits: issue 17's kernel item, open.)
+// ramps of 5/s and 10/s: the run's CSV gives the data's own values).  (Steps
+// without limits: test_step_inputs.cpp.)
 TEST(DriverInputRateLimits, WithoutTheKeyTheInputsPassAsTheyAre) {
   const fs::path dir = fs::path(test_support::process_temp_dir()) / "no_rate_limits";
   const test::Csv c = run(dir, "", 0, "0 0 0 0\n1 0 0 0\n1.2 1 0 0\n3 1 0 0\n3.1 1 0 1\n10 1 0 1\n");

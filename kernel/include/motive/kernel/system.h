@@ -143,6 +143,14 @@ struct SolverStatistics {
   double parallel_work_fraction = 1;
 };
 
+// How the steps went (System::step_statistics), counted since finalize().
+struct StepStatistics {
+  long steps = 0;              // calls of step()
+  long fast_fallbacks = 0;     // fast mode's steps retried with Newton's iterations
+  long halvings = 0;           // steps (or parts of steps) taken again as two halves
+  long unconverged_steps = 0;  // shortest parts kept although Newton had not converged
+};
+
 class SystemImpl;
 
 class System {
@@ -286,7 +294,11 @@ class System {
   // accelerations.  Throws ModelError naming the first bad element.
   void finalize();
   bool finalized() const;
-  // One step of size h (s).  Throws SimulationError on divergence.
+  // One step of size h (s).  A step whose Newton iteration does not converge
+  // (or, in fast mode, whose one iteration corrects by more than a
+  // millimetre: the linearization was poor) is taken again, with Newton's
+  // iterations, then as two halves, down to h/64; StepStatistics counts it.
+  // Throws SimulationError on divergence.
   void step(double h);
   double time() const;
 
@@ -335,6 +347,7 @@ class System {
   double position_violation() const;
   double velocity_violation() const;
   int last_iterations() const;  // Newton iterations of the last step
+  StepStatistics step_statistics() const;
   SolverStatistics solver_statistics() const;
   KernelTimings kernel_timings() const;
 
