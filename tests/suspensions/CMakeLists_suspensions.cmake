@@ -51,3 +51,5 @@ motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_ax
   motive_toebar_push_pipe_axle motive_rotary_arm)
 # The data-driven GenericWheeledSuspension, checked against DoubleWishbone.
 motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_suspension motive_double_wishbone)
+# The Hendrickson PRIMAXX truck axle (plugins/suspensions/hendrickson_primaxx).
+motive_add_suspension_test(hendrickson_primaxx motive_hendrickson_primaxx)
