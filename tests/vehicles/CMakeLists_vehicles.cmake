@@ -86,6 +86,12 @@ target_compile_definitions(test_vehicles_axle_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_axle_vehicles motive motive_solid_axle motive_rigid_suspension motive_rigid_pinned_axle
   motive_leafspring_axle motive_toebar_leafspring_axle motive_rotary_arm)
+# Chrono's generic Vehicle_HendricksonPRIMAXX through `motive run` (one run)
+motive_add_test(test_vehicles_hendrickson_primaxx_vehicle vehicles/test_hendrickson_primaxx_vehicle.cpp)
+target_link_libraries(test_vehicles_hendrickson_primaxx_vehicle PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_hendrickson_primaxx_vehicle PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_hendrickson_primaxx_vehicle motive motive_hendrickson_primaxx motive_pitman_arm)
 # issue 14: full throttle to top gear through `motive run` (shift jolts,
 # momentum balance of the launch; about 3 s of CPU)
 motive_add_test(test_vehicles_hmmwv_launch vehicles/test_hmmwv_launch.cpp)
