@@ -4,12 +4,16 @@
 // (torque rod, lower beam) and cannot roll, so driving the left wheel moves
 // the right one the same and both mirror each other in camber and toe; the
 // wheel centre, camber and toe follow an independent four-bar solution from
-// the file's hardpoints; the vertical rate and damping at the wheel are the
-// file's spring and damper through the motion ratios of the instant centre
-// by hand; bad hardpoints are config errors naming file and key.
+// the file's hardpoints; the transverse beam stays on the lower beams; the
+// vertical rate, damping and preload at the wheel are the file's spring,
+// damper and preloads through the motion ratios of the instant centre by
+// hand; a rack steers the knuckles as the tierods give; a tierod body
+// (Chrono's UseTierodBodies) moves as the distance constraint; bad
+// hardpoints and laws are config errors naming file and key.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <numbers>
 
 #include "axle_test_util.h"
 
@@ -34,6 +38,21 @@ double number(const ConfigValue& v, const std::string& object, const std::string
   return v.find(object)->find(key)->number;
 }
 
+// Chrono's file with values replaced (each the first match).
+std::string file_with(const std::vector<std::pair<std::string, std::string>>& replacements) {
+  std::ifstream in(test::corpus_dir() / kFile);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const auto& [key, replacement] : replacements) {
+    const std::size_t at = text.find(key);
+    EXPECT_NE(at, std::string::npos) << key;
+    if (at != std::string::npos) text.replace(at, key.size(), replacement);
+  }
+  return text;
+}
+std::string file_with(const std::string& key, const std::string& replacement) {
+  return file_with({{key, replacement}});
+}
+
 // ---- the reference: the left four-bar and knuckle from the hardpoints ------
 // The housing moves in the x-z plane (translation dx, dz, pitch b about y
 // through its centre); the torque rod and lower beam keep their lengths to
@@ -41,6 +60,7 @@ double number(const ConfigValue& v, const std::string& object, const std::string
 // knuckle turns about the kingpin (carried by the housing) by the angle that
 // keeps the tierod's length to its fixed chassis point.
 struct PrimaxxState {
+  Eigen::Vector3d housing;  // dx, dz (m), pitch (rad)
   Vec3 wheel_centre, spin_axis;
   Mat3 R_housing;
   Vec3 housing_point(const Vec3& p0, const Vec3& c0, const Vec3& d) const { return c0 + d + R_housing * (p0 - c0); }
@@ -48,17 +68,25 @@ struct PrimaxxState {
 
 class PrimaxxGeometry {
  public:
-  explicit PrimaxxGeometry(const ConfigValue& v)
-      : c0_(test::vec3(v, "Axle Housing", "COM")),
-        trc_(test::vec3(v, "Torque Rod", "Chassis Attachment Point")),
-        tra_(test::vec3(v, "Torque Rod", "Axle Housing Attachment Point")),
-        lbc_(test::vec3(v, "Lower Beam", "Chassis Attachment Point")),
-        lba_(test::vec3(v, "Lower Beam", "Axle Housing Attachment Point")),
-        ku_(test::vec3(v, "Knuckle", "Upper Attachment Point")),
-        kl_(test::vec3(v, "Knuckle", "Lower Attachment Point")),
-        tc_(test::vec3(v, "Tierod", "Location Chassis")),
-        tk_(test::vec3(v, "Tierod", "Location Knuckle")),
-        wc_(test::vec3(v, "Spindle", "COM")) {}
+  // One side's four-bar and knuckle (the right: every point mirrored), the
+  // tierod's chassis end moved by `tierod_shift` (a rack's travel).
+  explicit PrimaxxGeometry(const ConfigValue& v, Side s = Side::Left, const Vec3& tierod_shift = Vec3::Zero()) {
+    const auto pt = [&](const char* object, const char* key) {
+      const Vec3 p = test::vec3(v, object, key);
+      return s == Side::Left ? p : test::mirrored(p);
+    };
+    c0_ = test::vec3(v, "Axle Housing", "COM");
+    trc_ = pt("Torque Rod", "Chassis Attachment Point");
+    tra_ = pt("Torque Rod", "Axle Housing Attachment Point");
+    lbc_ = pt("Lower Beam", "Chassis Attachment Point");
+    lba_ = pt("Lower Beam", "Axle Housing Attachment Point");
+    ku_ = pt("Knuckle", "Upper Attachment Point");
+    kl_ = pt("Knuckle", "Lower Attachment Point");
+    tc_ = pt("Tierod", "Location Chassis");
+    tk_ = pt("Tierod", "Location Knuckle");
+    wc_ = pt("Spindle", "COM");
+    shift_ = tierod_shift;
+  }
 
   using V4 = Eigen::Vector4d;
   Mat3 pitch(double b) const { return Eigen::AngleAxisd(b, Vec3::UnitY()).toRotationMatrix(); }
@@ -73,10 +101,24 @@ class PrimaxxGeometry {
   V4 residual(const V4& x, double h) const {
     return {(housing(x, tra_) - trc_).norm() - (tra_ - trc_).norm(),
             (housing(x, lba_) - lbc_).norm() - (lba_ - lbc_).norm(), knuckle(x, wc_).z() - (wc_.z() + h),
-            (knuckle(x, tk_) - tc_).norm() - (tk_ - tc_).norm()};
+            (knuckle(x, tk_) - (tc_ + shift_)).norm() - (tk_ - tc_).norm()};
   }
-  PrimaxxState solve(double h) const {
+  // The housing and knuckle with the wheel centre at height h; with
+  // `housing` given (dx, dz, b from the other side's solution: the housing
+  // moves as one), only the knuckle's angle, from the tierod.
+  PrimaxxState solve(double h, std::optional<Eigen::Vector3d> housing = std::nullopt) const {
     V4 x = V4::Zero();
+    if (housing) {
+      x.head<3>() = *housing;
+      for (int it = 0; it < 60; ++it) {
+        const double r = residual(x, h)[3];
+        V4 dx = V4::Zero();
+        dx[3] = 1e-7;
+        x[3] -= r / ((residual(x + dx, h)[3] - residual(x - dx, h)[3]) / 2e-7);
+      }
+      EXPECT_LT(std::abs(residual(x, h)[3]), 1e-12) << "reference knuckle did not converge";
+      return state(x);
+    }
     V4 r = residual(x, h);
     for (int it = 0; it < 60 && r.norm() > 1e-14; ++it) {
       Eigen::Matrix4d J;
@@ -89,7 +131,11 @@ class PrimaxxGeometry {
       r = residual(x, h);
     }
     EXPECT_LT(r.norm(), 1e-12) << "reference four-bar did not converge";
+    return state(x);
+  }
+  PrimaxxState state(const V4& x) const {
     PrimaxxState s;
+    s.housing = x.head<3>();
     s.wheel_centre = knuckle(x, wc_);
     s.spin_axis = knuckle_rotation(x) * pitch(x[2]) * Vec3::UnitY();
     s.R_housing = pitch(x[2]);
@@ -97,7 +143,7 @@ class PrimaxxGeometry {
   }
 
  private:
-  Vec3 c0_, trc_, tra_, lbc_, lba_, ku_, kl_, tc_, tk_, wc_;
+  Vec3 c0_, trc_, tra_, lbc_, lba_, ku_, kl_, tc_, tk_, wc_, shift_;
 };
 
 // Wheel travel up to 0.06 m and down to -0.07 m and back over 1 s.
@@ -153,6 +199,18 @@ TEST_F(PrimaxxCorpus, WheelTravelFollowsTheFourBarAndBothSidesMirror) {
   const PrimaxxGeometry geometry(config.value());
   const double z0 = test::vec3(config.value(), "Spindle", "COM").z();
   const std::string housing = rig.subsystem->name() + "_axlehousing";
+  // the transverse beam's ends, fixed in each lower beam at design, and in
+  // the transverse beam itself: they must stay together (Chrono leaves the
+  // beam unjointed; Motive carries it)
+  const Vec3 tb = test::vec3(config.value(), "Lower Beam", "Transverse Beam Attachment Point");
+  const std::string name = rig.subsystem->name();
+  const auto in_body = [&](const std::string& body, const Vec3& p_W) {
+    const BodyKinematics& b = rig.body(body);
+    return Vec3(b.R_WB.transpose() * (p_W - b.p_W));
+  };
+  const Vec3 tbL_beam = in_body(name + "_lowerLink_L", tb), tbR_beam = in_body(name + "_lowerLink_R", test::mirrored(tb));
+  const Vec3 tbL_tb = in_body(name + "_transversebeam", tb), tbR_tb = in_body(name + "_transversebeam", test::mirrored(tb));
+  double worst_tb = 0;
   int steps = 0;
   double worst_mirror = 0, worst_roll = 0;
   for (std::size_t k = 0; k < test::travel_levels().size(); ++k) {
@@ -164,6 +222,9 @@ TEST_F(PrimaxxCorpus, WheelTravelFollowsTheFourBarAndBothSidesMirror) {
       worst_mirror = std::max({worst_mirror, std::abs(test::camber(al, Side::Left) - test::camber(ar, Side::Right)),
                                std::abs(test::toe(al, Side::Left) - test::toe(ar, Side::Right))});
       worst_roll = std::max(worst_roll, std::abs(test::roll(rig.body(housing).R_WB)));
+      const BodyKinematics& t = rig.body(name + "_transversebeam");
+      worst_tb = std::max({worst_tb, (t.point_W(tbL_tb) - rig.body(name + "_lowerLink_L").point_W(tbL_beam)).norm(),
+                           (t.point_W(tbR_tb) - rig.body(name + "_lowerLink_R").point_W(tbR_beam)).norm()});
     }
     const double level = test::travel_levels()[k];
     SCOPED_TRACE("wheel travel " + std::to_string(level) + " m");
@@ -184,7 +245,9 @@ TEST_F(PrimaxxCorpus, WheelTravelFollowsTheFourBarAndBothSidesMirror) {
   // a beam axle's camber is its roll, plus the knuckle's turn about its
   // inclined kingpin (the reference has it); this one's roll is nil
   EXPECT_LT(worst_roll, 1e-9);
-  std::printf("worst mirror difference %.3e rad, worst housing roll %.3e rad\n", worst_mirror, worst_roll);
+  EXPECT_LT(worst_tb, 1e-9);
+  std::printf("worst mirror difference %.3e rad, worst housing roll %.3e rad, transverse beam off its beams %.3e m\n",
+              worst_mirror, worst_roll, worst_tb);
 }
 
 // The motion ratios by hand: the housing turns about the instant centre of
@@ -257,21 +320,98 @@ TEST_F(PrimaxxCorpus, RateAndDampingAtTheWheelAreTheFilesThroughTheMotionRatios)
     EXPECT_NEAR(load, by_hand, 1e-3 * by_hand);
     std::printf("damping at the wheel, rising at %.2f m/s: %.1f N in the rig, %.1f by hand\n", u, load, by_hand);
   }
+  {
+    // preloads (the file's are 0): P_LB = 4000 N, P_AH = 1500 N push each
+    // spring-damper's ends apart; held at design, the left wheel's plane
+    // carries 2 (P_LB MR_LB + P_AH MR_AH) upward
+    TempFolder dir;
+    dir.write("primaxx_preload.json",
+              file_with({{"\"Free Length\": 0.3948", "\"Free Length\": 0.3948, \"Preload\": 1500.0"},
+                         {"\"Spring Coefficient\": 267062.0,", "\"Spring Coefficient\": 267062.0, \"Preload\": 4000.0,"}}));
+    const LoadedConfig preloaded(dir.path(), "primaxx_preload.json");
+    AxleRig rig;
+    rig.build(preloaded, {TimeFunction::constant(0), std::nullopt});
+    if (HasFatalFailure()) return;
+    for (int i = 0; i < 100; ++i) rig.system.step(1e-3);
+    const double load = rig.system.reaction(*rig.plane[0]).force_W.z();
+    const double by_hand = 2 * (4000.0 * mr.beam_spring + 1500.0 * mr.housing_shock);
+    EXPECT_NEAR(load, by_hand, 1e-6 * by_hand);
+    std::printf("preloads held at design: %.3f N in the rig, %.3f by hand\n", load, by_hand);
+  }
 }
 
-// Chrono's file with values replaced (each the first match).
-std::string file_with(const std::vector<std::pair<std::string, std::string>>& replacements) {
+// Chrono's generic vehicle puts the front PRIMAXX at [1.25, 0, -0.21]; on
+// the generic rack (RackPinion.json at [1.1, 0, -0.4]) the input moves the
+// tierods' chassis ends by minus the input times 30 deg times 0.1 m along y,
+// and each knuckle turns about its kingpin as the reference gives for that
+// shift (left wheel held at design, the housing with it).
+TEST_F(PrimaxxCorpus, TheRackSteersTheKnucklesAsTheTierodsGive) {
+  const LoadedConfig axle(test::corpus_dir(), kFile);
+  const LoadedConfig rack(test::corpus_dir(), "generic/steering/RackPinion.json");
+  for (double input : {1.0, -0.5}) {
+    SCOPED_TRACE("input " + std::to_string(input));
+    AxleRig rig;
+    rig.X_VS.translation() = Vec3(1.25, 0, -0.21);
+    rig.X_VR.translation() = Vec3(1.1, 0, -0.4);
+    rig.build(axle, {TimeFunction::constant(0), std::nullopt}, &rack);
+    if (HasFatalFailure()) return;
+    EXPECT_LT(rig.system.position_violation(), 1e-9);
+    rig.run(0.6, 1e-3, [&](double t) { return input * std::min(1.0, t / 0.4); });
+    const Vec3 shift(0, -input * 30 * std::numbers::pi / 180 * 0.1, 0);
+    double steer[2];
+    // the left wheel held at design height fixes the housing; the right
+    // knuckle turns on the same housing
+    const PrimaxxState left = PrimaxxGeometry(axle.value(), Side::Left, shift).solve(0);
+    for (Side s : {Side::Left, Side::Right}) {
+      const int i = static_cast<int>(s);
+      const PrimaxxState ref =
+          s == Side::Left ? left : PrimaxxGeometry(axle.value(), s, shift).solve(0, left.housing);
+      const Vec3 a = rig.spindle(s).R_WB.col(1);
+      EXPECT_NEAR(test::toe(a, s), test::toe(ref.spin_axis, s), 1e-6) << i;
+      EXPECT_NEAR(test::camber(a, s), test::camber(ref.spin_axis, s), 1e-6) << i;
+      EXPECT_LT((rig.spindle(s).p_W - (ref.wheel_centre + rig.X_VS.translation())).norm(), 1e-6) << i;
+      steer[i] = std::atan2(-a.x(), a.y());  // the wheel's turn about z (positive: left), both sides alike
+    }
+    // both wheels turn the same way, left for a positive input
+    EXPECT_GT(steer[0] * steer[1], 0);
+    EXPECT_GT(steer[0] * input, 0);
+    std::printf("input %+.1f: rack shift %+.4f m, wheels turned L %+.5f R %+.5f rad\n", input, shift.y(), steer[0],
+                steer[1]);
+  }
+}
+
+// Chrono's UseTierodBodies: a "Tierod" with "Mass" and "Inertia" is a body,
+// spherical on the knuckle and universal on the chassis; the kinematics are
+// those of the distance constraint (the reference's).
+TEST_F(PrimaxxCorpus, ATierodBodyGivesTheSameKinematics) {
+  TempFolder dir;
   std::ifstream in(test::corpus_dir() / kFile);
   std::string text((std::istreambuf_iterator<char>(in)), {});
-  for (const auto& [key, replacement] : replacements) {
-    const std::size_t at = text.find(key);
-    EXPECT_NE(at, std::string::npos) << key;
-    if (at != std::string::npos) text.replace(at, key.size(), replacement);
+  const std::string key = "\"Location Knuckle\": [ -0.091, 0.825, -0.079 ]";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), key + ", \"Mass\": 0.5, \"Inertia\": [0.01, 0.01, 0.0001]");
+  dir.write("primaxx_tierod_body.json", text);
+  const LoadedConfig config(dir.path(), "primaxx_tierod_body.json");
+  Diagnostics d;
+  EXPECT_TRUE(test::registry().validate(config.node(), {}, d)) << d.to_string();
+  AxleRig rig;
+  rig.build(config, {test::staircase(), std::nullopt});
+  if (HasFatalFailure()) return;
+  EXPECT_EQ(rig.subsystem->built().bodies, 12);
+  EXPECT_LT(rig.system.position_violation(), 1e-9);
+  const PrimaxxGeometry geometry(config.value());
+  int steps = 0;
+  for (std::size_t k = 0; k < test::travel_levels().size(); ++k) {
+    const int end = static_cast<int>(std::lround((0.12 + 0.25 * k) / test::kRigStep));
+    for (; steps < end; ++steps) rig.system.step(test::kRigStep);
+    const PrimaxxState ref = geometry.solve(test::travel_levels()[k]);
+    EXPECT_LT((rig.spindle(Side::Left).p_W - ref.wheel_centre).norm(), 1e-6) << k;
+    EXPECT_NEAR(test::toe(rig.spindle(Side::Left).R_WB.col(1), Side::Left), test::toe(ref.spin_axis, Side::Left), 1e-6)
+        << k;
+    EXPECT_NEAR(test::toe(rig.spindle(Side::Right).R_WB.col(1), Side::Right), test::toe(ref.spin_axis, Side::Left),
+                1e-6)
+        << k;
   }
-  return text;
-}
-std::string file_with(const std::string& key, const std::string& replacement) {
-  return file_with({{key, replacement}});
 }
 
 std::string refusal(const std::string& text) {
