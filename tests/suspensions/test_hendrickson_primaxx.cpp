@@ -447,6 +447,12 @@ TEST_F(PrimaxxCorpus, ABeamWithNoLengthAboutItsPivotOrACoincidentKingpinIsRefuse
       << m;
   m = refusal(file_with("[ -0.091, 0.400, -0.079 ]", "[ -0.091, 0.825, -0.079 ]"));
   EXPECT_NE(m.find("/Tierod/Location Knuckle: coincides with /Tierod/Location Chassis"), std::string::npos) << m;
+  // Chrono's tierod bushings are refused, not silently made rigid
+  m = refusal(file_with("\"Location Knuckle\": [ -0.091, 0.825, -0.079 ]",
+                        "\"Location Knuckle\": [ -0.091, 0.825, -0.079 ], \"Mass\": 0.5, \"Inertia\": [0.01, 0.01, "
+                        "0.0001], \"Bushing Data\": {}"));
+  EXPECT_NE(m.find("/Tierod/Bushing Data: a tierod bushing is not supported by this template yet"), std::string::npos)
+      << m;
 }
 
 TEST_F(PrimaxxCorpus, ASpringDamperWithNoLawOrNoLengthIsRefused) {

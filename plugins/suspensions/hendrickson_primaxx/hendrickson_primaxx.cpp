@@ -172,6 +172,10 @@ HendricksonPrimaxx::HendricksonPrimaxx(const ConfigValue& config, const CreateCo
   p.knuckle = axle::read_diag_body(knuckle);
   p.knuckle_com_R = read_vec3(knuckle, "COM");
   const ConfigValue& tierod = require(config, "Tierod");
+  // Chrono's tierod bushings (ChJoint with bushing data) are not built yet:
+  // refused rather than silently made rigid
+  if (const ConfigValue* b = tierod.find("Bushing Data"))
+    throw ConfigError(b->where, "a tierod bushing is not supported by this template yet");
   if (tierod.find("Mass")) {
     if (!tierod.find("Inertia"))
       throw ConfigError(require(tierod, "Mass").where, "a tierod body needs its \"Inertia\" too");

@@ -66,7 +66,8 @@
 //   right beam (the beam's point stays on the transverse beam's y axis).  So
 //   its weight reaches the wheels and its state stays bounded.
 // Mobility: the housing heaves (with the four-bars' pitch); it cannot roll
-// or move sideways, in Chrono as here.  Other differences, at files Chrono
+// or move sideways, in Chrono as here.  Not yet: the tierod's "Bushing
+// Data" (refused naming the key).  Other differences, at files Chrono
 // cannot read: the display "Radius"/"Width" keys are optional.
 #pragma once
 
