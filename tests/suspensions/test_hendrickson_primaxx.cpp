@@ -147,9 +147,7 @@ class PrimaxxGeometry {
 };
 
 // Wheel travel up to 0.06 m and down to -0.07 m and back over 1 s.
-TimeFunction wave() {
-  return TimeFunction::table(Table1D({{0, 0}, {0.1, 0}, {0.35, 0.06}, {0.7, -0.07}, {1.0, 0}}));
-}
+TimeFunction wave() { return TimeFunction::table(Table1D({{0, 0}, {0.1, 0}, {0.35, 0.06}, {0.7, -0.07}, {1.0, 0}})); }
 
 TEST_F(PrimaxxCorpus, TheFileValidatesAssemblesAndRunsOneSecond) {
   const LoadedConfig config(test::corpus_dir(), kFile);
@@ -208,8 +206,10 @@ TEST_F(PrimaxxCorpus, WheelTravelFollowsTheFourBarAndBothSidesMirror) {
     const BodyKinematics& b = rig.body(body);
     return Vec3(b.R_WB.transpose() * (p_W - b.p_W));
   };
-  const Vec3 tbL_beam = in_body(name + "_lowerLink_L", tb), tbR_beam = in_body(name + "_lowerLink_R", test::mirrored(tb));
-  const Vec3 tbL_tb = in_body(name + "_transversebeam", tb), tbR_tb = in_body(name + "_transversebeam", test::mirrored(tb));
+  const Vec3 tbL_beam = in_body(name + "_lowerLink_L", tb),
+             tbR_beam = in_body(name + "_lowerLink_R", test::mirrored(tb));
+  const Vec3 tbL_tb = in_body(name + "_transversebeam", tb),
+             tbR_tb = in_body(name + "_transversebeam", test::mirrored(tb));
   double worst_tb = 0;
   int steps = 0;
   double worst_mirror = 0, worst_roll = 0;
@@ -316,7 +316,8 @@ TEST_F(PrimaxxCorpus, RateAndDampingAtTheWheelAreTheFilesThroughTheMotionRatios)
     if (HasFatalFailure()) return;
     while (rig.system.time() < 0.6 - 1e-12) rig.system.step(5e-4);  // at design, rising at u
     const double load = rig.system.reaction(*rig.plane[0]).force_W.z();
-    const double by_hand = 2 * (c_lb * mr.beam_spring * mr.beam_spring + c_ah * mr.housing_shock * mr.housing_shock) * u;
+    const double by_hand =
+        2 * (c_lb * mr.beam_spring * mr.beam_spring + c_ah * mr.housing_shock * mr.housing_shock) * u;
     EXPECT_NEAR(load, by_hand, 1e-3 * by_hand);
     std::printf("damping at the wheel, rising at %.2f m/s: %.1f N in the rig, %.1f by hand\n", u, load, by_hand);
   }
@@ -325,9 +326,10 @@ TEST_F(PrimaxxCorpus, RateAndDampingAtTheWheelAreTheFilesThroughTheMotionRatios)
     // spring-damper's ends apart; held at design, the left wheel's plane
     // carries 2 (P_LB MR_LB + P_AH MR_AH) upward
     TempFolder dir;
-    dir.write("primaxx_preload.json",
-              file_with({{"\"Free Length\": 0.3948", "\"Free Length\": 0.3948, \"Preload\": 1500.0"},
-                         {"\"Spring Coefficient\": 267062.0,", "\"Spring Coefficient\": 267062.0, \"Preload\": 4000.0,"}}));
+    dir.write(
+        "primaxx_preload.json",
+        file_with({{"\"Free Length\": 0.3948", "\"Free Length\": 0.3948, \"Preload\": 1500.0"},
+                   {"\"Spring Coefficient\": 267062.0,", "\"Spring Coefficient\": 267062.0, \"Preload\": 4000.0,"}}));
     const LoadedConfig preloaded(dir.path(), "primaxx_preload.json");
     AxleRig rig;
     rig.build(preloaded, {TimeFunction::constant(0), std::nullopt});
@@ -364,8 +366,7 @@ TEST_F(PrimaxxCorpus, TheRackSteersTheKnucklesAsTheTierodsGive) {
     const PrimaxxState left = PrimaxxGeometry(axle.value(), Side::Left, shift).solve(0);
     for (Side s : {Side::Left, Side::Right}) {
       const int i = static_cast<int>(s);
-      const PrimaxxState ref =
-          s == Side::Left ? left : PrimaxxGeometry(axle.value(), s, shift).solve(0, left.housing);
+      const PrimaxxState ref = s == Side::Left ? left : PrimaxxGeometry(axle.value(), s, shift).solve(0, left.housing);
       const Vec3 a = rig.spindle(s).R_WB.col(1);
       EXPECT_NEAR(test::toe(a, s), test::toe(ref.spin_axis, s), 1e-6) << i;
       EXPECT_NEAR(test::camber(a, s), test::camber(ref.spin_axis, s), 1e-6) << i;
@@ -456,9 +457,11 @@ TEST_F(PrimaxxCorpus, ABeamWithNoLengthAboutItsPivotOrACoincidentKingpinIsRefuse
 }
 
 TEST_F(PrimaxxCorpus, ASpringDamperWithNoLawOrNoLengthIsRefused) {
-  std::string m = refusal(file_with({{"\"Spring Coefficient\": 0.0,", ""}, {"\"Damping Coefficient\":  22459.0,", ""}}));
+  std::string m =
+      refusal(file_with({{"\"Spring Coefficient\": 0.0,", ""}, {"\"Damping Coefficient\":  22459.0,", ""}}));
   EXPECT_NE(m.find("/Shock Axle Housing: expected a spring"), std::string::npos) << m;
-  m = refusal(file_with("\"Location Lower Beam\": [ -0.376, 0.65, -0.197 ]", "\"Location Lower Beam\": [ -0.376, 0.65, 0.15 ]"));
+  m = refusal(file_with("\"Location Lower Beam\": [ -0.376, 0.65, -0.197 ]",
+                        "\"Location Lower Beam\": [ -0.376, 0.65, 0.15 ]"));
   EXPECT_NE(m.find("/Shock Lower Beam/Location Lower Beam: coincides with \"Location Chassis\""), std::string::npos)
       << m;
 }

@@ -8,8 +8,6 @@
 // beam, which Chrono leaves unjointed, is carried by the lower beams, so its
 // weight is on the wheels too.  Driving, the vehicle speeds up and keeps its
 // heading.
-#include "corpus_vehicle_run.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +15,8 @@
 #include <filesystem>
 #include <set>
 #include <string>
+
+#include "corpus_vehicle_run.h"
 
 namespace fs = std::filesystem;
 
@@ -56,8 +56,8 @@ TEST(HendricksonPrimaxxVehicle, ParkedItWeighsWhatItsFilesSayAndItDrivesStraight
   EXPECT_GT(s.distance, 2.0);
   EXPECT_LT(std::abs(s.yaw_change), 1e-3 * s.distance);
   EXPECT_LT(std::abs(s.sideways), 0.01 * s.distance);
-  std::printf("%s: weight %.1f N, parked load %.1f N; %.2f m straight, yaw change %.2e rad, sideways %.4f m\n",
-              vehicle, weight, load, s.distance, s.yaw_change, s.sideways);
+  std::printf("%s: weight %.1f N, parked load %.1f N; %.2f m straight, yaw change %.2e rad, sideways %.4f m\n", vehicle,
+              weight, load, s.distance, s.yaw_change, s.sideways);
 }
 
 }  // namespace

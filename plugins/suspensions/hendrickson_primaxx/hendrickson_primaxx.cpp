@@ -1,5 +1,6 @@
 #include "hendrickson_primaxx.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace motive::plugins {
@@ -64,25 +65,26 @@ constexpr motive_param kTierodParams[] = {
 };
 
 // Chrono's ReadTSDAFunctorJSON keys, as chrono_tsda.h reads them.
-#define MOTIVE_PRIMAXX_TSDA_LAWS                                                                                 \
-  number("Free Length", "m", "needed with a spring law, as in Chrono, but unused: the rest length is the length " \
-                             "at design (Chrono's PRIMAXX never sets it)")                                        \
-      .greater_than(0)                                                                                           \
-      .optional(),                                                                                               \
-      number("Spring Coefficient", "N/m", "spring rate (or Spring Curve Data)").at_least(0).optional(),          \
-      table("Spring Curve Data", "m -> N", "tension vs extension from the design length").optional(),            \
-      number("Preload", "N", "force pushing the ends apart").optional("0"),                                     \
+#define MOTIVE_PRIMAXX_TSDA_LAWS                                                                                     \
+  number("Free Length", "m",                                                                                         \
+         "needed with a spring law, as in Chrono, but unused: the rest length is the length "                        \
+         "at design (Chrono's PRIMAXX never sets it)")                                                               \
+      .greater_than(0)                                                                                               \
+      .optional(),                                                                                                   \
+      number("Spring Coefficient", "N/m", "spring rate (or Spring Curve Data)").at_least(0).optional(),              \
+      table("Spring Curve Data", "m -> N", "tension vs extension from the design length").optional(),                \
+      number("Preload", "N", "force pushing the ends apart").optional("0"),                                          \
       number("Minimum Length", "m", "with Maximum Length: Chrono's bump stop engages below").at_least(0).optional(), \
-      number("Maximum Length", "m", "with Minimum Length: Chrono's rebound stop engages above")                  \
-          .at_least(0)                                                                                           \
-          .optional(),                                                                                           \
+      number("Maximum Length", "m", "with Minimum Length: Chrono's rebound stop engages above")                      \
+          .at_least(0)                                                                                               \
+          .optional(),                                                                                               \
       number("Damping Coefficient", "N s/m", "damping at low speed (or Damping Curve Data)").at_least(0).optional(), \
-      table("Damping Curve Data", "m/s -> N", "tension vs extension rate (or a coefficient)").optional(),        \
-      number("Degressivity Compression", "s/m", "with Degressivity Expansion: force c v / (1 - d v) compressing") \
-          .at_least(0)                                                                                           \
-          .optional("0"),                                                                                        \
-      number("Degressivity Expansion", "s/m", "with Degressivity Compression: force c v / (1 + d v) extending")  \
-          .at_least(0)                                                                                           \
+      table("Damping Curve Data", "m/s -> N", "tension vs extension rate (or a coefficient)").optional(),            \
+      number("Degressivity Compression", "s/m", "with Degressivity Expansion: force c v / (1 - d v) compressing")    \
+          .at_least(0)                                                                                               \
+          .optional("0"),                                                                                            \
+      number("Degressivity Expansion", "s/m", "with Degressivity Compression: force c v / (1 + d v) extending")      \
+          .at_least(0)                                                                                               \
           .optional("0")
 
 constexpr motive_param kShockHousingParams[] = {
@@ -144,8 +146,9 @@ axle::ChronoTsdaParams read_shock(const ConfigValue& config, const std::string& 
   const bool spring = node.find("Spring Coefficient") || node.find("Spring Curve Data");
   const bool damper = node.find("Damping Coefficient") || node.find("Damping Curve Data");
   if (!spring && !damper)
-    throw ConfigError(node.where, "expected a spring (\"Spring Coefficient\" or \"Spring Curve Data\") or a damper "
-                                  "(\"Damping Coefficient\" or \"Damping Curve Data\"), found neither");
+    throw ConfigError(node.where,
+                      "expected a spring (\"Spring Coefficient\" or \"Spring Curve Data\") or a damper "
+                      "(\"Damping Coefficient\" or \"Damping Curve Data\"), found neither");
   // ChLinkTSDA's rest length is its length at initialization unless set;
   // Chrono's PRIMAXX reads "Free Length" but never sets it
   t.free_length = (t.p_chassis_R - t.p_other_R).norm();
@@ -224,8 +227,8 @@ Status HendricksonPrimaxx::initialize(const BuildContext& ctx) noexcept {
     const auto W = [&](const Vec3& p_R) { return Vec3(X_WR * p_R); };
 
     housing_ = axle::add_body(system, name_ + "_axlehousing", p.housing, W(p.housing_com_R), R_WR, summary_);
-    transverse_beam_ =
-        axle::add_body(system, name_ + "_transversebeam", p.transverse_beam, W(p.transverse_beam_com_R), R_WR, summary_);
+    transverse_beam_ = axle::add_body(system, name_ + "_transversebeam", p.transverse_beam, W(p.transverse_beam_com_R),
+                                      R_WR, summary_);
     for (Side s : wishbone::kSides) build_side(ctx, s);
 
     // the transverse beam rides on the lower beams (Chrono leaves it
@@ -280,10 +283,10 @@ void HendricksonPrimaxx::build_side(const BuildContext& ctx, Side s) {
   const Vec3 lbc = R(p.lower_beam.chassis_R), lba = R(p.lower_beam.housing_R);
   const Mat3 R_RT = axle::direction_axes((tra - lba).cross(trc - lba), trc - tra);
   const Mat3 R_RL = axle::direction_axes((lbc - tra).cross(lba - tra), lbc - lba);
-  const BodyId rod =
-      axle::add_body(system, name_ + "_torquerod" + sfx, p.torque_rod.body, W(p.torque_rod.com_R), R_WR * R_RT, summary_);
-  const BodyId beam =
-      axle::add_body(system, name_ + "_lowerLink" + sfx, p.lower_beam.body, W(p.lower_beam.com_R), R_WR * R_RL, summary_);
+  const BodyId rod = axle::add_body(system, name_ + "_torquerod" + sfx, p.torque_rod.body, W(p.torque_rod.com_R),
+                                    R_WR * R_RT, summary_);
+  const BodyId beam = axle::add_body(system, name_ + "_lowerLink" + sfx, p.lower_beam.body, W(p.lower_beam.com_R),
+                                     R_WR * R_RL, summary_);
   lower_beam_[i] = beam;
   system.add_revolute(name_ + "_revoluteTorquerod" + sfx, chassis, rod, frame_from_z_axis(W_side(trc), R_WR.col(1)));
   system.add_revolute(name_ + "_revoluteLowerbeam" + sfx, chassis, beam, frame_from_z_axis(W_side(lbc), R_WR.col(1)));
@@ -314,8 +317,8 @@ void HendricksonPrimaxx::build_side(const BuildContext& ctx, Side s) {
   const Vec3 tc_W = W(p.tierod_chassis_R), tk_W = W(p.tierod_knuckle_R);
   if (p.tierod) {
     const Mat3 R_RD = wishbone::tierod_axes(R(p.tierod_chassis_R), R(p.tierod_knuckle_R));
-    const BodyId t = axle::add_body(system, name_ + "_tierodBody" + sfx, *p.tierod, 0.5 * (tc_W + tk_W),
-                                    R_WR * R_RD, summary_);
+    const BodyId t =
+        axle::add_body(system, name_ + "_tierodBody" + sfx, *p.tierod, 0.5 * (tc_W + tk_W), R_WR * R_RD, summary_);
     system.add_spherical(name_ + "_sphericalTierod" + sfx, knuckle_[i], t, wishbone::make_frame(tk_W, R_WR));
     system.add_universal(name_ + "_universalTierod" + sfx, anchor, t, wishbone::make_frame(tc_W, R_WR * R_RD));
     summary_.joints += 2;
@@ -327,8 +330,8 @@ void HendricksonPrimaxx::build_side(const BuildContext& ctx, Side s) {
   // both spring-dampers act between the chassis and the housing (Chrono's
   // shockLB too)
   const auto add_tsda = [&](const axle::ChronoTsdaParams& t, const char* tag) {
-    system.add_force_element(axle::make_chrono_tsda(system, name_ + tag + sfx, chassis, W(t.p_chassis_R), housing_,
-                                                    W(t.p_other_R), t));
+    system.add_force_element(
+        axle::make_chrono_tsda(system, name_ + tag + sfx, chassis, W(t.p_chassis_R), housing_, W(t.p_other_R), t));
     ++summary_.forces;
   };
   add_tsda(p.shock_housing, "_shockAH");

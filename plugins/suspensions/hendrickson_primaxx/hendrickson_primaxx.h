@@ -89,7 +89,7 @@ class HendricksonPrimaxx final : public SuspensionSubsystem {
 
   struct Link {
     axle::DiagBody body;
-    Vec3 com_R = Vec3::Zero();                                 // left side, m
+    Vec3 com_R = Vec3::Zero();                                // left side, m
     Vec3 chassis_R = Vec3::Zero(), housing_R = Vec3::Zero();  // left side, m
   };
   struct Params {
@@ -100,7 +100,7 @@ class HendricksonPrimaxx final : public SuspensionSubsystem {
     Vec3 lower_beam_tb_R = Vec3::Zero();  // transverse beam attachment, left side
     Vec3 knuckle_com_R = Vec3::Zero(), kingpin_lower_R = Vec3::Zero(), kingpin_upper_R = Vec3::Zero();
     Vec3 tierod_chassis_R = Vec3::Zero(), tierod_knuckle_R = Vec3::Zero();
-    std::optional<axle::DiagBody> tierod;  // a body when the file gives its mass
+    std::optional<axle::DiagBody> tierod;              // a body when the file gives its mass
     axle::ChronoTsdaParams shock_housing, shock_beam;  // rest lengths: at design
     double axle_inertia = 0;                           // kg m^2
   };
