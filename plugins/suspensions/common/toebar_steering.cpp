@@ -36,7 +36,7 @@ SideBodies build(System& system, const std::string& name, const BuildContext& ct
     const int i = wishbone::index(s);
     const auto W = [&](const Vec3& p_R) { return Vec3(X_WR * wishbone::on_side(p_R, s)); };
     // knuckle on the kingpin, spindle on the knuckle
-    const Mat3 R_WK = R_WR * wishbone::R_RS(camber_rad, toe_rad, s);
+    const Mat3 R_WK = p.knuckle_axes_of_chassis ? R_WR : Mat3(R_WR * wishbone::R_RS(camber_rad, toe_rad, s));
     out.knuckle[i] = axle::add_body(system, name + "_knuckle" + wishbone::suffix(s), p.knuckle, W(p.knuckle_com_R),
                                     R_WK, summary);
     const Vec3 ku_W = W(p.kingpin_upper_R), kl_W = W(p.kingpin_lower_R);
@@ -57,7 +57,7 @@ SideBodies build(System& system, const std::string& name, const BuildContext& ct
     }
     ++summary.joints;
   }
-  // draglink: from the steering link to the left knuckle; its axes from
+  // draglink: from the steering link to the left (or right) knuckle; its axes from
   // the cross product of the two ends' positions in V (Chrono's, in W)
   const Eigen::Isometry3d X_VR = ctx.X_VR;
   const Vec3 dc_V = X_VR * p.draglink_chassis_R, kd_V = X_VR * p.knuckle_draglink_R;
@@ -68,7 +68,8 @@ SideBodies build(System& system, const std::string& name, const BuildContext& ct
   const Vec3 dc_W = X_WR * p.draglink_chassis_R, kd_W = X_WR * p.knuckle_draglink_R;
   const BodyId draglink = axle::add_body(system, name + "_draglink", p.draglink, 0.5 * (dc_W + kd_W), R_WD, summary);
   system.add_spherical(name + "_sphericalDraglink", draglink, ctx.tierod_anchor(), wishbone::make_frame(dc_W, R_WR));
-  system.add_universal(name + "_universalDraglink", draglink, out.knuckle[0], wishbone::make_frame(kd_W, R_WD));
+  system.add_universal(name + "_universalDraglink", draglink, out.knuckle[p.right_knuckle_steers ? 1 : 0],
+                       wishbone::make_frame(kd_W, R_WD));
   summary.joints += 2;
   return out;
 }

@@ -50,6 +50,12 @@ struct Params {
   Vec3 tierod_knuckle_R = Vec3::Zero();  // left side
   axle::DiagBody draglink;
   Vec3 draglink_chassis_R = Vec3::Zero();
+  // Chrono's SAEToeBarLeafspringAxle differs in two ways, which its reader
+  // sets: its knuckles take the chassis' axes (not the spindle's), and a
+  // "Location Draglink" with y < 0 joins the draglink to the right knuckle
+  // at that point (isLeftKnuckleActuated false).
+  bool knuckle_axes_of_chassis = false;
+  bool right_knuckle_steers = false;
 };
 
 // "Knuckle", "Tierod" and "Draglink" of a file; throws ConfigError naming
