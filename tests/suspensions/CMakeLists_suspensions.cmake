@@ -51,3 +51,7 @@ motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_ax
   motive_toebar_push_pipe_axle motive_rotary_arm)
 # The data-driven GenericWheeledSuspension, checked against DoubleWishbone.
 motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_suspension motive_double_wishbone)
+# The SAE leaf-spring axles (plugins/suspensions/sae_leafspring_axle,
+# sae_toebar_leafspring_axle) against Chrono's replica of the front one.
+motive_add_suspension_test(sae_leafspring_axle motive_sae_leafspring_axle motive_sae_toebar_leafspring_axle
+  motive_generic_wheeled_suspension)
