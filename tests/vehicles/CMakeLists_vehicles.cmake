@@ -164,3 +164,10 @@ motive_add_test(test_vehicles_driver_rate_limits vehicles/test_driver_rate_limit
 target_compile_definitions(test_vehicles_driver_rate_limits PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_driver_rate_limits motive)
+# Chrono's UAZBUS on SAE leaf springs and its replica through `motive run` (two runs)
+motive_add_test(test_vehicles_sae_leafspring_vehicles vehicles/test_sae_leafspring_vehicles.cpp)
+target_link_libraries(test_vehicles_sae_leafspring_vehicles PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_sae_leafspring_vehicles PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_sae_leafspring_vehicles motive motive_sae_leafspring_axle
+  motive_sae_toebar_leafspring_axle motive_generic_wheeled_suspension motive_rotary_arm)
