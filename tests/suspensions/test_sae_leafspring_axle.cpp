@@ -7,7 +7,9 @@
 // "Vertical Stiffness" plus its auxiliary spring); the rear axle's left and
 // right wheels mirror each other in toe and camber, in parallel travel and
 // in opposite travel against the mirrored run, and its camber is its roll;
-// the front axle builds what Chrono's own "replica" of it
+// the front axle with its draglink moved to the right knuckle (Chrono's
+// reader's y < 0) is the mirror image of the front axle; the front axle
+// builds what Chrono's own "replica" of it
 // (UAZBUS_FrontSAELeafspringAxle_replica.json, a GenericWheeledSuspension
 // with the bodies, joints and rotational springs written out) builds, load
 // for load; bad leaf data is refused naming file and key.
@@ -15,6 +17,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "axle_test_util.h"
 
@@ -40,6 +43,19 @@ double number(const ConfigValue& c, const char* object, const char* key) { retur
 
 TimeFunction path(std::initializer_list<std::pair<double, double>> points) {
   return TimeFunction::table(Table1D(std::vector<std::pair<double, double>>(points)));
+}
+
+// a sin(2 pi t) sin^2(pi t) over one second: up, down and back, starting and
+// ending at rest with no jump in acceleration (rates by central differences)
+TimeFunction smooth_travel(double a) {
+  TimeFunction f;
+  f.value = [a](double t) {
+    const double c = std::min(std::max(t, 0.0), 1.0) * std::numbers::pi;
+    return a * std::sin(2 * c) * std::sin(c) * std::sin(c);
+  };
+  f.rate = [v = f.value](double t) { return (v(t + 1e-6) - v(t - 1e-6)) / 2e-6; };
+  f.rate2 = [v = f.value](double t) { return (v(t + 1e-4) - 2 * v(t) + v(t - 1e-4)) / 1e-8; };
+  return f;
 }
 
 TEST_F(SaeLeafCorpus, EveryFileValidatesAssemblesAndRunsOneSecond) {
@@ -189,6 +205,52 @@ TEST_F(SaeLeafCorpus, TheSidesMirrorAndTheCamberIsTheRoll) {
   EXPECT_GT(max_toe, 1e-4) << "the roll steer the test means to mirror";
   std::printf("rear SAE axle: largest roll steer %.3e rad; mirror error toe %.1e, camber %.1e rad\n", max_toe,
               worst_toe, worst_camber);
+}
+
+// The front axle's file mirrored (the draglink's two points to the right
+// side: Chrono's SAE reader then joins it to the right knuckle) is the
+// mirror image of the front axle: in opposite travel each wheel of one run
+// mirrors the other wheel of the other run, in toe and camber, though the
+// draglink steers the wheels as the leaves' arcs move the axle.  The travel
+// is smooth (the toe bar's spherical and universal ends do not mirror, so a
+// kink in the travel, an impulse, would excite the two runs differently).
+TEST_F(SaeLeafCorpus, TheFrontAxleWithItsDraglinkOnTheRightIsItsMirrorImage) {
+  std::ifstream in(test::corpus_dir() / kFront);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const std::string from : {"[0.0, 0.5325, 0.2]", "[0.6, 0.5325, 0.2]"}) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    std::string to = from;
+    to.replace(to.find("0.5325"), 6, "-0.5325");
+    text.replace(at, from.size(), to);
+  }
+  test::TempFolder dir;
+  dir.write("mirrored_front.json", text);
+  const LoadedConfig left(test::corpus_dir(), kFront), right(dir.path(), "mirrored_front.json");
+  const auto up = [] { return smooth_travel(0.06); };
+  const auto down = [] { return smooth_travel(-0.045); };
+  AxleRig a, b;
+  a.build(left, {up(), down()});
+  b.build(right, {down(), up()});
+  if (HasFatalFailure()) return;
+  EXPECT_LT(b.system.position_violation(), 1e-9);
+  double worst_toe = 0, worst_camber = 0, max_toe = 0;
+  for (int i = 0; i < 400; ++i) {
+    a.system.step(2.5e-3);
+    b.system.step(2.5e-3);
+    for (Side s : {Side::Left, Side::Right}) {
+      const Side o = s == Side::Left ? Side::Right : Side::Left;
+      const Vec3 as = a.spindle(s).R_WB.col(1), bo = b.spindle(o).R_WB.col(1);
+      worst_toe = std::max(worst_toe, std::abs(test::toe(as, s) - test::toe(bo, o)));
+      worst_camber = std::max(worst_camber, std::abs(test::camber(as, s) - test::camber(bo, o)));
+      max_toe = std::max(max_toe, std::abs(test::toe(as, s)));
+    }
+  }
+  EXPECT_LT(worst_toe, 1e-6);
+  EXPECT_LT(worst_camber, 1e-6);
+  EXPECT_GT(max_toe, 1e-3) << "the steer the test means to mirror";
+  std::printf("front SAE axle: largest toe %.3e rad; mirror error toe %.1e, camber %.1e rad\n", max_toe, worst_toe,
+              worst_camber);
 }
 
 // Chrono's replica of the front axle: the same travel on both builds gives
