@@ -166,6 +166,49 @@ TEST_F(SaeLeafCorpus, VerticalRateIsTheLeafsRateThroughItsLinkage) {
   }
 }
 
+// The rear file with stiff "Shackle", "Clamp" and "Leafspring Bushing Data":
+// the five revolutes of each side become bushings (force elements, not
+// joints), and the axle's vertical rate stays the linkage's by hand within
+// 0.5 %: the bushings' locked directions act in series with the leaves (the
+// clamps' pitch, 1e8 N m/rad, behind the leaves' 1e4 N m/rad; the ends'
+// 1e8 N/m behind loads a few times the wheel's).
+TEST_F(SaeLeafCorpus, StiffBushingsKeepTheLinkagesRate) {
+  std::ifstream in(test::corpus_dir() / kRear);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string bushing =
+      R"({"Stiffness Linear": 1e8, "Damping Linear": 1e4, "Stiffness Rotational": 1e8, "Damping Rotational": 1e3,
+          "DOF": {"Stiffness Linear": 0, "Damping Linear": 0, "Stiffness Rotational": 0, "Damping Rotational": 0}})";
+  const std::string key = "\"Stiffness Bias\":";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"Shackle Bushing Data\": " + bushing + ",\n\"Clamp Bushing Data\": " + bushing +
+                      ",\n\"Leafspring Bushing Data\": " + bushing + ",\n");
+  test::TempFolder dir;
+  dir.write("bushed_rear.json", text);
+  const LoadedConfig config(dir.path(), "bushed_rear.json");
+  ASSERT_FALSE(config.diagnostics().has_errors()) << config.diagnostics().to_string();
+  Diagnostics d;
+  EXPECT_TRUE(test::registry().validate(config.node(), {}, d)) << d.to_string();
+  const double h = 0.005;
+  const auto levels = [&] { return path({{0, 0}, {0.1, -h}, {0.4, -h}, {0.5, h}, {0.8, h}}); };
+  AxleRig rig;
+  rig.build(config, {levels(), levels()});
+  if (HasFatalFailure()) return;
+  // per side: the spindle's revolute and axle coupling, the two leaves'
+  // spheres; 4 rotational springs, 5 bushings, the spring and the shock
+  EXPECT_EQ(rig.subsystem->built().joints, 8);
+  EXPECT_EQ(rig.subsystem->built().forces, 22);
+  double load[2];
+  for (int j = 0; j < 2; ++j) {
+    while (rig.system.time() < (j ? 0.78 : 0.38) - 1e-12) rig.system.step(2.5e-3);
+    load[j] = rig.system.reaction(*rig.plane[0]).force_W.z();
+  }
+  const double rate = (load[1] - load[0]) / (2 * h), by_hand = leaf_rate_by_hand(config.value());
+  EXPECT_NEAR(rate, by_hand, 5e-3 * by_hand);
+  EXPECT_LT(rate, by_hand) << "compliance in series can only soften";
+  std::printf("bushed rear axle: vertical rate %.1f N/m, linkage by hand %.1f N/m\n", rate, by_hand);
+}
+
 // The rear axle: in parallel travel the wheels agree in toe and camber; in
 // opposite travel each wheel is the mirror image of the other wheel of the
 // mirrored run (the leaf arcs yaw the axle: roll steer), and each camber is
