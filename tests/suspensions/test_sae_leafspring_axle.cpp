@@ -166,6 +166,42 @@ TEST_F(SaeLeafCorpus, VerticalRateIsTheLeafsRateThroughItsLinkage) {
   }
 }
 
+// Chrono's preload torque M_y / k_rot is a few hundredths of a N m: at
+// design the leaves hold almost nothing.  With Motive's opt-in "Hold Preload
+// At Design" the springs hold |M_y| = F/2 |r_x| at design, each segment
+// pressing its clamp down by F/2: the wheel load at design is F (the file's
+// "Vertical Preload Force") within 1 % (the leaves' slope and the windup the
+// two segments' slightly different torques cause).
+TEST_F(SaeLeafCorpus, HoldPreloadAtDesignCarriesTheFilesPreload) {
+  for (const char* file : {kRear, kFront}) {
+    SCOPED_TRACE(file);
+    std::ifstream in(test::corpus_dir() / file);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::string key = "\"Stiffness Bias\":";
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos);
+    for (bool opt_in : {false, true}) {
+      std::string t = text;
+      if (opt_in) t.insert(at, "\"Hold Preload At Design\": true,\n");
+      test::TempFolder dir;
+      dir.write("preloaded.json", t);
+      const LoadedConfig config(dir.path(), "preloaded.json");
+      AxleRig rig;
+      rig.build(config, {TimeFunction::constant(0), TimeFunction::constant(0)});
+      if (HasFatalFailure()) return;
+      while (rig.system.time() < 0.2 - 1e-12) rig.system.step(2.5e-3);
+      const double F = number(config.value(), "Leafspring", "Vertical Preload Force");
+      const double load = rig.system.reaction(*rig.plane[0]).force_W.z();
+      if (opt_in)
+        EXPECT_NEAR(load, F, 1e-2 * F);
+      else
+        EXPECT_LT(std::abs(load), 1e-3 * F);
+      std::printf("%s%s: wheel load at design %.2f N (Vertical Preload Force %.0f N)\n", file,
+                  opt_in ? " with Hold Preload At Design" : "", load, F);
+    }
+  }
+}
+
 // The rear file with stiff "Shackle", "Clamp" and "Leafspring Bushing Data":
 // the five revolutes of each side become bushings (force elements, not
 // joints), and the axle's vertical rate stays the linkage's by hand within

@@ -42,7 +42,7 @@ void add_revolute_or_bushing(System& system, const std::string& name, BodyId a, 
 }
 
 void add_rsda(System& system, const std::string& name, BodyId a, BodyId c, const Frame& f, double k, double preload,
-              BuildSummary& summary) {
+              double rest_angle, BuildSummary& summary) {
   RotationalSpringDamperSpec spec;
   spec.name = name;
   spec.body_A = a;
@@ -50,7 +50,8 @@ void add_rsda(System& system, const std::string& name, BodyId a, BodyId c, const
   spec.frame = f;
   spec.stiffness = k;
   spec.damping = LeafChainParams::kDampingFactor * k;
-  spec.preload = preload;  // kernel and Chrono alike: torque on C = preload - k angle - c rate
+  spec.preload = preload;  // kernel and Chrono alike: torque on C = preload - k (angle - rest) - c rate
+  spec.free_angle = rest_angle;
   system.add_rotational_spring_damper(spec);
   ++summary.forces;
 }
@@ -93,6 +94,14 @@ LeafChainParams read_chain(const ConfigValue& config) {
   const Vec3 f(0, 0, preload_force / 2);
   p.preload_a = f.cross(ra).y() / p.k_vert_a;
   p.preload_b = f.cross(rb).y() / p.k_vert_b;
+  if (read_bool(leaf, "Hold Preload At Design", false)) {
+    // the springs' axis is -y: a moment M_y about +y is -M_y about it, and
+    // the rest angle -(-M_y) / k_rot makes the spring's torque on the leaf
+    // at design -M_y about -y, the one that presses the clamp (and the axle)
+    // down, away from the chassis
+    p.rest_angle_a = -p.preload_a, p.rest_angle_b = -p.preload_b;
+    p.preload_a = p.preload_b = 0;
+  }
   return p;
 }
 
@@ -147,15 +156,17 @@ void build_side(System& system, const std::string& name, const Eigen::Isometry3d
   // clamp halves on the tube about z, with the lateral rates
   const Frame fa_z = wishbone::make_frame(ca, R_WR), fb_z = wishbone::make_frame(cb, R_WR);
   add_revolute_or_bushing(system, name + "_clampARev" + sfx, clamp_a, tube, fa_z, q.clamp_bushing, summary);
-  add_rsda(system, name + "_latRotSpringA" + sfx, clamp_a, tube, fa_z, q.k_lat_a, 0, summary);
+  add_rsda(system, name + "_latRotSpringA" + sfx, clamp_a, tube, fa_z, q.k_lat_a, 0, 0, summary);
   add_revolute_or_bushing(system, name + "_clampBRev" + sfx, clamp_b, tube, fb_z, q.clamp_bushing, summary);
-  add_rsda(system, name + "_latRotSpringB" + sfx, clamp_b, tube, fb_z, q.k_lat_b, 0, summary);
+  add_rsda(system, name + "_latRotSpringB" + sfx, clamp_b, tube, fb_z, q.k_lat_b, 0, 0, summary);
   // leaves on the clamp halves about -y, with the vertical rates
   const Frame fa_y = wishbone::make_frame(ca, R_WP), fb_y = wishbone::make_frame(cb, R_WP);
   add_revolute_or_bushing(system, name + "_rearleafRev" + sfx, clamp_b, rear, fb_y, q.leaf_bushing, summary);
-  add_rsda(system, name + "_vertRotSpringB" + sfx, clamp_b, rear, fb_y, q.k_vert_b, q.preload_b, summary);
+  add_rsda(system, name + "_vertRotSpringB" + sfx, clamp_b, rear, fb_y, q.k_vert_b, q.preload_b, q.rest_angle_b,
+           summary);
   add_revolute_or_bushing(system, name + "_frontleafRev" + sfx, clamp_a, front, fa_y, q.leaf_bushing, summary);
-  add_rsda(system, name + "_vertRotSpringA" + sfx, clamp_a, front, fa_y, q.k_vert_a, q.preload_a, summary);
+  add_rsda(system, name + "_vertRotSpringA" + sfx, clamp_a, front, fa_y, q.k_vert_a, q.preload_a, q.rest_angle_a,
+           summary);
 
   leafspring::add_spring_and_shock(system, name, X_WR, chassis, tube, p.axle, s, summary);
 }

@@ -29,6 +29,11 @@
 // wind the spring by as the torque itself: a few hundredths of a N m for the
 // UAZ files, so the leaves carry the static load by their deflection; its
 // "replica" GenericWheeledSuspension file gives the same ±0.0468 N m).
+// Chrono's code names that number a rest angle; "Hold Preload At Design"
+// (Motive's opt-in) winds each vertical spring by |M_y| / k_rot the way that
+// makes its leaf segment push the axle down by F/2 at design (the torque
+// |M_y| about the clamp; the moment F/2 at the segment's end makes about its
+// other end), so the wheel carries F at design.
 #pragma once
 
 #include <optional>
@@ -76,6 +81,11 @@ inline constexpr motive_param kLeafspringParams[] = {
     number("Vertical Preload Force", "N",
            "F, per side; as Chrono: each leaf's vertical spring gets the preload torque M_y / k_rot (N m), "
            "M = (0, 0, F/2) x (clamp - hanger or shackle), k_rot its rate"),
+    boolean("Hold Preload At Design",
+            "Motive's opt-in: true winds the vertical springs so that each leaf segment pushes the axle away from "
+            "the chassis by F/2 at design (the wheel carries F there); false (Chrono 9/10): Chrono's preload "
+            "torque M_y / k_rot, a few hundredths of a N m")
+        .optional("false"),
     object("Frontleaf", kLeafBodyParams, "front segment, front hanger to clamp A"),
     object("Rearleaf", kLeafBodyParams, "rear segment, clamp B to shackle"),
     object("Half Clamp", kLeafBodyParams, "each of the two clamp halves (A and B)"),
@@ -99,6 +109,7 @@ struct LeafChainParams {
   double k_vert_a = 0, k_vert_b = 0;              // N m/rad
   double k_lat_a = 0, k_lat_b = 0;                // N m/rad
   double preload_a = 0, preload_b = 0;            // N m, Chrono's
+  double rest_angle_a = 0, rest_angle_b = 0;      // rad, 0 unless "Hold Preload At Design"
   static constexpr double kDampingFactor = 0.01;  // s: damping over rate
 };
 
