@@ -1,5 +1,6 @@
 #include "sae_leafspring_common.h"
 
+#include <cstdio>
 #include <numbers>
 
 namespace motive::plugins::sae_leaf {
@@ -80,9 +81,11 @@ LeafChainParams read_chain(const ConfigValue& config) {
   const double vertical = wishbone::read_positive(leaf, "Vertical Stiffness");
   const double bias = wishbone::read_positive(leaf, "Stiffness Bias");
   const double lateral = read_number(leaf, "Lateral Stiffness");
-  if (!(lateral >= 0))
-    throw ConfigError(require(leaf, "Lateral Stiffness").where,
-                      "expected a number >= 0 N/m, got " + std::to_string(lateral));
+  if (!(lateral >= 0)) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", lateral);
+    throw ConfigError(require(leaf, "Lateral Stiffness").where, std::string("expected a number >= 0 N/m, got ") + got);
+  }
   const double preload_force = read_number(leaf, "Vertical Preload Force");
   // Chrono's SAELeafspringAxle::Create (release 9/10): a point rate at the
   // segment's end as a rotational rate about the clamp, and its preload
