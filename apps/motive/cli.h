@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace motive::cli {
@@ -27,9 +28,11 @@ struct Args {
   std::string output;                    // --output FILE
   std::string report;                    // --report FILE (motive run: HTML page)
   bool profile = false;                  // --profile (motive run: where the time goes)
+  bool state_hash = false;               // --state-hash (motive run: a hash of the whole trajectory)
   int threads = 0;                       // --threads N (motive run), 0: not given
   bool strict = false;                   // --strict
   bool trust_config_plugins = false;     // --trust-config-plugins
+  std::vector<std::pair<std::string, std::string>> sets;  // --set KEY=VALUE (repeatable)
   bool help = false;                     // --help / -h
 };
 

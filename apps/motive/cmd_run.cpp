@@ -9,6 +9,7 @@
 #include "session.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -21,7 +22,8 @@
 namespace motive::cli {
 
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
-                          [--report FILE] [--profile] [--threads N]
+                          [--report FILE] [--profile] [--threads N] [--state-hash]
+                          [--set KEY=VALUE]... [--trust-config-plugins]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -38,6 +40,11 @@ factor go to standard error.
                   of its factorization and solves) and TBB's loops (contact
                   pairs, soil nodes); default: the kernel on one thread, TBB
                   on all cores.  The results are the same for any N.
+  --state-hash    print a hash of the whole state over every step (equal
+                  hashes: bitwise equal runs, e.g. with --threads 1 and 2)
+  --set KEY=VALUE replace (or add) a top-level key of the scenario before it
+                  is read, the value in YAML (repeatable): --set "Duration
+                  [s]=2" --set "Vehicle Input File=uaz/vehicle/UAZBUS_Vehicle.json"
   --trust-config-plugins
                   use the scenario's "Plugin Folders" even where they lie
                   outside the trusted folders (the install's,
@@ -54,6 +61,31 @@ using Clock = std::chrono::steady_clock;
 Vec3 euler_zyx(const Mat3& R) {  // roll, pitch, yaw (ISO 8855 intrinsic z-y-x)
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
+
+// FNV-1a over the bytes of the whole state after every step: the kernel's
+// (positions, velocities, accelerations, multipliers) and every subsystem's
+// own (tire slip states, soil, controllers); equal hashes mean bitwise equal
+// trajectories (a run's determinism, across thread counts).
+struct StateHash {
+  std::uint64_t value = 14695981039346656037ull;
+  std::vector<double> buffer;
+  void bytes(const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) value = (value ^ b[i]) * 1099511628211ull;
+  }
+  void subsystem(const Subsystem& s) {
+    buffer.resize(static_cast<std::size_t>(s.num_states()));
+    s.save_state(buffer.data());
+    bytes(buffer.data(), buffer.size() * sizeof(double));
+  }
+  void add(const RunAssembly& a, const std::vector<Subsystem*>& loop, const Subsystem& driver) {
+    const std::vector<double> kernel = a.system.save_state();
+    bytes(kernel.data(), kernel.size() * sizeof(double));
+    for (const Subsystem* s : loop) subsystem(*s);
+    for (int i = 0; i < a.vehicle_sub->num_children(); ++i) subsystem(*a.vehicle_sub->child(i));
+    subsystem(driver);
+  }
+};
 
 // Wall time by phase of the loop, s.
 struct Profile {
@@ -233,6 +265,7 @@ int run_run(const Args& args) {
     if (!s.ok) throw std::runtime_error(what + ": " + s.message);
   };
   DriverInputs applied;  // what reached the vehicle last step
+  StateHash state_hash;
   try {
     for (long i = 0; i <= steps; ++i) {
       const VehicleState state = observe(a, com_R, X_VD);
@@ -270,6 +303,7 @@ int run_run(const Args& args) {
         PhaseTimer t(timing, phase_of(s));
         check(s->advance(h), s->name());
       }
+      if (args.state_hash) state_hash.add(a, loop, *driver);
       const Vec3& p = state.X_WV.translation();
       if (std::isnan(terrain->height(p.x(), p.y())))
         throw SimulationError("the vehicle left the terrain at t = " + std::to_string(system.time()) +
@@ -310,6 +344,7 @@ int run_run(const Args& args) {
   std::printf("simulated %.3f s in %.3f s wall: real-time factor %.4f, %.2f iterations a step; results in %s\n",
               a.system.time(), wall, wall / simulated, static_cast<double>(iterations) / std::max(steps, 1L),
               settings.output.c_str());
+  if (args.state_hash) std::printf("state hash: %016llx over %ld steps\n", static_cast<unsigned long long>(state_hash.value), steps);
   if (args.profile) print_profile(profile, a.system.kernel_timings(), a.system.solver_statistics(), wall, simulated, steps);
   return status;
 }

@@ -47,6 +47,14 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       out.strict = true;
     } else if (a == "--trust-config-plugins") {
       out.trust_config_plugins = true;
+    } else if (a == "--set") {
+      if (!value(i, v)) return false;
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::cerr << "motive " << command << ": --set needs KEY=VALUE, got '" << v << "'\n";
+        return false;
+      }
+      out.sets.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--data-root") {
       if (!value(i, v)) return false;
       out.data_roots.push_back(v);
@@ -63,6 +71,8 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       if (!value(i, out.report)) return false;
     } else if (a == "--profile") {
       out.profile = true;
+    } else if (a == "--state-hash") {
+      out.state_hash = true;
     } else if (a == "--threads") {
       if (!value(i, v)) return false;
       char* end = nullptr;

@@ -27,7 +27,9 @@ std::unique_ptr<Session> open_session(const Args& args, const char* command, con
   }
   std::vector<std::filesystem::path> roots(args.data_roots.begin(), args.data_roots.end());
   auto s = std::make_unique<Session>(Session{DataPath::standard(roots), {}, nullptr, {}});
-  s->tree = ConfigTree::load(args.positional[0], s->data, s->diagnostics);
+  std::vector<ConfigTree::Override> overrides;
+  for (const auto& [key, value] : args.sets) overrides.push_back({key, value});
+  s->tree = ConfigTree::load(args.positional[0], s->data, s->diagnostics, overrides);
   if (!s->diagnostics.has_errors()) require_something_to_build(s->tree, s->diagnostics);
   if (s->tree.files().empty() || s->diagnostics.has_errors()) {
     std::cerr << s->diagnostics.to_string();

@@ -3,6 +3,7 @@
 #include "motive/registry/config_reader.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 
 namespace fs = std::filesystem;
@@ -44,6 +45,8 @@ struct ConfigTree::Loader {
   std::vector<fs::path> stack;                   // canonical paths being loaded
   std::vector<std::string> chain;                // their display names
 
+  const std::vector<ConfigTree::Override>* overrides = nullptr;  // of the top file
+
   // Loads one file found at `path`, then what it refers to.
   void load(const fs::path& path, const ConfigValue* reference, const ConfigValue* reference_name) {
     const fs::path key = canonical_or_self(path);
@@ -60,6 +63,7 @@ struct ConfigTree::Loader {
       return;
     }
     file->root = std::move(*root);
+    if (overrides && tree.files_.empty()) apply_overrides(file->root);
     const ConfigFile* f = file.get();
     tree.files_.push_back(std::move(file));
     loaded[key] = f;
@@ -70,6 +74,30 @@ struct ConfigTree::Loader {
     walk(f->root, path.parent_path());
     stack.pop_back();
     chain.pop_back();
+  }
+
+  void apply_overrides(ConfigValue& root) {
+    if (!root.is_object()) {
+      diagnostics.error(root.where, "--set needs a top file that is an object (a scenario)");
+      return;
+    }
+    for (const ConfigTree::Override& o : *overrides) {
+      const std::string option = "--set \"" + o.key + "=" + o.value + "\"";
+      auto value = parse_yaml(o.value, option, diagnostics);
+      if (!value) continue;
+      // its locations: the option, and the key's pointer in the top file
+      const std::string prefix = "/" + json_pointer_token(o.key);
+      std::function<void(ConfigValue&)> relocate = [&](ConfigValue& v) {
+        v.where.pointer = prefix + v.where.pointer;
+        for (ConfigValue& e : v.elements) relocate(e);
+        for (auto& m : v.members) relocate(m.second);
+      };
+      relocate(*value);
+      auto it = std::find_if(root.members.begin(), root.members.end(),
+                             [&](const ConfigValue::Member& m) { return m.first == o.key; });
+      if (it != root.members.end()) it->second = std::move(*value);
+      else root.members.emplace_back(o.key, std::move(*value));
+    }
   }
 
   void add_node(const ConfigFile& f, const ConfigValue* reference, const ConfigValue* reference_name,
@@ -137,9 +165,20 @@ struct ConfigTree::Loader {
 };
 
 ConfigTree ConfigTree::load(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
+                            const std::vector<Override>& overrides) {
+  return load_with(name, data, diagnostics, true, overrides.empty() ? nullptr : &overrides);
+}
+
+ConfigTree ConfigTree::load(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
                             bool follow_references) {
+  return load_with(name, data, diagnostics, follow_references, nullptr);
+}
+
+ConfigTree ConfigTree::load_with(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
+                                 bool follow_references, const std::vector<Override>* overrides) {
   ConfigTree tree;
   Loader loader{tree, data, diagnostics, follow_references, {}, {}, {}};
+  loader.overrides = overrides;
   std::vector<fs::path> searched;
   const auto found = data.resolve(name, {}, &searched);
   if (!found) {

@@ -126,6 +126,11 @@ file(GLOB _dup_lib ${DUPLICATE_DIR}/*.so)
 file(WRITE ${tmp}/scenario_lib.json "{\"Type\": \"Brake\", \"Template\": \"ThrowingBrake\", \"Plugin Folders\": [\"${_dup_lib}\"]}")
 check(1 stderr "\"Plugin Folders\" lists folders, and no config can name a library" ${M} validate ${tmp}/scenario_lib.json --trust-config-plugins)
 
+# --set: top-level keys of the scenario from the command line
+check(2 stderr "motive run: --set needs KEY=VALUE, got 'Duration'" ${M} run ${tmp}/scenario.json --set Duration)
+file(WRITE ${tmp}/set.yaml "Type: Brake\nTemplate: BrakeSimple\nDuration [s]: 1\n")
+check(1 stderr "--set \"Duration [s]=abc\":1:1 /Duration [s]" ${M} run ${tmp}/set.yaml --set "Duration [s]=abc")
+
 # the Chrono corpus, when present
 if(EXISTS ${CORPUS}/hmmwv/chassis/HMMWV_Chassis.json)
   check(0 stdout "total: 1 of 1 subsystems built, 1 body"

@@ -183,3 +183,9 @@ target_compile_definitions(test_vehicles_sae_leafspring_vehicles PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_sae_leafspring_vehicles motive motive_sae_leafspring_axle
   motive_sae_toebar_leafspring_axle motive_generic_wheeled_suspension motive_rotary_arm)
+# every shipped scenario: the same state hash twice and on two threads
+# (issue 17; three 0.5 s `motive run`s each)
+motive_add_test(test_vehicles_determinism vehicles/test_determinism.cpp)
+target_compile_definitions(test_vehicles_determinism PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_determinism motive)

@@ -54,12 +54,24 @@ class ConfigTree {
   // `diagnostics`; what could be read is kept.
   static ConfigTree load(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
                          bool follow_references = true);
+  // The same, with top-level keys of the top file replaced (or added) before
+  // anything it refers to is read: `motive run --set "KEY=VALUE"`.  Each
+  // value is YAML ("12", "[0, 0, 0.5]", "uaz/vehicle/UAZBUS_Vehicle.json");
+  // its messages name the option.
+  struct Override {
+    std::string key;
+    std::string value;
+  };
+  static ConfigTree load(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
+                         const std::vector<Override>& overrides);
 
   const std::vector<std::unique_ptr<ConfigFile>>& files() const { return files_; }
   const std::vector<ConfigNode>& nodes() const { return nodes_; }
 
  private:
   struct Loader;
+  static ConfigTree load_with(const std::string& name, const DataPath& data, Diagnostics& diagnostics,
+                              bool follow_references, const std::vector<Override>* overrides);
   std::vector<std::unique_ptr<ConfigFile>> files_;
   std::vector<ConfigNode> nodes_;
 };
