@@ -41,6 +41,7 @@ int run_validate(const Args& args);
 int run_new_plugin(const Args& args);
 int run_run(const Args& args);
 int run_tire_rig(const Args& args);
+int run_suspension_rig(const Args& args);
 
 extern const char* const kPluginsHelp;
 extern const char* const kDescribeHelp;
@@ -48,5 +49,6 @@ extern const char* const kValidateHelp;
 extern const char* const kNewPluginHelp;
 extern const char* const kRunHelp;
 extern const char* const kTireRigHelp;
+extern const char* const kSuspensionRigHelp;
 
 }  // namespace motive::cli

@@ -19,6 +19,7 @@ Commands:
   new-plugin NAME       write a new out-of-tree plugin project
   run SCENARIO          run a scenario and write its channels as CSV
   tire-rig CONFIG       sweep a tire on a test rig: force curves as CSV and HTML
+  suspension-rig CONFIG put a vehicle's axles on a K&C rig: kinematics and compliance as CSV and HTML
 
 Run 'motive <command> --help' for a command's options.
 
@@ -103,7 +104,8 @@ int main(int argc, char** argv) {
                               {"validate", run_validate, kValidateHelp},
                               {"new-plugin", run_new_plugin, kNewPluginHelp},
                               {"run", run_run, kRunHelp},
-                              {"tire-rig", run_tire_rig, kTireRigHelp}};
+                              {"tire-rig", run_tire_rig, kTireRigHelp},
+                              {"suspension-rig", run_suspension_rig, kSuspensionRigHelp}};
   for (const Command& c : commands) {
     if (command != c.name) continue;
     Args args;

@@ -6,6 +6,8 @@
 // compression; the Newton iterations absorb it.
 #include "elements_internal.h"
 
+#include "motive/kernel/line_force.h"
+
 #include <array>
 #include <cmath>
 
@@ -13,7 +15,7 @@ namespace motive::detail {
 
 namespace {
 
-class SpringDamper final : public ForceElement {
+class SpringDamper final : public ForceElement, public LineForce {
  public:
   SpringDamper(const SpringDamperSpec& spec, const Vec3& sA, const Vec3& sC, double free_length)
       : ForceElement(spec.name), spec_(spec), nodes_{NodeRef::body(spec.body_A), NodeRef::body(spec.body_C)},
@@ -76,6 +78,18 @@ class SpringDamper final : public ForceElement {
     Cm.noalias() = (J.transpose() * std::max(f.dF_dv, 0.0)).lazyProduct(J);
   }
 
+  std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {
+    return {kin.body(nodes_[0]).point_W(sA_), kin.body(nodes_[1]).point_W(sC_)};
+  }
+  double line_tension(const KinematicsView& kin) const override {
+    const BodyKinematics& A = kin.body(nodes_[0]);
+    const BodyKinematics& C = kin.body(nodes_[1]);
+    const Vec3 d = C.point_W(sC_) - A.point_W(sA_);
+    const double l = d.norm();
+    const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitZ();
+    return law(l, n.dot(C.point_velocity_W(sC_) - A.point_velocity_W(sA_)), kin.time).force;
+  }
+
   double potential_energy(const KinematicsView& kin) const override {
     const double l = (kin.body(nodes_[1]).point_W(sC_) - kin.body(nodes_[0]).point_W(sA_)).norm();
     const double x = l - free_length_;
@@ -116,3 +130,7 @@ std::unique_ptr<ForceElement> make_spring_damper(const SpringDamperSpec& spec, c
 }
 
 }  // namespace motive::detail
+
+namespace motive {
+LineForce::~LineForce() = default;  // the key function: one type_info, in the kernel
+}  // namespace motive
