@@ -186,6 +186,18 @@ int run_suspension_rig(const Args& args) {
         rig.go_to(sweep[i].targets, (i == 0 ? 3 : 1) * config.move_time, config.hold_time);
         sweep[i].wheels = rig.sample();
         ++points;
+        if (sweep[i].sweep == kSteering) {
+          // the steering axis: a small steer, then a small travel, from here
+          constexpr double kSteer = 0.005, kTravel = 0.001, kTime = 0.05;  // -, m, s
+          Rig::Targets t = sweep[i].targets;
+          t.steering += t.steering + kSteer <= 1 ? kSteer : -kSteer;
+          rig.go_to(t, kTime, kTime);
+          sweep[i].steered = rig.sample();
+          t = sweep[i].targets;
+          t.travel = {kTravel, kTravel};
+          rig.go_to(t, kTime, kTime);
+          sweep[i].raised = rig.sample();
+        }
       }
       rig.go_to({}, 3 * config.move_time, config.hold_time);
       done.push_back(std::move(sweep));

@@ -80,12 +80,15 @@ std::vector<std::vector<double>> channel_rows(const std::vector<Point>& sweep, c
         const WheelSample& w = at(i, s);
         const WheelSample& d = design[s];
         double caster_deg = kNaN, kpi_deg = kNaN, scrub = kNaN;
-        if (kind == kSteering && before != after)
-          if (const auto k = screw_axis(at(before, s).pose, at(after, s).pose)) {
+        if (kind == kSteering && !sweep[i].steered.empty() && !sweep[i].raised.empty()) {
+          const Twist steer = twist(w.pose, sweep[i].steered[a][s].pose);
+          const Twist lift = twist(w.pose, sweep[i].raised[a][s].pose);
+          if (const auto k = steering_axis(steer, &lift)) {
             caster_deg = caster(*k) * kDeg;
             kpi_deg = kingpin_inclination(*k, side) * kDeg;
             scrub = scrub_radius(*k, contact(w.pose, s), side, rig.ground_z(static_cast<int>(a), side));
           }
+        }
         if (kind == kParallel && before != after) {
           // the wheel-fixed point at the contact centre, at the neighbours
           const Vec3 c = contact(w.pose, s);

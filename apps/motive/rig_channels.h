@@ -22,6 +22,9 @@ struct Point {
   double input = 0;    // travel m, steering input, force N or moment N m
   Rig::Targets targets;
   std::vector<std::array<WheelSample, 2>> wheels;  // tested axles, (left, right)
+  // steering sweep: the wheels after a small extra steering input and,
+  // separately, a small extra travel (for the steering axis)
+  std::vector<std::array<WheelSample, 2>> steered, raised;
 };
 
 // The CSV's column names, in order.

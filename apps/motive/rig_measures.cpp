@@ -54,6 +54,42 @@ std::optional<Axis> screw_axis(const WheelPose& a, const WheelPose& b) {
   return out;
 }
 
+Twist twist(const WheelPose& a, const WheelPose& b) {
+  const Eigen::AngleAxisd aa(b.R_WS * a.R_WS.transpose());
+  return {aa.angle() * aa.axis(), b.centre_W - a.centre_W, a.centre_W};
+}
+
+std::optional<Axis> steering_axis(const Twist& steer, const Twist* travel) {
+  Vec3 w = steer.w, v = steer.v;
+  if (travel) {
+    // both at the steering motion's point
+    const Vec3 wt = travel->w, vt = travel->v + travel->w.cross(steer.at - travel->at);
+    // pitch (w - a wt).(v - a vt) = 0: A a^2 + B a + C = 0
+    const double A = wt.dot(vt), B = -(wt.dot(v) + w.dot(vt)), C = w.dot(v);
+    double a = 0;
+    if (std::fabs(A) < 1e-14 * (std::fabs(B) + std::fabs(C)) || A == 0) {
+      a = B != 0 ? -C / B : 0;
+    } else {
+      const double disc = B * B - 4 * A * C;
+      if (disc < 0) {
+        a = -B / (2 * A);  // the least pitch
+      } else {
+        const double r1 = (-B + std::sqrt(disc)) / (2 * A), r2 = (-B - std::sqrt(disc)) / (2 * A);
+        a = std::fabs(r1) < std::fabs(r2) ? r1 : r2;
+      }
+    }
+    w -= a * wt, v -= a * vt;
+  }
+  const double w2 = w.squaredNorm();
+  if (!(w2 > 1e-16)) return std::nullopt;
+  Axis out;
+  // the point of the axis nearest `at`: where the velocity is along w
+  out.point_W = steer.at + w.cross(v) / w2;
+  out.direction_W = w.normalized();
+  if (out.direction_W.z() < 0) out.direction_W = -out.direction_W;
+  return out;
+}
+
 double caster(const Axis& k) { return std::atan2(-k.direction_W.x(), k.direction_W.z()); }
 
 double kingpin_inclination(const Axis& k, Side side) {

@@ -39,6 +39,21 @@ struct Axis {
   Vec3 direction_W = Vec3::UnitZ();
 };
 std::optional<Axis> screw_axis(const WheelPose& a, const WheelPose& b);
+// A small motion of the spindle: its rotation vector and the displacement of
+// the point `at`.
+struct Twist {
+  Vec3 w = Vec3::Zero(), v = Vec3::Zero(), at = Vec3::Zero();
+};
+Twist twist(const WheelPose& a, const WheelPose& b);
+// The steering axis from a small steering motion at constant wheel-centre
+// height (as the rig's posts hold it) and a small wheel travel at the same
+// steer: the rig's steering motion is the upright's turn about the steering
+// axis plus the travel that keeps the wheel centre at its height, and the
+// turn about the axis (ball joints, a kingpin, a strut's top mount and lower
+// ball joint) is a pure rotation, so the axis is the zero-pitch combination
+// steer - a travel (the smallest such a).  Without the travel motion: the
+// steering motion's own screw axis.  Empty when the motion does not turn.
+std::optional<Axis> steering_axis(const Twist& steer, const Twist* travel);
 // Steering-axis angles (SAE J670): caster positive when the axis's top is
 // rearward; kingpin inclination positive when its top leans inward.  rad.
 double caster(const Axis& k);

@@ -3,3 +3,7 @@ motive_add_test(test_tire_rig apps/test_tire_rig.cpp)
 target_compile_definitions(test_tire_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_tire_rig motive)
 target_compile_definitions(test_tire_rig PRIVATE MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+motive_add_test(test_suspension_rig apps/test_suspension_rig.cpp)
+target_compile_definitions(test_suspension_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
+                                                     MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_suspension_rig motive)
