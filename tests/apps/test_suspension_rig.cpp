@@ -239,9 +239,9 @@ TEST(SuspensionRig, UazRotaryArmFullLockIsTheArmGeometryByHand) {
     const double steer_R = heading(turn(V3::UnitY(), upper_R - lower_R, right));
     const auto& lock = row(r.csv, 3, input > 0 ? 4 : 0, 0);
     // the wheel centres held at their height while the knuckles turn on
-    // inclined kingpins move the tube a little: 0.05 deg
-    EXPECT_NEAR(at(r.csv, lock, "steer_L [deg]"), steer_L / kDeg, 0.05) << input;
-    EXPECT_NEAR(at(r.csv, lock, "steer_R [deg]"), steer_R / kDeg, 0.05) << input;
+    // inclined kingpins move the tube a little: 0.002 deg here
+    EXPECT_NEAR(at(r.csv, lock, "steer_L [deg]"), steer_L / kDeg, 0.01) << input;
+    EXPECT_NEAR(at(r.csv, lock, "steer_R [deg]"), steer_R / kDeg, 0.01) << input;
     EXPECT_GT(std::fabs(steer_L), 15 * kDeg);  // a real turn
   }
 }
