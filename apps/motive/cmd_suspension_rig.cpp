@@ -130,6 +130,7 @@ std::vector<std::pair<std::string, std::string>> summarize(const std::vector<std
     add("camber at design [deg]", kDesign, 0, "camber_%s [deg]", "%.4f", true);
     add("wheel rate at design [N/m]", kParallel, mid, "wheel_rate_%s [N/m]", "%.0f", true);
     add("roll centre height at design [m]", kParallel, mid, "roll_centre_height [m]", "%.4f", false);
+    add("roll centre height at design, from roll [m]", kRoll, mid, "roll_centre_height [m]", "%.4f", false);
     add("roll stiffness at design [N m/deg]", kRoll, mid, "roll_stiffness [N m/deg]", "%.1f", false);
     add("caster at design [deg]", kSteering, mid, "caster_%s [deg]", "%.3f", true);
     add("kingpin inclination at design [deg]", kSteering, mid, "kpi_%s [deg]", "%.3f", true);
@@ -171,7 +172,7 @@ int run_suspension_rig(const Args& args) {
   std::vector<std::vector<double>> all_rows;
   const auto start = std::chrono::steady_clock::now();
   long steps = 0;
-  int points = 0;
+  int points = 0, bodies = 0;
   try {
     Rig rig(config, vehicle);
     // settle at design (gravity on the unsprung bodies), then sample it
@@ -203,6 +204,7 @@ int run_suspension_rig(const Args& args) {
       done.push_back(std::move(sweep));
     }
     steps = rig.steps();
+    bodies = rig.num_bodies();
     for (const auto& s : done)
       for (auto& row : channel_rows(s, rig, config)) {
         table.add_row(row);
@@ -222,9 +224,9 @@ int run_suspension_rig(const Args& args) {
   }
   if (status != kOk) return status;
   for (const auto& [k, v] : summary) std::printf("%s: %s\n", k.c_str(), v.c_str());
-  std::printf("%d points, %zu rows in %s%s%s; %ld steps in %.2f s wall (%.1f us/step)\n", points, table.num_rows(),
-              config.output.c_str(), config.report.empty() ? "" : ", plots in ", config.report.c_str(), steps, wall,
-              steps > 0 ? 1e6 * wall / steps : 0.0);
+  std::printf("%d points, %zu rows in %s%s%s; %d bodies, %ld steps in %.2f s wall (%.1f us/step)\n", points,
+              table.num_rows(), config.output.c_str(), config.report.empty() ? "" : ", plots in ", config.report.c_str(),
+              bodies, steps, wall, steps > 0 ? 1e6 * wall / steps : 0.0);
   return kOk;
 }
 

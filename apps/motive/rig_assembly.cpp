@@ -81,8 +81,14 @@ Rig::Rig(const RigConfig& config, SubsystemPtr vehicle) : config_(config), vehic
                               w.move->function());
       w.post = sys.add_point_on_plane("rig_post_contact_" + tag, p, w.spindle, Frame{centre, Mat3::Identity()});
       sys.add_rotational_brake("rig_spin_lock_" + tag, w.upright, w.spindle, sys.body(w.spindle).R_WB.col(1), 1e12);
-      w.spring = sys.find_force_element(s.name() + "_spring" + suffix(side));
-      w.shock = sys.find_force_element(s.name() + "_shock" + suffix(side));
+      // the suspensions' names for them (GenericWheeledSuspension's are its
+      // file's "Name"s, Chrono's "Spring" and "Shock")
+      auto find = [&](const char* lower, const char* upper) {
+        std::optional<ForceId> f = sys.find_force_element(s.name() + lower + suffix(side));
+        return f ? f : sys.find_force_element(s.name() + upper + suffix(side));
+      };
+      w.spring = find("_spring", "_Spring");
+      w.shock = find("_shock", "_Shock");
     }
   for (int a : config.axles) {
     if (a >= static_cast<int>(all.size()))

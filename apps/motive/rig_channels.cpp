@@ -89,7 +89,11 @@ std::vector<std::vector<double>> channel_rows(const std::vector<Point>& sweep, c
             scrub = scrub_radius(*k, contact(w.pose, s), side, rig.ground_z(static_cast<int>(a), side));
           }
         }
-        if (kind == kParallel && before != after) {
+        // each wheel's front-view line through its contact centre and its
+        // instant centre: in parallel travel for independent suspensions
+        // (parallel lines, no centre, for a rigid axle), in roll for both
+        // (a rigid axle's lines meet at the axle's own instant centre)
+        if ((kind == kParallel || kind == kRoll) && before != after) {
           // the wheel-fixed point at the contact centre, at the neighbours
           const Vec3 c = contact(w.pose, s);
           const Vec3 b_S = w.pose.R_WS.transpose() * (c - w.pose.centre_W);

@@ -115,7 +115,7 @@ std::optional<Line2> instant_centre_line(const Vec3& contact_W, const Vec3& befo
 std::optional<Vec2> intersect(const Line2& a, const Line2& b) {
   // a.point + s a.direction = b.point + t b.direction
   const double det = -a.direction.x() * b.direction.y() + a.direction.y() * b.direction.x();
-  if (!(std::fabs(det) > 1e-9)) return std::nullopt;
+  if (!(std::fabs(det) > 1e-6)) return std::nullopt;  // the sine of their angle
   const Vec2 d = b.point - a.point;
   const double s = (-d.x() * b.direction.y() + d.y() * b.direction.x()) / det;
   return Vec2(a.point + s * a.direction);

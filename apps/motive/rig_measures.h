@@ -74,7 +74,7 @@ struct Line2 {
 std::optional<Line2> instant_centre_line(const Vec3& contact_W, const Vec3& contact_before_W,
                                          const Vec3& contact_after_W);
 // Where two front-view lines meet (the roll centre), or empty when they are
-// parallel within 1e-9.
+// parallel within 1e-6 rad (coincident ground lines of a rigid axle).
 std::optional<Vec2> intersect(const Line2& a, const Line2& b);
 
 // Ackermann percentage (SAE J670): the inner-outer difference of the road

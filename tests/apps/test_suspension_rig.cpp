@@ -191,6 +191,37 @@ TEST(SuspensionRig, SolidAxleCamberIsItsRollInOppositeTravel) {
   }
 }
 
+TEST(SuspensionRig, RollCentres) {
+  REQUIRE_CORPUS();
+  const RigRun r = run_rig("uaz_rc", kUaz);
+  ASSERT_EQ(r.code, 0) << r.log;
+  // UAZ rear (LeafspringAxle): the tube turns about x at its centre of mass
+  // ("Axle Tube" "COM" [0, 0, 0] at the axle's location), which slides
+  // vertically on the chassis: in roll the axle turns about that point,
+  // 0.35 m ("Initial Ride Height") above the ground; in parallel travel the
+  // wheels' lines are parallel and give none
+  EXPECT_NEAR(at(r.csv, row(r.csv, 2, 2, 1), "roll_centre_height [m]"), 0.35, 1e-6);
+  EXPECT_TRUE(std::isnan(at(r.csv, row(r.csv, 1, 2, 1), "roll_centre_height [m]")));
+  // an independent suspension's wheels each have one degree of freedom, so
+  // their instant centres, and the roll centre, are the same whichever way
+  // they move: the HMMWV front's from parallel and from roll travel
+  const RigRun h = run_rig("hmmwv_rc", R"(Name: HMMWV front
+Vehicle Input File: hmmwv/vehicle/HMMWV_Vehicle.json
+Test Axle Indices: [0]
+Initial Ride Height: 0.5
+Displacement Limit: 0.002
+Sweeps:
+  Points: 3
+  Move Time [s]: 0.1
+  Hold Time [s]: 0.1
+  Compliance: false
+)");
+  ASSERT_EQ(h.code, 0) << h.log;
+  const double parallel = at(h.csv, row(h.csv, 1, 1), "roll_centre_height [m]");
+  EXPECT_GT(parallel, 0.1);
+  EXPECT_NEAR(at(h.csv, row(h.csv, 2, 1), "roll_centre_height [m]"), parallel, 1e-3);
+}
+
 // A rotation of `v` about the unit axis `k` by `a`.
 V3 turn(const V3& v, const V3& k, double a) { return Eigen::AngleAxisd(a, k.normalized()) * v; }
 // The root of f near x by Newton's method with central differences.

@@ -1,5 +1,7 @@
 #include "chrono_tsda.h"
 
+#include "motive/kernel/line_force.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -34,13 +36,25 @@ constexpr std::array<std::pair<double, double>, 11> kStopTable = {{{0.0, 0.0},
                                                                    {50.0e-3, 12500.0},
                                                                    {60.0e-3, 125000.0}}};
 
-class ChronoTsda final : public ForceElement {
+class ChronoTsda final : public ForceElement, public LineForce {
  public:
   ChronoTsda(std::string name, BodyId a, BodyId c, const Vec3& sA, const Vec3& sC, ChronoTsdaParams t)
       : ForceElement(std::move(name)), nodes_{NodeRef::body(a), NodeRef::body(c)}, sA_(sA), sC_(sC), t_(t) {}
 
   const char* kind() const override { return "Chrono spring-damper"; }
   std::span<const NodeRef> nodes() const override { return nodes_; }
+  std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {
+    return {kin.body(nodes_[0]).point_W(sA_), kin.body(nodes_[1]).point_W(sC_)};
+  }
+  double line_tension(const KinematicsView& kin) const override {
+    const BodyKinematics& A = kin.body(nodes_[0]);
+    const BodyKinematics& C = kin.body(nodes_[1]);
+    const Vec3 d = C.point_W(sC_) - A.point_W(sA_);
+    const double l = d.norm();
+    const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitZ();
+    const double v = n.dot(C.point_velocity_W(sC_) - A.point_velocity_W(sA_));
+    return axle::evaluate(t_, l, v).tension;
+  }
 
   void evaluate(const KinematicsView& kin, ForceOutput& out) const override {
     const BodyKinematics& A = kin.body(nodes_[0]);

@@ -1,5 +1,7 @@
 #include "map_spring_damper.h"
 
+#include "motive/kernel/line_force.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,13 +27,25 @@ Where locate(const std::vector<double>& xs, double x) {
   return {i, (x - xs[i]) / (xs[i + 1] - xs[i]), true};
 }
 
-class MapSpringDamper final : public ForceElement {
+class MapSpringDamper final : public ForceElement, public LineForce {
  public:
   MapSpringDamper(std::string name, BodyId a, BodyId c, const Vec3& sA, const Vec3& sC, TsdaParams t)
       : ForceElement(std::move(name)), nodes_{NodeRef::body(a), NodeRef::body(c)}, sA_(sA), sC_(sC), t_(std::move(t)) {}
 
   const char* kind() const override { return "map spring-damper"; }
   std::span<const NodeRef> nodes() const override { return nodes_; }
+  std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {
+    return {kin.body(nodes_[0]).point_W(sA_), kin.body(nodes_[1]).point_W(sC_)};
+  }
+  double line_tension(const KinematicsView& kin) const override {
+    const BodyKinematics& A = kin.body(nodes_[0]);
+    const BodyKinematics& C = kin.body(nodes_[1]);
+    const Vec3 d = C.point_W(sC_) - A.point_W(sA_);
+    const double l = d.norm();
+    const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitZ();
+    const double v = n.dot(C.point_velocity_W(sC_) - A.point_velocity_W(sA_));
+    return evaluate_map(t_, l, v).force;
+  }
 
   void evaluate(const KinematicsView& kin, ForceOutput& out) const override {
     const BodyKinematics& A = kin.body(nodes_[0]);
