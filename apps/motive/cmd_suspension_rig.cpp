@@ -171,7 +171,7 @@ int run_suspension_rig(const Args& args) {
   std::string outcome = "completed";
   std::vector<std::vector<double>> all_rows;
   const auto start = std::chrono::steady_clock::now();
-  long steps = 0;
+  long steps = 0, iterations = 0;
   int points = 0, bodies = 0;
   try {
     Rig rig(config, vehicle);
@@ -205,6 +205,7 @@ int run_suspension_rig(const Args& args) {
     }
     steps = rig.steps();
     bodies = rig.num_bodies();
+    iterations = rig.iterations();
     for (const auto& s : done)
       for (auto& row : channel_rows(s, rig, config)) {
         table.add_row(row);
@@ -224,9 +225,11 @@ int run_suspension_rig(const Args& args) {
   }
   if (status != kOk) return status;
   for (const auto& [k, v] : summary) std::printf("%s: %s\n", k.c_str(), v.c_str());
-  std::printf("%d points, %zu rows in %s%s%s; %d bodies, %ld steps in %.2f s wall (%.1f us/step)\n", points,
-              table.num_rows(), config.output.c_str(), config.report.empty() ? "" : ", plots in ", config.report.c_str(),
-              bodies, steps, wall, steps > 0 ? 1e6 * wall / steps : 0.0);
+  std::printf("%d points, %zu rows in %s%s%s; %d bodies, %ld steps in %.2f s wall (%.1f us/step, %.2f Newton "
+              "iterations a step)\n",
+              points, table.num_rows(), config.output.c_str(), config.report.empty() ? "" : ", plots in ",
+              config.report.c_str(), bodies, steps, wall, steps > 0 ? 1e6 * wall / steps : 0.0,
+              steps > 0 ? static_cast<double>(iterations) / steps : 0.0);
   return kOk;
 }
 

@@ -137,6 +137,7 @@ void Rig::step() {
       if (mz != 0) sys.add_external_torque(s, Vec3(0, 0, mz));
     }
   sys.step(config_.step);
+  iterations_ += sys.last_iterations();
   check(vehicle_->advance(config_.step), "vehicle");
   ++steps_;
 }

@@ -65,6 +65,7 @@ class Rig {
   void record_design() { design_ = sample(); }
   double time() const { return system_.time(); }
   long steps() const { return steps_; }
+  long iterations() const { return iterations_; }  // Newton iterations of all steps
   int num_bodies() const { return system_.num_bodies(); }
 
  private:
@@ -83,7 +84,7 @@ class Rig {
   std::vector<std::array<double, 2>> ground_z_, radius_;
   std::vector<std::array<WheelSample, 2>> design_;
   Move steering_, fx_, fy_, mz_;
-  long steps_ = 0;
+  long steps_ = 0, iterations_ = 0;
 
   WheelSample sample(const Wheel& w) const;
   void step();

@@ -28,9 +28,9 @@ struct RigConfig {
   double wheelbase = std::numeric_limits<double>::quiet_NaN();    // m
   // sweeps
   int points = 21;                        // per sweep, from one end to the other
-  double move_time = 0.2;                 // s, moving to a point (smoothstep)
-  double hold_time = 0.2;                 // s, holding it before the sample
-  double settle_time = 0.5;               // s, at design before the first sweep
+  double move_time = 0.1;                 // s, moving to a point (smoothstep)
+  double hold_time = 0.1;                 // s, holding it before the sample
+  double settle_time = 0.3;               // s, at design before the first sweep
   bool parallel = true, roll = true, steering = true, compliance = true;
   double lateral_force = 4000;            // N, the compliance sweeps' half range
   double longitudinal_force = 4000;       // N

@@ -13,8 +13,8 @@ Initial Ride Height: 0.5
 Displacement Limit: 0.1
 Sweeps:
   Points: 21
-  Move Time [s]: 0.2
-  Hold Time [s]: 0.2
+  Move Time [s]: 0.1
+  Hold Time [s]: 0.1
 Lateral Force [N]: 4000
 Longitudinal Force [N]: 4000
 Aligning Moment [N m]: 400

@@ -157,6 +157,50 @@ Sweeps:
   EXPECT_GT(std::fabs(at(r.csv, row(r.csv, 1, 4, 0), "camber_L [deg]")), 1.0);
 }
 
+// Compliance: the HMMWV front with rigid joints is a mechanism with no
+// freedom once the post holds the wheel centre, so loads at the contact
+// centre turn nothing; with its bushings file the arms give, mirror-
+// symmetrically (the same lateral force on both wheels steers them the same
+// way: toe of opposite signs; a braking force toes both alike).
+TEST(SuspensionRig, ComplianceIsZeroForRigidJointsAndMirroredForBushings) {
+  REQUIRE_CORPUS();
+  const std::string sweeps = R"(
+Test Axle Indices: [0]
+Initial Ride Height: 0.5
+Displacement Limit: 0.05
+Sweeps:
+  Points: 5
+  Hold Time [s]: 0.4
+  Parallel Travel: false
+  Roll Travel: false
+)";
+  const RigRun rigid = run_rig("compliance_rigid", "Name: rigid\nVehicle Input File: hmmwv/vehicle/HMMWV_Vehicle.json" + sweeps);
+  ASSERT_EQ(rigid.code, 0) << rigid.log;
+  for (int sweep : {4, 5, 6})
+    for (const char* c : {"compliance_steer_L [deg/kN]", "compliance_camber_L [deg/kN]", "compliance_steer_R [deg/kN]"})
+      EXPECT_NEAR(at(rigid.csv, row(rigid.csv, sweep, 2), c), 0, 1e-6) << sweep << " " << c;
+
+  const fs::path dir = fs::path(test_support::process_temp_dir()) / "suspension_rig_compliance_bushings";
+  fs::create_directories(dir);
+  std::string vehicle = test::slurp(kCorpus / "hmmwv/vehicle/HMMWV_Vehicle.json");
+  const std::string front = "HMMWV_DoubleWishboneFront.json";
+  vehicle.replace(vehicle.find(front), front.size(), "HMMWV_DoubleWishboneFront_bushings.json");
+  std::ofstream(dir / "vehicle.json") << vehicle;
+  const RigRun b = run_rig("compliance_bushings", "Name: bushings\nVehicle Input File: " + (dir / "vehicle.json").string() + sweeps);
+  ASSERT_EQ(b.code, 0) << b.log;
+  const auto& lateral = row(b.csv, 4, 2), longitudinal = row(b.csv, 5, 2), aligning = row(b.csv, 6, 2);
+  const double steer_y = at(b.csv, lateral, "compliance_steer_L [deg/kN]");
+  EXPECT_GT(std::fabs(steer_y), 1e-3);  // the bushings give
+  EXPECT_NEAR(at(b.csv, lateral, "compliance_steer_R [deg/kN]"), -steer_y, 1e-3 * std::fabs(steer_y));
+  EXPECT_NEAR(at(b.csv, lateral, "compliance_camber_R [deg/kN]"), -at(b.csv, lateral, "compliance_camber_L [deg/kN]"),
+              1e-3 * std::fabs(at(b.csv, lateral, "compliance_camber_L [deg/kN]")));
+  EXPECT_NEAR(at(b.csv, longitudinal, "compliance_steer_R [deg/kN]"),
+              at(b.csv, longitudinal, "compliance_steer_L [deg/kN]"),
+              1e-3 * std::fabs(at(b.csv, longitudinal, "compliance_steer_L [deg/kN]")));
+  EXPECT_NEAR(at(b.csv, aligning, "compliance_steer_R [deg/kN]"), -at(b.csv, aligning, "compliance_steer_L [deg/kN]"),
+              1e-3 * std::fabs(at(b.csv, aligning, "compliance_steer_L [deg/kN]")));
+}
+
 // UAZ with the axles Motive has (ToeBarLeafspringAxle in front, steered
 // by a RotaryArm; LeafspringAxle behind).
 const char* kUaz = R"(Name: UAZ
