@@ -103,12 +103,17 @@ Rig::Rig(const RigConfig& config, SubsystemPtr vehicle) : config_(config), vehic
   sys.finalize();
 
   for (const auto& axle : tested_) {
-    std::array<double, 2> g{}, r{};
+    std::array<double, 2> g{}, r{}, offset{};
     for (int side = 0; side < 2; ++side) {
       const double z = sys.body(axle[side].spindle).p_W.z();
-      // Chrono's ride height: the chassis frame's height above the ground
+      // Chrono's ride height: the chassis frame's height above the ground.
+      // With a tire radius too, the posts first bring the wheel centres to
+      // that radius above that ground (Chrono::Vehicle ChSuspensionTestRig,
+      // its displacement offset) and the sweeps run about there
+      const bool height = !std::isnan(config.ride_height);
       r[side] = std::isnan(config.tire_radius) ? z + config.ride_height : config.tire_radius;
-      g[side] = z - r[side];
+      g[side] = height ? -config.ride_height : z - r[side];
+      offset[side] = g[side] + r[side] - z;
       if (!(r[side] > 0))
         throw std::runtime_error("the wheel centre is " + std::to_string(z) + " m from the chassis frame, so an "
                                  "\"Initial Ride Height\" of " + std::to_string(config.ride_height) +
@@ -116,6 +121,7 @@ Rig::Rig(const RigConfig& config, SubsystemPtr vehicle) : config_(config), vehic
     }
     ground_z_.push_back(g);
     radius_.push_back(r);
+    offset_.push_back(offset);
   }
   steering_.t0 = fx_.t0 = fy_.t0 = mz_.t0 = 0;
 }
@@ -150,8 +156,8 @@ void Rig::go_to(const Targets& t, double move, double hold) {
     m.t0 = now;
     m.duration = move;
   };
-  for (auto& axle : tested_)
-    for (int side = 0; side < 2; ++side) start(*axle[side].move, t.travel[side]);
+  for (std::size_t a = 0; a < tested_.size(); ++a)
+    for (int side = 0; side < 2; ++side) start(*tested_[a][side].move, t.travel[side] + offset_[a][side]);
   start(steering_, t.steering);
   start(fx_, t.fx);
   start(fy_, t.fy);

@@ -46,7 +46,8 @@ class Rig {
   // subsystem that fails.
   Rig(const RigConfig& config, SubsystemPtr vehicle);
 
-  // Moves the tested wheels' posts (m, positive up, from design), the
+  // Moves the tested wheels' posts (m, positive up, from the reference:
+  // design, or the ride height when a tire radius is given too), the
   // steering input (-1..1) and the loads on each tested wheel's contact
   // centre (N, N m, world axes) to the given targets over `move`, holds them
   // for `hold`; throws on a subsystem's or the kernel's failure.
@@ -82,6 +83,7 @@ class Rig {
   std::vector<std::array<Wheel, 2>> tested_;  // the tested axles'
   std::vector<std::shared_ptr<Move>> tested_idle_;  // the other axles' posts (held at design)
   std::vector<std::array<double, 2>> ground_z_, radius_;
+  std::vector<std::array<double, 2>> offset_;  // m, the posts' start from design (ride height)
   std::vector<std::array<WheelSample, 2>> design_;
   Move steering_, fx_, fy_, mz_;
   long steps_ = 0, iterations_ = 0;

@@ -126,6 +126,33 @@ TEST(SuspensionRig, HmmwvFrontSteeringAxisIsTheBallJointLine) {
   }
 }
 
+// With a tire radius as well as Chrono's ride height, the sweeps run about
+// the ride height: the wheel centre r above the ground h below the chassis
+// frame, here 0.5 - 0.47 - 0.026 = 4 mm below design (HMMWV front
+// "Spindle" "COM" z = -0.026 m), where a sweep about design finds it.
+TEST(SuspensionRig, RideHeightWithTireRadiusIsTheReference) {
+  REQUIRE_CORPUS();
+  const std::string rig = R"(
+Vehicle Input File: hmmwv/vehicle/HMMWV_Vehicle.json
+Test Axle Indices: [0]
+Initial Ride Height: 0.5
+Displacement Limit: 0.004
+Sweeps:
+  Points: 3
+  Roll Travel: false
+  Steering: false
+  Compliance: false
+)";
+  const RigRun design = run_rig("ride_design", "Name: design" + rig);
+  const RigRun ride = run_rig("ride_height", "Name: ride height\nTire Radius [m]: 0.47" + rig);
+  ASSERT_EQ(design.code, 0) << design.log;
+  ASSERT_EQ(ride.code, 0) << ride.log;
+  const double below = at(design.csv, row(design.csv, 1, 0), "post_force_L [N]");
+  EXPECT_NEAR(at(ride.csv, row(ride.csv, 0, 0), "post_force_L [N]"), below, 1e-6 * std::fabs(below));
+  EXPECT_NEAR(at(ride.csv, row(ride.csv, 0, 0), "camber_L [deg]"), at(design.csv, row(design.csv, 1, 0), "camber_L [deg]"),
+              1e-8);
+}
+
 TEST(SuspensionRig, ParallelTravelIsMirrorSymmetric) {
   REQUIRE_CORPUS();
   const RigRun r = run_rig("hmmwv_mirror", R"(Name: HMMWV front and rear
