@@ -153,12 +153,19 @@ int run_validate(const Args& args) {
               << count(b.joints, "joint", "joints") << ", " << count(b.forces, "force element", "force elements")
               << "\n";
   };
-  const bool composite = !tree.nodes().empty() && tree.nodes()[0].type == "Vehicle" &&
-                         registry.find(tree.nodes()[0].type, tree.nodes()[0].template_name);
+  // a suspension rig file (Chrono's "Type": "SuspensionTestRig", which no
+  // plugin builds: `motive suspension-rig` reads it) is checked through the
+  // vehicle it names
+  std::size_t first = 0;
+  while (first < tree.nodes().size() && tree.nodes()[first].type.empty() &&
+         tree.nodes()[first].template_name == "SuspensionTestRig")
+    ++first;
+  const bool composite = first < tree.nodes().size() && tree.nodes()[first].type == "Vehicle" &&
+                         registry.find(tree.nodes()[first].type, tree.nodes()[first].template_name);
   if (composite) {
     // a vehicle builds its children with the ports they need: build it whole,
     // then check the assembly in the kernel
-    const ConfigNode& top = tree.nodes()[0];
+    const ConfigNode& top = tree.nodes()[first];
     SubsystemPtr s = registry.instantiate(top, options, data, d, &tree);
     std::cout << "  " << top.label() << " '" << top.name << "' (" << top.file->display << "): ";
     auto* vehicle = dynamic_cast<VehicleSubsystem*>(s.get());
@@ -188,7 +195,8 @@ int run_validate(const Args& args) {
       }
     }
   }
-  for (const ConfigNode& node : tree.nodes()) {
+  for (std::size_t k = first; k < tree.nodes().size(); ++k) {
+    const ConfigNode& node = tree.nodes()[k];
     if (composite) break;
     // a file used twice is reported once
     Diagnostics repeat;

@@ -101,7 +101,8 @@ std::vector<std::vector<double>> channel_rows(const std::vector<Point>& sweep, c
           const WheelPose& pa = at(after, s).pose;
           ic[s] = instant_centre_line(c, pb.centre_W + pb.R_WS * b_S, pa.centre_W + pa.R_WS * b_S);
         }
-        const double per_kn = kind == kLateral || kind == kLongitudinal ? 1000 : kind == kAligning ? 1000 : kNaN;
+        // per kN (per kN m for the aligning moment)
+        const double per_kn = kind == kLateral || kind == kLongitudinal || kind == kAligning ? 1000 : kNaN;
         const double cs = std::isnan(per_kn) ? kNaN : slope(input, toe_deg[s], i) * per_kn;
         const double cc = std::isnan(per_kn) ? kNaN : slope(input, camber_deg[s], i) * per_kn;
         const double values[kNumWheelChannels] = {

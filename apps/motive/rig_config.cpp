@@ -67,7 +67,8 @@ void read_sweeps(const ConfigValue& c, RigConfig& r) {
 }
 
 // The vehicle file's axles: how many, and the steering each names.
-void read_vehicle(const RigConfig& r, RigConfig& out, const ConfigValue& rig) {
+void read_vehicle(RigConfig& out, const ConfigValue& rig) {
+  const RigConfig& r = out;
   const ConfigValue& v = r.vehicle->value();
   const ConfigValue* axles = v.find("Axles");
   if (!axles || !axles->is_array())
@@ -138,14 +139,14 @@ RigConfig read_rig_config(const ConfigTree& tree, const std::string& output, con
     r.steerings = read_indices(rig, "Test Steering Indices", false);
     if (rig.find("Test Subchassis Indices"))
       d.warning(require(rig, "Test Subchassis Indices").where,
-                "\"Test Subchassis Indices\": subchassis are built by the vehicle; the rig holds them by the chassis");
+                "\"Test Subchassis Indices\": not supported yet; the vehicle builds its subchassis and the rig does not move them");
     if (rig.find("Initial Ride Height")) r.ride_height = positive(rig, "Initial Ride Height", 0, "m");
     r.displacement_limit = positive(rig, "Displacement Limit", r.displacement_limit, "m");
     read_sweeps(root, r);
     if (std::isnan(r.ride_height) && std::isnan(r.tire_radius))
       throw ConfigError(rig.where, "neither \"Initial Ride Height\" (the rig file) nor \"Tire Radius [m]\" (the rig "
                                    "config) is given: the contact centre, where the compliance loads act, is unknown");
-    read_vehicle(r, r, rig);
+    read_vehicle(r, rig);
     if (const ConfigValue* o = root.find("Output")) {
       r.output = read_string(*o, "File", r.output);
       r.report = read_string(*o, "Report", "");

@@ -35,25 +35,6 @@ double camber(const WheelPose& p, Side side) {
   return std::asin(std::clamp(-outward_axis(p, side).z(), -1.0, 1.0));
 }
 
-std::optional<Axis> screw_axis(const WheelPose& a, const WheelPose& b) {
-  const Mat3 R = b.R_WS * a.R_WS.transpose();
-  const Eigen::AngleAxisd aa(R);
-  if (!(std::fabs(aa.angle()) > 1e-7)) return std::nullopt;
-  Vec3 k = aa.axis();
-  // c_b - c_a = (R - I)(c_a - p) + tau k for p on the axis; (R - I) maps the
-  // plane normal to k onto itself, so the least-norm solution is the foot of
-  // c_a on the axis
-  const Vec3 d = b.centre_W - a.centre_W;
-  const Vec3 in_plane = d - d.dot(k) * k;
-  const Mat3 M = R - Mat3::Identity();
-  const Vec3 r = M.completeOrthogonalDecomposition().solve(in_plane);
-  Axis out;
-  out.point_W = a.centre_W - r;
-  if (k.z() < 0) k = -k;
-  out.direction_W = k;
-  return out;
-}
-
 Twist twist(const WheelPose& a, const WheelPose& b) {
   const Eigen::AngleAxisd aa(b.R_WS * a.R_WS.transpose());
   return {aa.angle() * aa.axis(), b.centre_W - a.centre_W, a.centre_W};

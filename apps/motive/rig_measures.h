@@ -31,14 +31,11 @@ double toe(const WheelPose& p, Side side);
 // when it leans inward (SAE J670, ISO 8855).
 double camber(const WheelPose& p, Side side);
 
-// The instantaneous screw axis of the spindle's motion from pose a to pose
-// b (Chasles): a point on it nearest a's centre, and its unit direction
-// oriented upward.  Empty when the rotation between them is below 1e-7 rad.
+// A steering axis: a point on it and its unit direction, oriented upward.
 struct Axis {
   Vec3 point_W = Vec3::Zero();
   Vec3 direction_W = Vec3::UnitZ();
 };
-std::optional<Axis> screw_axis(const WheelPose& a, const WheelPose& b);
 // A small motion of the spindle: its rotation vector and the displacement of
 // the point `at`.
 struct Twist {

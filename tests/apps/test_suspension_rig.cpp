@@ -414,6 +414,18 @@ TEST(SuspensionRig, EveryCorpusRigFileRunsOrIsRefusedClearly) {
   EXPECT_GE(ran, 4);  // generic, HMMWV front, rear and replica
 }
 
+// `motive validate` checks a rig file through the vehicle it names.
+TEST(SuspensionRig, ValidateChecksARigFilesVehicle) {
+  REQUIRE_CORPUS();
+  const fs::path dir = fs::path(test_support::process_temp_dir()) / "suspension_rig_validate";
+  fs::create_directories(dir);
+  const int code = test::run_command("validate", kCorpus / "hmmwv/suspensionTest/HMMWV_ST_front.json", dir, "out",
+                                     "--data-root " + kCorpus.string());
+  const std::string log = test::slurp(dir / "out.log");
+  EXPECT_EQ(code, 0) << log;
+  EXPECT_NE(log.find("Vehicle WheeledVehicle"), std::string::npos) << log;
+}
+
 TEST(SuspensionRig, MotivesOwnHmmwvFrontConfigRunsWithoutTheCorpus) {
   const fs::path configs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
   RigRun r;
