@@ -37,7 +37,9 @@ double camber(const WheelPose& p, Side side) {
 
 Twist twist(const WheelPose& a, const WheelPose& b) {
   const Eigen::AngleAxisd aa(b.R_WS * a.R_WS.transpose());
-  return {aa.angle() * aa.axis(), b.centre_W - a.centre_W, a.centre_W};
+  // the chord is the tangent at the arc's middle: refer it to the midpoint,
+  // which makes the axis second-order accurate in the step
+  return {aa.angle() * aa.axis(), b.centre_W - a.centre_W, 0.5 * (a.centre_W + b.centre_W)};
 }
 
 std::optional<Axis> steering_axis(const Twist& steer, const Twist* travel) {
@@ -104,8 +106,9 @@ std::optional<Vec2> intersect(const Line2& a, const Line2& b) {
 
 double ackermann_percent(double left, double right, double wheelbase, double track) {
   // turning left the left wheel is the inner one; mirror a right turn
-  const double inner = left >= right ? left : -right;
-  const double outer = left >= right ? right : -left;
+  const bool turning_left = left + right >= 0;
+  const double inner = turning_left ? left : -right;
+  const double outer = turning_left ? right : -left;
   if (!(inner > 0.5 * std::numbers::pi / 180) || !(wheelbase > 0) || !(track > 0)) return kNaN;
   const double ideal_outer = std::atan(1.0 / (1.0 / std::tan(inner) + track / wheelbase));
   return 100 * (inner - outer) / (inner - ideal_outer);

@@ -37,7 +37,7 @@ struct Axis {
   Vec3 direction_W = Vec3::UnitZ();
 };
 // A small motion of the spindle: its rotation vector and the displacement of
-// the point `at`.
+// the point `at` (twist(): the middle of the centre's path).
 struct Twist {
   Vec3 w = Vec3::Zero(), v = Vec3::Zero(), at = Vec3::Zero();
 };

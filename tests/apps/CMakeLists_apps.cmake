@@ -7,3 +7,6 @@ motive_add_test(test_suspension_rig apps/test_suspension_rig.cpp)
 target_compile_definitions(test_suspension_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
                                                      MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_suspension_rig motive)
+motive_add_test(test_rig_measures apps/test_rig_measures.cpp ${PROJECT_SOURCE_DIR}/apps/motive/rig_measures.cpp)
+target_include_directories(test_rig_measures PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_rig_measures PRIVATE motive_plugin_api)
