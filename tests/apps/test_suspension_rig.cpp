@@ -153,6 +153,35 @@ Sweeps:
               1e-8);
 }
 
+// Roll stiffness from parallel travel by hand: in opposite travel +-u each
+// wheel's load changes by its wheel rate k times u, and its lateral
+// position by s u (s = dy/dz from parallel travel), so the posts' moment
+// about x changes by (k t + 2 F0 s) u for the roll 2 u / t: K = k t^2 / 2 +
+// F0 s t (t the track, F0 the static load; the HMMWV front has no
+// anti-roll bar).
+TEST(SuspensionRig, RollStiffnessIsTheWheelRateAcrossTheTrack) {
+  REQUIRE_CORPUS();
+  const RigRun r = run_rig("hmmwv_roll", R"(Name: HMMWV front roll
+Vehicle Input File: hmmwv/vehicle/HMMWV_Vehicle.json
+Test Axle Indices: [0]
+Initial Ride Height: 0.5
+Displacement Limit: 0.002
+Sweeps:
+  Points: 3
+  Steering: false
+  Compliance: false
+)");
+  ASSERT_EQ(r.code, 0) << r.log;
+  const auto& mid = row(r.csv, 1, 1);
+  const double k = at(r.csv, mid, "wheel_rate_L [N/m]");
+  const double s = (at(r.csv, row(r.csv, 1, 2), "y_L [m]") - at(r.csv, row(r.csv, 1, 0), "y_L [m]")) /
+                   (at(r.csv, row(r.csv, 1, 2), "travel_L [m]") - at(r.csv, row(r.csv, 1, 0), "travel_L [m]"));
+  const double f0 = at(r.csv, row(r.csv, 0, 0), "post_force_L [N]");
+  const double t = 2 * 0.910;  // "Spindle" "COM" y
+  const double per_rad = k * t * t / 2 + f0 * s * t;
+  EXPECT_NEAR(at(r.csv, row(r.csv, 2, 1), "roll_stiffness [N m/deg]"), per_rad * kDeg, 2e-3 * per_rad * kDeg);
+}
+
 TEST(SuspensionRig, ParallelTravelIsMirrorSymmetric) {
   REQUIRE_CORPUS();
   const RigRun r = run_rig("hmmwv_mirror", R"(Name: HMMWV front and rear
