@@ -152,7 +152,7 @@ RigConfig read_rig_config(const ConfigTree& tree, const std::string& output, con
       r.report = read_string(*o, "Report", "");
     }
   } catch (const ConfigError& e) {
-    d.error(root.where, e.what());
+    d.error({}, e.what());  // the message starts with its own file:line:col
   }
   if (!output.empty()) r.output = output;
   if (!report.empty()) r.report = report;
