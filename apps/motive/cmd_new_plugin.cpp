@@ -25,9 +25,9 @@ Build it with
   cmake -S DIR -B DIR/build -DCMAKE_PREFIX_PATH=<Motive's install prefix>
   cmake --build DIR/build && ctest --test-dir DIR/build
 NAME is the template name (a C++ identifier, e.g. ThermalBrake).  CATEGORY is
-a config "Type": Chassis, ChassisRear, ChassisConnector, Suspension, Steering,
-Driveline, Wheel, Brake, Antirollbar, Tire, Terrain, Engine, Transmission,
-Driver, TrackAssembly, TrackShoe, Sprocket, Idler, TrackWheel,
+a config "Type": Chassis, ChassisRear, ChassisConnector, Subchassis,
+Suspension, Steering, Driveline, Wheel, Brake, Antirollbar, Tire, Terrain,
+Engine, Transmission, Driver, TrackAssembly, TrackShoe, Sprocket, Idler, TrackWheel,
 TrackSuspension, Roller, TrackDriveline, TrackBrake.
 
 Exit codes: 0 written, 2 bad usage, 4 DIR not empty or not writable.
@@ -57,6 +57,7 @@ const std::map<std::string, CategoryStub>& categories() {
                        "  motive::Vec3 com_R() const noexcept override { return motive::Vec3::Zero(); }\n"
                        "  motive::Vec3 front_connector_R() const noexcept override { return motive::Vec3::Zero(); }\n"}},
       {"ChassisConnector", {"ChassisConnectorSubsystem", ""}},
+      {"Subchassis", {"SubchassisSubsystem", "  motive::BodyId beam(motive::Side) const noexcept override { return body_; }\n"}},
       {"Suspension", {"SuspensionSubsystem",
                       "  motive::BodyId spindle(motive::Side) const noexcept override { return body_; }\n"
                       "  motive::ShaftId axle(motive::Side) const noexcept override { return {}; }\n"}},

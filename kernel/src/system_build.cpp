@@ -115,6 +115,14 @@ void SystemImpl::map_elements() {
 
 void SystemImpl::finalize() {
   require_not_finalized("finalize");
+  // every body's inertia, with the masses added to it, positive definite
+  for (const BodyModel& b : body_models) {
+    if (b.fixed) continue;
+    const Vec3 p = Eigen::SelfAdjointEigenSolver<Mat3>(b.inertia).eigenvalues();
+    if (!(p.minCoeff() > 0))
+      throw ModelError("body '" + b.name + "': inertia with the masses added to it must be positive definite "
+                       "(principal moments " + fmt(p[0]) + ", " + fmt(p[1]) + ", " + fmt(p[2]) + " kg m^2)");
+  }
   // contact: its proxies join the force elements before the pattern is built
   if (contact) contact->build(*this);
   map_elements();
@@ -282,7 +290,10 @@ BodyId System::add_body(const BodySpec& spec) {
       throw ModelError(label + ": inertia must be a finite symmetric matrix");
     const Eigen::SelfAdjointEigenSolver<Mat3> eig(J);
     const Vec3 p = eig.eigenvalues();
-    if (!(p.minCoeff() > 0))
+    // positive semidefinite here: add_body_mass may complete it (a spindle
+    // whose wheel and tire carry its inertia, as Chrono's ChWheel and ChTire
+    // add theirs to the spindle body); finalize() requires the sum definite
+    if (!(p.minCoeff() >= -1e-12 * (1 + J.norm())))
       throw ModelError(label + ": inertia must be positive definite (principal moments " + fmt(p[0]) + ", " +
                        fmt(p[1]) + ", " + fmt(p[2]) + " kg m^2)");
     // The triangle inequality I1 + I2 >= I3 of a real body is not required:

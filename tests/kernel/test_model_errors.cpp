@@ -33,6 +33,30 @@ TEST(ModelErrors, NonPositiveMassNamesTheBody) {
   EXPECT_THROW(sys.add_body(b), ModelError);
 }
 
+// A body may start with a semidefinite inertia (Chrono's MTV spindles,
+// [0, 1.035, 0]) that added masses complete; finalize() refuses it if they
+// do not.
+TEST(ModelErrors, ASemidefiniteInertiaMustBeCompletedByFinalize) {
+  for (bool completed : {true, false}) {
+    System sys;
+    BodySpec b;
+    b.name = "spindle";
+    b.inertia_B = Vec3(0, 1.035, 0).asDiagonal();
+    BodyId id;
+    EXPECT_NO_THROW(id = sys.add_body(b));
+    if (completed) {
+      sys.add_body_mass(id, 30, Vec3(0.6, 0.63, 0.6).asDiagonal());
+      EXPECT_NO_THROW(sys.finalize());
+    } else {
+      const std::string m = message_of<ModelError>([&] { sys.finalize(); });
+      EXPECT_NE(m.find("body 'spindle': inertia with the masses added to it must be positive definite (principal "
+                       "moments 0, 0, 1.035 kg m^2)"),
+                std::string::npos)
+          << m;
+    }
+  }
+}
+
 TEST(ModelErrors, InertiaMustBePositiveDefiniteAndSymmetric) {
   System sys;
   BodySpec b;

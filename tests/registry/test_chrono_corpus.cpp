@@ -119,7 +119,7 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
   ASSERT_FALSE(discovery.has_errors()) << discovery.to_string();
 
   std::set<std::string> pairs, implemented, type_only, type_only_implemented;
-  int nodes = 0, built = 0, unsupported = 0, missing_data = 0, unphysical = 0;
+  int nodes = 0, built = 0, unsupported = 0, missing_data = 0;
   for (const std::string& f : files_) {
     Diagnostics d;
     const ConfigTree tree = ConfigTree::load(f, data_, d, false);
@@ -159,14 +159,9 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
           ++missing_data;
           continue;
         }
-        // Chrono's MTV axle files give the spindles the moments [0, 1.035, 0],
-        // their COM copied: bodies without inertia about two axes, refused at
-        // the key (tests/suspensions/test_three_link_axles.cpp pins the message)
-        if (!s && f.rfind("mtv/suspension/MTV_SolidThreeLinkAxle", 0) == 0 &&
-            v.contains("/Spindle/Inertia: expected a vector3 [x, y, z] > 0 in kg m^2, got [0, 1.035, 0]")) {
-          ++unphysical;
-          continue;
-        }
+        // (Chrono's MTV axle files give the spindles the moments [0, 1.035, 0]:
+        // they build, their wheels complete the inertia; see
+        // tests/suspensions/test_three_link_axles.cpp)
         ASSERT_TRUE(s) << f << ":\n" << v.to_string();
         EXPECT_EQ(v.num_errors(), 0) << v.to_string();
         System system;
@@ -184,8 +179,7 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
     }
   }
   std::cout << nodes << " nodes in " << files_.size() << " files; " << built << " built, " << unsupported
-            << " refused as not supported yet, " << missing_data << " naming a data file the corpus lacks, "
-            << unphysical << " refused for unphysical data\n";
+            << " refused as not supported yet, " << missing_data << " naming a data file the corpus lacks\n";
   std::cout << "(Type, Template) pairs implemented: " << implemented.size() << " of " << pairs.size() << ":";
   for (const std::string& p : implemented) std::cout << " [" << p << "]";
   std::cout << "\n";

@@ -51,3 +51,7 @@ motive_add_suspension_test(ball_axles motive_dedion_axle motive_toebar_dedion_ax
   motive_toebar_push_pipe_axle motive_rotary_arm)
 # The data-driven GenericWheeledSuspension, checked against DoubleWishbone.
 motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_suspension motive_double_wishbone)
+
+# The walking-beam subchassis (plugins/subchassis/balancer) on a rig: the
+# lever's moment balance against the ground loads, and its bad geometry.
+motive_add_suspension_test(balancer motive_balancer)

@@ -33,7 +33,7 @@ constexpr const char* kThreeLink[] = {
     "MAN_Kat1/suspension/MAN_5t_RearSolidThreeLinkAxle.json", "MAN_Kat1/suspension/MAN_7t_RearSolidThreeLinkAxle.json",
     "truck/json/truck_RearSolidThreeLinkAxle.json"};
 // Chrono's MTV axles give their spindles the moments [0, 1.035, 0] (the COM
-// copied): bodies without inertia about two axes, refused by key below.
+// copied): bodies without inertia about two axes until the wheel is added.
 constexpr const char* kZeroInertia[] = {"mtv/suspension/MTV_SolidThreeLinkAxleF.json",
                                         "mtv/suspension/MTV_SolidThreeLinkAxleR.json"};
 constexpr const char* kBellcrank[] = {"MAN_Kat1/suspension/MAN_5t_FrontSolidThreeLinkAxle.json",
@@ -409,18 +409,50 @@ TEST_F(ThreeLinkCorpus, AWheelOnTheCentrePlaneIsRefused) {
   EXPECT_NE(m.find("/Spindle/COM: expected a left-side point (y > 0 m)"), std::string::npos) << m;
 }
 
-// The corpus files with a spindle of zero moments are reported at the key
-// before anything is built.
-TEST_F(ThreeLinkCorpus, TheMtvSpindlesWithoutInertiaAreReportedAtTheirKey) {
+// The corpus files with a spindle of zero moments validate and build: the
+// wheel added to the spindle (as Chrono's ChWheel::Initialize adds its mass
+// and inertia) completes the body; without it the kernel refuses the spindle
+// by name before the first step.
+TEST_F(ThreeLinkCorpus, TheMtvSpindlesWithoutInertiaNeedTheirWheel) {
   for (const char* file : kZeroInertia) {
+    SCOPED_TRACE(file);
     const LoadedConfig config(test::corpus_dir(), file);
     Diagnostics d;
-    EXPECT_FALSE(test::registry().validate(config.node(), {}, d));
-    const std::string m = d.to_string();
-    EXPECT_NE(m.find(std::filesystem::path(file).filename().string() +
-                     ":9:20 /Spindle/Inertia: expected a vector3 [x, y, z] > 0 in kg m^2, got [0, 1.035, 0]"),
-              std::string::npos)
-        << m;
+    EXPECT_TRUE(test::registry().validate(config.node(), {}, d)) << d.to_string();
+    for (bool wheel : {true, false}) {
+      SubsystemPtr axle = test::registry().instantiate(config.node(), {}, config.data(), d);
+      ASSERT_TRUE(axle) << d.to_string();
+      System system;
+      BodySpec c;
+      c.name = "chassis";
+      c.mass = 1000;
+      c.inertia_B = Mat3::Identity() * 100;
+      c.fixed = true;
+      BuildContext ctx{system};
+      ctx.attach_to = ctx.chassis = system.add_body(c);
+      const Status st = axle->initialize(ctx);
+      ASSERT_TRUE(st.ok) << st.message;
+      const auto& s = static_cast<const SuspensionSubsystem&>(*axle);
+      // Chrono's FMTV wheel: 30 kg, [0.6, 0.63, 0.6] kg m^2
+      if (wheel)
+        for (Side side : {Side::Left, Side::Right})
+          system.add_body_mass(s.spindle(side), 30, Vec3(0.6, 0.63, 0.6).asDiagonal());
+      if (wheel) {
+        EXPECT_NO_THROW(system.finalize());
+        // the sum, by hand: [0.6, 1.035 + 0.63, 0.6]
+        EXPECT_NEAR(system.body_inertia(s.spindle(Side::Left))(1, 1), 1.665, 1e-12);
+      } else {
+        try {
+          system.finalize();
+          ADD_FAILURE() << "a spindle without inertia about x and z was accepted";
+        } catch (const ModelError& e) {
+          const std::string m = e.what();
+          EXPECT_NE(m.find("_spindle_L': inertia with the masses added to it must be positive definite"),
+                    std::string::npos)
+              << m;
+        }
+      }
+    }
   }
 }
 

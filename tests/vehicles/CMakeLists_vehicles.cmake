@@ -164,3 +164,12 @@ motive_add_test(test_vehicles_driver_rate_limits vehicles/test_driver_rate_limit
 target_compile_definitions(test_vehicles_driver_rate_limits PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_driver_rate_limits motive)
+
+# Chrono's MTV (a rear unit whose tandem axles hang from a walking-beam
+# Balancer) through `motive run`.
+motive_add_test(test_vehicles_mtv_vehicle vehicles/test_mtv_vehicle.cpp)
+target_link_libraries(test_vehicles_mtv_vehicle PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_mtv_vehicle PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_mtv_vehicle motive motive_balancer motive_solid_three_link_axle
+  motive_toebar_leafspring_axle motive_rigid_chassis_rear motive_chassis_connector_torsion motive_rotary_arm)

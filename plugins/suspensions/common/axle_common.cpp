@@ -28,7 +28,10 @@ SpindleParams read_spindle(const ConfigValue& config) {
   SpindleParams p;
   p.mass = wishbone::read_positive(node, "Mass");
   p.p_RSo_R = read_vec3(node, "COM");
-  p.inertia = read_moments(node, "Inertia");
+  p.inertia = read_vec3(node, "Inertia");
+  if (!(p.inertia.minCoeff() >= 0))
+    throw ConfigError(require(node, "Inertia").where,
+                      "expected three moments of inertia >= 0 kg m^2, got " + format(p.inertia));
   return p;
 }
 
@@ -65,6 +68,8 @@ SpindleBodies build_spindle(System& system, const std::string& name, const Eigen
   const Mat3 R_WS = X_WR.rotation() * wishbone::R_RS(camber_rad, toe_rad, s);
   const Vec3 centre_W = X_WR * wishbone::on_side(p.p_RSo_R, s);
   SpindleBodies out;
+  // moments may be zero: the wheel and tire the vehicle adds complete them
+  // (System::add_body_mass; finalize() requires the sum positive definite)
   out.spindle = add_body(system, name + "_spindle" + wishbone::suffix(s), {p.mass, p.inertia}, centre_W, R_WS, summary);
   system.add_revolute(name + "_revolute" + wishbone::suffix(s), carrier, out.spindle,
                       frame_from_z_axis(centre_W, R_WS.col(1)));

@@ -16,8 +16,25 @@
 
 namespace motive::plugins::axle {
 
+// Chrono's "Spindle" object of an axle.  Its moments may be zero about some
+// axes: the vehicle adds the wheel's (and the run the tire's) mass and
+// inertia to the spindle body, as Chrono's ChWheel::Initialize and
+// ChTire::GetAddedMass/Inertia do, so the body integrated is the sum, which
+// the kernel requires positive definite at finalize() (Chrono's MTV axles
+// give the spindle [0, 1.035, 0]).
+inline constexpr motive_param kSpindleParams[] = {
+    param::number("Mass", "kg", "mass of the spindle").greater_than(0),
+    param::vector3("COM", "m", "spindle centre (wheel centre), left side, in the suspension frame"),
+    param::vector3("Inertia", "kg m^2",
+                   "principal moments about the centre, spindle axes (y: spin axis); >= 0, the wheel and tire "
+                   "added to the spindle must make the sum positive definite")
+        .at_least(0),
+    param::number("Radius", "m", "for display only").optional(),
+    param::number("Width", "m", "for display only").optional(),
+};
+
 // Chrono's "Spindle" object: mass, centre (the wheel centre), principal
-// moments in spindle axes.
+// moments in spindle axes (each >= 0, see kSpindleParams).
 struct SpindleParams {
   double mass = 0;              // kg
   Vec3 p_RSo_R = Vec3::Zero();  // left wheel centre, m

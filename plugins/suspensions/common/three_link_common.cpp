@@ -49,7 +49,8 @@ ThreeLinkParams read_three_link(const ConfigValue& config) {
 }
 
 BodyId build_located_tube(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                          const ThreeLinkParams& p, BuildSummary& summary) {
+                          const ThreeLinkParams& p, BuildSummary& summary,
+                          const std::array<BodyId, 2>& spring_bodies) {
   using wishbone::on_side;
   const Mat3 R_WR = X_WR.rotation();
   const auto W = [&](const Vec3& p_R) { return Vec3(X_WR * p_R); };
@@ -75,8 +76,9 @@ BodyId build_located_tube(System& system, const std::string& name, const Eigen::
     system.add_universal(name + "_universalLinkToChassis" + sfx, link, chassis,
                          wishbone::make_frame(W(c_R), R_WR * R_RJ));
     summary.joints += 2;
+    const BodyId spring_body = spring_bodies[wishbone::index(s)].index >= 0 ? spring_bodies[wishbone::index(s)] : chassis;
     for (const auto& [tag, t] : {std::pair{"_spring", &p.spring}, std::pair{"_shock", &p.shock}}) {
-      system.add_force_element(axle::make_chrono_tsda(system, name + tag + sfx, chassis,
+      system.add_force_element(axle::make_chrono_tsda(system, name + tag + sfx, t == &p.spring ? spring_body : chassis,
                                                       X_WR * on_side(t->p_chassis_R, s), tube,
                                                       X_WR * on_side(t->p_other_R, s), *t));
       ++summary.forces;

@@ -29,6 +29,7 @@
 // bounces and rolls (two motions), as in Chrono.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "axle_common.h"
@@ -107,8 +108,11 @@ struct ThreeLinkParams {
 ThreeLinkParams read_three_link(const ConfigValue& config);
 
 // The tube, the triangular link, the longitudinal links and the springs and
-// shocks, on `chassis`; returns the tube.
+// shocks, on `chassis`; returns the tube.  The springs' chassis ends sit on
+// spring_bodies (left, right) where given (index >= 0): a subchassis's beams
+// (Chrono's ChSolidThreeLinkAxle puts only the springs on the subchassis).
 BodyId build_located_tube(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                          const ThreeLinkParams& p, BuildSummary& summary);
+                          const ThreeLinkParams& p, BuildSummary& summary,
+                          const std::array<BodyId, 2>& spring_bodies = {BodyId{-1}, BodyId{-1}});
 
 }  // namespace motive::plugins::three_link

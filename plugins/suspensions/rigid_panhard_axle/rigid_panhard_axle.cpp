@@ -10,7 +10,7 @@ using namespace rigid_panhard::param_tables;
 constexpr motive_param kParams[] = {
     number("Camber Angle (deg)", "deg", "static camber, positive: wheel top outward").optional("0"),
     number("Toe Angle (deg)", "deg", "static toe, positive: wheel front inward").optional("0"),
-    object("Spindle", wishbone::kSpindleParams, "the wheel carrier turning on the axle tube"),
+    object("Spindle", axle::kSpindleParams, "the wheel carrier turning on the axle tube"),
     object("Axle Tube", kTubeParams, "the beam carrying both spindles, on a planar guide"),
     object("Panhard Rod", kPanhardParams, "lateral rod, axle tube to chassis"),
     object("Anti Roll Bar", kArbParams, "torsion bar on the chassis, its arms on the axle tube"),

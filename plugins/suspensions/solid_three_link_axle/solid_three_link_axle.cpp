@@ -10,7 +10,7 @@ using namespace three_link::param_tables;
 constexpr motive_param kParams[] = {
     number("Camber Angle (deg)", "deg", "static camber, positive: wheel top outward").optional("0"),
     number("Toe Angle (deg)", "deg", "static toe, positive: wheel front inward").optional("0"),
-    object("Spindle", wishbone::kSpindleParams, "the wheel carrier turning on the axle tube"),
+    object("Spindle", axle::kSpindleParams, "the wheel carrier turning on the axle tube"),
     object("Axle Tube", kTubeParams, "the beam carrying both spindles"),
     object("Triangular Link", kTriangleParams, "A-arm, chassis (lateral pivot) to the tube (ball joint)"),
     object("Longitudinal Link", kLinkParams, "per side a link, chassis (universal) to the tube (ball joint)"),
@@ -33,7 +33,11 @@ Status SolidThreeLinkAxle::initialize(const BuildContext& ctx) noexcept {
     summary_ = {};
     const Eigen::Isometry3d X_WR = ctx.X_WR();
     const Params& p = params_;
-    tube_ = three_link::build_located_tube(ctx.system, name_, X_WR, ctx.attach_to, p, summary_);
+    // on a subchassis the springs' chassis ends sit on its beam of their
+    // side (Chrono's ChSolidThreeLinkAxle::Construct, release 9/10, passes
+    // the left beam to both sides, an evident slip: Motive takes GetBeam(side))
+    tube_ = three_link::build_located_tube(ctx.system, name_, X_WR, ctx.attach_to, p, summary_,
+                                           {ctx.subchassis_beam_or_chassis(0), ctx.subchassis_beam_or_chassis(1)});
     for (Side s : wishbone::kSides) {
       const axle::SpindleBodies sb = axle::build_spindle(ctx.system, name_, X_WR, p.spindle, p.camber_rad, p.toe_rad,
                                                          p.axle_inertia, tube_, s, summary_);

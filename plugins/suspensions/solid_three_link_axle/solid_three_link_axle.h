@@ -9,9 +9,13 @@
 // with Chrono's sign.  Not steerable (Chrono's IsSteerable is false): built
 // with a steering link it refuses before anything runs.
 //
-// Differences from Chrono: a subchassis (Chrono's walking-beam "scbeam" for
-// the springs) does not exist in Motive: the springs act on the chassis, as
-// in Chrono without one; the display "Radius"/"Width" keys are optional.
+// On an axle with a "Subchassis Index" (Chrono's MTV walking beam), the
+// springs' chassis ends sit on the subchassis's beam of their side
+// (BuildContext::subchassis_beams; shocks and links stay on the chassis, as
+// in Chrono).  Differences from Chrono: Chrono hangs both sides' springs on
+// the left beam (it passes scbeamL twice); Motive puts each on its own
+// side's beam, which loads the two beams alike; the display "Radius"/"Width"
+// keys are optional; the spindle's moments may be 0 (axle_common.h).
 #pragma once
 
 #include <span>

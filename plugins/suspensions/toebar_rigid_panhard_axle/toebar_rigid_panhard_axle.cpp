@@ -11,7 +11,7 @@ using namespace toebar::param_tables;
 constexpr motive_param kParams[] = {
     number("Camber Angle (deg)", "deg", "static camber, positive: wheel top outward").optional("0"),
     number("Toe Angle (deg)", "deg", "static toe, positive: wheel front inward").optional("0"),
-    object("Spindle", wishbone::kSpindleParams, "the wheel carrier turning on the knuckle"),
+    object("Spindle", axle::kSpindleParams, "the wheel carrier turning on the knuckle"),
     object("Knuckle", kKnuckleParams, "the steering knuckle turning on the axle about the kingpin"),
     object("Axle Tube", kTubeParams, "the beam carrying both knuckles, on a planar guide"),
     object("Tierod", kTierodParams, "the toe bar joining the knuckles"),

@@ -12,8 +12,16 @@
 // front connector, axes of the front unit (Chrono::Vehicle ChChassisRear::
 // Initialize, release 9).  "Chassis Index" (of an axle, a steering, a rear
 // unit) keeps Chrono's meaning: -1 the main chassis, k >= 0 the k-th rear unit.
+// A subchassis (the MTV's walking beams) sits on the unit its "Chassis Index"
+// names, at its "Subchassis Location" in that unit's axes; an axle with a
+// "Subchassis Index" hands that subchassis's beams to its suspension
+// (BuildContext::subchassis_beams), which chooses what attaches to them
+// (Chrono::Vehicle WheeledVehicle.cpp and ChSuspension::Initialize, release 9/10).
 #include "motive/plugin_api/plugin_api.h"
 
+#include <Eigen/Eigenvalues>
+
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +37,11 @@ constexpr motive_param kRearChassisParams[] = {
     param::integer("Chassis Index", "the unit in front: -1 the main chassis, k an earlier rear unit").at_least(-1),
     param::boolean("Output", "Chrono's output flag; not used").optional(),
 };
+constexpr motive_param kSubchassisParams[] = {
+    param::file("Input File", "the subchassis (a Subchassis file)"),
+    param::vector3("Subchassis Location", "m", "its reference frame origin in the unit's frame (axes of the unit)"),
+    param::integer("Chassis Index", "the unit it sits on: -1 the main chassis, k the k-th rear unit").at_least(-1),
+};
 constexpr motive_param kAxleParams[] = {
     param::file("Suspension Input File", "the axle's suspension"),
     param::vector3("Suspension Location", "m", "the suspension's reference frame origin in V"),
@@ -42,7 +55,8 @@ constexpr motive_param kAxleParams[] = {
     param::integer("Chassis Index", "the unit it sits on: -1 the main chassis, k the k-th rear unit")
         .optional("-1")
         .at_least(-1),
-    param::integer("Subchassis Index", "subchassis (not supported yet)").optional(),
+    param::integer("Subchassis Index", "the subchassis whose beams its suspension attaches to, by index in "
+                   "Subchassis").optional("none").at_least(0),
     // Chrono's dual wheels (ChAxle with four wheels, the outer ones at the
     // separation on the same spindle): refused until the tires can sit off
     // the spindle's centre
@@ -74,7 +88,8 @@ constexpr motive_param kParams[] = {
     param::number("Maximum Steering Angle (deg)", "deg", "of the inner front wheel").optional().at_least(0),
     param::array("Rear Chassis", kRearChassisParams, "rear units (articulated vehicles, trucks), each with its "
                  "connector").optional("none"),
-    param::any("Subchassis", "subchassis (not supported yet)").optional(),
+    param::array("Subchassis", kSubchassisParams, "subchassis (walking beams) on the chassis or a rear unit")
+        .optional("none"),
     // Chrono's co-simulation specifications use this template name for a
     // wrapper naming a vehicle file, its tires and powertrain
     param::any("Vehicle", "co-simulation wrapper: the vehicle file (not supported yet)").optional(),
@@ -112,9 +127,16 @@ class WheeledVehicle final : public VehicleSubsystem {
     int front = -1;
     Eigen::Isometry3d X_VU = Eigen::Isometry3d::Identity();
   };
+  struct Subchassis {
+    std::shared_ptr<SubchassisSubsystem> subchassis;
+    int unit = -1;
+    Eigen::Isometry3d X_VR = Eigen::Isometry3d::Identity();
+  };
   struct Axle {
     std::shared_ptr<SuspensionSubsystem> suspension;
     int unit = -1;  // the chassis it sits on: -1 main, k rear unit k
+    int subchassis = -1;  // "Subchassis Index", -1 none
+    std::string files[3];  // suspension, left and right wheel files as the vehicle file names them
     Eigen::Isometry3d X_VR = Eigen::Isometry3d::Identity();
     int steering = -1;
     std::shared_ptr<Subsystem> wheel[2], brake[2];
@@ -134,14 +156,19 @@ class WheeledVehicle final : public VehicleSubsystem {
     if (const ConfigValue* v = config.find("Vehicle"))
       throw ConfigError(v->where, "the co-simulation wrapper form (Vehicle, Tire, Powertrain Input Files) is not "
                                   "supported yet; simulate the vehicle file it names");
-    for (const char* unsupported : {"Subchassis"})
-      if (const ConfigValue* v = config.find(unsupported))
-        throw ConfigError(v->where, std::string(unsupported) + " is not supported yet");
-
     const ConfigValue& chassis = require(config, "Chassis");
     chassis_ = as<ChassisSubsystem>(make.create(chassis, "Input File"), chassis.where, "Chassis");
     order_.push_back(chassis_.get());
     if (const ConfigValue* list = config.find("Rear Chassis")) read_rear_units(*list, make);
+    if (const ConfigValue* list = config.find("Subchassis"))
+      for (const ConfigValue& s : list->elements) {
+        Subchassis sc;
+        sc.subchassis = as<SubchassisSubsystem>(make.create(s, "Input File"), s.where, "Subchassis");
+        sc.unit = unit_index(s);  // required by kSubchassisParams
+        sc.X_VR = unit_frame(sc.unit) * placement(read_vec3(s, "Subchassis Location"));
+        order_.push_back(sc.subchassis.get());
+        subchassis_.push_back(std::move(sc));
+      }
 
     if (const ConfigValue* list = config.find("Steering Subsystems"))
       for (const ConfigValue& s : list->elements) {
@@ -156,8 +183,6 @@ class WheeledVehicle final : public VehicleSubsystem {
     const ConfigValue& axles = require(config, "Axles");
     if (axles.elements.empty()) throw ConfigError(axles.where, "a wheeled vehicle needs at least one axle");
     for (const ConfigValue& a : axles.elements) {
-      for (const char* unsupported : {"Subchassis Index"})
-        if (const ConfigValue* v = a.find(unsupported)) throw ConfigError(v->where, std::string(unsupported) + " is not supported yet");
       if (const ConfigValue* v = a.find("Wheel Separation"))
         throw ConfigError(v->where, "dual wheels (\"Wheel Separation\", inside and outside wheel files) are not "
                                     "supported yet");
@@ -165,6 +190,15 @@ class WheeledVehicle final : public VehicleSubsystem {
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.unit = unit_index(a);
       axle.X_VR = unit_frame(axle.unit) * placement(read_vec3(a, "Suspension Location"));
+      if (const ConfigValue* si = a.find("Subchassis Index")) {
+        axle.subchassis = static_cast<int>(si->number);
+        if (!si->integral || axle.subchassis < 0 || axle.subchassis >= static_cast<int>(subchassis_.size()))
+          throw ConfigError(si->where, "subchassis index " + si->describe() + " names no subchassis (the vehicle has " +
+                                           std::to_string(subchassis_.size()) + " in \"Subchassis\")");
+      }
+      axle.files[0] = read_string(a, "Suspension Input File", "");
+      axle.files[1] = read_string(a, "Left Wheel Input File", "");
+      axle.files[2] = read_string(a, "Right Wheel Input File", "");
       if (const ConfigValue* si = a.find("Steering Index")) {
         axle.steering = static_cast<int>(si->number);
         if (axle.steering >= static_cast<int>(steerings_.size()))
@@ -242,6 +276,24 @@ class WheeledVehicle final : public VehicleSubsystem {
   Vec3 rear_connector(int k) const { return k < 0 ? chassis_->rear_connector_R() : rear_[k].chassis->rear_connector_R(); }
   BodyId unit_body(int k) const { return k < 0 ? chassis_->body() : rear_[k].chassis->body(); }
 
+  // The body Chrono integrates for a spindle is the spindle with its wheel
+  // (ChWheel::Initialize adds the wheel's mass and inertia to it); a
+  // spindle's file may leave moments at zero (Chrono's MTV axles), the sum
+  // must not.  The kernel checks again at finalize(), with the tire.
+  void require_positive_inertia(const Axle& a, int side) const {
+    const System* system = system_;
+    const BodyId spindle = a.suspension->spindle(side == 0 ? Side::Left : Side::Right);
+    if (!system || spindle.index < 0) return;
+    const Vec3 p = Eigen::SelfAdjointEigenSolver<Mat3>(system->body_inertia(spindle)).eigenvalues();
+    if (p.minCoeff() > 0) return;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%g, %g, %g]", p[0], p[1], p[2]);
+    throw std::runtime_error("the " + std::string(side == 0 ? "left" : "right") + " spindle of " + a.files[0] +
+                             " with the wheel " + a.files[1 + side] +
+                             " has an inertia that is not positive definite (principal moments " + buf +
+                             " kg m^2): the spindle's \"Inertia\" and the wheel's must sum to positive moments");
+  }
+
   // Wheels and brakes carry their position; a suspension or steering file
   // used twice gets its axle or index.
   void name_children() {
@@ -277,6 +329,7 @@ class WheeledVehicle final : public VehicleSubsystem {
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] {
+      system_ = &ctx.system;
       const Eigen::Isometry3d X_WV = ctx.X_WR();
       auto build = [&](Subsystem& s, BuildContext c) {
         c.X_WV = X_WV;
@@ -297,6 +350,13 @@ class WheeledVehicle final : public VehicleSubsystem {
         j.chassis = unit_body(u.front);
         build(*u.connector, j);
       }
+      for (Subchassis& sc : subchassis_) {
+        BuildContext c(ctx.system);
+        c.X_VR = sc.X_VR;
+        c.attach_to = unit_body(sc.unit);
+        c.chassis = unit_body(sc.unit);
+        build(*sc.subchassis, c);
+      }
       for (Steering& st : steerings_) {
         const BodyId chassis = unit_body(st.unit);
         BuildContext c(ctx.system);
@@ -312,6 +372,10 @@ class WheeledVehicle final : public VehicleSubsystem {
         c.attach_to = chassis;
         c.chassis = chassis;
         if (a.steering >= 0) c.steering_link = steerings_[a.steering].mechanism->steering_link();
+        if (a.subchassis >= 0) {
+          const SubchassisSubsystem& sc = *subchassis_[a.subchassis].subchassis;
+          c.subchassis_beams = {sc.beam(Side::Left), sc.beam(Side::Right)};
+        }
         build(*a.suspension, c);
         for (int side = 0; side < 2; ++side) {
           const Side s = side == 0 ? Side::Left : Side::Right;
@@ -322,6 +386,7 @@ class WheeledVehicle final : public VehicleSubsystem {
           w.reaction_body = a.suspension->upright(s);
           if (a.wheel[side]) build(*a.wheel[side], w);
           if (a.brake[side]) build(*a.brake[side], w);
+          if (a.wheel[side]) require_positive_inertia(a, side);
         }
         if (a.antiroll_bar) {
           BuildContext b(ctx.system);
@@ -393,11 +458,14 @@ class WheeledVehicle final : public VehicleSubsystem {
  private:
   std::shared_ptr<ChassisSubsystem> chassis_;
   std::vector<RearUnit> rear_;
+  std::vector<Subchassis> subchassis_;
+  const System* system_ = nullptr;  // during initialize()
   std::vector<Steering> steerings_;
   std::vector<Axle> axles_;
   std::shared_ptr<DrivelineSubsystem> driveline_;
   std::vector<int> driven_;
-  std::vector<Subsystem*> order_;  // build order: chassis, rear units and connectors, steerings, per axle suspension, wheels, brakes; driveline
+  std::vector<Subsystem*> order_;  // build order: chassis, rear units and connectors, subchassis, steerings, per
+                                   // axle suspension, wheels, brakes; driveline
 };
 
 }  // namespace

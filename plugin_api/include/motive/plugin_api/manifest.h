@@ -34,7 +34,8 @@ extern "C" {
 #define MOTIVE_PLUGIN_API_VERSION 5u  /* 2: TerrainSubsystem::load_on; 3: DriverInputs::gear;
                                          4: ChassisConnector, rear_connector_R();
                                          5: the tracked ports (shoes, sprocket
-                                            engagement, wheels, brake split) */
+                                            engagement, wheels, brake split);
+                                            Subchassis, subchassis_beams */
 #define MOTIVE_PLUGIN_API_VERSION_TEXT "5"
 #define MOTIVE_PLUGIN_MAGIC 0x4D4F5456u /* "MOTV" */
 #define MOTIVE_PLUGIN_ENTRY motive_plugin_entry

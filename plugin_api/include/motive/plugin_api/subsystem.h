@@ -93,6 +93,18 @@ struct BuildContext {
   ShaftId output_shaft{-1};  // transmissions: the driveline's driveshaft
   std::array<BodyId, 2> antiroll_bodies{BodyId{-1}, BodyId{-1}};  // anti-roll bars: the
                              // suspension's (left, right) droplink bodies
+  // Suspensions: the (left, right) beams of the subchassis the axle names
+  // ("Subchassis Index"), index -1 when none.  The suspension chooses which
+  // of its chassis points sit on them (Chrono's ChSuspension::Initialize
+  // gets the subchassis; a three-link axle hangs its springs on GetBeam).
+  std::array<BodyId, 2> subchassis_beams{BodyId{-1}, BodyId{-1}};
+
+  // The body a suspension's chassis point on `side` attaches to when Chrono
+  // puts that point on the subchassis: the beam if given, else attach_to.
+  BodyId subchassis_beam_or_chassis(int side) const {
+    const BodyId beam = subchassis_beams[side == 0 ? 0 : 1];
+    return beam.index >= 0 ? beam : attach_to;
+  }
 
   Eigen::Isometry3d X_WR() const { return X_WV * X_VR; }
 };
@@ -226,6 +238,24 @@ class ChassisConnectorSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "ChassisConnector";
   const char* category() const noexcept override { return kCategory; }
+
+ protected:
+  using Subsystem::Subsystem;
+};
+
+// Bodies between a chassis and some axles' suspensions (the walking beams of
+// a tandem axle pair).  The vehicle builds it after its chassis, with
+// attach_to = chassis = that chassis (Chrono's "Chassis Index") and X_VR =
+// its "Subchassis Location" in the chassis's axes (Chrono's ChSubchassis::
+// Initialize: the subchassis frame is aligned with the chassis); a
+// suspension whose axle names it ("Subchassis Index") gets its beams as
+// BuildContext::subchassis_beams.
+class SubchassisSubsystem : public Subsystem {
+ public:
+  static constexpr const char* kCategory = "Subchassis";
+  const char* category() const noexcept override { return kCategory; }
+  // The beam on each side (Chrono's GetBeam(side)).
+  virtual BodyId beam(Side side) const noexcept = 0;
 
  protected:
   using Subsystem::Subsystem;
@@ -651,7 +681,7 @@ class TrackBrakeSubsystem : public Subsystem {
 
 // The config "Type" of every category above, in declaration order.
 inline constexpr const char* kCategories[] = {
-    "Vehicle",       "Chassis",       "ChassisRear", "ChassisConnector", "Suspension", "Steering", "Driveline",    "Wheel",      "Brake",
+    "Vehicle",       "Chassis",       "ChassisRear", "ChassisConnector", "Subchassis", "Suspension", "Steering", "Driveline",    "Wheel",      "Brake",
     "Antirollbar",   "Tire",       "Terrain",  "Engine",       "Transmission", "Driver",
     "TrackAssembly", "TrackShoe",  "Sprocket", "Idler",        "TrackWheel", "TrackSuspension",
     "Roller",        "TrackDriveline", "TrackBrake"};

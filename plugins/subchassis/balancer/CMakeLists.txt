@@ -1,0 +1,1 @@
+motive_plugin(motive_balancer balancer.cpp)
