@@ -31,9 +31,10 @@ BodyId build_guided_tube(System& system, const std::string& name, const Eigen::I
 }
 
 void add_spring_and_shock(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                          BodyId tube, const LeafParams& p, Side s, BuildSummary& summary) {
+                          BodyId tube, const LeafParams& p, Side s, BuildSummary& summary, BodyId spring_body) {
   for (const auto& [tag, t] : {std::pair{"_spring", &p.spring}, std::pair{"_shock", &p.shock}}) {
-    system.add_force_element(axle::make_chrono_tsda(system, name + tag + wishbone::suffix(s), chassis,
+    const BodyId top = t == &p.spring && spring_body.index >= 0 ? spring_body : chassis;
+    system.add_force_element(axle::make_chrono_tsda(system, name + tag + wishbone::suffix(s), top,
                                                     X_WR * wishbone::on_side(t->p_chassis_R, s), tube,
                                                     X_WR * wishbone::on_side(t->p_other_R, s), *t));
     ++summary.forces;

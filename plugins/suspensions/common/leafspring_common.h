@@ -74,8 +74,11 @@ LeafParams read_leaf(const ConfigValue& config);
 BodyId build_guided_tube(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
                          const LeafParams& p, BuildSummary& summary);
 
-// The side's spring and shock, chassis to tube.
+// The side's spring and shock, chassis to tube; the spring's chassis end on
+// spring_body instead when given (index >= 0): a subchassis's beam, where
+// Chrono's leaf-spring, De Dion and push-pipe axles put it.
 void add_spring_and_shock(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                          BodyId tube, const LeafParams& p, Side s, BuildSummary& summary);
+                          BodyId tube, const LeafParams& p, Side s, BuildSummary& summary,
+                          BodyId spring_body = BodyId{-1});
 
 }  // namespace motive::plugins::leafspring

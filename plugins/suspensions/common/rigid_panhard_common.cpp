@@ -44,7 +44,8 @@ PanhardParams read_panhard(const ConfigValue& config) {
 }
 
 BodyId build_guided_tube(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                         const PanhardParams& p, BuildSummary& summary) {
+                         const PanhardParams& p, BuildSummary& summary,
+                         const std::array<BodyId, 2>& spring_bodies) {
   using wishbone::on_side;
   const Mat3 R_WR = X_WR.rotation();
   const auto W = [&](const Vec3& p_R) { return Vec3(X_WR * p_R); };
@@ -94,7 +95,9 @@ BodyId build_guided_tube(System& system, const std::string& name, const Eigen::I
 
   for (Side s : wishbone::kSides)
     for (const auto& [tag, t] : {std::pair{"_spring", &p.spring}, std::pair{"_shock", &p.shock}}) {
-      system.add_force_element(axle::make_chrono_tsda(system, name + tag + wishbone::suffix(s), chassis,
+      const BodyId beam = spring_bodies[wishbone::index(s)];
+      const BodyId top = t == &p.spring && beam.index >= 0 ? beam : chassis;
+      system.add_force_element(axle::make_chrono_tsda(system, name + tag + wishbone::suffix(s), top,
                                                       X_WR * on_side(t->p_chassis_R, s), tube,
                                                       X_WR * on_side(t->p_other_R, s), *t));
       ++summary.forces;

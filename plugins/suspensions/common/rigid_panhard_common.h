@@ -29,6 +29,7 @@
 // one distance: the axle bounces and rolls.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "axle_common.h"
@@ -110,8 +111,11 @@ struct PanhardParams {
 PanhardParams read_panhard(const ConfigValue& config);
 
 // The guided tube, the Panhard rod, the anti-roll bar and the springs and
-// shocks, on `chassis`; returns the tube.
+// shocks, on `chassis`; returns the tube.  The springs' chassis ends sit on
+// spring_bodies (left, right) where given (index >= 0): a subchassis's
+// beams (Chrono's ChRigidPanhardAxle puts only the springs there).
 BodyId build_guided_tube(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, BodyId chassis,
-                         const PanhardParams& p, BuildSummary& summary);
+                         const PanhardParams& p, BuildSummary& summary,
+                         const std::array<BodyId, 2>& spring_bodies = {BodyId{-1}, BodyId{-1}});
 
 }  // namespace motive::plugins::rigid_panhard

@@ -47,7 +47,9 @@ Status DeDionAxle::initialize(const BuildContext& ctx) noexcept {
                                                          p.leaf.toe_rad, p.leaf.axle_inertia, tube_, s, summary_);
       spindle_[i] = sb.spindle;
       axle_[i] = sb.axle;
-      leafspring::add_spring_and_shock(system, name_, X_WR, chassis, tube_, p.leaf, s, summary_);
+      // on a subchassis the spring hangs from its beam (Chrono's scbeam)
+      leafspring::add_spring_and_shock(system, name_, X_WR, chassis, tube_, p.leaf, s, summary_,
+                                       ctx.subchassis_beam_or_chassis(wishbone::index(s)));
     }
   });
 }

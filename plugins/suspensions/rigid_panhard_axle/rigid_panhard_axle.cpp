@@ -33,7 +33,9 @@ Status RigidPanhardAxle::initialize(const BuildContext& ctx) noexcept {
     summary_ = {};
     const Eigen::Isometry3d X_WR = ctx.X_WR();
     const Params& p = params_;
-    tube_ = rigid_panhard::build_guided_tube(ctx.system, name_, X_WR, ctx.attach_to, p, summary_);
+    // on a subchassis the springs hang from its beams (Chrono's scbeam)
+    tube_ = rigid_panhard::build_guided_tube(ctx.system, name_, X_WR, ctx.attach_to, p, summary_,
+                                             {ctx.subchassis_beam_or_chassis(0), ctx.subchassis_beam_or_chassis(1)});
     for (Side s : wishbone::kSides) {
       const axle::SpindleBodies sb = axle::build_spindle(ctx.system, name_, X_WR, p.spindle, p.camber_rad, p.toe_rad,
                                                          p.axle_inertia, tube_, s, summary_);
