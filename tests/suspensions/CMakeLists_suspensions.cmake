@@ -57,4 +57,4 @@ motive_add_suspension_test(generic_wheeled_suspension motive_generic_wheeled_sus
 motive_add_suspension_test(balancer motive_balancer)
 # The subchassis port in the axles Chrono hangs from a subchassis beam.
 motive_add_suspension_test(subchassis_port motive_leafspring_axle motive_dedion_axle motive_push_pipe_axle
-  motive_rigid_panhard_axle motive_solid_three_link_axle)
+  motive_rigid_panhard_axle motive_solid_three_link_axle motive_generic_wheeled_suspension)

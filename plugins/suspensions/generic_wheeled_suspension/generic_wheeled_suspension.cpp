@@ -134,7 +134,7 @@ Gws::BodyRef read_ref(const ConfigValue& v) {
   } else if (name == "Steering") {
     r.kind = Gws::BodyRef::Kind::Steering;
   } else if (name == "Subchassis") {
-    throw ConfigError(v.where, "\"Subchassis\" is not supported (no subchassis connection yet)");
+    r.kind = Gws::BodyRef::Kind::Subchassis;
   } else {
     r.kind = Gws::BodyRef::Kind::Part;
     r.name = name;
@@ -332,6 +332,10 @@ BodyId GenericWheeledSuspension::resolve(const BuildContext& ctx, const BodyRef&
       // the steering link when the vehicle gives one, else the chassis (a
       // rig, or a steerable axle with no steering)
       return ctx.tierod_anchor();
+    case BodyRef::Kind::Subchassis:
+      // the element's side's beam (Chrono's GetBeam(side == 0 ? LEFT :
+      // RIGHT)), the chassis when the axle names no subchassis
+      return ctx.subchassis_beam_or_chassis(side == 0 ? 0 : 1);
     case BodyRef::Kind::Part:
       break;
   }

@@ -52,7 +52,7 @@ class GenericWheeledSuspension final : public SuspensionSubsystem {
 
   // A body named by an element: the chassis, the steering link, or a part.
   struct BodyRef {
-    enum class Kind { Chassis, Steering, Part } kind = Kind::Chassis;
+    enum class Kind { Chassis, Steering, Subchassis, Part } kind = Kind::Chassis;
     std::string name;  // a part's name
     int side = -1;     // a part's side: 0 left, 1 right, -1 as the element's
   };
