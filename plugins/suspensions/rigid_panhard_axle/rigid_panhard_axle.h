@@ -8,8 +8,10 @@
 // Chrono's sign.  Not steerable (Chrono's IsSteerable is false): built with
 // a steering link it refuses before anything runs.
 //
-// Differences from Chrono: no subchassis (the springs act on the chassis,
-// as in Chrono without one); the display "Radius"/"Width" keys are optional.
+// On an axle with a "Subchassis Index" the springs' chassis ends sit on the
+// subchassis's beam of their side (BuildContext::subchassis_beams), as in
+// Chrono.  Differences from Chrono: the display "Radius"/"Width" keys are
+// optional.
 #pragma once
 
 #include <span>
