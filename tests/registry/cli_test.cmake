@@ -43,6 +43,9 @@ check(1 stderr "no plugin provides a template named RigidChasis; closest: RigidC
 # BrakeShafts: every key with its unit; a bad value refused before any build
 check(0 stdout "\"Maximum Torque\"  number [N m], required" ${M} describe BrakeShafts)
 check(0 stdout "\"Shaft Inertia\"  number [kg m^2], required" ${M} describe BrakeShafts)
+check(0 stdout "\"Maximum Pitch\"  number [rad], required" ${M} describe Balancer)
+check(0 stdout "\"Pin Location\"  vector3 [m], required" ${M} describe Subchassis Balancer)
+check(0 stdout "\"Subchassis Location\"  vector3 [m], required" ${M} describe WheeledVehicle)
 file(WRITE ${tmp}/brake.json [=[{ "Name": "b", "Type": "Brake", "Template": "BrakeShafts",
   "Maximum Torque": -5, "Shaft Inertia": 0.4 }]=])
 check(1 stderr "${tmp}/brake.json:2:21 /Maximum Torque: expected a number > 0 N m, got -5 [Brake BrakeShafts]"
