@@ -57,3 +57,10 @@ motive_add_suspension_test(hendrickson_primaxx motive_hendrickson_primaxx)
 # sae_toebar_leafspring_axle) against Chrono's replica of the front one.
 motive_add_suspension_test(sae_leafspring_axle motive_sae_leafspring_axle motive_sae_toebar_leafspring_axle
   motive_generic_wheeled_suspension)
+
+# The walking-beam subchassis (plugins/subchassis/balancer) on a rig: the
+# lever's moment balance against the ground loads, and its bad geometry.
+motive_add_suspension_test(balancer motive_balancer)
+# The subchassis port in the axles Chrono hangs from a subchassis beam.
+motive_add_suspension_test(subchassis_port motive_leafspring_axle motive_dedion_axle motive_push_pipe_axle
+  motive_rigid_panhard_axle motive_solid_three_link_axle motive_generic_wheeled_suspension)
