@@ -1,0 +1,1 @@
+motive_plugin(motive_translational_damper_suspension translational_damper_suspension.cpp)
