@@ -12,3 +12,6 @@ endfunction()
 
 # TCORE: the automatic wrap (plugins/tracks/common/track_wrap), compiled in directly
 motive_add_test(test_tracks_track_wrap tracks/test_track_wrap.cpp ${PROJECT_SOURCE_DIR}/plugins/tracks/common/track_wrap.cpp)
+
+# TCORE: the single-pin shoe (Chrono M113 file)
+motive_add_track_test(track_shoe_single_pin motive_track_shoe_single_pin)

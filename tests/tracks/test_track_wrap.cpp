@@ -11,7 +11,7 @@
 
 #include "../../plugins/tracks/common/track_wrap.h"
 
-namespace motive::tracks {
+namespace motive::plugins::tracks {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -149,4 +149,4 @@ TEST(TrackWrap, BadCirclesAreRefused) {
 }
 
 }  // namespace
-}  // namespace motive::tracks
+}  // namespace motive::plugins::tracks

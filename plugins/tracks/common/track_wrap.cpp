@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace motive::tracks {
+namespace motive::plugins::tracks {
 
 namespace {
 
@@ -235,4 +235,4 @@ WrapResult wrap_track(const std::vector<WrapCircle>& circles, int num_shoes, dou
   return result;
 }
 
-}  // namespace motive::tracks
+}  // namespace motive::plugins::tracks

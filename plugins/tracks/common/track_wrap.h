@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-namespace motive::tracks {
+namespace motive::plugins::tracks {
 
 using Vec2 = Eigen::Vector2d;  // (x, z) in the assembly frame R, m
 
@@ -77,4 +77,4 @@ struct WrapResult {
 // hull's perimeter (the chain cannot close around the wheels).
 WrapResult wrap_track(const std::vector<WrapCircle>& circles, int num_shoes, double pitch);
 
-}  // namespace motive::tracks
+}  // namespace motive::plugins::tracks

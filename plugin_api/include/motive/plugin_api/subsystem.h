@@ -492,6 +492,11 @@ struct TrackShoeConnection {
   bool rsda = false;                // a rotational spring-damper about each pin
   double rsda_stiffness = 0;        // N m/rad
   double rsda_damping = 0;          // N m s/rad
+  // The connecting shoe's index along the belt (-1 unknown).  A closed chain
+  // of ideal pins is over-constrained out of its plane; Chrono relaxes the
+  // pins of shoes 0 and 1 to a spherical and a universal joint
+  // (ChTrackShoeSinglePin::Connect, release 9/10), and so may a shoe here.
+  int shoe_index = -1;
 };
 
 class TrackAssemblySubsystem : public Subsystem {
@@ -523,6 +528,10 @@ class TrackShoeSubsystem : public Subsystem {
   static constexpr const char* kCategory = "TrackShoe";
   const char* category() const noexcept override { return kCategory; }
   virtual double pitch() const noexcept = 0;  // m, pin to pin
+  // m, the shoe's thickness across the belt (Chrono's GetHeight); its pins
+  // lie half of it from the faces, so a shoe wraps a wheel with its pins at
+  // the wheel's radius + height / 2.
+  virtual double height() const noexcept { return 0; }
   virtual BodyId body() const noexcept { return BodyId{-1}; }  // the shoe (tread) body
   // Joins this shoe to the next one along the belt (built after both).
   virtual Status connect(const TrackShoeSubsystem& next, const TrackShoeConnection& how, System& system) noexcept {
