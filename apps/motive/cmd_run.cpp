@@ -76,7 +76,7 @@ class PhaseTimer {
   Clock::time_point start_;
 };
 
-std::vector<std::string> channel_names(std::size_t num_tires) {
+std::vector<std::string> channel_names(std::size_t num_tires, const VehicleSubsystem* vehicle) {
   std::vector<std::string> n{"t", "x", "y", "z", "roll", "pitch", "yaw", "forward_speed", "lateral_acceleration",
                              "longitudinal_acceleration", "steering", "throttle", "braking", "engine_speed_rpm",
                              "gear"};
@@ -90,6 +90,9 @@ std::vector<std::string> channel_names(std::size_t num_tires) {
     const std::string w = std::to_string(k / 2) + corner[k % 2];
     n.push_back("Fx_" + w), n.push_back("spin_" + w);
   }
+  // the vehicle's own channels last (a tracked vehicle's sprockets and tracks)
+  if (vehicle)
+    for (const VehicleSubsystem::Channel& c : vehicle->channels()) n.push_back(c.name);
   return n;
 }
 
@@ -141,6 +144,8 @@ std::vector<double> channel_row(const RunAssembly& a, const VehicleState& state,
     row.push_back(r.force_K.x());
     row.push_back(k < a.spindles.size() ? a.system.body(a.spindles[k]).w_B.y() : 0.0);
   }
+  if (a.vehicle_sub)
+    for (const VehicleSubsystem::Channel& c : a.vehicle_sub->channels()) row.push_back(c.value);
   return row;
 }
 
@@ -205,7 +210,7 @@ int run_run(const Args& args) {
     std::cerr << "motive run: cannot write '" << settings.output << "'\n";
     return kIo;
   }
-  ChannelTable channels(channel_names(a.tires.size()), csv);
+  ChannelTable channels(channel_names(a.tires.size(), a.vehicle_sub), csv);
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   std::vector<Subsystem*> loop{a.vehicle.get()};
   for (auto& t : a.tires) loop.push_back(t.get());

@@ -168,7 +168,9 @@ void build_system(RunAssembly& a, const RunSettings& s) {
       a.spindles.push_back(sus->spindle(Side::Left));
       a.spindles.push_back(sus->spindle(Side::Right));
     }
-    if (cat == "Driveline") a.driveshaft = static_cast<DrivelineSubsystem*>(c)->driveshaft();
+    if (cat == DrivelineSubsystem::kCategory) a.driveshaft = static_cast<DrivelineSubsystem*>(c)->driveshaft();
+    // a tracked vehicle's driveline takes the transmission's output the same way
+    if (cat == TrackDrivelineSubsystem::kCategory) a.driveshaft = static_cast<TrackDrivelineSubsystem*>(c)->driveshaft();
   }
   auto* terrain = static_cast<TerrainSubsystem*>(a.terrain.get());
   for (std::size_t k = 0; k < a.tires.size(); ++k) {

@@ -1,0 +1,1 @@
+motive_plugin(motive_track_assembly_band_ancf track_assembly_band_ancf.cpp)

@@ -1,0 +1,1 @@
+motive_plugin(motive_track_assembly_double_pin track_assembly_double_pin.cpp ../common/track_common.cpp ../common/track_wrap.cpp)

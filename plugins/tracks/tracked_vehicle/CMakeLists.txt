@@ -1,0 +1,1 @@
+motive_plugin(motive_tracked_vehicle tracked_vehicle.cpp)
