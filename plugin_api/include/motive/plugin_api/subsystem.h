@@ -574,7 +574,11 @@ class TrackWheelSubsystem : public Subsystem {
 };
 
 // The idler: a carrier on the chassis, its wheel (a TrackWheel it creates
-// from its file), and the tensioner.
+// from its file), and the tensioner.  initialize(ctx): attach_to = the
+// chassis, X_VR = the idler's location (chassis axes), reaction_body = the
+// carrier() of the track's last road-wheel suspension, which a
+// DistanceIdler's actuator pushes on (Chrono's ChDistanceIdler; built after
+// the suspensions, as ChTrackAssembly::Initialize does; -1: the chassis).
 class IdlerSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "Idler";
@@ -582,7 +586,9 @@ class IdlerSubsystem : public Subsystem {
   virtual BodyId wheel() const noexcept = 0;
   virtual BodyId carrier() const noexcept { return BodyId{-1}; }
   virtual const TrackWheelSubsystem* idler_wheel() const noexcept { return nullptr; }
-  virtual double tension() const noexcept { return 0; }  // N, the tensioner's force as of the last step
+  // N, the tensioner's force as of the last step, positive pushing its ends
+  // apart
+  virtual double tension() const noexcept { return 0; }
 
  protected:
   using Subsystem::Subsystem;
@@ -600,8 +606,8 @@ class TrackSuspensionSubsystem : public Subsystem {
   virtual void set_has_shock(bool has_shock) noexcept { (void)has_shock; }
   struct Report {
     double arm_angle = 0;       // rad, from the design position, positive wheel up
-    double spring_torque = 0;   // N m
-    double damper_force = 0;    // N
+    double spring_torque = 0;   // N m, on the arm about the pivot's +y (Chrono's ChLinkRSDA torque)
+    double damper_force = 0;    // N, positive pushing the ends apart (Chrono's ChLinkTSDA force)
   };
   virtual Report report() const noexcept { return {}; }
 
