@@ -1,7 +1,6 @@
-# Tests of plugins/tracks/, included by tests/CMakeLists.txt.  Each tracked
-# helper adds its own lines; plugin tests load the plugins through the
-# registry from the build's plugin folder.
-function(motive_add_track_test t)
+# Tests of plugins/tracks/, included by tests/CMakeLists.txt.  They load the
+# tracked templates through the registry from the build's plugin folder.
+function(motive_add_tracks_test t)
   motive_add_test(test_tracks_${t} tracks/test_${t}.cpp)
   target_link_libraries(test_tracks_${t} PRIVATE motive_registry)
   target_compile_definitions(test_tracks_${t} PRIVATE
@@ -10,8 +9,12 @@ function(motive_add_track_test t)
   add_dependencies(test_tracks_${t} ${ARGN})
 endfunction()
 
-# TCORE: the automatic wrap (plugins/tracks/common/track_wrap), compiled in directly
-motive_add_test(test_tracks_track_wrap tracks/test_track_wrap.cpp ${PROJECT_SOURCE_DIR}/plugins/tracks/common/track_wrap.cpp)
+# the running gear (TGEAR): track wheels, road-wheel suspensions, idlers
+motive_add_tracks_test(track_wheel motive_double_track_wheel motive_single_track_wheel)
+motive_add_tracks_test(track_suspension motive_translational_damper_suspension motive_double_track_wheel)
+motive_add_tracks_test(track_idler motive_translational_idler motive_distance_idler motive_double_track_wheel)
 
-# TCORE: the single-pin shoe (Chrono M113 file)
-motive_add_track_test(track_shoe_single_pin motive_track_shoe_single_pin)
+# the core (TCORE): the automatic wrap (plugins/tracks/common/track_wrap), compiled in directly
+motive_add_test(test_tracks_track_wrap tracks/test_track_wrap.cpp ${PROJECT_SOURCE_DIR}/plugins/tracks/common/track_wrap.cpp)
+# the single-pin shoe, on Chrono's M113 file
+motive_add_tracks_test(track_shoe_single_pin motive_track_shoe_single_pin)

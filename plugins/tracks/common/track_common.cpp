@@ -192,7 +192,10 @@ void SegmentedTrackAssembly::build(const BuildContext& ctx) {
   bc.reaction_body = chassis_;
   check(brake_->initialize(bc), *brake_);
   for (Station& st : stations_) check(st.suspension->initialize(at(st.location_R)), *st.suspension);
-  check(idler_->initialize(at(idler_R_)), *idler_);
+  // a DistanceIdler pushes on the last road-wheel arm (subsystem.h, Idler)
+  BuildContext ic = at(idler_R_);
+  ic.reaction_body = stations_.back().suspension->carrier();
+  check(idler_->initialize(ic), *idler_);
   for (Roller& r : rollers_) check(r.wheel->initialize(at(r.location_R)), *r.wheel);
   wrap_and_connect(ctx);
 }
