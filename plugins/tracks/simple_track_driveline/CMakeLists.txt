@@ -1,0 +1,1 @@
+motive_plugin(motive_simple_track_driveline simple_track_driveline.cpp)

@@ -1,0 +1,1 @@
+motive_plugin(motive_track_brake_shafts track_brake_shafts.cpp)

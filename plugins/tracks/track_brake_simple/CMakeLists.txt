@@ -1,0 +1,1 @@
+motive_plugin(motive_track_brake_simple track_brake_simple.cpp)
