@@ -18,3 +18,9 @@ motive_add_tracks_test(track_idler motive_translational_idler motive_distance_id
 motive_add_test(test_tracks_track_wrap tracks/test_track_wrap.cpp ${PROJECT_SOURCE_DIR}/plugins/tracks/common/track_wrap.cpp)
 # the single-pin shoe, on Chrono's M113 file
 motive_add_tracks_test(track_shoe_single_pin motive_track_shoe_single_pin)
+
+# track drivelines and brakes (TDRIVE)
+motive_add_tracks_test(track_brake_simple motive_track_brake_simple)
+motive_add_tracks_test(track_brake_shafts motive_track_brake_shafts)
+motive_add_tracks_test(track_driveline_simple motive_simple_track_driveline)
+motive_add_tracks_test(track_driveline_bds motive_track_driveline_bds)
