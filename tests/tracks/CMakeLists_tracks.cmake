@@ -24,3 +24,20 @@ motive_add_tracks_test(track_brake_simple motive_track_brake_simple)
 motive_add_tracks_test(track_brake_shafts motive_track_brake_shafts)
 motive_add_tracks_test(track_driveline_simple motive_simple_track_driveline)
 motive_add_tracks_test(track_driveline_bds motive_track_driveline_bds)
+
+# the M113 (TCORE) built as `motive run` builds it, from configs/vehicles/m113
+set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin motive_track_shoe_single_pin
+  motive_rigid_chassis motive_track_brake_simple motive_translational_idler motive_double_track_wheel
+  motive_translational_damper_suspension motive_simple_track_driveline motive_rigid_terrain motive_data_driver
+  motive_engine_simple motive_automatic_transmission_simple_map)
+if(TARGET motive_sprocket_single_pin)
+  list(APPEND _motive_m113_plugins motive_sprocket_single_pin)
+endif()
+motive_add_test(test_tracks_tracked_vehicle tracks/test_tracked_vehicle.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+target_include_directories(test_tracks_tracked_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_tracks_tracked_vehicle PRIVATE motive_registry TBB::tbb)
+target_compile_definitions(test_tracks_tracked_vehicle PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_tracks_tracked_vehicle ${_motive_m113_plugins})

@@ -1,0 +1,277 @@
+// Vehicle TrackedVehicle with TrackAssemblySinglePin: Motive's M113
+// (configs/vehicles/m113, the numbers of Chrono's single-pin M113 files)
+// built as `motive run` builds it, on flat rigid ground.
+//   - assembly: each wrapped track closes (every shoe's front pin on the
+//     next shoe's rear pin within 1e-6 m, the last shoe's on the first's);
+//   - parked and braked: the ground's normal forces on the shoes sum to the
+//     vehicle's weight (sum of the body masses x g) within 0.5 %, left and
+//     right agree within 1 %, and the chassis stays put;
+//   - bad input (a chain too short for its wheels) is refused before the
+//     run starts, naming the file and "Number Shoes".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <tbb/global_control.h>
+
+#include "run_assembly.h"
+#include "session.h"
+
+namespace motive {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
+
+struct M113 {
+  fs::path dir;
+  DataPath data;
+  Diagnostics d;
+  ConfigTree tree;
+  cli::RunSettings settings;
+  PluginRegistry registry{{MOTIVE_TEST_PLUGIN_DIR}};  // outlives the subsystems its plugins made
+  cli::RunAssembly a;
+  std::vector<Subsystem*> loop;
+  std::set<int> shoes[2];
+
+  // The scenario as m113_accel.yaml's, with `vehicle` (relative to configs/).
+  bool load(const std::string& name, const std::string& vehicle = "vehicles/m113/M113_Vehicle_SinglePin.yaml",
+            double step = 5e-4) {
+    dir = fs::temp_directory_path() / ("motive-m113-" + name);
+    fs::create_directories(dir);
+    std::ofstream(dir / "scenario.yaml") << "Name: " << name << "\n"
+                                         << "Vehicle Input File: " << vehicle << "\n"
+                                         << "Engine Input File: vehicles/m113/M113_EngineSimple.yaml\n"
+                                         << "Transmission Input File: "
+                                            "vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml\n"
+                                         << "Terrain Input File: terrain/flat_300x20.yaml\n"
+                                         << "Driver Input File: drivers/DataDriver_Brake.json\n"
+                                         << "Initial Location [m]: [0, 0, 0.6]\n"
+                                         << "Vehicle Step [s]: " << step << "\n";
+    data = DataPath::standard({kConfigs}, false);
+    tree = ConfigTree::load((dir / "scenario.yaml").string(), data, d);
+    registry.discover(d);
+    settings = cli::read_run_settings(tree.files()[0]->root, "", d);
+    return !d.has_errors() && cli::instantiate_subsystems(a, tree, registry, data, d);
+  }
+  void build() {
+    cli::build_system(a, settings);
+    loop = {a.vehicle.get(), a.engine.get(), a.transmission.get(), a.terrain.get()};
+    for (int side = 0; side < 2; ++side) {
+      const TrackAssemblySubsystem* t = track(side);
+      for (int k = 0; k < t->num_shoes(); ++k) shoes[side].insert(t->shoe_body(k).index);
+    }
+  }
+  ~M113() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  const TrackAssemblySubsystem* track(int side) const {
+    int seen = 0;
+    for (int i = 0; i < a.vehicle_sub->num_children(); ++i)
+      if (std::string(a.vehicle_sub->child(i)->category()) == TrackAssemblySubsystem::kCategory && seen++ == side)
+        return static_cast<const TrackAssemblySubsystem*>(a.vehicle_sub->child(i));
+    return nullptr;
+  }
+  void step(const DriverInputs& in) {
+    System& sys = a.system;
+    sys.clear_external_loads();
+    for (Subsystem* s : loop) ASSERT_TRUE(s->synchronize(sys.time(), in).ok) << s->name();
+    sys.step(settings.step);
+    for (Subsystem* s : loop) ASSERT_TRUE(s->advance(settings.step).ok) << s->name();
+  }
+  // The ground's vertical force on each side's shoes, N.
+  std::array<double, 2> ground_normal_forces() const {
+    const System& sys = a.system;
+    std::array<double, 2> f{0, 0};
+    for (const ContactPoint& c : sys.contacts()) {
+      const int ba = sys.contact_shape(c.shape_A).body.index, bc = sys.contact_shape(c.shape_C).body.index;
+      for (int side = 0; side < 2; ++side) {
+        if (shoes[side].count(ba) && bc == kGround.index) f[side] += c.force_W.z();
+        if (shoes[side].count(bc) && ba == kGround.index) f[side] -= c.force_W.z();
+      }
+    }
+    return f;
+  }
+  double weight() const {
+    double m = 0;
+    for (int i = 0; i < a.system.num_bodies(); ++i)
+      if (!a.system.body_fixed(BodyId{i})) m += a.system.body_mass(BodyId{i});
+    return -m * a.system.gravity().z();
+  }
+};
+
+TEST(TrackedVehicle, WrappedTracksCloseAtAssembly) {
+  M113 m;
+  ASSERT_TRUE(m.load("closure")) << m.d.to_string();
+  m.build();
+  const System& sys = m.a.system;
+  for (int side = 0; side < 2; ++side) {
+    const TrackAssemblySubsystem* t = m.track(side);
+    ASSERT_TRUE(t);
+    ASSERT_EQ(t->num_shoes(), 63);
+    const double p = 0.154;
+    double worst = 0;
+    for (int k = 0; k < 63; ++k) {
+      const BodyKinematics& a = sys.body(t->shoe_body(k));
+      const BodyKinematics& b = sys.body(t->shoe_body((k + 1) % 63));
+      const Vec3 front = a.point_W(Vec3(p / 2, 0, 0)), rear_of_next = b.point_W(Vec3(-p / 2, 0, 0));
+      worst = std::max(worst, (front - rear_of_next).norm());
+    }
+    EXPECT_LT(worst, 1e-6) << "side " << side;
+  }
+  EXPECT_LT(sys.position_violation(), 1e-6);
+}
+
+TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
+  M113 m;
+  ASSERT_TRUE(m.load("parked")) << m.d.to_string();
+  m.build();
+  DriverInputs braked;
+  braked.braking = 1;
+  const double settle = 2.0, measure = 0.5;
+  Vec3 start = Vec3::Zero();
+  std::array<double, 2> sum{0, 0};
+  int samples = 0;
+  while (m.a.system.time() < settle + measure - 1e-9) {
+    m.step(braked);
+    if (HasFatalFailure()) return;
+    if (std::abs(m.a.system.time() - settle) < 0.5 * m.settings.step) start = m.a.system.body(m.a.chassis).p_W;
+    if (m.a.system.time() > settle) {
+      const auto f = m.ground_normal_forces();
+      sum[0] += f[0], sum[1] += f[1];
+      ++samples;
+    }
+  }
+  const double left = sum[0] / samples, right = sum[1] / samples, W = m.weight();
+  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N\n", W, left, right);
+  EXPECT_NEAR(left + right, W, 0.005 * W);
+  EXPECT_NEAR(left, right, 0.01 * 0.5 * W);
+  // braked: the chassis stays put over the measured half second
+  EXPECT_LT((m.a.system.body(m.a.chassis).p_W - start).head<2>().norm(), 1e-3);
+  for (int side = 0; side < 2; ++side) {
+    const TrackAssemblySubsystem::Report r = m.track(side)->report();
+    EXPECT_GT(r.shoes_in_ground_contact, 10) << side;
+    std::printf("side %d: track tension %.1f N, %d shoes on the ground\n", side, r.idler_tension,
+                r.shoes_in_ground_contact);
+  }
+}
+
+// Braked 1 s, then full throttle with zero steering for `seconds`: the
+// forward speed, the lateral offset from the start line and the gear, per
+// output sample (every 0.1 s).
+struct Drive {
+  std::vector<double> t, speed, lateral, gear;
+};
+Drive drive_straight(M113& m, double seconds) {
+  Drive out;
+  const double h = m.settings.step;
+  const long every = std::lround(0.1 / h);
+  long i = 0;
+  const Vec3 start = m.a.system.body(m.a.chassis).p_W;
+  while (m.a.system.time() < 1 + seconds - 1e-9) {
+    DriverInputs in;
+    const double t = m.a.system.time();
+    in.braking = t < 1 ? 1 : 0;
+    in.throttle = t < 1 ? 0 : 1;
+    m.step(in);
+    if (::testing::Test::HasFatalFailure()) return out;
+    if (++i % every == 0) {
+      const BodyKinematics& c = m.a.system.body(m.a.chassis);
+      out.t.push_back(m.a.system.time());
+      out.speed.push_back(c.v_W.dot(c.R_WB.col(0)));
+      out.lateral.push_back(c.p_W.y() - start.y());
+      out.gear.push_back(static_cast<TransmissionSubsystem*>(m.a.transmission.get())->current_gear());
+    }
+  }
+  return out;
+}
+
+TEST(TrackedVehicle, FullThrottleSpeedRisesGearsShiftUpAndItKeepsItsLine) {
+  M113 m;
+  ASSERT_TRUE(m.load("straight")) << m.d.to_string();
+  m.build();
+  const Drive d = drive_straight(m, 10);
+  if (HasFatalFailure()) return;
+  ASSERT_GT(d.t.size(), 100u);
+  // speed rises: faster at the end than after 2 s, and the last second's
+  // gain is smaller than the second's after launch (settling)
+  const auto at = [&](double t) {
+    std::size_t k = 0;
+    while (k + 1 < d.t.size() && d.t[k] < t) ++k;
+    return k;
+  };
+  EXPECT_GT(d.speed[at(3)], 0.5);
+  EXPECT_GT(d.speed.back(), d.speed[at(3)]);
+  EXPECT_LT(d.speed.back() - d.speed[at(10)], d.speed[at(3)] - d.speed[at(2)]);
+  // gears only go up, one at a time
+  int shifts = 0;
+  for (std::size_t k = 1; k < d.gear.size(); ++k) {
+    EXPECT_GE(d.gear[k], d.gear[k - 1]) << "down-shift at t = " << d.t[k];
+    EXPECT_LE(d.gear[k] - d.gear[k - 1], 1) << "skipped a gear at t = " << d.t[k];
+    shifts += d.gear[k] != d.gear[k - 1];
+  }
+  double worst = 0;
+  for (double y : d.lateral) worst = std::max(worst, std::abs(y));
+  std::printf("speed %.2f m/s at 3 s, %.2f m/s at 11 s; %d up-shifts, top gear %g; largest lateral drift %.4f m\n",
+              d.speed[at(3)], d.speed.back(), shifts, d.gear.back(), worst);
+  EXPECT_LT(worst, 0.1);
+}
+
+TEST(TrackedVehicle, OneAndTwoThreadsGiveBitwiseTheSameRun) {
+  std::vector<double> states[2];
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    M113 m;
+    ASSERT_TRUE(m.load("threads" + std::to_string(threads))) << m.d.to_string();
+    m.settings.integrator.threads = threads;
+    m.build();
+    DriverInputs in;
+    in.throttle = 1;
+    for (int i = 0; i < 400; ++i) {
+      m.step(in);
+      if (HasFatalFailure()) return;
+    }
+    states[threads - 1] = m.a.system.save_state();
+  }
+  ASSERT_EQ(states[0].size(), states[1].size());
+  for (std::size_t k = 0; k < states[0].size(); ++k) ASSERT_EQ(states[0][k], states[1][k]) << "state " << k;
+}
+
+TEST(TrackedVehicle, ChainTooShortIsRefusedNamingTheKey) {
+  // a copy of the left assembly with 55 shoes (8.47 m, short of the 9.66 m
+  // around the wheels), and a vehicle naming it
+  M113 m;
+  const fs::path dir = fs::temp_directory_path() / "motive-m113-short-files";
+  fs::create_directories(dir);
+  std::ifstream in(kConfigs / "vehicles/m113/M113_TrackAssemblySinglePin_Left.yaml");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  const std::string from = "Number Shoes: 63";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "Number Shoes: 55");
+  std::ofstream(dir / "short_left.yaml") << text;
+  std::ifstream vin(kConfigs / "vehicles/m113/M113_Vehicle_SinglePin.yaml");
+  std::string vehicle{std::istreambuf_iterator<char>(vin), {}};
+  const std::string left = "vehicles/m113/M113_TrackAssemblySinglePin_Left.yaml";
+  ASSERT_NE(vehicle.find(left), std::string::npos);
+  vehicle.replace(vehicle.find(left), left.size(), (dir / "short_left.yaml").string());
+  std::ofstream(dir / "short_vehicle.yaml") << vehicle;
+  ASSERT_TRUE(m.load("short", (dir / "short_vehicle.yaml").string())) << m.d.to_string();
+  try {
+    m.build();
+    FAIL() << "a track too short for its wheels was built";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("short_left.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Number Shoes"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at least"), std::string::npos) << msg;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace motive
