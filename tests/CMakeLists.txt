@@ -16,7 +16,7 @@ foreach(fragment kernel/CMakeLists_reference.cmake registry/CMakeLists_registry.
                  tires/CMakeLists_fiala_tmsimple.cmake tires/CMakeLists_pacejka.cmake
                  tires/CMakeLists_lugre.cmake tires/CMakeLists_rigid_tire.cmake apps/CMakeLists_apps.cmake
                  terrain/CMakeLists_scm.cmake terrain/CMakeLists_rigid_shapes.cmake
-                 kernel/CMakeLists_fcl.cmake terrain/CMakeLists_scm_output.cmake)
+                 kernel/CMakeLists_fcl.cmake terrain/CMakeLists_scm_output.cmake tracks/CMakeLists_tracks.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${fragment})
   endif()

@@ -476,6 +476,13 @@ struct SprocketEngagement {
   std::vector<TrackPin> pins;
   std::vector<TrackTooth> teeth;
   ContactMaterial material;
+  // The point on the shoe that the gear plates stop sideways once it moves
+  // more than the sprocket's "Lateral Backlash" off the gear's mid-plane
+  // (Chrono's ChTrackShoe::GetLateralContactPoint, the shoe file's "Guide
+  // Pin Center"), in guide_body's frame; guide_body -1 when the shoe has
+  // none (then no lateral contact).
+  BodyId guide_body{-1};
+  Vec3 guide_point_B = Vec3::Zero();
 };
 
 // How consecutive shoes join, from the track assembly's "Track Shoes" object

@@ -1,0 +1,179 @@
+#include "sprocket_common.h"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace motive::plugins::tracks {
+
+namespace {
+
+// Points along a band tooth's outline (TrackTooth, in its body's frame): the
+// tip's corners and middle, and points along each flank arc from base to
+// tip (the flanks bulge outwards, their centres inside the tooth: Chrono's
+// ChTrackShoeBand tooth).
+std::vector<Vec3> tooth_outline(const TrackTooth& t) {
+  std::vector<Vec3> out;
+  const Vec3& o = t.base_center_B;
+  auto at = [&](double x, double z) { return Vec3(o.x() + x, o.y(), o.z() + z); };
+  constexpr int kFlankPoints = 6;
+  for (double side : {1.0, -1.0}) {
+    const Vec2 base(side * t.base_length / 2, 0), tip(side * t.tip_length / 2, t.height);
+    const Vec2 m = (base + tip) / 2;
+    const double half = (tip - base).norm() / 2;
+    Vec2 perp(-(tip - base).y(), (tip - base).x());
+    perp.normalize();
+    if (perp.x() * side > 0) perp = -perp;  // the centre towards the tooth's inside
+    const bool arc = t.arc_radius > half;
+    const Vec2 c = arc ? Vec2(m + std::sqrt(t.arc_radius * t.arc_radius - half * half) * perp) : m;
+    for (int i = 0; i <= kFlankPoints; ++i) {
+      const double s = static_cast<double>(i) / kFlankPoints;
+      Vec2 p = base + s * (tip - base);
+      if (arc) p = c + t.arc_radius * (p - c).normalized();
+      out.push_back(at(p.x(), p.y()));
+    }
+  }
+  out.push_back(at(0, t.height));
+  return out;
+}
+
+}  // namespace
+
+SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context) {
+  SprocketParams p;
+  const ConfigValue& teeth = require(config, "Number Teeth");
+  const double n = read_number(config, "Number Teeth");
+  if (!(n >= 1) || n != std::floor(n) || n > 1000)
+    throw ConfigError(teeth.where, "expected an integer >= 1, got " + teeth.describe() + context);
+  p.num_teeth = static_cast<int>(n);
+  p.gear_mass = read_number(config, "Gear Mass");
+  if (!(p.gear_mass > 0))
+    throw ConfigError(require(config, "Gear Mass").where,
+                      "expected a number > 0 kg, got " + require(config, "Gear Mass").describe() + context);
+  p.gear_inertia = read_vec3(config, "Gear Inertia");
+  if (!(p.gear_inertia.minCoeff() > 0) || !p.gear_inertia.allFinite())
+    throw ConfigError(require(config, "Gear Inertia").where, "expected three principal moments > 0 kg m^2, got " +
+                                                                 require(config, "Gear Inertia").describe() + context);
+  p.axle_inertia = read_number(config, "Axle Inertia");
+  if (!(p.axle_inertia > 0))
+    throw ConfigError(require(config, "Axle Inertia").where,
+                      "expected a number > 0 kg m^2, got " + require(config, "Axle Inertia").describe() + context);
+  p.separation = read_number(config, "Gear Separation");
+  if (!(p.separation >= 0))
+    throw ConfigError(require(config, "Gear Separation").where,
+                      "expected a number >= 0 m, got " + require(config, "Gear Separation").describe() + context);
+  p.lateral_backlash = read_number(config, "Lateral Backlash");
+  if (!(p.lateral_backlash >= 0))
+    throw ConfigError(require(config, "Lateral Backlash").where,
+                      "expected a number >= 0 m, got " + require(config, "Lateral Backlash").describe() + context);
+  p.material = read_contact_material(require(config, "Contact Material"), context).material;
+  p.lateral_contact = read_bool(config, "Lateral Contact", true);
+  p.full_profile = read_bool(config, "Full Profile Contact", false);
+  const ConfigValue& profile = require(config, "Profile");
+  p.assembly_radius = read_number(profile, "Assembly Radius");
+  if (!(p.assembly_radius > 0))
+    throw ConfigError(require(profile, "Assembly Radius").where,
+                      "expected a number > 0 m, got " + require(profile, "Assembly Radius").describe() + context);
+  p.addendum_radius = read_number(profile, "Addendum Radius");
+  return p;
+}
+
+SprocketBase::SprocketBase(std::string name, SprocketParams params, std::shared_ptr<const GearProfile> profile,
+                           std::string context)
+    : SprocketSubsystem(std::move(name)),
+      params_(std::move(params)),
+      profile_(std::move(profile)),
+      context_(std::move(context)) {}
+
+Status SprocketBase::initialize(const BuildContext& ctx) noexcept {
+  return guarded([&] {
+    System& sys = ctx.system;
+    if (ctx.attach_to.index < 0 || ctx.attach_to.index >= sys.num_bodies())
+      throw std::runtime_error(context_.substr(1) + " '" + name_ + "' needs a chassis to turn on (BuildContext::attach_to)");
+    const Eigen::Isometry3d X_WR = ctx.X_WR();
+    const Mat3 R_WR = X_WR.linear();
+    BodySpec gear;
+    gear.name = name_ + "_gear";
+    gear.mass = params_.gear_mass;
+    gear.inertia_B = params_.gear_inertia.asDiagonal();
+    gear.position_W = X_WR.translation();
+    gear.orientation_WB = Quat(R_WR);
+    gear_ = sys.add_body(gear);
+    // the revolute's z along the gear's y: columns x_R, -z_R, y_R
+    Frame f;
+    f.origin_W = gear.position_W;
+    f.R_WF.col(0) = R_WR.col(0);
+    f.R_WF.col(1) = -R_WR.col(2);
+    f.R_WF.col(2) = R_WR.col(1);
+    sys.add_revolute(name_ + "_revolute", ctx.attach_to, gear_, f);
+    ShaftSpec axle;
+    axle.name = name_ + "_axle";
+    axle.inertia = params_.axle_inertia;
+    axle_ = sys.add_shaft(axle);
+    sys.add_shaft_body_coupling(name_ + "_axle_to_gear", axle_, gear_, kGround, -R_WR.col(1));
+    summary_ = {};
+    summary_.bodies = 1;
+    summary_.shafts = 1;
+    summary_.joints = 2;
+  });
+}
+
+Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept {
+  return guarded([&] {
+    if (gear_.index < 0) throw std::runtime_error(context_.substr(1) + " '" + name_ + "': engage before initialize");
+    const detail::PairMaterial lateral =
+        detail::combine(lateral_stop_material(), lateral_stop_material());
+    const double m_gear = system.body_mass(gear_);
+    for (std::size_t s = 0; s < shoes.size(); ++s) {
+      const SprocketEngagement& e = shoes[s];
+      if (e.pins.empty() && e.teeth.empty())
+        throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
+                                 " gives neither pins nor teeth to engage");
+      // one element per body carrying pins, teeth or the guide
+      std::map<int, SprocketContactSpec> by_body;
+      auto spec_for = [&](BodyId b) -> SprocketContactSpec& {
+        if (b.index <= kGround.index || b.index >= system.num_bodies())
+          throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
+                                   " names no body for its pins, teeth or guide");
+        auto [it, fresh] = by_body.try_emplace(b.index);
+        SprocketContactSpec& spec = it->second;
+        if (fresh) {
+          spec.gear = gear_;
+          spec.body = b;
+          spec.profile = profile_;
+          spec.full_profile = params_.full_profile;
+          spec.separation = params_.separation;
+          spec.material = detail::combine(params_.material, e.material);
+          spec.settings = system.contact_settings();
+          const double m_body = system.body_mass(b);
+          spec.effective_mass = system.body_fixed(b) ? m_gear : m_gear * m_body / (m_gear + m_body);
+          spec.backlash = params_.lateral_backlash;
+          spec.outer_radius = profile_->outer_radius();
+          spec.lateral_material = lateral;
+        }
+        return spec;
+      };
+      for (const TrackPin& pin : e.pins) {
+        if (!(pin.radius > 0))
+          throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
+                                   " has a pin of radius <= 0");
+        spec_for(pin.body).pins.push_back(pin);
+      }
+      for (const TrackTooth& tooth : e.teeth)
+        for (const Vec3& p : tooth_outline(tooth)) spec_for(tooth.body).tooth_points_B.push_back(p);
+      if (params_.lateral_contact && e.guide_body.index >= 0) {
+        SprocketContactSpec& spec = spec_for(e.guide_body);
+        spec.lateral = true;
+        spec.guide_point_B = e.guide_point_B;
+      }
+      for (auto& [index, spec] : by_body) {
+        spec.name = name_ + "_contact_" + std::to_string(s) + "_" + system.body_name(spec.body);
+        contacts_.push_back(system.add_force_element(std::make_unique<SprocketContact>(std::move(spec))));
+        ++summary_.forces;
+      }
+    }
+  });
+}
+
+}  // namespace motive::plugins::tracks

@@ -1,0 +1,114 @@
+// What the three sprocket templates (SprocketSinglePin, SprocketDoublePin,
+// SprocketBand) share: the keys common to Chrono's sprocket files, the gear
+// body on its revolute joint, the axle shaft, and the contact elements that
+// engage() builds between the gear's tooth profile and the shoes.
+//
+// Topology (Chrono::Vehicle ChSprocket::Initialize, release 9/10): the gear
+// body at the sprocket's location, axes of the chassis (attach_to), turning
+// about its y axis on a revolute joint to the chassis; the axle shaft
+// ("Axle Inertia") turns with the gear about minus y against the ground
+// (Chrono's ChShaftBodyRotation with direction (0, -1, 0)), the axle sign of
+// the wheeled axles (subsystem.h): a positive driveline torque drives the
+// vehicle forward.
+#pragma once
+
+#include "contact_material.h"
+#include "sprocket_contact.h"
+#include "sprocket_profile.h"
+
+#include "motive/plugin_api/plugin_api.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace motive::plugins::tracks {
+
+// The keys every sprocket file has besides "Profile" (one list, spliced
+// into each template's description).
+#define MOTIVE_SPROCKET_COMMON_PARAMS                                                                               \
+  param::integer("Number Teeth", "teeth of the gear").at_least(1),                                                  \
+      param::number("Gear Mass", "kg", "mass of the gear body").greater_than(0),                                   \
+      param::vector3("Gear Inertia", "kg m^2", "principal moments of inertia of the gear, y the spin axis"),       \
+      param::number("Axle Inertia", "kg m^2", "inertia of the axle shaft the driveline drives").greater_than(0),   \
+      param::number("Gear Separation", "m", "distance between the two gear plates (their profiles)").at_least(0),  \
+      param::number("Lateral Backlash", "m", "free play of the shoes' guide off the gear's mid-plane before the "   \
+                    "plates stop it").at_least(0),                                                                 \
+      param::object("Contact Material", ::motive::plugins::tracks::kContactMaterialParams,                          \
+                    "the gear's material against the shoes"),                                                      \
+      param::boolean("Lateral Contact", "the plates stop the shoes' guide sideways (Chrono's default; "             \
+                     "ChSprocket::DisableLateralContact turns it off)").optional("true"),                          \
+      param::boolean("Full Profile Contact", "Motive's opt-in: the pins also touch the tooth tops and corners that " \
+                     "Chrono's test leaves out (a pin riding over a tooth is stopped, not passed through)")        \
+          .optional("false"),                                                                                       \
+      param::any("Visualization", "meshes for display; not used").optional()
+
+struct SprocketParams {
+  int num_teeth = 0;
+  double gear_mass = 0;                  // kg
+  Vec3 gear_inertia = Vec3::Zero();      // kg m^2, principal, gear axes (y the spin axis)
+  double axle_inertia = 0;               // kg m^2
+  double separation = 0;                 // m, between the two gear plates
+  double lateral_backlash = 0;           // m, the guide's free play off the mid-plane
+  double assembly_radius = 0;            // m, where the wrapped shoes' pins sit
+  double addendum_radius = 0;            // m
+  ContactMaterial material;              // the gear's "Contact Material"
+  bool lateral_contact = true;           // Chrono's default (ChSprocket::DisableLateralContact turns it off)
+  bool full_profile = false;             // Motive's opt-in: tooth tops and corners too
+};
+
+// Reads the common keys of `config` (all but "Profile"); throws ConfigError
+// naming the key, followed by `context` (empty in a template's constructor:
+// the registry adds the template's label itself).
+SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context);
+
+// Builds the profile with `make`, turning a ProfileError into a ConfigError
+// at the key it names (under "Profile", or "Number Teeth").
+template <class Make>
+std::shared_ptr<const GearProfile> build_profile(const ConfigValue& config, const std::string& context, Make&& make) {
+  try {
+    return std::make_shared<const GearProfile>(make());
+  } catch (const ProfileError& e) {
+    const ConfigValue* at = &config;
+    std::string key = e.key();
+    for (std::size_t slash; (slash = key.find('/')) != std::string::npos;) {
+      if (const ConfigValue* next = at->find(key.substr(0, slash))) at = next;
+      key = key.substr(slash + 1);
+    }
+    if (const ConfigValue* leaf = at->find(key)) at = leaf;
+    throw ConfigError(at->where, e.what() + context);
+  }
+}
+
+class SprocketBase : public SprocketSubsystem {
+ public:
+  SprocketBase(std::string name, SprocketParams params, std::shared_ptr<const GearProfile> profile,
+               std::string context);
+
+  Status initialize(const BuildContext& ctx) noexcept override;
+  Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
+  Status advance(double) noexcept override { return {}; }
+  BuildSummary built() const noexcept override { return summary_; }
+
+  BodyId gear() const noexcept override { return gear_; }
+  ShaftId axle() const noexcept override { return axle_; }
+  int num_teeth() const noexcept override { return params_.num_teeth; }
+  double assembly_radius() const noexcept override { return params_.assembly_radius; }
+  Status engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept override;
+
+  const GearProfile& profile() const { return *profile_; }
+  const SprocketParams& params() const { return params_; }
+  // The contact elements engage() built, in the order of the shoes.
+  const std::vector<ForceId>& contacts() const { return contacts_; }
+
+ protected:
+  SprocketParams params_;
+  std::shared_ptr<const GearProfile> profile_;
+  std::string context_;
+  BodyId gear_{-1};
+  ShaftId axle_{-1};
+  BuildSummary summary_;
+  std::vector<ForceId> contacts_;
+};
+
+}  // namespace motive::plugins::tracks

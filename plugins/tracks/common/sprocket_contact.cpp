@@ -1,0 +1,114 @@
+#include "sprocket_contact.h"
+
+#include <cmath>
+
+namespace motive::plugins::tracks {
+
+namespace {
+
+using Mat3x12 = Eigen::Matrix<double, 3, 12>;
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+
+}  // namespace
+
+ContactMaterial lateral_stop_material() {
+  // Chrono's ChSprocket* callbacks: ChContactMaterialData with mu 0, cr 0.1,
+  // Y 1e7 (and its default Poisson ratio 0.3), for both sides
+  ContactMaterial m;
+  m.friction = 0;
+  m.restitution = 0.1;
+  m.young_modulus = 1e7;
+  m.poisson_ratio = 0.3;
+  return m;
+}
+
+SprocketContact::SprocketContact(SprocketContactSpec spec)
+    : ForceElement(spec.name), spec_(std::move(spec)), nodes_{NodeRef::body(spec_.gear), NodeRef::body(spec_.body)} {}
+
+double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
+                                   std::vector<SprocketContactPoint>* points) const {
+  const BodyKinematics& G = kin.bodies[spec_.gear.index];
+  const BodyKinematics& S = kin.bodies[spec_.body.index];
+  const Mat3& R_WG = G.R_WB;
+  double energy = 0;
+
+  // one touching point: normal n_W on the pins' body, depth, at x_W
+  auto add = [&](const Vec3& x_W, const Vec3& n_W, double depth, const detail::PairMaterial& mat, bool lateral) {
+    const Vec3 s_G = R_WG.transpose() * (x_W - G.p_W);
+    const Vec3 s_S = S.R_WB.transpose() * (x_W - S.p_W);
+    const Vec3 v_rel = S.point_velocity_W(s_S) - G.point_velocity_W(s_G);
+    const double vn = n_W.dot(v_rel);
+    const detail::NormalForce nf = detail::normal_force(spec_.settings, mat, spec_.effective_radius,
+                                                        spec_.effective_mass, depth, -vn);
+    energy += nf.energy;
+    if (!(nf.force > 0)) return;
+    const Vec3 v_t = v_rel - vn * n_W;
+    const detail::FrictionForce ff =
+        detail::friction_force(mat.friction, nf.force, v_t, n_W, spec_.settings.slip_speed);
+    const Vec3 F = nf.force * n_W + ff.force_W;  // on the pins' body
+    if (points) points->push_back({x_W, n_W, depth, F, lateral});
+    if (!out) return;
+    Mat3x12 J;
+    J.leftCols<6>() = -point_jacobian(G, s_G);
+    J.rightCols<6>() = point_jacobian(S, s_S);
+    Eigen::Map<Vec12> Q(out->force);
+    Q += J.transpose() * F;
+    const Eigen::Matrix<double, 1, 12> Jn = n_W.transpose() * J;
+    if (out->stiffness) Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(out->stiffness) += nf.stiffness * Jn.transpose() * Jn;
+    if (out->damping)
+      Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(out->damping) +=
+          nf.damping * Jn.transpose() * Jn + J.transpose() * ff.damping * J;
+  };
+
+  // pins against the tooth profile of each gear plate
+  for (const TrackPin& pin : spec_.pins) {
+    const Vec3 a_G = R_WG.transpose() * (S.point_W(pin.center_B) - G.p_W);
+    const Vec3 d_G = R_WG.transpose() * S.R_WB.col(1);
+    if (std::abs(d_G.y()) < 1e-6) continue;  // the pin lies in the plates' plane: it cannot cut them
+    for (double y_plate : {0.5 * spec_.separation, -0.5 * spec_.separation}) {
+      const Vec3 c_G = a_G + (y_plate - a_G.y()) / d_G.y() * d_G;
+      for (const ProfileContact& pc : spec_.profile->contacts(Vec2(c_G.x(), c_G.z()), pin.radius, spec_.full_profile)) {
+        const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
+        const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), y_plate, pc.point.y());
+        // midway between the profile and the pin's deepest point
+        add(on_gear_W - 0.5 * pc.depth * n_W, n_W, pc.depth, spec_.material, false);
+      }
+    }
+  }
+
+  // band teeth's outline points in the gear's mid-plane
+  for (const Vec3& t_B : spec_.tooth_points_B) {
+    const Vec3 p_G = R_WG.transpose() * (S.point_W(t_B) - G.p_W);
+    for (const ProfileContact& pc : spec_.profile->contacts(Vec2(p_G.x(), p_G.z()), 0.0, true)) {
+      const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
+      const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), p_G.y(), pc.point.y());
+      add(on_gear_W - 0.5 * pc.depth * n_W, n_W, pc.depth, spec_.material, false);
+    }
+  }
+
+  // the guide against the gear plates' sides (Chrono's CheckPinSprocket)
+  if (spec_.lateral) {
+    const Vec3 q_W = S.point_W(spec_.guide_point_B);
+    const Vec3 q_G = R_WG.transpose() * (q_W - G.p_W);
+    const double radial2 = q_G.x() * q_G.x() + q_G.z() * q_G.z();
+    const double off = std::abs(q_G.y());
+    if (off > spec_.backlash && radial2 <= spec_.outer_radius * spec_.outer_radius) {
+      const Vec3 n_W = (q_G.y() < 0 ? 1.0 : -1.0) * R_WG.col(1);  // back towards the mid-plane
+      add(q_W, n_W, off - spec_.backlash, spec_.lateral_material, true);
+    }
+  }
+  return energy;
+}
+
+void SprocketContact::evaluate(const KinematicsView& kin, ForceOutput& out) const { accumulate(kin, &out, nullptr); }
+
+double SprocketContact::potential_energy(const KinematicsView& kin) const { return accumulate(kin, nullptr, nullptr); }
+
+std::vector<SprocketContactPoint> SprocketContact::points(const KinematicsView& kin) const {
+  std::vector<SprocketContactPoint> out;
+  accumulate(kin, nullptr, &out);
+  return out;
+}
+
+}  // namespace motive::plugins::tracks

@@ -1,0 +1,109 @@
+// The contact of a sprocket gear with one body's track pins: a kernel force
+// element over the gear body and the pins' body (a shoe, or a double-pin
+// shoe's connector), so that it enters the implicit integrator with its
+// stiffness and damping.
+//
+// What it computes, as Chrono::Vehicle's sprocket collision callbacks do
+// (ChSprocketSinglePin / ChSprocketDoublePin .cpp, release 9/10):
+//   - each pin's axis cuts the two gear plates, the planes y_G = +-s/2 of
+//     the gear frame G (s = "Gear Separation"); in each plane the pin is a
+//     circle of its radius, tested against the 2-D tooth profile
+//     (sprocket_profile.h), which gives every touching point with its
+//     normal and depth;
+//   - each touching point carries Chrono's smooth (SMC) contact force, with
+//     the kernel's force laws (motive/kernel/contact_force.h): a normal
+//     force f_n = k_n(delta) delta + g_n delta_dot (Hertz by default, the
+//     system's ContactSettings), and Coulomb friction regularized by the
+//     settings' slip speed; the pair's material combines the sprocket's and
+//     the shoe's "Contact Material" (E*, min friction, min restitution).
+//     Chrono gives these custom contacts its default effective radius of
+//     curvature, 0.1 m (ChCollisionInfo::GetDefaultEffectiveCurvatureRadius),
+//     and the effective mass m_gear m_shoe / (m_gear + m_shoe);
+//   - a band's teeth (SprocketBand) are sampled along their outline, each
+//     point pushed out of the gear's 2-D profile in its mid-plane (Chrono's
+//     ChSprocketBand tests the teeth's flank arcs against the gear's notch
+//     arcs and the tooth tips against its rim, all in that plane);
+//   - the lateral stop against detracking: when the shoe's guide point
+//     (SprocketEngagement::guide_*) lies within the gear's outer radius and
+//     more than the "Lateral Backlash" b off the gear's mid-plane, a contact
+//     along y_G of depth |y_G| - b pushes it back, with Chrono's material
+//     for it (friction 0, restitution 0.1, Young's modulus 1e7 Pa, Poisson
+//     0.3 on both sides).
+// The force acts on both bodies at the midpoint of the two surfaces (so
+// momentum is conserved); its Jacobian blocks are k_n J^T n n^T J and
+// g_n J^T n n^T J + J^T D_t J over the relative velocity of that point,
+// J = [-J_gear, J_pin].
+#pragma once
+
+#include "sprocket_profile.h"
+
+#include "motive/kernel/contact_force.h"
+#include "motive/kernel/element.h"
+#include "motive/plugin_api/subsystem.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace motive::plugins::tracks {
+
+struct SprocketContactSpec {
+  std::string name;
+  BodyId gear;
+  BodyId body;                  // the pins' body
+  std::vector<TrackPin> pins;   // all on `body` (their own body index is not read)
+  // Points of band teeth's outlines on `body` (a band sprocket): each, cast
+  // along y_G onto the gear's mid-plane, is tested as a circle of zero
+  // radius against the whole profile.
+  std::vector<Vec3> tooth_points_B;
+  std::shared_ptr<const GearProfile> profile;
+  bool full_profile = false;    // also the tooth tops and corners (Motive's opt-in)
+  double separation = 0;        // m, between the two gear plates
+  detail::PairMaterial material;
+  ContactSettings settings;
+  double effective_radius = 0.1;  // m, Hertz R*
+  double effective_mass = 1;      // kg, m*
+  // lateral stop (off when lateral is false)
+  bool lateral = false;
+  Vec3 guide_point_B = Vec3::Zero();  // on `body`
+  double backlash = 0;                // m
+  double outer_radius = 0;            // m, the gear's: no lateral contact beyond it
+  detail::PairMaterial lateral_material;
+};
+
+// Chrono's material of the lateral (detracking) contact, on both sides.
+ContactMaterial lateral_stop_material();
+
+// One touching point as of an evaluation, for reports and tests.
+struct SprocketContactPoint {
+  Vec3 point_W = Vec3::Zero();
+  Vec3 normal_W = Vec3::UnitZ();  // on the pins' body, out of the gear
+  double depth = 0;
+  Vec3 force_W = Vec3::Zero();    // on the pins' body
+  bool lateral = false;
+};
+
+class SprocketContact final : public ForceElement {
+ public:
+  explicit SprocketContact(SprocketContactSpec spec);
+
+  const char* kind() const override { return "SprocketContact"; }
+  std::span<const NodeRef> nodes() const override { return nodes_; }
+  bool has_jacobian() const override { return true; }
+  void evaluate(const KinematicsView& kin, ForceOutput& out) const override;
+  double potential_energy(const KinematicsView& kin) const override;
+
+  // The touching points at this state (no force output).
+  std::vector<SprocketContactPoint> points(const KinematicsView& kin) const;
+
+ private:
+  SprocketContactSpec spec_;
+  std::array<NodeRef, 2> nodes_;
+
+  // Adds every contact's force (and blocks, when out is given) at `kin`;
+  // returns the stored elastic energy.
+  double accumulate(const KinematicsView& kin, ForceOutput* out, std::vector<SprocketContactPoint>* points) const;
+};
+
+}  // namespace motive::plugins::tracks

@@ -1,0 +1,426 @@
+// The sprockets (SprocketSinglePin, SprocketDoublePin, SprocketBand) through
+// the registry, and their contact element (plugins/tracks/common/
+// sprocket_contact), against independent references:
+//   - the gear spins up freely on its joint: alpha = T / (J_gear_y + J_axle);
+//   - a pin pressed into a tooth gap with force F settles at the Hertz depth
+//     of F/2 per gear plate, delta = (3 F / (8 E* sqrt(R*)))^(2/3);
+//   - a frictionless impact never gains energy (restitution 1: it keeps it;
+//     0.75: the pin rebounds at about 0.75 of its impact speed);
+//   - at a large axle torque against a fixed pin the gear stops within its
+//     gap (no tooth jumped) and the contact's moment on the gear balances
+//     the torque;
+//   - the lateral stop's force is the Hertz force of Chrono's stop
+//     material at the guide's depth past the backlash;
+//   - every corpus sprocket file loads and builds; bad profiles are refused
+//     naming file and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <tuple>
+
+#include "drivelines/driveline_rig.h"
+#include "sprocket_contact.h"
+
+namespace motive {
+namespace {
+
+using test::LoadedConfig;
+using test::TempFolder;
+
+constexpr double kPi = std::numbers::pi;
+
+// M113_SprocketSinglePin_Left.json's numbers, with the friction, restitution
+// and teeth made replaceable
+const std::string kSinglePin = R"json({
+  "Name": "S",
+  "Type": "Sprocket",
+  "Template": "SprocketSinglePin",
+  "Number Teeth": TEETH,
+  "Gear Mass": 27.68,
+  "Gear Inertia": [0.646, 0.883, 0.646],
+  "Axle Inertia": 0.4,
+  "Gear Separation": 0.225,
+  "Lateral Backlash": 0.02,
+  "Profile": {
+    "Addendum Radius": 0.2605,
+    "Arc Radius": ARC,
+    "Arc Centers Radius": 0.3,
+    "Assembly Radius": 0.245
+  },
+  "Contact Material": {
+    "Coefficient of Friction": MU,
+    "Coefficient of Restitution": CR,
+    "Properties": { "Young Modulus": 1e9, "Poisson Ratio": 0.3 }
+  }
+})json";
+
+std::string single_pin(const std::string& teeth = "10", const std::string& arc = "0.089",
+                       const std::string& mu = "0.4", const std::string& cr = "0.75") {
+  std::string t = test::with(kSinglePin, "TEETH", teeth);
+  t = test::with(t, "ARC", arc);
+  t = test::with(t, "MU", mu);
+  return test::with(t, "CR", cr);
+}
+
+// A sprocket on a fixed chassis at the origin (world = vehicle = chassis
+// axes), no gravity; optionally a pin body to engage.
+struct SprocketRig {
+  TempFolder dir;
+  std::unique_ptr<LoadedConfig> config;
+  System system;
+  SubsystemPtr subsystem;
+  BodyId chassis, pin_body{-1};
+
+  SprocketSubsystem& sprocket() const { return static_cast<SprocketSubsystem&>(*subsystem); }
+
+  void build(const std::string& text) {
+    dir.write("sprocket.json", text);
+    config = std::make_unique<LoadedConfig>(dir.path(), "sprocket.json");
+    build(*config);
+  }
+  void build(const LoadedConfig& c) {
+    Diagnostics d;
+    subsystem = test::registry().instantiate(c.node(), {}, c.data(), d);
+    ASSERT_TRUE(subsystem) << d.to_string();
+    ASSERT_STREQ(subsystem->category(), "Sprocket");
+    system.set_gravity(Vec3::Zero());
+    BodySpec ch;
+    ch.name = "chassis";
+    ch.fixed = true;
+    chassis = system.add_body(ch);
+    BuildContext ctx{system};
+    ctx.attach_to = chassis;
+    ctx.chassis = chassis;
+    const Status st = subsystem->initialize(ctx);
+    ASSERT_TRUE(st.ok) << st.message;
+  }
+  // A pin (radius r, along y, on its body's centre) at p_W, moving at v_W.
+  void add_pin(const Vec3& p_W, double r, const ContactMaterial& m, double mass = 2.0, bool fixed = false,
+               const Vec3& v_W = Vec3::Zero()) {
+    BodySpec b;
+    b.name = "pin";
+    b.mass = mass;
+    b.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
+    b.position_W = p_W;
+    b.velocity_W = v_W;
+    b.fixed = fixed;
+    pin_body = system.add_body(b);
+    SprocketEngagement e;
+    e.pins.push_back({pin_body, Vec3::Zero(), r, 0.15});
+    e.material = m;
+    const Status st = sprocket().engage({e}, system);
+    ASSERT_TRUE(st.ok) << st.message;
+  }
+  double gear_spin() const { return system.body(sprocket().gear()).w_B.y(); }
+  double gear_angle() const {
+    const Mat3& R = system.body(sprocket().gear()).R_WB;
+    return std::atan2(R(0, 2), R(0, 0));
+  }
+};
+
+ContactMaterial shoe_material(double mu = 0.8, double cr = 0.75) {
+  // the M113 single-pin shoe's "Cylinder Material"
+  ContactMaterial m;
+  m.friction = mu;
+  m.restitution = cr;
+  m.young_modulus = 1e9;
+  m.poisson_ratio = 0.3;
+  return m;
+}
+
+// E* of two materials of E = 1e9 Pa, nu = 0.3: 1 / (2 (1 - 0.09) / 1e9)
+constexpr double kEStar = 1e9 / (2 * 0.91);
+constexpr double kRStar = 0.1;  // Chrono's default effective radius for these contacts
+
+TEST(Sprocket, GearSpinsUpFreelyUnderAnAxleTorque) {
+  SprocketRig rig;
+  rig.build(single_pin());
+  if (HasFatalFailure()) return;
+  const double T = 100, t = 0.5, h = 1e-3;
+  rig.system.add_shaft_torque(rig.sprocket().axle(), T);
+  rig.system.finalize();
+  for (int i = 0; i < static_cast<int>(std::lround(t / h)); ++i) rig.system.step(h);
+  // the axle and gear turn together: J_gear_y + J_axle = 0.883 + 0.4
+  const double w = T * t / (0.883 + 0.4);
+  EXPECT_NEAR(rig.system.shaft(rig.sprocket().axle()).speed, w, 1e-6 * w);
+  EXPECT_NEAR(rig.gear_spin(), -w, 1e-6 * w);  // the axle turns with the gear about minus y
+  EXPECT_EQ(rig.sprocket().num_teeth(), 10);
+  EXPECT_DOUBLE_EQ(rig.sprocket().assembly_radius(), 0.245);
+}
+
+TEST(Sprocket, PinPressedIntoAGapSettlesAtTheHertzDepth) {
+  SprocketRig rig;
+  rig.build(single_pin());
+  if (HasFatalFailure()) return;
+  // gap 0 is straight below the gear centre, its root at RC - R = 0.211 m:
+  // a pin of radius 0.015 m centred at z = -0.226 m just touches it
+  const double r = 0.015, z0 = -(0.3 - 0.089) - r;
+  rig.add_pin(Vec3(0, 0, z0), r, shoe_material());
+  if (HasFatalFailure()) return;
+  const double F = 1000;
+  rig.system.add_external_force(rig.pin_body, Vec3(0, 0, F), Vec3(0, 0, z0));
+  rig.system.finalize();
+  for (int i = 0; i < 3000; ++i) rig.system.step(1e-4);
+  // each plate carries F/2 = 4/3 E* sqrt(R*) delta^1.5
+  const double delta = std::pow(3 * F / (8 * kEStar * std::sqrt(kRStar)), 2.0 / 3.0);
+  ASSERT_NEAR(delta, 1.67e-4, 1e-6);
+  const BodyKinematics& pin = rig.system.body(rig.pin_body);
+  EXPECT_NEAR(pin.p_W.z() - z0, delta, 0.01 * delta);
+  EXPECT_LT(pin.v_W.norm(), 1e-4);
+  EXPECT_NEAR(pin.p_W.x(), 0, 1e-9);
+  EXPECT_NEAR(pin.p_W.y(), 0, 1e-9);
+}
+
+// A pin shot radially into gap 0 at 0.5 m/s, frictionless: kinetic energy
+// after the rebound never exceeds the energy before.
+double rebound_ratio(const std::string& cr) {
+  SprocketRig rig;
+  rig.build(single_pin("10", "0.089", "0", cr));
+  if (testing::Test::HasFatalFailure()) return NAN;
+  const double r = 0.015, z0 = -(0.3 - 0.089) - r - 0.002, v0 = 0.5;
+  rig.add_pin(Vec3(0, 0, z0), r, shoe_material(0.0, std::stod(cr)), 2.0, false, Vec3(0, 0, v0));
+  if (testing::Test::HasFatalFailure()) return NAN;
+  rig.system.finalize();
+  const double e0 = rig.system.kinetic_energy();
+  for (int i = 0; i < 400; ++i) rig.system.step(2.5e-5);  // 10 ms: in, out and clear again
+  const BodyKinematics& pin = rig.system.body(rig.pin_body);
+  EXPECT_LT(pin.p_W.z(), z0 + 0.002 - 1e-4);  // back out of contact
+  // the integrator's error over the impact is far below 1e-4 of the energy
+  EXPECT_LE(rig.system.kinetic_energy(), e0 * (1 + 1e-4));
+  EXPECT_NEAR(rig.gear_spin(), 0, 1e-9);  // a radial impact does not turn the gear
+  return -pin.v_W.z() / v0;
+}
+
+TEST(Sprocket, FrictionlessImpactNeverGainsEnergy) {
+  const double elastic = rebound_ratio("1");
+  EXPECT_GT(elastic, 0.97);
+  EXPECT_LE(elastic, 1 + 1e-4);
+  const double damped = rebound_ratio("0.75");
+  EXPECT_GT(damped, 0.75 - 0.1);
+  EXPECT_LT(damped, 0.75 + 0.1);
+}
+
+// The equilibrium of a gear driven against a fixed pin, by hand: in the
+// gear's frame the pin sits at psi off gap 0's centre line, 0.226 m from
+// the gear centre; each plate pushes it towards the gap arc's centre C (0.3
+// m out) with the Hertz force of its depth, d - (R - r); the force's line
+// passes through C, so its moment about the gear axis is 0.3 f n_x.
+double moment_by_hand(double psi) {
+  const double rc = 0.3, rho = 0.226, R = 0.089, r = 0.015;
+  const double cx = rho * std::sin(psi), cz = -rho * std::cos(psi);
+  const double dx = 0 - cx, dz = -rc - cz;
+  const double d = std::hypot(dx, dz);
+  const double depth = d - (R - r);
+  if (depth <= 0) return 0;
+  const double f = 4.0 / 3.0 * kEStar * std::sqrt(kRStar) * std::pow(depth, 1.5);
+  return 2 * rc * f * std::abs(dx / d);
+}
+
+TEST(Sprocket, FullTorqueAgainstAFixedPinStopsWithinTheGapAndBalances) {
+  SprocketRig rig;
+  rig.build(single_pin("10", "0.089", "0"));  // frictionless, so that the gear comes to rest at the balance
+  if (HasFatalFailure()) return;
+  const double r = 0.015, z0 = -(0.3 - 0.089) - r;
+  rig.add_pin(Vec3(0, 0, z0), r, shoe_material(0.0), 2.0, true);
+  if (HasFatalFailure()) return;
+  // 10 kN m on the axle, about what the M113's driveline gives a sprocket
+  // in first gear at full throttle
+  const double T = 1e4;
+  rig.system.add_shaft_torque(rig.sprocket().axle(), T);
+  rig.system.finalize();
+  for (int i = 0; i < 2000; ++i) rig.system.step(5e-4);
+  EXPECT_LT(std::abs(rig.gear_spin()), 1e-3);
+  // the angle where the moment by hand balances T (bisection)
+  double lo = 0, hi = 0.25;
+  for (int i = 0; i < 100; ++i) (moment_by_hand(0.5 * (lo + hi)) < T ? lo : hi) = 0.5 * (lo + hi);
+  const double psi = 0.5 * (lo + hi);
+  EXPECT_NEAR(std::abs(rig.gear_angle()), psi, 1e-3 * psi);
+  // within the gap: short of its half angle on the addendum circle, past
+  // which the pin would climb onto a tooth (atan(x0 / y0), 16.3 deg)
+  const double y0 = (0.2605 * 0.2605 + 0.09 - 0.089 * 0.089) / 0.6;
+  EXPECT_LT(psi, 0.5 * std::atan2(std::sqrt(0.2605 * 0.2605 - y0 * y0), y0));
+  // the contact's moment on the gear about its axis balances the axle's -T
+  const auto f = rig.system.find_force_element("S_contact_0_pin");
+  ASSERT_TRUE(f);
+  const Eigen::VectorXd on_gear = rig.system.force_on_node(*f, 0);
+  EXPECT_NEAR(on_gear[4], T, 1e-3 * T);
+}
+
+TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
+  using namespace plugins::tracks;
+  System sys;
+  sys.set_gravity(Vec3::Zero());
+  BodySpec g;
+  g.name = "gear";
+  g.mass = 27.68;
+  const BodyId gear = sys.add_body(g);
+  BodySpec s;
+  s.name = "shoe";
+  s.mass = 18.02;
+  s.position_W = Vec3(0, 0, -0.3);
+  const BodyId shoe = sys.add_body(s);
+  SprocketContactSpec spec;
+  spec.name = "c";
+  spec.gear = gear;
+  spec.body = shoe;
+  spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
+  spec.separation = 0.225;
+  spec.material = detail::combine(shoe_material(), shoe_material());
+  spec.lateral = true;
+  spec.backlash = 0.02;
+  spec.outer_radius = 0.2605;
+  spec.lateral_material = detail::combine(lateral_stop_material(), lateral_stop_material());
+  spec.effective_mass = 27.68 * 18.02 / (27.68 + 18.02);
+  // the guide 0.1 m up from the shoe (0.2 m from the gear centre, inside
+  // its outer radius), 0.023 m to the left: 0.003 m past the backlash
+  spec.guide_point_B = Vec3(0, 0.023, 0.1);
+  const double depth = 0.003;
+  auto element = std::make_unique<SprocketContact>(spec);
+  const SprocketContact* c = element.get();
+  sys.add_force_element(std::move(element));
+  sys.finalize();
+  const auto points = c->points(sys.kinematics());
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_TRUE(points[0].lateral);
+  EXPECT_NEAR(points[0].depth, depth, 1e-12);
+  // E* = 1 / (2 (1 - 0.3^2) / 1e7), f = 4/3 E* sqrt(0.1) depth^1.5, along -y
+  const double E = 1e7 / (2 * 0.91);
+  const double f = 4.0 / 3.0 * E * std::sqrt(0.1) * std::pow(depth, 1.5);
+  EXPECT_NEAR((points[0].force_W - Vec3(0, -f, 0)).norm(), 0, 1e-9 * f);
+  // inside the backlash: nothing
+  spec.guide_point_B = Vec3(0, 0.019, 0.1);
+  EXPECT_TRUE(SprocketContact(spec).points(sys.kinematics()).empty());
+}
+
+TEST(SprocketContact, JacobianMatchesFiniteDifferences) {
+  using namespace plugins::tracks;
+  System sys;
+  sys.set_gravity(Vec3::Zero());
+  BodySpec g;
+  g.name = "gear";
+  g.mass = 27.68;
+  g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
+  const BodyId gear = sys.add_body(g);
+  BodySpec s;
+  s.name = "pin";
+  s.mass = 2;
+  s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
+  s.position_W = Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001);  // 1 mm into gap 0, off centre
+  const BodyId pin = sys.add_body(s);
+  SprocketContactSpec spec;
+  spec.name = "c";
+  spec.gear = gear;
+  spec.body = pin;
+  spec.pins.push_back({pin, Vec3::Zero(), 0.015, 0.15});
+  spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
+  spec.separation = 0.225;
+  spec.material = detail::combine(shoe_material(), shoe_material());
+  spec.effective_mass = 1.86;
+  const SprocketContact c(spec);
+  sys.finalize();
+  const KinematicsView base = sys.kinematics();
+  std::vector<BodyKinematics> bodies(base.bodies.begin(), base.bodies.end());
+  auto forces = [&](const std::vector<BodyKinematics>& b) {
+    KinematicsView k{b, base.shafts, 0};
+    std::vector<double> f(12, 0), K(144, 0), C(144, 0);
+    ForceOutput out{f.data(), K.data(), C.data(), 12};
+    c.evaluate(k, out);
+    return std::make_tuple(f, K);
+  };
+  const auto [f0, K0] = forces(bodies);
+  ASSERT_GT(std::abs(f0[8]), 1.0);  // the pin is pushed
+  // the contact normal at the pin: from its centre towards gap 0's arc
+  // centre (0, 0, -0.3); moving the pin along it keeps the normal, so
+  // -dF/dx along n is the normal stiffness alone, which the block holds
+  // (the normal's turning under sideways motion is left out of the
+  // iteration matrix, as the kernel's contact does)
+  const Vec3 n = (Vec3(0, 0, -0.3) - s.position_W).normalized();
+  const double eps = 1e-9;
+  std::vector<BodyKinematics> moved = bodies;
+  moved[pin.index].p_W += eps * n;
+  const auto [f1, K1] = forces(moved);
+  for (int row = 0; row < 3; ++row) {
+    const double fd = -(f1[6 + row] - f0[6 + row]) / eps;
+    double k = 0;
+    for (int col = 0; col < 3; ++col) k += K0[(6 + row) * 12 + 6 + col] * n[col];
+    EXPECT_NEAR(k, fd, 1e-4 * std::abs(K0[8 * 12 + 8])) << "row " << row;
+  }
+  // and the block is symmetric
+  for (int r = 0; r < 12; ++r)
+    for (int c2 = 0; c2 < 12; ++c2) EXPECT_NEAR(K0[r * 12 + c2], K0[c2 * 12 + r], 1e-9 * std::abs(K0[8 * 12 + 8]));
+}
+
+TEST(SprocketCorpus, EverySprocketFileLoadsAndBuilds) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  int built = 0;
+  for (const char* t : {"SprocketSinglePin", "SprocketDoublePin", "SprocketBand"}) {
+    for (const std::string& rel : test::corpus_files(t)) {
+      SCOPED_TRACE(rel);
+      const LoadedConfig config(test::corpus_dir(), rel);
+      Diagnostics d;
+      EXPECT_TRUE(test::registry().validate(config.node(), {}, d)) << d.to_string();
+      EXPECT_TRUE(d.empty()) << d.to_string();
+      SprocketRig rig;
+      rig.build(config);
+      if (HasFatalFailure()) return;
+      EXPECT_EQ(rig.sprocket().num_teeth(), static_cast<int>(config.value().find("Number Teeth")->number));
+      EXPECT_DOUBLE_EQ(rig.sprocket().assembly_radius(),
+                       config.value().find("Profile")->find("Assembly Radius")->number);
+      EXPECT_DOUBLE_EQ(rig.system.body_mass(rig.sprocket().gear()), config.value().find("Gear Mass")->number);
+      const BuildSummary b = rig.subsystem->built();
+      EXPECT_EQ(b.bodies, 1);
+      EXPECT_EQ(b.shafts, 1);
+      EXPECT_EQ(b.joints, 2);
+      ++built;
+    }
+  }
+  EXPECT_GE(built, 10);  // M113 (3 templates x 2 sides), M113_RS (2), Marder (2)
+}
+
+TEST(Sprocket, ZeroTeethAreRefusedNamingFileAndKey) {
+  const std::string m = test::refusal("no_teeth.json", single_pin("0"));
+  EXPECT_EQ(m.rfind("no_teeth.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Number Teeth: expected an integer >= 1, got 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("[Sprocket SprocketSinglePin]"), std::string::npos) << m;
+}
+
+TEST(Sprocket, AProfileThatDoesNotCloseIsRefusedNamingFileAndKey) {
+  const std::string m = test::refusal("wide_gaps.json", single_pin("10", "0.2"));
+  EXPECT_EQ(m.rfind("wide_gaps.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Profile/Arc Radius: gap arcs of radius 0.2 m"), std::string::npos) << m;
+  EXPECT_NE(m.find("the profile does not close"), std::string::npos) << m;
+  EXPECT_NE(m.find("[Sprocket SprocketSinglePin]"), std::string::npos) << m;
+  // the M113's gaps on 20 teeth do not fit either
+  const std::string m20 = test::refusal("many_teeth.json", single_pin("20"));
+  EXPECT_NE(m20.find("/Profile/Arc Radius:"), std::string::npos) << m20;
+  EXPECT_NE(m20.find("(20 teeth)"), std::string::npos) << m20;
+}
+
+TEST(Sprocket, DoublePinAndBandProfilesAreCheckedToo) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  std::ifstream in(test::corpus_dir() / "M113/sprocket/M113_SprocketDoublePin_Left.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string m = test::refusal("dp.json", test::with(text, "0.0464", "0.02"));
+  EXPECT_NE(m.find("/Profile/Arc Center Offset:"), std::string::npos) << m;
+  EXPECT_NE(m.find("[Sprocket SprocketDoublePin]"), std::string::npos) << m;
+  std::ifstream in2(test::corpus_dir() / "M113/sprocket/M113_SprocketBand_Left.json");
+  std::string band((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  const std::string mb = test::refusal("band.json", test::with(band, "0.055", "0.1"));
+  EXPECT_NE(mb.find("/Profile/Base Width:"), std::string::npos) << mb;
+  EXPECT_NE(mb.find("[Sprocket SprocketBand]"), std::string::npos) << mb;
+}
+
+TEST(Sprocket, EngageRefusesAShoeWithNothingToEngage) {
+  SprocketRig rig;
+  rig.build(single_pin());
+  if (HasFatalFailure()) return;
+  const Status st = rig.sprocket().engage({SprocketEngagement{}}, rig.system);
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("neither pins nor teeth"), std::string::npos) << st.message;
+}
+
+}  // namespace
+}  // namespace motive
