@@ -249,6 +249,31 @@ TEST(Sprocket, FullTorqueAgainstAFixedPinStopsWithinTheGapAndBalances) {
   EXPECT_NEAR(on_gear[4], T, 1e-3 * T);
 }
 
+TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketDoublePin_Left.json");
+  SprocketRig rig;
+  rig.build(config);
+  if (HasFatalFailure()) return;
+  // tooth space 0 straight up; its flat root at C cos(b/2) + W sin(b/2) - R
+  // (10 teeth, C = 0.2371, W = 0.0464, R = 0.0223): a connector end of
+  // radius 0.02 m centred above it just touches it, clear of fillets and flanks
+  const double b2 = std::numbers::pi / 10;
+  const double root = 0.2371 * std::cos(b2) + 0.0464 * std::sin(b2) - 0.0223;
+  ASSERT_NEAR(root, 0.217534, 1e-6);
+  const double r = 0.02, z0 = root + r;
+  rig.add_pin(Vec3(0, 0, z0), r, shoe_material());
+  if (HasFatalFailure()) return;
+  const double F = 2000;
+  rig.system.add_external_force(rig.pin_body, Vec3(0, 0, -F), Vec3(0, 0, z0));
+  rig.system.finalize();
+  for (int i = 0; i < 3000; ++i) rig.system.step(1e-4);
+  const double delta = std::pow(3 * F / (8 * kEStar * std::sqrt(kRStar)), 2.0 / 3.0);
+  const BodyKinematics& pin = rig.system.body(rig.pin_body);
+  EXPECT_NEAR(z0 - pin.p_W.z(), delta, 0.01 * delta);
+  EXPECT_LT(pin.v_W.norm(), 1e-4);
+}
+
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
   using namespace plugins::tracks;
   System sys;
