@@ -67,7 +67,8 @@ constexpr motive_param kContact[] = {
 };
 constexpr motive_param kParams[] = {
     object("Shoe", kShoe, "the shoe body"),
-    vector3("Guide Pin Center", "m", "guide pin contact point (Chrono's detracking control; not used)").optional(),
+    vector3("Guide Pin Center", "m", "guide pin point the sprocket's plates stop sideways (lateral backlash)")
+        .optional("none"),
     object("Contact", kContact, "contact geometry and materials"),
     any("Visualization", "meshes and primitives for display only").optional(),
 };
@@ -85,6 +86,8 @@ struct Params {
   Vec3 inertia = Vec3::Ones();                     // kg m^2
   double pin_radius = 0.015, front_pin = 0.05, rear_pin = -0.05;  // m
   double pin_half_length = 0.1;                    // m, half the shoe's contact width
+  bool has_guide = false;
+  Vec3 guide_center = Vec3::Zero();                // m, Chrono's lateral contact point
   ContactMaterial pin_material;
   std::vector<ContactMaterial> materials;
   std::vector<ShapeParams> shapes;
@@ -180,6 +183,10 @@ class TrackShoeSinglePin final : public TrackShoeSubsystem {
     for (const ConfigValue& s : shapes.elements) p_.shapes.push_back(read_shape(s, static_cast<int>(p_.materials.size())));
     if (p_.shapes.empty()) throw error_at(contact, "Shoe Shapes", "expected at least one shape");
     p_.pin_half_length = lateral_half_extent(p_.shapes);
+    if (config.find("Guide Pin Center")) {
+      p_.has_guide = true;
+      p_.guide_center = read_vec3(config, "Guide Pin Center");
+    }
   }
 
   Status initialize(const BuildContext& ctx) noexcept override {
@@ -271,6 +278,10 @@ class TrackShoeSinglePin final : public TrackShoeSubsystem {
   SprocketEngagement engagement() const noexcept override {
     SprocketEngagement e;
     e.material = p_.pin_material;
+    if (p_.has_guide) {
+      e.guide_body = body_;
+      e.guide_point_B = p_.guide_center;
+    }
     for (double x : {p_.front_pin, p_.rear_pin}) {
       TrackPin pin;
       pin.body = body_;
