@@ -11,5 +11,6 @@ endfunction()
 
 # the running gear (TGEAR): track wheels, road-wheel suspensions, idlers
 motive_add_tracks_test(track_wheel motive_double_track_wheel motive_single_track_wheel)
-motive_add_tracks_test(track_suspension motive_translational_damper_suspension motive_double_track_wheel)
+motive_add_tracks_test(track_suspension motive_translational_damper_suspension motive_rotational_damper_suspension
+  motive_double_track_wheel)
 motive_add_tracks_test(track_idler motive_translational_idler motive_distance_idler motive_double_track_wheel)

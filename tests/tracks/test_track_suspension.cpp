@@ -8,6 +8,8 @@
 // damper's force is c times the damper's extension speed along its line and
 // the spring torque adds the rotational damping, both from the rotation
 // rate the geometry gives; bad input is refused naming file and key.
+// RotationalDamperSuspension (no corpus file) the same, with its rotational
+// damper's torque against -c times (or minus the curve of) the arm's rate.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,13 +39,15 @@ struct Hand {
     Hand h;
     h.pivot = test::vec3_at(v, "Suspension Arm", "Location Chassis");
     h.com = test::vec3_at(v, "Suspension Arm", "COM");
-    h.damper_chassis = test::vec3_at(v, "Damper", "Location Chassis");
-    h.damper_arm = test::vec3_at(v, "Damper", "Location Arm");
+    if (v.find("Damper")->find("Location Chassis")) {
+      h.damper_chassis = test::vec3_at(v, "Damper", "Location Chassis");
+      h.damper_arm = test::vec3_at(v, "Damper", "Location Arm");
+    }
     h.m_arm = test::number_at(v, "Suspension Arm", "Mass");
     h.m_wheel = m_wheel;
     h.k = test::number_at(v, "Torsional Spring", "Spring Constant");
-    h.c_rot = test::number_at(v, "Torsional Spring", "Damping Coefficient");
-    h.c_damper = test::number_at(v, "Damper", "Damping Coefficient");
+    h.c_rot = test::number_or(v, "Torsional Spring", "Damping Coefficient", 0);
+    h.c_damper = test::number_or(v, "Damper", "Damping Coefficient", 0);
     h.preload = test::number_at(v, "Torsional Spring", "Preload");
     h.free_angle = test::number_at(v, "Torsional Spring", "Free Angle");
     return h;
@@ -243,6 +247,75 @@ TEST(TranslationalDamperSuspension, ARoadWheelOfZeroRadiusIsRefusedInItsOwnFile)
   const std::string m = test::refusal("susp.json", suspension_file("75.26", "[-0.3, -0.12, 0.3]"), {wheel});
   EXPECT_NE(m.find("wheel.json:"), std::string::npos) << m;
   EXPECT_NE(m.find("/Wheel/Radius: expected a number > 0 m, got 0"), std::string::npos) << m;
+}
+
+// RotationalDamperSuspension (no corpus file): the M113's arm and spring
+// with a free angle, and a rotational damper on the pivot.
+std::string rotational_file(const std::string& damper_law) {
+  return R"({ "Name": "rotational test", "Type": "TrackSuspension", "Template": "RotationalDamperSuspension",
+  "Suspension Arm": { "Mass": 75.26, "COM": [0.144, -0.12, 0.067], "Inertia": [0.37, 0.77, 0.77],
+                      "Location Chassis": [0.288, -0.12, 0.134], "Location Wheel": [0, -0.12, 0], "Radius": 0.03 },
+  "Torsional Spring": { "Free Angle": 0.1, "Spring Constant": 2.5e4, "Preload": -1e4 },
+  "Damper": { )" + damper_law + R"( },
+  "Road Wheel Input File": "wheel.json" })";
+}
+
+TEST(RotationalDamperSuspension, HeldLoadBalancesTheSpringAndTheMovingDamperTorqueFollowsItsLaw) {
+  // linear c, and a curve [[rad/s, N m]] with different slopes each way
+  auto curve = [](double w) { return w < 0 ? 2000 * w : 5000 * w; };
+  for (bool linear : {true, false}) {
+    SCOPED_TRACE(linear ? "Damping Coefficient 3000" : "Curve Data");
+    test::TempFolder folder;
+    folder.write("susp.json", rotational_file(linear ? "\"Damping Coefficient\": 3000"
+                                                     : "\"Curve Data\": [[-1, -2000], [0, 0], [1, 5000]]"));
+    folder.write(kWheel.first, kWheel.second);
+    const test::Loaded l = test::load_tree(folder.path(), "susp.json");
+    ASSERT_FALSE(l.errors) << l.messages;
+    Rig rig;
+    rig.build(l);
+    if (HasFatalFailure()) return;
+    EXPECT_EQ(rig.s->built().forces, 2);
+    const Hand hand = Hand::read(l, rig.sys.body_mass(rig.wheel));
+    EXPECT_EQ(hand.free_angle, 0.1);
+    for (int i = 0; i < static_cast<int>(rig.levels.size()); ++i) {
+      if (i > 0) {
+        rig.run_to(rig.level_start(i) - 0.5 * Rig::kRamp);
+        const double v = (rig.levels[i] - rig.levels[i - 1]) / Rig::kRamp;
+        const double t = hand.angle(0.5 * (rig.levels[i] + rig.levels[i - 1]));
+        const double w = v / -(hand.turned(Vec3::Zero(), t) - hand.pivot).x();
+        const double expected = linear ? -3000 * w : -curve(w);  // Chrono: T = -c w (or -curve(w)) on the arm
+        EXPECT_NEAR(rig.s->report().damper_force, expected, 0.01 * std::abs(expected)) << "w " << w;
+        EXPECT_NEAR(rig.s->report().spring_torque, hand.preload - hand.k * (t - 0.1), 1e-2);
+      }
+      rig.run_to(rig.level_start(i) + 0.9 * Rig::kHold);
+      const double t = hand.angle(rig.levels[i]);
+      EXPECT_NEAR(rig.s->report().arm_angle, t, 1e-7);
+      EXPECT_NEAR(rig.s->report().damper_force, 0, 1e-3);
+      const double F = hand.post_force(t);
+      EXPECT_NEAR(rig.sys.reaction(rig.plane).force_W.z(), F, 1e-4 * std::abs(F)) << "hand " << F;
+    }
+  }
+}
+
+TEST(RotationalDamperSuspension, WithoutAShockOnlyTheSpringActs) {
+  test::TempFolder folder;
+  folder.write("susp.json", rotational_file("\"Damping Coefficient\": 3000"));
+  folder.write(kWheel.first, kWheel.second);
+  const test::Loaded l = test::load_tree(folder.path(), "susp.json");
+  ASSERT_FALSE(l.errors) << l.messages;
+  Rig rig;
+  rig.build(l, false);
+  if (HasFatalFailure()) return;
+  EXPECT_EQ(rig.s->built().forces, 1);
+  rig.run_to(rig.level_start(1) - 0.5 * Rig::kRamp);
+  EXPECT_EQ(rig.s->report().damper_force, 0);
+}
+
+TEST(RotationalDamperSuspension, ADamperWithoutALawIsRefused) {
+  const std::string m = test::refusal("bad_susp.json", rotational_file(""), {kWheel});
+  EXPECT_EQ(m.rfind("bad_susp.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Damper: expected \"Damping Coefficient\" or \"Curve Data\""), std::string::npos) << m;
+  EXPECT_NE(m.find("[TrackSuspension RotationalDamperSuspension]"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -78,6 +78,11 @@ inline Vec3 vec3_at(const ConfigValue& v, const std::string& object, const std::
 inline double number_at(const ConfigValue& v, const std::string& object, const std::string& key) {
   return v.find(object)->find(key)->number;
 }
+inline double number_or(const ConfigValue& v, const std::string& object, const std::string& key, double fallback) {
+  const ConfigValue* o = v.find(object);
+  const ConfigValue* n = o ? o->find(key) : nullptr;
+  return n ? n->number : fallback;
+}
 
 // A fixed "chassis" body at the world origin, world axes.
 inline BodyId add_fixed_chassis(System& system) {

@@ -17,7 +17,7 @@
 //
 // Usage in a template's description and constructor:
 //   object("Contact Material", tracks::kContactMaterialParams, "...")
-//   params.material = tracks::read_contact_material(require(config, "Contact Material"), " [TrackWheel X]");
+//   params.material = tracks::read_contact_material(require(config, "Contact Material"), "");
 #pragma once
 
 #include "motive/kernel/contact.h"
@@ -60,8 +60,8 @@ struct ContactMaterialData {
 };
 
 // Reads the "Contact Material" object `node`; throws ConfigError naming the
-// key (and `context`, e.g. " [TrackWheel DoubleTrackWheel]") for a value out
-// of range.  The kernel material uses Chrono's SMC tangential law
+// key for a value out of range, `context` appended ("" from a factory: the
+// registry adds the template's label).  The kernel material uses Chrono's SMC tangential law
 // (FrictionLaw::SmcOneStep), as Chrono's tracked vehicles run in an SMC
 // system.
 ContactMaterialData read_contact_material(const ConfigValue& node, const std::string& context);

@@ -22,17 +22,6 @@ CarrierParams read_carrier(const ConfigValue& c) {
   return p;
 }
 
-std::shared_ptr<TrackWheelSubsystem> create_idler_wheel(const ConfigValue& config, const CreateContext& context,
-                                                        const std::string& template_context) {
-  if (!context.factory) return nullptr;
-  std::shared_ptr<Subsystem> w = context.factory->create(config, "Idler Wheel Input File");
-  if (!w) throw std::runtime_error("");  // the factory reported why
-  if (std::string(w->category()) != TrackWheelSubsystem::kCategory)
-    throw ConfigError(require(config, "Idler Wheel Input File").where,
-                      "expected a TrackWheel file, got a " + std::string(w->category()) + template_context);
-  return std::static_pointer_cast<TrackWheelSubsystem>(w);
-}
-
 BodyId add_carrier(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, const CarrierParams& p) {
   BodySpec b;
   b.name = name + "_carrier";
@@ -41,15 +30,6 @@ BodyId add_carrier(System& system, const std::string& name, const Eigen::Isometr
   b.position_W = X_WR * p.com_R;
   b.orientation_WB = Quat(X_WR.rotation());
   return system.add_body(b);
-}
-
-void build_idler_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId carrier, BuildSummary& summary) {
-  BuildContext wc = ctx;
-  wc.attach_to = carrier;
-  const Status s = wheel.initialize(wc);
-  if (!s.ok) throw std::runtime_error(s.message);
-  const BuildSummary b = wheel.built();
-  summary.bodies += b.bodies, summary.shafts += b.shafts, summary.joints += b.joints, summary.forces += b.forces;
 }
 
 double line_force(const System& system, ForceId f, BodyId a, const Vec3& a_B, BodyId c, const Vec3& c_B) {

@@ -7,6 +7,8 @@
 // the carrier).
 #pragma once
 
+#include "track_wheel_common.h"
+
 #include "motive/plugin_api/plugin_api.h"
 
 #include <memory>
@@ -38,16 +40,12 @@ inline constexpr motive_param kCarrierParams[] = {
 
 CarrierParams read_carrier(const ConfigValue& carrier);
 
-// The idler wheel named by config["Idler Wheel Input File"]; null without a
-// factory (a file validated alone: the wheel's file is then its own node).
-std::shared_ptr<TrackWheelSubsystem> create_idler_wheel(const ConfigValue& config, const CreateContext& context,
-                                                        const std::string& template_context);
+
+// The idler's wheel is create_owned_wheel(config, "Idler Wheel Input File",
+// ...) and build_owned_wheel(..., carrier, ...) (track_wheel_common.h).
 
 // Adds the carrier body (at its COM, R's axes).
 BodyId add_carrier(System& system, const std::string& name, const Eigen::Isometry3d& X_WR, const CarrierParams& p);
-
-// Initializes the wheel on the carrier at R's origin and adds what it built.
-void build_idler_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId carrier, BuildSummary& summary);
 
 // The force of a two-point element on its second body projected on the
 // line from its first point to its second: positive pushing the ends apart

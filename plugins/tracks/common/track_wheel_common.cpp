@@ -87,4 +87,25 @@ BuiltTrackWheel build_track_wheel(const BuildContext& ctx, const std::string& na
   return b;
 }
 
+std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& config, const std::string& key,
+                                                        const CreateContext& context,
+                                                        const std::string& template_context) {
+  if (!context.factory) return nullptr;
+  std::shared_ptr<Subsystem> w = context.factory->create(config, key);
+  if (!w) throw std::runtime_error("");  // the factory reported why
+  if (std::string(w->category()) != TrackWheelSubsystem::kCategory)
+    throw ConfigError(require(config, key).where,
+                      "expected a TrackWheel file, got a " + std::string(w->category()) + template_context);
+  return std::static_pointer_cast<TrackWheelSubsystem>(w);
+}
+
+void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary) {
+  BuildContext wc = ctx;
+  wc.attach_to = body;
+  const Status s = wheel.initialize(wc);
+  if (!s.ok) throw std::runtime_error(s.message);
+  const BuildSummary b = wheel.built();
+  summary.bodies += b.bodies, summary.shafts += b.shafts, summary.joints += b.joints, summary.forces += b.forces;
+}
+
 }  // namespace motive::plugins::tracks

@@ -11,7 +11,9 @@
 
 #include "motive/plugin_api/subsystem.h"
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace motive::plugins::tracks {
 
@@ -26,8 +28,9 @@ struct TrackWheelParams {
 };
 
 // Reads "Wheel" and "Contact Material" of a track wheel file; Gap only
-// when `double_wheel`, then checked 0 <= Gap < Width.  `context` names the
-// template in messages (" [TrackWheel DoubleTrackWheel]").
+// when `double_wheel`, then checked 0 <= Gap < Width.  `context` is
+// appended to the messages ("" from a factory: the registry adds the
+// template's label to a factory's ConfigError).
 TrackWheelParams read_track_wheel(const ConfigValue& config, bool double_wheel, const std::string& context);
 
 // The contact cylinders of a wheel in its own frame: one of the full width
@@ -44,5 +47,18 @@ struct BuiltTrackWheel {
 // shapes; throws with `context` when attach_to is not a body of the system.
 BuiltTrackWheel build_track_wheel(const BuildContext& ctx, const std::string& name, const TrackWheelParams& p,
                                   const std::string& context, BuildSummary& summary);
+
+// For the templates that own a wheel (suspensions, idlers): the TrackWheel
+// named by config[key] ("Road Wheel Input File"), created through the config
+// tree's factory; null without a factory (a file validated alone: the
+// wheel's file is then checked as its own node).  `template_context` names
+// the owner in messages.
+std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& config, const std::string& key,
+                                                        const CreateContext& context,
+                                                        const std::string& template_context);
+
+// Initializes an owned wheel on `body` at the owner's frame (ctx.X_VR) and
+// adds what it built to `summary`.
+void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary);
 
 }  // namespace motive::plugins::tracks

@@ -27,7 +27,6 @@ namespace {
 
 using namespace motive::param;
 
-constexpr const char* kContext = " [Idler DistanceIdler]";
 
 constexpr motive_param kTensioner[] = {
     vector3("Location Carrier", "m", "actuator end on the carrier, idler frame"),
@@ -64,13 +63,12 @@ Params read_params(const ConfigValue& config) {
     throw ConfigError(require(t, "Location Carrier").where,
                       "coincides with /Tensioner/Location Arm " + tracks::format_vec3(p.motor_arm_R) +
                           " m; an actuator of zero length has no line of action, got " +
-                          tracks::format_vec3(p.motor_carrier_R) + kContext);
+                          tracks::format_vec3(p.motor_carrier_R));
   // Chrono asserts an extending actuator (ChDistanceIdler::Construct)
   if (!(p.distance > initial))
     throw ConfigError(require(t, "Extension distance").where,
                       "expected more than the actuator's length at assembly, " + std::to_string(initial) +
-                          " m (|Location Carrier - Location Arm|), got " + require(t, "Extension distance").describe() +
-                          kContext);
+                          " m (|Location Carrier - Location Arm|), got " + require(t, "Extension distance").describe());
   return p;
 }
 
@@ -115,7 +113,7 @@ class DistanceIdler final : public IdlerSubsystem {
   DistanceIdler(const ConfigValue& config, const CreateContext& context)
       : IdlerSubsystem(read_string(config, "Name", "distance_idler")),
         p_(read_params(config)),
-        wheel_(tracks::create_idler_wheel(config, context, kContext)) {}
+        wheel_(tracks::create_owned_wheel(config, "Idler Wheel Input File", context, "")) {}
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] { build(ctx); });
@@ -167,7 +165,7 @@ class DistanceIdler final : public IdlerSubsystem {
                                                                    p_.time));
     ++summary_.joints;
     system_ = &sys;
-    if (wheel_) tracks::build_idler_wheel(*wheel_, ctx, carrier_, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, carrier_, summary_);
   }
 
   Params p_;

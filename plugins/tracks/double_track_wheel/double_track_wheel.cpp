@@ -39,7 +39,7 @@ class DoubleTrackWheel final : public TrackWheelSubsystem {
 
   DoubleTrackWheel(const ConfigValue& config, const CreateContext&)
       : TrackWheelSubsystem(read_string(config, "Name", "double_track_wheel")),
-        p_(tracks::read_track_wheel(config, true, kContext)) {}
+        p_(tracks::read_track_wheel(config, true, "")) {}
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] {

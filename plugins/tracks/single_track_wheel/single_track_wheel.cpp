@@ -38,7 +38,7 @@ class SingleTrackWheel final : public TrackWheelSubsystem {
 
   SingleTrackWheel(const ConfigValue& config, const CreateContext&)
       : TrackWheelSubsystem(read_string(config, "Name", "single_track_wheel")),
-        p_(tracks::read_track_wheel(config, false, kContext)) {}
+        p_(tracks::read_track_wheel(config, false, "")) {}
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] {

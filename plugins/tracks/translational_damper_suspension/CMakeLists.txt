@@ -1,1 +1,1 @@
-motive_plugin(motive_translational_damper_suspension translational_damper_suspension.cpp)
+motive_plugin(motive_translational_damper_suspension translational_damper_suspension.cpp ../common/road_wheel_arm.cpp ../common/track_wheel_common.cpp ../common/contact_material.cpp)

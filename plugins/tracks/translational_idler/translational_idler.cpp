@@ -24,7 +24,6 @@ namespace {
 
 using namespace motive::param;
 
-constexpr const char* kContext = " [Idler TranslationalIdler]";
 
 constexpr motive_param kTensioner[] = {
     vector3("Location Carrier", "m", "end on the carrier, idler frame"),
@@ -63,7 +62,7 @@ std::vector<std::pair<double, double>> curve(const ConfigValue& node, const std:
   for (const auto& [x, y] : t) ok = ok && std::isfinite(x) && std::isfinite(y);
   if (!ok)
     throw ConfigError(require(node, key).where, "expected at least two finite [x, y] points with increasing x, got " +
-                                                    require(node, key).to_json() + kContext);
+                                                    require(node, key).to_json());
   return t;
 }
 
@@ -77,7 +76,7 @@ Params read_params(const ConfigValue& config) {
     throw ConfigError(require(t, "Location Carrier").where,
                       "coincides with /Tensioner/Location Chassis " + tracks::format_vec3(p.tensioner_chassis_R) +
                           " m; a tensioner of zero length has no line of action, got " +
-                          tracks::format_vec3(p.tensioner_carrier_R) + kContext);
+                          tracks::format_vec3(p.tensioner_carrier_R));
   p.preload = read_number(t, "Preload");
   p.free_length = read_number(t, "Free Length");
   if (t.find("Spring Coefficient")) {
@@ -86,12 +85,10 @@ Params read_params(const ConfigValue& config) {
   } else if (t.find("Spring Curve Data")) {
     p.spring_curve = curve(t, "Spring Curve Data");
     if (!t.find("Damper Curve Data"))
-      throw ConfigError(t.where, "expected \"Damper Curve Data\" with \"Spring Curve Data\", got none" +
-                                     std::string(kContext));
+      throw ConfigError(t.where, "expected \"Damper Curve Data\" with \"Spring Curve Data\", got none");
     p.damper_curve = curve(t, "Damper Curve Data");
   } else {
-    throw ConfigError(t.where, "expected \"Spring Coefficient\" or \"Spring Curve Data\", got neither" +
-                                   std::string(kContext));
+    throw ConfigError(t.where, "expected \"Spring Coefficient\" or \"Spring Curve Data\", got neither");
   }
   return p;
 }
@@ -105,7 +102,7 @@ class TranslationalIdler final : public IdlerSubsystem {
   TranslationalIdler(const ConfigValue& config, const CreateContext& context)
       : IdlerSubsystem(read_string(config, "Name", "translational_idler")),
         p_(read_params(config)),
-        wheel_(tracks::create_idler_wheel(config, context, kContext)) {}
+        wheel_(tracks::create_owned_wheel(config, "Idler Wheel Input File", context, "")) {}
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] { build(ctx); });
@@ -166,7 +163,7 @@ class TranslationalIdler final : public IdlerSubsystem {
     tensioner_A_B_ = A.R_WB.transpose() * (t.point_A_W - A.p_W);
     tensioner_C_B_ = C.R_WB.transpose() * (t.point_C_W - C.p_W);
     system_ = &sys;
-    if (wheel_) tracks::build_idler_wheel(*wheel_, ctx, carrier_, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, carrier_, summary_);
   }
 
   Params p_;
