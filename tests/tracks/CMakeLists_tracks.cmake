@@ -14,3 +14,38 @@ motive_add_tracks_test(track_wheel motive_double_track_wheel motive_single_track
 motive_add_tracks_test(track_suspension motive_translational_damper_suspension motive_rotational_damper_suspension
   motive_double_track_wheel)
 motive_add_tracks_test(track_idler motive_translational_idler motive_distance_idler motive_double_track_wheel)
+
+# the core (TCORE): the automatic wrap (plugins/tracks/common/track_wrap), compiled in directly
+motive_add_test(test_tracks_track_wrap tracks/test_track_wrap.cpp ${PROJECT_SOURCE_DIR}/plugins/tracks/common/track_wrap.cpp)
+# the single-pin shoe, on Chrono's M113 file
+motive_add_tracks_test(track_shoe_single_pin motive_track_shoe_single_pin)
+
+# track drivelines and brakes (TDRIVE)
+motive_add_tracks_test(track_brake_simple motive_track_brake_simple)
+motive_add_tracks_test(track_brake_shafts motive_track_brake_shafts)
+motive_add_tracks_test(track_driveline_simple motive_simple_track_driveline)
+motive_add_tracks_test(track_driveline_bds motive_track_driveline_bds)
+
+# the M113 (TCORE) built as `motive run` builds it, from configs/vehicles/m113
+set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin motive_track_shoe_single_pin
+  motive_rigid_chassis motive_track_brake_simple motive_translational_idler motive_double_track_wheel
+  motive_translational_damper_suspension motive_simple_track_driveline motive_rigid_terrain motive_data_driver
+  motive_engine_simple motive_automatic_transmission_simple_map motive_sprocket_single_pin)
+motive_add_test(test_tracks_tracked_vehicle tracks/test_tracked_vehicle.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+target_include_directories(test_tracks_tracked_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_tracks_tracked_vehicle PRIVATE motive_registry TBB::tbb)
+target_compile_definitions(test_tracks_tracked_vehicle PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_tracks_tracked_vehicle ${_motive_m113_plugins})
+
+# the sprockets (TSPROCKET): the tooth profiles (plugins/tracks/common/sprocket_profile), compiled in directly
+motive_add_test(test_tracks_sprocket_profile tracks/test_sprocket_profile.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
+target_include_directories(test_tracks_sprocket_profile PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
+# the sprockets (gear, axle, contact with pins) through the registry
+motive_add_tracks_test(sprocket motive_sprocket_single_pin motive_sprocket_double_pin motive_sprocket_band)
+target_sources(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_contact.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
+target_include_directories(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
