@@ -113,12 +113,13 @@ TEST(TrackedVehicle, WrappedTracksCloseAtAssembly) {
   for (int side = 0; side < 2; ++side) {
     const TrackAssemblySubsystem* t = m.track(side);
     ASSERT_TRUE(t);
-    ASSERT_EQ(t->num_shoes(), 63);
+    const int n = t->num_shoes();
+    ASSERT_EQ(n, side == 0 ? 63 : 64);  // the files' numbers: the right running gear is 8.5 cm longer
     const double p = 0.154;
     double worst = 0;
-    for (int k = 0; k < 63; ++k) {
+    for (int k = 0; k < n; ++k) {
       const BodyKinematics& a = sys.body(t->shoe_body(k));
-      const BodyKinematics& b = sys.body(t->shoe_body((k + 1) % 63));
+      const BodyKinematics& b = sys.body(t->shoe_body((k + 1) % n));
       const Vec3 front = a.point_W(Vec3(p / 2, 0, 0)), rear_of_next = b.point_W(Vec3(-p / 2, 0, 0));
       worst = std::max(worst, (front - rear_of_next).norm());
     }

@@ -29,4 +29,4 @@ Suspension Subsystems:
     Location: [-3.407, 0, -0.215]
 Track Shoes:
   Input File: vehicles/m113/M113_TrackShoeSinglePin.yaml
-  Number Shoes: 64
+  Number Shoes: 64  # the right running gear sits 8.5 cm further back than the left (Chrono's files)

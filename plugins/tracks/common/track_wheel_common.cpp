@@ -102,6 +102,9 @@ std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& confi
 void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary) {
   BuildContext wc = ctx;
   wc.attach_to = body;
+  // one wheel file serves every station and both sides: the wheel takes
+  // the name of what it turns on, unique in the vehicle
+  wheel.rename(wheel.name() + " [" + ctx.system.body_name(body) + "]");
   const Status s = wheel.initialize(wc);
   if (!s.ok) throw std::runtime_error(s.message);
   const BuildSummary b = wheel.built();
