@@ -34,6 +34,7 @@ set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin
 motive_add_test(test_tracks_tracked_vehicle tracks/test_tracked_vehicle.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
 target_include_directories(test_tracks_tracked_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+find_package(TBB REQUIRED)
 target_link_libraries(test_tracks_tracked_vehicle PRIVATE motive_registry TBB::tbb)
 target_compile_definitions(test_tracks_tracked_vehicle PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

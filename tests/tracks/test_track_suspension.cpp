@@ -208,6 +208,28 @@ TEST(TranslationalDamperSuspension, MovingDamperForceIsCTimesItsExtensionSpeed) 
   }
 }
 
+TEST(TranslationalDamperSuspension, StationsSharingOneWheelFileBuildIntoOneSystem) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  // a track assembly renames each station; each names its wheel after itself
+  System sys;
+  const BodyId chassis = test::add_fixed_chassis(sys);
+  std::vector<test::Loaded> stations;
+  for (int k = 0; k < 3; ++k) {
+    stations.push_back(test::load_tree(test::corpus_dir(), kFiles[0]));
+    ASSERT_FALSE(stations.back().errors) << stations.back().messages;
+    auto* s = stations.back().as<TrackSuspensionSubsystem>();
+    s->rename("station " + std::to_string(k));
+    BuildContext ctx(sys);
+    ctx.attach_to = chassis;
+    ctx.X_VR.translation() = Vec3(-0.7 * k, 0, 0);
+    const Status st = s->initialize(ctx);
+    ASSERT_TRUE(st.ok) << st.message;
+    EXPECT_EQ(s->road_wheel()->name(), "station " + std::to_string(k) + " wheel");
+  }
+  sys.finalize();
+  EXPECT_EQ(sys.num_bodies(), 1 + 1 + 3 * 2);
+}
+
 std::string suspension_file(const std::string& mass = "75.26", const std::string& damper_arm = "[0.184, -0.12, -0.106]",
                             const std::string& damper_law = "\"Damping Coefficient\": 1e2") {
   return R"({ "Name": "test suspension", "Type": "TrackSuspension", "Template": "TranslationalDamperSuspension",

@@ -99,7 +99,9 @@ std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& confi
   return std::static_pointer_cast<TrackWheelSubsystem>(w);
 }
 
-void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary) {
+void build_owned_wheel(TrackWheelSubsystem& wheel, const std::string& owner, const BuildContext& ctx, BodyId body,
+                       BuildSummary& summary) {
+  wheel.rename(owner + " wheel");
   BuildContext wc = ctx;
   wc.attach_to = body;
   const Status s = wheel.initialize(wc);
