@@ -224,8 +224,12 @@ TEST(TranslationalDamperSuspension, StationsSharingOneWheelFileBuildIntoOneSyste
     ctx.X_VR.translation() = Vec3(-0.7 * k, 0, 0);
     const Status st = s->initialize(ctx);
     ASSERT_TRUE(st.ok) << st.message;
-    EXPECT_EQ(s->road_wheel()->name(), "station " + std::to_string(k) + " wheel");
   }
+  // each wheel named apart from the others
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      EXPECT_NE(stations[a].as<TrackSuspensionSubsystem>()->road_wheel()->name(),
+                stations[b].as<TrackSuspensionSubsystem>()->road_wheel()->name());
   sys.finalize();
   EXPECT_EQ(sys.num_bodies(), 1 + 1 + 3 * 2);
 }

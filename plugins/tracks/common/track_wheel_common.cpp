@@ -99,9 +99,7 @@ std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& confi
   return std::static_pointer_cast<TrackWheelSubsystem>(w);
 }
 
-void build_owned_wheel(TrackWheelSubsystem& wheel, const std::string& owner, const BuildContext& ctx, BodyId body,
-                       BuildSummary& summary) {
-  wheel.rename(owner + " wheel");
+void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary) {
   BuildContext wc = ctx;
   wc.attach_to = body;
   // one wheel file serves every station and both sides: the wheel takes

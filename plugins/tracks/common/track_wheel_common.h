@@ -57,11 +57,10 @@ std::shared_ptr<TrackWheelSubsystem> create_owned_wheel(const ConfigValue& confi
                                                         const CreateContext& context,
                                                         const std::string& template_context);
 
-// Names an owned wheel after its owner (`owner` + " wheel": one wheel file
-// serves every station, and the kernel's names must be unique), initializes
-// it on `body` at the owner's frame (ctx.X_VR) and adds what it built to
-// `summary`.
-void build_owned_wheel(TrackWheelSubsystem& wheel, const std::string& owner, const BuildContext& ctx, BodyId body,
-                       BuildSummary& summary);
+// Names an owned wheel after the body it turns on (one wheel file serves
+// every station and both sides, and the kernel's names must be unique),
+// initializes it on `body` at the owner's frame (ctx.X_VR) and adds what it
+// built to `summary`.
+void build_owned_wheel(TrackWheelSubsystem& wheel, const BuildContext& ctx, BodyId body, BuildSummary& summary);
 
 }  // namespace motive::plugins::tracks

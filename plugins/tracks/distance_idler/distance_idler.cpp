@@ -165,7 +165,7 @@ class DistanceIdler final : public IdlerSubsystem {
                                                                    p_.time));
     ++summary_.joints;
     system_ = &sys;
-    if (wheel_) tracks::build_owned_wheel(*wheel_, name_, ctx, carrier_, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, carrier_, summary_);
   }
 
   Params p_;

@@ -114,7 +114,7 @@ class RotationalDamperSuspension final : public TrackSuspensionSubsystem {
       ++summary_.forces;
     }
     system_ = &sys;
-    if (wheel_) tracks::build_owned_wheel(*wheel_, name_, ctx, arm_.arm, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, arm_.arm, summary_);
   }
 
   Params p_;

@@ -150,7 +150,7 @@ class TranslationalDamperSuspension final : public TrackSuspensionSubsystem {
       shock_C_B_ = C.R_WB.transpose() * (shock.point_C_W - C.p_W);
     }
     system_ = &sys;
-    if (wheel_) tracks::build_owned_wheel(*wheel_, name_, ctx, arm_.arm, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, arm_.arm, summary_);
   }
 
   Params p_;

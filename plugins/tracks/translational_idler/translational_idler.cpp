@@ -163,7 +163,7 @@ class TranslationalIdler final : public IdlerSubsystem {
     tensioner_A_B_ = A.R_WB.transpose() * (t.point_A_W - A.p_W);
     tensioner_C_B_ = C.R_WB.transpose() * (t.point_C_W - C.p_W);
     system_ = &sys;
-    if (wheel_) tracks::build_owned_wheel(*wheel_, name_, ctx, carrier_, summary_);
+    if (wheel_) tracks::build_owned_wheel(*wheel_, ctx, carrier_, summary_);
   }
 
   Params p_;
