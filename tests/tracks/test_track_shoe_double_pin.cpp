@@ -162,6 +162,63 @@ TEST(TrackShoeDoublePin, AHangingChainCarriesTheWeightBelowEachPin) {
   EXPECT_NEAR(sys.reaction(top).force_W.z(), (3 * kMs + 2 * mc) * g, 1e-6);
 }
 
+// The same chain let go at small angles theta_k (shoe k and its connector
+// turned together about y): the kernel's initial angular accelerations are
+// the linearized compound pendulum's, theta'' = -M^-1 K theta, with links
+// j = shoe0, conn0, shoe1, conn1, shoe2 of mass m_j, centre c_j below the
+// link's top pin, pin-to-pin length l_j and inertia I_j about y:
+//   M = sum_j m_j a_j a_j^T + diag(I_j), a_j = (l_0, .., l_(j-1), c_j, 0, ..),
+//   K = diag(g (m_j c_j + l_j sum_(k>j) m_k))
+// (Lagrange's equations of the chain, by hand), the layout and inertias the
+// file's: the one-connector body's y moment with Chrono's 2 m_c (W/2)^2.
+TEST(TrackShoeDoublePin, ALetGoChainAcceleratesAsTheLinearizedCompoundPendulum) {
+  auto cfg = corpus_shoe();
+  if (!cfg) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  auto shoes = make(*cfg, 3);
+  ASSERT_EQ(shoes.size(), 3u);
+  System sys;
+  const double g = 9.81, p = kLs + kLc;
+  sys.set_gravity(Vec3(0, 0, -g));
+  const double theta[3] = {1e-4, -2e-4, 1.5e-4};
+  Vec3 rear = Vec3::Zero();  // shoe k's rear pin
+  for (int k = 0; k < 3; ++k) {
+    Mat3 R;  // x_S down, turned by theta about y
+    R.col(0) = Eigen::AngleAxisd(theta[k], Vec3::UnitY()) * Vec3(0, 0, -1);
+    R.col(1) = Vec3::UnitY();
+    R.col(2) = R.col(0).cross(R.col(1));
+    BuildContext ctx{sys};
+    ctx.X_VR = pose(R, rear + R.col(0) * (p / 2));
+    ASSERT_TRUE(shoes[k]->initialize(ctx).ok);
+    rear += R.col(0) * p;
+  }
+  for (int k = 0; k < 2; ++k) ASSERT_TRUE(shoes[k]->connect(*shoes[k + 1], TrackShoeConnection{}, sys).ok);
+  sys.add_revolute("top", kGround, shoes[0]->body(), frame_from_z_axis(Vec3::Zero(), Vec3::UnitY()));
+  sys.finalize();
+
+  const double mc = 2 * kMc, Ic = 2 * 0.1 + 2 * kMc * (kW / 2) * (kW / 2), Is = 0.04;
+  const double m[5] = {kMs, mc, kMs, mc, kMs}, c[5] = {kLs / 2, kLc / 2, kLs / 2, kLc / 2, kLs / 2};
+  const double l[5] = {kLs, kLc, kLs, kLc, kLs}, I[5] = {Is, Ic, Is, Ic, Is};
+  Eigen::Matrix<double, 5, 5> M = Eigen::Matrix<double, 5, 5>::Zero(), K = M;
+  for (int j = 0; j < 5; ++j) {
+    Eigen::Matrix<double, 5, 1> a = Eigen::Matrix<double, 5, 1>::Zero();
+    for (int i = 0; i < j; ++i) a[i] = l[i];
+    a[j] = c[j];
+    M += m[j] * a * a.transpose();
+    M(j, j) += I[j];
+    double below = 0;
+    for (int k = j + 1; k < 5; ++k) below += m[k];
+    K(j, j) = g * (m[j] * c[j] + l[j] * below);
+  }
+  Eigen::Matrix<double, 5, 1> th;
+  th << theta[0], theta[0], theta[1], theta[1], theta[2];
+  const Eigen::Matrix<double, 5, 1> acc = -M.ldlt().solve(K * th);
+  const BodyId body[5] = {shoes[0]->body(), BodyId{shoes[0]->body().index + 1}, shoes[1]->body(),
+                          BodyId{shoes[1]->body().index + 1}, shoes[2]->body()};
+  for (int j = 0; j < 5; ++j)
+    EXPECT_NEAR(sys.body_angular_acceleration_B(body[j]).y(), acc[j], 1e-4 * acc.cwiseAbs().maxCoeff()) << j;
+  EXPECT_GT(acc.cwiseAbs().maxCoeff(), 1e-3);
+}
+
 // "RSDA Data" as the track assembly passes it: two shoes, the second bent by
 // theta at its rear pin (the first shoe's connector front pin).  Only that
 // pin is bent, so the elastic energy is k theta^2 / 2.
