@@ -50,3 +50,7 @@ motive_add_tracks_test(sprocket motive_sprocket_single_pin motive_sprocket_doubl
 target_sources(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_contact.cpp
   ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
 target_include_directories(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
+
+# double-pin and band-bushing shoes (TDRIVE)
+motive_add_tracks_test(track_shoe_double_pin motive_track_shoe_double_pin)
+motive_add_tracks_test(track_shoe_band_bushing motive_track_shoe_band_bushing)
