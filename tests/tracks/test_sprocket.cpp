@@ -98,6 +98,9 @@ struct SprocketRig {
     ASSERT_TRUE(st.ok) << st.message;
   }
   // A pin (radius r, along y, on its body's centre) at p_W, moving at v_W.
+  // Pins of radius r along y: each at (0, y, 0) on the body, half length hl.
+  std::vector<std::pair<double, double>> pins_y_hl = {{0.0, 0.15}};
+
   void add_pin(const Vec3& p_W, double r, const ContactMaterial& m, double mass = 2.0, bool fixed = false,
                const Vec3& v_W = Vec3::Zero()) {
     BodySpec b;
@@ -109,7 +112,7 @@ struct SprocketRig {
     b.fixed = fixed;
     pin_body = system.add_body(b);
     SprocketEngagement e;
-    e.pins.push_back({pin_body, Vec3::Zero(), r, 0.15});
+    for (const auto& [y, hl] : pins_y_hl) e.pins.push_back({pin_body, Vec3(0, y, 0), r, hl});
     e.material = m;
     const Status st = sprocket().engage({e}, system);
     ASSERT_TRUE(st.ok) << st.message;
@@ -262,6 +265,10 @@ TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
   const double root = 0.2371 * std::cos(b2) + 0.0464 * std::sin(b2) - 0.0223;
   ASSERT_NEAR(root, 0.217534, 1e-6);
   const double r = 0.02, z0 = root + r;
+  // a one-connector double-pin shoe's end: pins at +-W/2 = +-0.139 m (the
+  // M113 shoe's width, 0.2781 m), 0.01 m half long; each meets its own
+  // plate only, so the two carry F/2 each as one pin across both plates would
+  rig.pins_y_hl = {{0.13905, 0.01}, {-0.13905, 0.01}};
   rig.add_pin(Vec3(0, 0, z0), r, shoe_material());
   if (HasFatalFailure()) return;
   const double F = 2000;

@@ -67,7 +67,11 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
     const Vec3 d_G = R_WG.transpose() * S.R_WB.col(1);
     if (std::abs(d_G.y()) < 1e-6) continue;  // the pin lies in the plates' plane: it cannot cut them
     for (double y_plate : {0.5 * spec_.separation, -0.5 * spec_.separation}) {
-      const Vec3 c_G = a_G + (y_plate - a_G.y()) / d_G.y() * d_G;
+      const double along = (y_plate - a_G.y()) / d_G.y();  // from the pin's centre to the plate, along its axis
+      // a pin engages each plate it comes within half the plates' distance
+      // of: a single pin spans both, a connector end at one side meets its own
+      if (pin.half_length > 0 && std::abs(along) - pin.half_length > 0.5 * spec_.separation) continue;
+      const Vec3 c_G = a_G + along * d_G;
       for (const ProfileContact& pc : spec_.profile->contacts(Vec2(c_G.x(), c_G.z()), pin.radius, spec_.full_profile)) {
         const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
         const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), y_plate, pc.point.y());

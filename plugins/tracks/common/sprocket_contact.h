@@ -6,8 +6,13 @@
 // What it computes, as Chrono::Vehicle's sprocket collision callbacks do
 // (ChSprocketSinglePin / ChSprocketDoublePin .cpp, release 9/10):
 //   - each pin's axis cuts the two gear plates, the planes y_G = +-s/2 of
-//     the gear frame G (s = "Gear Separation"); in each plane the pin is a
-//     circle of its radius, tested against the 2-D tooth profile
+//     the gear frame G (s = "Gear Separation"); a pin engages each plate
+//     its ends come within s/2 of (a single pin spanning the shoe meets
+//     both, as Chrono's ChSprocketSinglePin; a double-pin connector's end
+//     at one side meets that side's plate, as ChSprocketDoublePin tests
+//     each connector end once; a pin of half length 0 meets both); in
+//     each plane the pin is a circle of its radius, tested against the 2-D
+//     tooth profile
 //     (sprocket_profile.h), which gives every touching point with its
 //     normal and depth;
 //   - each touching point carries Chrono's smooth (SMC) contact force, with
