@@ -250,6 +250,7 @@ TEST(Sprocket, FullTorqueAgainstAFixedPinStopsWithinTheGapAndBalances) {
   ASSERT_TRUE(f);
   const Eigen::VectorXd on_gear = rig.system.force_on_node(*f, 0);
   EXPECT_NEAR(on_gear[4], T, 1e-3 * T);
+  EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
 }
 
 TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {

@@ -100,6 +100,7 @@ Status SprocketBase::initialize(const BuildContext& ctx) noexcept {
     gear.position_W = X_WR.translation();
     gear.orientation_WB = Quat(R_WR);
     gear_ = sys.add_body(gear);
+    system_ = &sys;
     // the revolute's z along the gear's y: columns x_R, -z_R, y_R
     Frame f;
     f.origin_W = gear.position_W;
@@ -174,6 +175,18 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
       }
     }
   });
+}
+
+double SprocketBase::contact_torque() const noexcept {
+  if (!system_ || !system_->finalized()) return 0;
+  try {
+    // each element's generalized force on the gear: [F_W, torque_B]; y_B is the gear's axis
+    double t = 0;
+    for (ForceId f : contacts_) t += system_->force_on_node(f, 0)[4];
+    return t;
+  } catch (...) {
+    return 0;
+  }
 }
 
 }  // namespace motive::plugins::tracks

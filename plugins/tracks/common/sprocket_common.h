@@ -95,6 +95,7 @@ class SprocketBase : public SprocketSubsystem {
   int num_teeth() const noexcept override { return params_.num_teeth; }
   double assembly_radius() const noexcept override { return params_.assembly_radius; }
   Status engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept override;
+  double contact_torque() const noexcept override;
 
   const GearProfile& profile() const { return *profile_; }
   const SprocketParams& params() const { return params_; }
@@ -105,6 +106,7 @@ class SprocketBase : public SprocketSubsystem {
   SprocketParams params_;
   std::shared_ptr<const GearProfile> profile_;
   std::string context_;
+  System* system_ = nullptr;  // outlives the sprocket (plugin_api.h)
   BodyId gear_{-1};
   ShaftId axle_{-1};
   BuildSummary summary_;

@@ -559,6 +559,10 @@ class SprocketSubsystem : public Subsystem {
     (void)shoes, (void)system;
     return Status::error(name_ + ": this sprocket has no contact with shoes");
   }
+  // The moment of the shoes' contact forces on the gear about its y axis at
+  // the current state, N m (a sprocket's own contact elements are not the
+  // kernel's contact stage, so System::contact_resultant does not see them).
+  virtual double contact_torque() const noexcept { return 0; }
 
  protected:
   using Subsystem::Subsystem;
