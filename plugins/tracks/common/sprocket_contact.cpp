@@ -62,6 +62,7 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
   };
 
   // pins against the tooth profile of each gear plate
+  ProfileContacts found;
   for (const TrackPin& pin : spec_.pins) {
     const Vec3 a_G = R_WG.transpose() * (S.point_W(pin.center_B) - G.p_W);
     const Vec3 d_G = R_WG.transpose() * S.R_WB.col(1);
@@ -72,7 +73,8 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
       // of: a single pin spans both, a connector end at one side meets its own
       if (pin.half_length > 0 && std::abs(along) - pin.half_length > 0.5 * spec_.separation) continue;
       const Vec3 c_G = a_G + along * d_G;
-      for (const ProfileContact& pc : spec_.profile->contacts(Vec2(c_G.x(), c_G.z()), pin.radius, spec_.full_profile)) {
+      spec_.profile->contacts(Vec2(c_G.x(), c_G.z()), pin.radius, spec_.full_profile, found);
+      for (const ProfileContact& pc : found) {
         const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
         const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), y_plate, pc.point.y());
         // midway between the profile and the pin's deepest point
@@ -84,7 +86,8 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
   // band teeth's outline points in the gear's mid-plane
   for (const Vec3& t_B : spec_.tooth_points_B) {
     const Vec3 p_G = R_WG.transpose() * (S.point_W(t_B) - G.p_W);
-    for (const ProfileContact& pc : spec_.profile->contacts(Vec2(p_G.x(), p_G.z()), 0.0, true)) {
+    spec_.profile->contacts(Vec2(p_G.x(), p_G.z()), 0.0, true, found);
+    for (const ProfileContact& pc : found) {
       const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
       const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), p_G.y(), pc.point.y());
       add(on_gear_W - 0.5 * pc.depth * n_W, n_W, pc.depth, spec_.material, false);

@@ -113,6 +113,12 @@ void GearProfile::close(double phase, double outer_radius) {
   phase_ = phase;
   outer_radius_ = outer_radius;
   first_.push_back(static_cast<int>(features_.size()));
+  for (std::size_t k = 0; k + 1 < first_.size(); ++k)
+    if (first_[k + 1] - first_[k] > kMaxFeaturesPerPeriod)
+      throw std::logic_error("GearProfile: a tooth period with more features than kMaxFeaturesPerPeriod");
+  ends_.clear();
+  for (const ProfileFeature& f : features_)
+    ends_.push_back({f.start_point(), f.end_point(), f.start_tangent(), f.end_tangent()});
 }
 
 GearProfile GearProfile::single_pin(int n, double RT, double R, double RC) {
@@ -293,37 +299,49 @@ GearProfile GearProfile::band(int n, double OR, double BW, double TW, double dep
   return g;
 }
 
-std::vector<int> GearProfile::candidate_periods(const Vec2& c) const {
+int GearProfile::candidate_periods(const Vec2& c, std::array<int, 3>& out) const {
   const int n = num_teeth_;
   const long k = std::lround((angle_of(c) - phase_) / pitch_);
-  std::vector<int> out;
+  int count = 0;
   for (long d = -1; d <= 1; ++d) {
     const int p = static_cast<int>(((k + d) % n + n) % n);
-    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    if (std::find(out.begin(), out.begin() + count, p) == out.begin() + count) out[count++] = p;
   }
-  return out;
+  return count;
 }
 
 std::vector<ProfileContact> GearProfile::contacts(const Vec2& c, double r, bool full) const {
-  std::vector<ProfileContact> out;
-  if (num_teeth_ == 0 || c.norm() > outer_radius_ + r) return out;
-  if (!full && engage_radius_ > 0 && c.norm() > engage_radius_) return out;
+  ProfileContacts found;
+  contacts(c, r, full, found);
+  return {found.begin(), found.end()};
+}
+
+void GearProfile::contacts(const Vec2& c, double r, bool full, ProfileContacts& out) const {
+  out.size = 0;
+  const double c_norm = c.norm();
+  if (num_teeth_ == 0 || c_norm > outer_radius_ + r) return;
+  if (!full && engage_radius_ > 0 && c_norm > engage_radius_) return;
   const int total = static_cast<int>(features_.size());
   struct Candidate {
     int feature;
     Closest at;
     double dist;
   };
-  std::vector<Candidate> candidates;
-  for (int p : candidate_periods(c))
-    for (int i = first_[p]; i < first_[p + 1]; ++i) {
+  // the builders give at most 7 features a period: 3 periods fit
+  std::array<Candidate, 3 * kMaxFeaturesPerPeriod> candidates;
+  int num_candidates = 0;
+  std::array<int, 3> periods;
+  const int num_periods = candidate_periods(c, periods);
+  for (int k = 0; k < num_periods; ++k)
+    for (int i = first_[periods[k]]; i < first_[periods[k] + 1]; ++i) {
       if (!full && !features_[i].engaging) continue;
       const Closest at = closest(features_[i], c);
-      candidates.push_back({i, at, (c - at.point).norm()});
+      candidates[num_candidates++] = {i, at, (c - at.point).norm()};
     }
-  if (candidates.empty()) return out;
-  const auto nearest = std::min_element(candidates.begin(), candidates.end(),
-                                        [](const Candidate& a, const Candidate& b) { return a.dist < b.dist; });
+  if (num_candidates == 0) return;
+  const Candidate* nearest =
+      std::min_element(candidates.begin(), candidates.begin() + num_candidates,
+                       [](const Candidate& a, const Candidate& b) { return a.dist < b.dist; });
   // inside or outside the material, from the nearest feature: its outward
   // normal for an interior point; at a corner (full profile only) whether
   // the corner is convex (c then outside) or concave (inside)
@@ -337,25 +355,25 @@ std::vector<ProfileContact> GearProfile::contacts(const Vec2& c, double r, bool 
   } else if (full) {
     // the corner the nearest point is: the start of this feature or of the next
     int i = nearest->feature;
-    if ((nearest->at.point - features_[i].start_point()).squaredNorm() >
-        (nearest->at.point - features_[i].end_point()).squaredNorm())
+    if ((nearest->at.point - ends_[i].start).squaredNorm() > (nearest->at.point - ends_[i].end).squaredNorm())
       i = (i + 1) % total;
     const int prev = (i + total - 1) % total;
-    const double turn = cross(features_[prev].end_tangent(), features_[i].start_tangent());
+    const double turn = cross(ends_[prev].end_tangent, ends_[i].start_tangent);
     if (turn < 0 && nearest->dist > 0) {
       inside = true;
       deepest = {nearest->at.point, (nearest->at.point - c) / nearest->dist, r + nearest->dist};
     }
   } else {
-    return out;  // Chrono's test: no contact beyond the ends of the engaging features
+    return;  // Chrono's test: no contact beyond the ends of the engaging features
   }
   if (inside) {
-    out.push_back(deepest);
-    return out;
+    out.push(deepest);
+    return;
   }
   // outside: every feature within r, touched at an interior point
-  for (const Candidate& cand : candidates) {
-    if (!cand.at.interior) continue;
+  for (int k = 0; k < num_candidates; ++k) {
+    const Candidate& cand = candidates[k];
+    if (!cand.at.interior || !(cand.dist < r)) continue;
     const Vec2 n = outward(features_[cand.feature], cand.at.point);
     const double s = (c - cand.at.point).dot(n);
     if (!(s >= 0 && s < r)) continue;
@@ -363,22 +381,21 @@ std::vector<ProfileContact> GearProfile::contacts(const Vec2& c, double r, bool 
     const bool seen = std::any_of(out.begin(), out.end(), [&](const ProfileContact& o) {
       return (o.point - cand.at.point).squaredNorm() < 1e-20 && o.normal.dot(n) > 1 - 1e-9;
     });
-    if (!seen) out.push_back({cand.at.point, n, r - s});
+    if (!seen) out.push({cand.at.point, n, r - s});
   }
-  if (!full) return out;
+  if (!full) return;
   // and every convex corner within r whose normal cone holds c
-  for (int p : candidate_periods(c))
-    for (int i = first_[p]; i < first_[p + 1]; ++i) {
-      const int prev = (i + total - 1) % total;
-      const Vec2 t_in = features_[prev].end_tangent(), t_out = features_[i].start_tangent();
-      if (!(cross(t_in, t_out) > 1e-9)) continue;
-      const Vec2 v = features_[i].start_point();
+  for (int k = 0; k < num_periods; ++k)
+    for (int i = first_[periods[k]]; i < first_[periods[k] + 1]; ++i) {
+      const Vec2& v = ends_[i].start;
       const Vec2 w = c - v;
       const double d = w.norm();
-      if (!(d > 0 && d < r) || !(w.dot(t_in) > 0) || !(w.dot(t_out) < 0)) continue;
-      out.push_back({v, w / d, r - d});
+      if (!(d > 0 && d < r)) continue;
+      const int prev = (i + total - 1) % total;
+      const Vec2 &t_in = ends_[prev].end_tangent, &t_out = ends_[i].start_tangent;
+      if (!(cross(t_in, t_out) > 1e-9) || !(w.dot(t_in) > 0) || !(w.dot(t_out) < 0)) continue;
+      out.push({v, w / d, r - d});
     }
-  return out;
 }
 
 double GearProfile::signed_distance(const Vec2& p) const {

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -72,8 +73,25 @@ struct ProfileContact {
   double depth = 0;            // m, > 0: how far the circle reaches into the material
 };
 
+// The contacts of one circle, without allocating: a circle touches a few
+// features at most (the three gears' tooth spaces have at most 7; a
+// contact beyond the capacity would be dropped).
+struct ProfileContacts {
+  static constexpr int kCapacity = 8;
+  std::array<ProfileContact, kCapacity> items;
+  int size = 0;
+
+  void push(const ProfileContact& c) {
+    if (size < kCapacity) items[size++] = c;
+  }
+  const ProfileContact* begin() const { return items.data(); }
+  const ProfileContact* end() const { return items.data() + size; }
+};
+
 class GearProfile {
  public:
+  static constexpr int kMaxFeaturesPerPeriod = 8;
+
   // Chrono's single-pin gear: num_teeth gaps, each an arc of radius
   // `arc_radius` centred on the circle of radius `arc_centers_radius`, cut
   // out of the addendum circle (radius `addendum_radius`); between gaps a
@@ -108,6 +126,7 @@ class GearProfile {
   // outside the material: every feature and convex corner within r of c
   // touches (a pin in a gap may touch both flanks); when inside: the
   // nearest feature alone, with depth r + distance.
+  void contacts(const Vec2& c, double r, bool full, ProfileContacts& out) const;
   std::vector<ProfileContact> contacts(const Vec2& c, double r, bool full) const;
   // Signed distance of a point to the whole profile: > 0 outside the
   // material, < 0 inside.
@@ -124,8 +143,15 @@ class GearProfile {
   std::vector<ProfileFeature> features_;
   std::vector<int> first_;
 
+  // the features' end points and tangents, computed once (close())
+  struct Ends {
+    Vec2 start, end, start_tangent, end_tangent;
+  };
+  std::vector<Ends> ends_;
+
   void close(double phase, double outer_radius);
-  std::vector<int> candidate_periods(const Vec2& c) const;
+  // the period holding c's angle and its neighbours (fewer when n < 3)
+  int candidate_periods(const Vec2& c, std::array<int, 3>& out) const;
 };
 
 }  // namespace motive::plugins::tracks
