@@ -282,6 +282,43 @@ TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
   EXPECT_LT(pin.v_W.norm(), 1e-4);
 }
 
+TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketBand_Left.json");
+  SprocketRig rig;
+  rig.build(config);
+  if (HasFatalFailure()) return;
+  // a fixed tread tooth (the M113 band shoe's: base 0.055016, tip 0.013104,
+  // height 0.04004, flank radius 0.05616) standing in notch 0 (along +x),
+  // its base 5 mm outside the notch's mouth: its frame's z points to the
+  // gear centre (-x), its x along the belt (+z)
+  BodySpec b;
+  b.name = "tread";
+  b.fixed = true;
+  const double h = std::asin(0.0275 / 0.24);
+  b.position_W = Vec3(0.24 * std::cos(h) + 0.005, 0, 0);
+  Mat3 R;
+  R.col(0) = Vec3(0, 0, 1);
+  R.col(1) = Vec3(0, 1, 0);
+  R.col(2) = Vec3(-1, 0, 0);
+  b.orientation_WB = Quat(R);
+  const BodyId tread = rig.system.add_body(b);
+  SprocketEngagement e;
+  e.teeth.push_back({tread, Vec3::Zero(), 0.055016, 0.013104, 0.04004, 0.0508, 0.05616});
+  e.material = shoe_material(0.0);
+  ASSERT_TRUE(rig.sprocket().engage({e}, rig.system).ok);
+  const double T = 2000;
+  rig.system.add_shaft_torque(rig.sprocket().axle(), T);
+  rig.system.finalize();
+  for (int i = 0; i < 4000; ++i) rig.system.step(2.5e-4);
+  // the gear turned until a notch flank met the tooth, and rests there,
+  // well short of the half pitch (10.6 deg) that would pass the tooth
+  EXPECT_LT(std::abs(rig.gear_spin()), 1e-3);
+  EXPECT_GT(std::abs(rig.gear_angle()), 1e-4);
+  EXPECT_LT(std::abs(rig.gear_angle()), 0.5 * std::numbers::pi / 17);
+  EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
+}
+
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
   using namespace plugins::tracks;
   System sys;
