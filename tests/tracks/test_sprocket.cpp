@@ -319,6 +319,39 @@ TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
   EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
 }
 
+TEST(Sprocket, EngageTurnsTheTeethSoThatWrappedPinsSitInTheGaps) {
+  SprocketRig rig;
+  rig.build(single_pin());
+  if (HasFatalFailure()) return;
+  // a pin at the assembly radius 15 deg off gap 0's centre line: against the
+  // file's phase it would sit 0.0897 m from the gap arc's centre, 0.0157 m
+  // into the tooth (R - r = 0.074 m); with the teeth turned to it, 0.055 m
+  // from the centre, clear
+  const double a = -kPi / 2 + 15 * kPi / 180, RA = 0.245;
+  const Vec3 p(RA * std::cos(a), 0, RA * std::sin(a));
+  ASSERT_NEAR(std::hypot(p.x(), p.z() + 0.3) - 0.074, 0.0157, 1e-4);
+  rig.add_pin(p, 0.015, shoe_material(), 2.0, true);
+  if (HasFatalFailure()) return;
+  rig.system.finalize();
+  const auto f = rig.system.find_force_element("S_contact_0_pin");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(rig.system.force_on_node(*f, 0).norm(), 0.0);
+  // pushed 1 mm beyond the root along its gap's (turned) centre line, it touches
+  SprocketRig deep;
+  deep.build(single_pin());
+  if (HasFatalFailure()) return;
+  const double rho = 0.3 - 0.074 - 0.001;
+  deep.add_pin(Vec3(rho * std::cos(a), 0, rho * std::sin(a)), 0.015, shoe_material(), 2.0, true);
+  if (HasFatalFailure()) return;
+  deep.system.finalize();
+  const auto g = deep.system.find_force_element("S_contact_0_pin");
+  ASSERT_TRUE(g);
+  // each plate: 4/3 E* sqrt(R*) (1 mm)^1.5, radially outwards from the gear
+  const double fn = 4.0 / 3.0 * kEStar * std::sqrt(kRStar) * std::pow(1e-3, 1.5);
+  const Eigen::VectorXd on_pin = deep.system.force_on_node(*g, 1);
+  EXPECT_NEAR((on_pin.head<3>() - 2 * fn * Vec3(std::cos(a), 0, std::sin(a))).norm(), 0, 1e-6 * fn);
+}
+
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
   using namespace plugins::tracks;
   System sys;

@@ -123,6 +123,7 @@ Status SprocketBase::initialize(const BuildContext& ctx) noexcept {
 Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept {
   return guarded([&] {
     if (gear_.index < 0) throw std::runtime_error(context_.substr(1) + " '" + name_ + "': engage before initialize");
+    align_profile(shoes, system);
     const detail::PairMaterial lateral =
         detail::combine(lateral_stop_material(), lateral_stop_material());
     const double m_gear = system.body_mass(gear_);
@@ -175,6 +176,30 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
       }
     }
   });
+}
+
+void SprocketBase::align_profile(const std::vector<SprocketEngagement>& shoes, const System& system) {
+  // the circular mean, over the pitch, of where the pins (band teeth) near
+  // the gear sit relative to the gaps' centres
+  const BodyKinematics& G = system.body(gear_);
+  const double beta = profile_->pitch_angle();
+  const double reach = 1.2 * profile_->outer_radius();
+  double sx = 0, sy = 0;
+  auto vote = [&](BodyId b, const Vec3& p_B) {
+    if (b.index < 0 || b.index >= system.num_bodies()) return;
+    const Vec3 p_G = G.R_WB.transpose() * (system.body(b).point_W(p_B) - G.p_W);
+    if (std::hypot(p_G.x(), p_G.z()) > reach) return;
+    const double a = std::atan2(p_G.z(), p_G.x()) - profile_->phase();
+    sx += std::cos(2 * std::numbers::pi * a / beta);
+    sy += std::sin(2 * std::numbers::pi * a / beta);
+  };
+  for (const SprocketEngagement& e : shoes) {
+    for (const TrackPin& pin : e.pins) vote(pin.body, pin.center_B);
+    for (const TrackTooth& t : e.teeth) vote(t.body, t.base_center_B);
+  }
+  if (!(std::hypot(sx, sy) > 1e-9)) return;  // none near, or evenly spread: keep the file's phase
+  alignment_ = beta / (2 * std::numbers::pi) * std::atan2(sy, sx);
+  profile_ = std::make_shared<const GearProfile>(profile_->rotated(alignment_));
 }
 
 double SprocketBase::contact_torque() const noexcept {

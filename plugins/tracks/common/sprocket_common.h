@@ -3,6 +3,10 @@
 // body on its revolute joint, the axle shaft, and the contact elements that
 // engage() builds between the gear's tooth profile and the shoes.
 //
+// engage() first turns the tooth profile so that the wrapped pins sit in
+// the gaps (align_profile), then builds one contact element per body that
+// carries pins, teeth or the guide.
+//
 // Topology (Chrono::Vehicle ChSprocket::Initialize, release 9/10): the gear
 // body at the sprocket's location, axes of the chassis (attach_to), turning
 // about its y axis on a revolute joint to the chassis; the axle shaft
@@ -101,6 +105,9 @@ class SprocketBase : public SprocketSubsystem {
   const SprocketParams& params() const { return params_; }
   // The contact elements engage() built, in the order of the shoes.
   const std::vector<ForceId>& contacts() const { return contacts_; }
+  // How far engage() turned the profile (rad, about -y_G: counter-clockwise
+  // in the gear's (x, z)) so that the wrapped pins sit in the gaps.
+  double alignment() const { return alignment_; }
 
  protected:
   SprocketParams params_;
@@ -111,6 +118,14 @@ class SprocketBase : public SprocketSubsystem {
   ShaftId axle_{-1};
   BuildSummary summary_;
   std::vector<ForceId> contacts_;
+  double alignment_ = 0;
+
+  // Turns the profile so that the pins (or band teeth) near the gear sit,
+  // on average, at the centres of its gaps: the gear's angle at assembly,
+  // which Chrono's track assembly gets by starting its wrap in a gap and
+  // Motive's wrap does not fix (the corpus gears' inertias are
+  // axisymmetric about y, so turning the profile is turning the gear).
+  void align_profile(const std::vector<SprocketEngagement>& shoes, const System& system);
 };
 
 }  // namespace motive::plugins::tracks

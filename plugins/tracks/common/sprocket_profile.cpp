@@ -299,6 +299,19 @@ GearProfile GearProfile::band(int n, double OR, double BW, double TW, double dep
   return g;
 }
 
+GearProfile GearProfile::rotated(double angle) const {
+  GearProfile g = *this;
+  for (ProfileFeature& f : g.features_) {
+    f.a = rotate(f.a, angle);
+    f.b = rotate(f.b, angle);
+    f.center = rotate(f.center, angle);
+    f.start += angle;
+  }
+  g.first_.pop_back();
+  g.close(phase_ + angle, outer_radius_);
+  return g;
+}
+
 int GearProfile::candidate_periods(const Vec2& c, std::array<int, 3>& out) const {
   const int n = num_teeth_;
   const long k = std::lround((angle_of(c) - phase_) / pitch_);

@@ -113,6 +113,12 @@ class GearProfile {
   static GearProfile band(int num_teeth, double outer_radius, double base_width, double tip_width,
                           double tooth_depth, double arc_radius);
 
+  // The same profile turned by `angle` (rad) about the gear's centre,
+  // counter-clockwise in (u, v): gap k then centred at phase + angle + k pitch.
+  GearProfile rotated(double angle) const;
+  // Angle of gap (space, notch) 0's centre, rad.
+  double phase() const { return phase_; }
+
   int num_teeth() const { return num_teeth_; }
   double pitch_angle() const { return pitch_; }
   double outer_radius() const { return outer_radius_; }
