@@ -216,7 +216,10 @@ GearProfile GearProfile::double_pin(int n, double RT, double R, double C, double
   const std::vector<ProfileFeature> space = {
       arc(p0R, D, tipR, p1R, true, false),  // the right tooth's rounded tip
       segment(p1R, p2R, true),              // right flank, inwards
-      arc(p3R, R, p2R, p4R, false, true),   // right root fillet (concave)
+      // right root fillet (concave); Chrono's callback passes the fillet's
+      // centre as its first end point (CheckCircleArc(..., p3R, R, p3R, p4R)),
+      // so its test never fires: here it is the mirror of the left one
+      arc(p3R, R, p2R, p4R, false, true),
       segment(p4R, p4L, true),              // flat root
       arc(p3L, R, p4L, p2L, false, true),   // left root fillet
       segment(p2L, p1L, true),              // left flank, outwards
