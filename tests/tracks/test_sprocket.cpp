@@ -98,6 +98,9 @@ struct SprocketRig {
     ASSERT_TRUE(st.ok) << st.message;
   }
   // A pin (radius r, along y, on its body's centre) at p_W, moving at v_W.
+  // Pins of radius r along y: each at (0, y, 0) on the body, half length hl.
+  std::vector<std::pair<double, double>> pins_y_hl = {{0.0, 0.15}};
+
   void add_pin(const Vec3& p_W, double r, const ContactMaterial& m, double mass = 2.0, bool fixed = false,
                const Vec3& v_W = Vec3::Zero()) {
     BodySpec b;
@@ -109,7 +112,7 @@ struct SprocketRig {
     b.fixed = fixed;
     pin_body = system.add_body(b);
     SprocketEngagement e;
-    e.pins.push_back({pin_body, Vec3::Zero(), r, 0.15});
+    for (const auto& [y, hl] : pins_y_hl) e.pins.push_back({pin_body, Vec3(0, y, 0), r, hl});
     e.material = m;
     const Status st = sprocket().engage({e}, system);
     ASSERT_TRUE(st.ok) << st.message;
@@ -247,6 +250,7 @@ TEST(Sprocket, FullTorqueAgainstAFixedPinStopsWithinTheGapAndBalances) {
   ASSERT_TRUE(f);
   const Eigen::VectorXd on_gear = rig.system.force_on_node(*f, 0);
   EXPECT_NEAR(on_gear[4], T, 1e-3 * T);
+  EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
 }
 
 TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
@@ -262,6 +266,10 @@ TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
   const double root = 0.2371 * std::cos(b2) + 0.0464 * std::sin(b2) - 0.0223;
   ASSERT_NEAR(root, 0.217534, 1e-6);
   const double r = 0.02, z0 = root + r;
+  // a one-connector double-pin shoe's end: pins at +-W/2 = +-0.139 m (the
+  // M113 shoe's width, 0.2781 m), 0.01 m half long; each meets its own
+  // plate only, so the two carry F/2 each as one pin across both plates would
+  rig.pins_y_hl = {{0.13905, 0.01}, {-0.13905, 0.01}};
   rig.add_pin(Vec3(0, 0, z0), r, shoe_material());
   if (HasFatalFailure()) return;
   const double F = 2000;
@@ -272,6 +280,76 @@ TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
   const BodyKinematics& pin = rig.system.body(rig.pin_body);
   EXPECT_NEAR(z0 - pin.p_W.z(), delta, 0.01 * delta);
   EXPECT_LT(pin.v_W.norm(), 1e-4);
+}
+
+TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketBand_Left.json");
+  SprocketRig rig;
+  rig.build(config);
+  if (HasFatalFailure()) return;
+  // a fixed tread tooth (the M113 band shoe's: base 0.055016, tip 0.013104,
+  // height 0.04004, flank radius 0.05616) standing in notch 0 (along +x),
+  // its base 5 mm outside the notch's mouth: its frame's z points to the
+  // gear centre (-x), its x along the belt (+z)
+  BodySpec b;
+  b.name = "tread";
+  b.fixed = true;
+  const double h = std::asin(0.0275 / 0.24);
+  b.position_W = Vec3(0.24 * std::cos(h) + 0.005, 0, 0);
+  Mat3 R;
+  R.col(0) = Vec3(0, 0, 1);
+  R.col(1) = Vec3(0, 1, 0);
+  R.col(2) = Vec3(-1, 0, 0);
+  b.orientation_WB = Quat(R);
+  const BodyId tread = rig.system.add_body(b);
+  SprocketEngagement e;
+  e.teeth.push_back({tread, Vec3::Zero(), 0.055016, 0.013104, 0.04004, 0.0508, 0.05616});
+  e.material = shoe_material(0.0);
+  ASSERT_TRUE(rig.sprocket().engage({e}, rig.system).ok);
+  const double T = 2000;
+  rig.system.add_shaft_torque(rig.sprocket().axle(), T);
+  rig.system.finalize();
+  for (int i = 0; i < 4000; ++i) rig.system.step(2.5e-4);
+  // the gear turned until a notch flank met the tooth, and rests there,
+  // well short of the half pitch (10.6 deg) that would pass the tooth
+  EXPECT_LT(std::abs(rig.gear_spin()), 1e-3);
+  EXPECT_GT(std::abs(rig.gear_angle()), 1e-4);
+  EXPECT_LT(std::abs(rig.gear_angle()), 0.5 * std::numbers::pi / 17);
+  EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
+}
+
+TEST(Sprocket, EngageTurnsTheTeethSoThatWrappedPinsSitInTheGaps) {
+  SprocketRig rig;
+  rig.build(single_pin());
+  if (HasFatalFailure()) return;
+  // a pin at the assembly radius 15 deg off gap 0's centre line: against the
+  // file's phase it would sit 0.0897 m from the gap arc's centre, 0.0157 m
+  // into the tooth (R - r = 0.074 m); with the teeth turned to it, 0.055 m
+  // from the centre, clear
+  const double a = -kPi / 2 + 15 * kPi / 180, RA = 0.245;
+  const Vec3 p(RA * std::cos(a), 0, RA * std::sin(a));
+  ASSERT_NEAR(std::hypot(p.x(), p.z() + 0.3) - 0.074, 0.0157, 1e-4);
+  rig.add_pin(p, 0.015, shoe_material(), 2.0, true);
+  if (HasFatalFailure()) return;
+  rig.system.finalize();
+  const auto f = rig.system.find_force_element("S_contact_0_pin");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(rig.system.force_on_node(*f, 0).norm(), 0.0);
+  // pushed 1 mm beyond the root along its gap's (turned) centre line, it touches
+  SprocketRig deep;
+  deep.build(single_pin());
+  if (HasFatalFailure()) return;
+  const double rho = 0.3 - 0.074 - 0.001;
+  deep.add_pin(Vec3(rho * std::cos(a), 0, rho * std::sin(a)), 0.015, shoe_material(), 2.0, true);
+  if (HasFatalFailure()) return;
+  deep.system.finalize();
+  const auto g = deep.system.find_force_element("S_contact_0_pin");
+  ASSERT_TRUE(g);
+  // each plate: 4/3 E* sqrt(R*) (1 mm)^1.5, radially outwards from the gear
+  const double fn = 4.0 / 3.0 * kEStar * std::sqrt(kRStar) * std::pow(1e-3, 1.5);
+  const Eigen::VectorXd on_pin = deep.system.force_on_node(*g, 1);
+  EXPECT_NEAR((on_pin.head<3>() - 2 * fn * Vec3(std::cos(a), 0, std::sin(a))).norm(), 0, 1e-6 * fn);
 }
 
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {

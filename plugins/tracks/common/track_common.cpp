@@ -328,9 +328,11 @@ TrackAssemblySubsystem::Report SegmentedTrackAssembly::report() const noexcept {
     const Vec3 axis_W = chassis.R_WB.col(1);
     // spin relative to the chassis about y: positive when the track drives forward
     r.sprocket_speed = (gear.R_WB * gear.w_B - chassis.R_WB * chassis.w_B).dot(axis_W);
-    // the shoes' contact torque on the gear about its axis, reversed: in a
-    // steady run it is what the driveline puts on the sprocket
-    r.sprocket_torque = -sys.contact_resultant(sprocket_->gear()).torque_W.dot(axis_W);
+    // the shoes' contact torque on the gear about its axis (the sprocket's
+    // own elements and any kernel contact), reversed: in a steady run it is
+    // what the driveline puts on the sprocket
+    r.sprocket_torque =
+        -(sprocket_->contact_torque() + sys.contact_resultant(sprocket_->gear()).torque_W.dot(gear.R_WB.col(1)));
     r.idler_tension = idler_->tension();
     std::vector<char> touching(shoes_.size(), 0);
     for (const ContactPoint& c : sys.contacts())
