@@ -17,14 +17,13 @@ trap 'rm -rf "$out"' EXIT
 pin=()
 command -v taskset >/dev/null && pin=(taskset -c 0)
 for h in "$step" "$quarter"; do
-  sed "s/^Vehicle Step \[s\]: .*/Vehicle Step [s]: $h/" configs/scenarios/m113_accel.yaml > configs/scenarios/.m113_bench.yaml
+  sed "s/^Vehicle Step \[s\]: .*/Vehicle Step [s]: $h/" configs/scenarios/m113_accel.yaml > "$out/scenario_$h.yaml"
   start=$(date +%s.%N)
-  "${pin[@]}" "$cli" run configs/scenarios/.m113_bench.yaml --data-root configs --output "$out/$h.csv" > "$out/$h.log" 2>&1 || {
-    cat "$out/$h.log"; rm -f configs/scenarios/.m113_bench.yaml; exit 1; }
+  "${pin[@]}" "$cli" run "$out/scenario_$h.yaml" --data-root configs --output "$out/$h.csv" > "$out/$h.log" 2>&1 || {
+    cat "$out/$h.log"; exit 1; }
   end=$(date +%s.%N)
   python3 -c "w = $end - $start; print(f'step {float(\"$h\"):.3g} s: wall {w:.1f} s for 11 s, RTF {w / 11:.3f}')"
 done
-rm -f configs/scenarios/.m113_bench.yaml
 python3 - "$out/$step.csv" "$out/$quarter.csv" <<'PY'
 import csv, sys
 def read(f):

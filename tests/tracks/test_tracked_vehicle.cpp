@@ -15,7 +15,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <set>
 
 #include <tbb/global_control.h>
@@ -202,9 +201,10 @@ Drive drive_straight(M113& m, double seconds) {
 TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // 1 s braked, then 3 s of full throttle (the 10 s run is the
   // scenario configs/scenarios/m113_accel.yaml; a test of that length costs
-  // minutes), one linearized iteration a step of 1 ms
+  // minutes), one linearized iteration a step of 0.5 ms (at 1 ms it
+  // diverges as the throttle comes in)
   M113 m;
-  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 1e-3)) << m.d.to_string();
+  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 5e-4)) << m.d.to_string();
   m.settings.integrator.fast_mode = true;
   m.build();
   const Drive d = drive_straight(m, 3);
