@@ -35,7 +35,7 @@ class TrackAssemblyBandANCF final : public TrackAssemblySubsystem {
       : TrackAssemblySubsystem(read_string(config, "Name", "track_assembly_band_ancf")) {
     throw ConfigError(config.where, "TrackAssemblyBandANCF needs ANCF shell finite elements, which Motive does not "
                                     "have yet (no flexible-body module); " + context.file +
-                                    " cannot be simulated [TrackAssembly TrackAssemblyBandANCF]");
+                                    " cannot be simulated");
   }
   Status initialize(const BuildContext&) noexcept override { return Status::error(name_ + ": not supported"); }
   Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
