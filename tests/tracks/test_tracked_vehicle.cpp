@@ -7,6 +7,7 @@
 //     vehicle's weight (sum of the body masses x g) within 0.5 %, and the
 //     right side carries the left's plus its extra shoe within 1 %;
 //   - full throttle: the speed rises, gears only shift up one at a time;
+//   - steering 0.5 yaws it left against the same run unsteered;
 //   - 1 and 2 threads give bitwise the same state after 0.2 s;
 //   - bad input (a chain too short for its wheels) is refused before the
 //     run starts, naming the file and "Number Shoes".
@@ -229,6 +230,43 @@ TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // running gear is 8.5 cm longer, 64 shoes against 63)
   std::printf("speed %.2f m/s at 2.5 s, %.2f m/s at 4 s, gear %g; largest lateral drift %.3f m\n", d.speed[at(2.5)],
               d.speed.back(), d.gear.back(), worst);
+}
+
+// Full throttle, steering `steering` from 1.5 s: the mean yaw rate (rad/s)
+// and forward speed (m/s) over 2.5 s to 3 s.
+std::pair<double, double> turn(double steering) {
+  M113 m;
+  EXPECT_TRUE(m.load("turn" + std::to_string(steering), "vehicles/m113/M113_Vehicle_SinglePin.yaml", 5e-4))
+      << m.d.to_string();
+  m.settings.integrator.fast_mode = true;
+  m.build();
+  double yaw_rate = 0;
+  int samples = 0;
+  while (m.a.system.time() < 3.0 - 1e-9) {
+    DriverInputs in;
+    in.throttle = 1;
+    in.steering = m.a.system.time() >= 1.5 ? steering : 0.0;
+    m.step(in);
+    if (::testing::Test::HasFatalFailure()) return {0, 0};
+    if (m.a.system.time() > 2.5) {
+      yaw_rate += m.a.system.body(m.a.chassis).w_W().z();
+      ++samples;
+    }
+  }
+  const BodyKinematics& c = m.a.system.body(m.a.chassis);
+  return {yaw_rate / samples, c.v_W.dot(c.R_WB.col(0))};
+}
+
+TEST(TrackedVehicle, SteeringHalfLeftTurnsLeft) {
+  // against the same run unsteered (Chrono's M113 is not symmetric, so it
+  // yaws a little on its own): steering 0.5 adds a positive (left, ISO
+  // 8855) yaw rate (the turn is configs/scenarios/m113_turn.yaml)
+  const auto [straight, v0] = turn(0.0);
+  const auto [left, v] = turn(0.5);
+  if (HasFatalFailure()) return;
+  std::printf("yaw rate %.4f rad/s steered, %.4f unsteered, at %.2f m/s (radius %.1f m)\n", left, straight, v,
+              std::abs(v / (left - straight)));
+  EXPECT_GT(left - straight, 0.01);
 }
 
 TEST(TrackedVehicle, OneAndTwoThreadsGiveBitwiseTheSameRun) {
