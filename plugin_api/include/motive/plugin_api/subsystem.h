@@ -506,6 +506,13 @@ struct SprocketEngagement {
   std::vector<TrackPin> pins;
   std::vector<TrackTooth> teeth;
   ContactMaterial material;
+  // The point on the shoe that the gear plates stop sideways once it moves
+  // more than the sprocket's "Lateral Backlash" off the gear's mid-plane
+  // (Chrono's ChTrackShoe::GetLateralContactPoint, the shoe file's "Guide
+  // Pin Center"), in guide_body's frame; guide_body -1 when the shoe has
+  // none (then no lateral contact).
+  BodyId guide_body{-1};
+  Vec3 guide_point_B = Vec3::Zero();
 };
 
 // How consecutive shoes join, from the track assembly's "Track Shoes" object
@@ -522,6 +529,11 @@ struct TrackShoeConnection {
   bool rsda = false;                // a rotational spring-damper about each pin
   double rsda_stiffness = 0;        // N m/rad
   double rsda_damping = 0;          // N m s/rad
+  // The connecting shoe's index along the belt (-1 unknown).  A closed chain
+  // of ideal pins is over-constrained out of its plane; Chrono relaxes the
+  // pins of shoes 0 and 1 to a spherical and a universal joint
+  // (ChTrackShoeSinglePin::Connect, release 9/10), and so may a shoe here.
+  int shoe_index = -1;
 };
 
 class TrackAssemblySubsystem : public Subsystem {
@@ -553,6 +565,10 @@ class TrackShoeSubsystem : public Subsystem {
   static constexpr const char* kCategory = "TrackShoe";
   const char* category() const noexcept override { return kCategory; }
   virtual double pitch() const noexcept = 0;  // m, pin to pin
+  // m, the shoe's thickness across the belt (Chrono's GetHeight); its pins
+  // lie half of it from the faces, so a shoe wraps a wheel with its pins at
+  // the wheel's radius + height / 2.
+  virtual double height() const noexcept { return 0; }
   virtual BodyId body() const noexcept { return BodyId{-1}; }  // the shoe (tread) body
   // Joins this shoe to the next one along the belt (built after both).
   virtual Status connect(const TrackShoeSubsystem& next, const TrackShoeConnection& how, System& system) noexcept {
@@ -582,6 +598,10 @@ class SprocketSubsystem : public Subsystem {
     (void)shoes, (void)system;
     return Status::error(name_ + ": this sprocket has no contact with shoes");
   }
+  // The moment of the shoes' contact forces on the gear about its y axis at
+  // the current state, N m (a sprocket's own contact elements are not the
+  // kernel's contact stage, so System::contact_resultant does not see them).
+  virtual double contact_torque() const noexcept { return 0; }
 
  protected:
   using Subsystem::Subsystem;
@@ -604,7 +624,11 @@ class TrackWheelSubsystem : public Subsystem {
 };
 
 // The idler: a carrier on the chassis, its wheel (a TrackWheel it creates
-// from its file), and the tensioner.
+// from its file), and the tensioner.  initialize(ctx): attach_to = the
+// chassis, X_VR = the idler's location (chassis axes), reaction_body = the
+// carrier() of the track's last road-wheel suspension, which a
+// DistanceIdler's actuator pushes on (Chrono's ChDistanceIdler; built after
+// the suspensions, as ChTrackAssembly::Initialize does; -1: the chassis).
 class IdlerSubsystem : public Subsystem {
  public:
   static constexpr const char* kCategory = "Idler";
@@ -612,7 +636,9 @@ class IdlerSubsystem : public Subsystem {
   virtual BodyId wheel() const noexcept = 0;
   virtual BodyId carrier() const noexcept { return BodyId{-1}; }
   virtual const TrackWheelSubsystem* idler_wheel() const noexcept { return nullptr; }
-  virtual double tension() const noexcept { return 0; }  // N, the tensioner's force as of the last step
+  // N, the tensioner's force as of the last step, positive pushing its ends
+  // apart
+  virtual double tension() const noexcept { return 0; }
 
  protected:
   using Subsystem::Subsystem;
@@ -630,8 +656,8 @@ class TrackSuspensionSubsystem : public Subsystem {
   virtual void set_has_shock(bool has_shock) noexcept { (void)has_shock; }
   struct Report {
     double arm_angle = 0;       // rad, from the design position, positive wheel up
-    double spring_torque = 0;   // N m
-    double damper_force = 0;    // N
+    double spring_torque = 0;   // N m, on the arm about the pivot's +y (Chrono's ChLinkRSDA torque)
+    double damper_force = 0;    // N, positive pushing the ends apart (Chrono's ChLinkTSDA force)
   };
   virtual Report report() const noexcept { return {}; }
 
