@@ -19,3 +19,6 @@ Vehicle Step [s]: 5.0e-4
 Output:
   File: m113_scm.csv
   Rate [Hz]: 50
+
+Integrator:
+  Mode: fast

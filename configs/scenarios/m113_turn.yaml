@@ -21,3 +21,6 @@ Vehicle Step [s]: 5.0e-4
 Output:
   File: m113_turn.csv
   Rate [Hz]: 50
+
+Integrator:
+  Mode: fast

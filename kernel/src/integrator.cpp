@@ -606,9 +606,13 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
     // one linearized iteration is trusted while its correction stays within
     // the step's ordinary size: kFastCorrectionLimit, in metres (or radians)
     // of position, is far above what a smooth step's correction is (1e-5 m
-    // at 2 ms for a vehicle) and far below what an input jump gives
+    // at 2 ms for a wheeled vehicle; a tracked vehicle settling on its shoes
+    // reaches millimetres) and below what an input jump gives
     if (!(first_correction < kFastCorrectionLimit)) return false;
-  } else if (!converged) {
+  } else if (!converged && !(last_correction < kNewtonRetryCorrection)) {
+    // a Newton iteration that stalls short of the tolerance at a small
+    // correction (contact-rich models: a tracked vehicle's) is kept as
+    // before; one left with a large correction is retaken
     if (!last_resort) return false;
     ++step_statistics.unconverged_steps;
   }

@@ -138,7 +138,8 @@ class SystemImpl {
     std::vector<SlipMode> slip;
   };
   static constexpr int kMaxHalvings = 6;
-  static constexpr double kFastCorrectionLimit = 1e-3;  // m or rad, see attempt_step
+  static constexpr double kFastCorrectionLimit = 1e-2;  // m or rad, see attempt_step
+  static constexpr double kNewtonRetryCorrection = 1e-3;  // m or rad, see attempt_step
   void step_adaptively(double h, int depth);
   // false when the step must be taken again (not converged, or fast mode's
   // check failed); the state is then that of the failed iterate

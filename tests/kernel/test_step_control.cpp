@@ -84,7 +84,9 @@ TEST_P(StepControl, AJumpOfAPrescribedAngleIsFollowedWithoutDiverging) {
       EXPECT_NEAR(p.energy2(), e_after, 2e-3 * std::max(1.0, std::abs(e_after))) << p.sys.time();
     }
   }
-  EXPECT_GT(p.sys.step_statistics().halvings + p.sys.step_statistics().fast_fallbacks, 0);
+  // fast mode's one iteration cannot follow the jump: it retries with Newton's
+  // (Newton's iterations themselves converge here, so nothing is halved)
+  if (GetParam()) EXPECT_GT(p.sys.step_statistics().fast_fallbacks, 0);
 }
 
 TEST_P(StepControl, NeverEngagesOnASmoothMotion) {

@@ -141,10 +141,13 @@ if(EXISTS ${CORPUS}/hmmwv/chassis/HMMWV_Chassis.json)
   # the whole HMMWV from Chrono's files, assembled and checked by the kernel
   check(0 stdout "total: 13 of 13 subsystems built, 19 bodies"
         ${M} validate hmmwv/vehicle/HMMWV_Vehicle_4WD.json --data-root ${CORPUS})
-  # a vehicle whose templates are not all there names what is missing
-  check(1 stderr "no plugin provides "
+  # Chrono's tracked M113 from its files
+  check(0 stdout "valid ("
         ${M} validate M113/vehicle/M113_Vehicle_SinglePin.json --data-root ${CORPUS})
 endif()
+# a template no plugin provides names what is missing
+file(WRITE ${tmp}/hover.json "{\"Type\": \"Vehicle\", \"Template\": \"HoverVehicle\"}")
+check(1 stderr "no plugin provides Vehicle HoverVehicle" ${M} validate ${tmp}/hover.json)
 
 # new-plugin
 check(2 stderr "unknown category 'Brakes'; closest: Brake" ${M} new-plugin X --category Brakes --dir ${tmp}/x)

@@ -134,6 +134,9 @@ TEST(TrackedVehicle, WrappedTracksCloseAtAssembly) {
 TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
   M113 m;
   ASSERT_TRUE(m.load("parked")) << m.d.to_string();
+  // fast mode, as the scenarios run (Newton's iterations on this contact-rich
+  // model cost 5 to 10 times as much a step)
+  m.settings.integrator.fast_mode = true;
   m.build();
   DriverInputs braked;
   braked.braking = 1;
@@ -276,6 +279,7 @@ TEST(TrackedVehicle, OneAndTwoThreadsGiveBitwiseTheSameRun) {
     M113 m;
     ASSERT_TRUE(m.load("threads" + std::to_string(threads))) << m.d.to_string();
     m.settings.integrator.threads = threads;
+    m.settings.integrator.fast_mode = true;
     m.build();
     DriverInputs in;
     in.throttle = 1;

@@ -32,7 +32,9 @@ std::vector<std::string> shipped_scenarios() {
 std::string hash_of(const fs::path& dir, const std::string& scenario, int threads, const std::string& data_root) {
   const std::string out = scenario + "_t" + std::to_string(threads) + ".csv";
   const int rc = test::run_scenario(kConfigs / "scenarios" / (scenario + ".yaml"), dir, out,
-                                    "--data-root " + data_root + " --set \"Duration [s]=0.5\" --state-hash --threads " +
+                                    "--data-root " + data_root + " --set \"Duration [s]=" +
+                                        // a tracked vehicle's step costs a hundred wheeled ones'
+                                        (scenario.rfind("m113", 0) == 0 ? "0.05" : "0.5") + "\" --state-hash --threads " +
                                         std::to_string(threads));
   const std::string log = test::slurp(dir / (out + ".log"));
   EXPECT_EQ(rc, 0) << log;

@@ -294,10 +294,11 @@ class System {
   // accelerations.  Throws ModelError naming the first bad element.
   void finalize();
   bool finalized() const;
-  // One step of size h (s).  A step whose Newton iteration does not converge
-  // (or, in fast mode, whose one iteration corrects by more than a
-  // millimetre: the linearization was poor) is taken again, with Newton's
-  // iterations, then as two halves, down to h/64; StepStatistics counts it.
+  // One step of size h (s).  A step whose Newton iteration ends unconverged
+  // with a correction above a millimetre (or, in fast mode, whose one
+  // iteration corrects by more than a centimetre: the linearization was
+  // poor) is taken again, with Newton's iterations, then as two halves, down
+  // to h/64; StepStatistics counts it.
   // Throws SimulationError on divergence.
   void step(double h);
   double time() const;
