@@ -106,7 +106,8 @@ BuildContext harness(System& system, const ConfigNode& node) {
   ctx.antiroll_bodies = {body("harness lower arm L", {1.5, 0.7, 0.3}), body("harness lower arm R", {1.5, -0.7, 0.3})};
   ctx.driven_axles = {{shaft("harness axle FL"), shaft("harness axle FR")},
                       {shaft("harness axle RL"), shaft("harness axle RR")}};
-  if (node.template_name == "ShaftsDriveline2WD") ctx.driven_axles.resize(1);  // exactly one driven axle
+  // exactly one driven axle: a 2WD driveline, a track driveline's two sprockets
+  if (node.template_name == "ShaftsDriveline2WD" || type == "TrackDriveline") ctx.driven_axles.resize(1);
   ctx.input_shaft = shaft("harness crankshaft");
   ctx.output_shaft = shaft("harness driveshaft");
   return ctx;
@@ -143,6 +144,7 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
           ++built;
         } else {
           EXPECT_TRUE(vt.contains("no plugin provides") || vt.contains("not supported yet") ||
+                      vt.contains("which Motive does not have yet") ||
                       dt.contains("cannot find"))
               << f << ":\n" << dt.to_string() << vt.to_string();
         }
@@ -151,10 +153,14 @@ TEST_F(ChronoCorpus, NodesValidateOrHaveNoPlugin) {
       SubsystemPtr s = registry.instantiate(node, {}, data_, v);
       if (registry.find(node.type, node.template_name)) {
         (node.type.empty() ? type_only_implemented : implemented).insert(node.label());
-        if (!s && v.contains("not supported yet")) {  // a feature of a later issue, refused clearly
+        // a feature of a later issue (dual wheels, ANCF track bands), refused clearly
+        if (!s && (v.contains("not supported yet") || v.contains("which Motive does not have yet"))) {
           ++unsupported;
           continue;
         }
+        // a composite (a track assembly) builds its children from its tree:
+        // the vehicles that name it build it, above
+        if (!s && v.contains("must be built from a config tree")) continue;
         if (!s && v.contains("cannot find")) {  // a file the corpus names but does not ship (meshes)
           ++missing_data;
           continue;
