@@ -134,9 +134,8 @@ TEST(TrackedVehicle, WrappedTracksCloseAtAssembly) {
 TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
   M113 m;
   ASSERT_TRUE(m.load("parked")) << m.d.to_string();
-  // fast mode, as the scenarios run (Newton's iterations on this contact-rich
-  // model cost 5 to 10 times as much a step)
-  m.settings.integrator.fast_mode = true;
+  // Newton's iterations: fast mode's one iteration leaves the settling
+  // chassis 0.7 % light on its shoes after 2 s (seen), Newton 0.2 %
   m.build();
   DriverInputs braked;
   braked.braking = 1;
