@@ -37,3 +37,16 @@ target_link_libraries(test_pac89_tire PRIVATE motive_registry)
 target_compile_definitions(test_pac89_tire PRIVATE MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins"
                                                    MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_pac89_tire motive_pac89_tire)
+
+# MFTire (plugins/tires/mf_tire): the MF 6.1 model against the independent
+# Python evaluation scripts/mf61_reference.py (skipped without python3)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+set(_mf_python3 "")
+if(Python3_Interpreter_FOUND)
+  set(_mf_python3 ${Python3_EXECUTABLE})
+endif()
+motive_add_test(test_mf_tire_reference tires/test_mf_tire_reference.cpp)
+target_link_libraries(test_mf_tire_reference PRIVATE motive_mf_model motive_registry)
+target_compile_definitions(test_mf_tire_reference PRIVATE MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
+                                                          MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                          MOTIVE_PYTHON3="${_mf_python3}")

@@ -1,0 +1,263 @@
+#!/usr/bin/env python3
+"""Independent evaluation of the Magic Formula 6.1 steady-state tyre equations.
+
+Written from H.B. Pacejka, "Tire and Vehicle Dynamics", 3rd ed. (2012),
+sec. 4.3.2 (eqs. 4.E1-4.E78) and I.J.M. Besselink, A.J.C. Schmeitz,
+H.B. Pacejka, "An improved Magic Formula/Swift tyre model that can handle
+inflation pressure changes", Vehicle System Dynamics 48 S1 (2010), separately
+from Motive's C++ (plugins/tires/mf_tire/mf_model.cpp) and without reading it,
+so that the test test_mf_tire_reference compares two evaluations of the book.
+Pure Python (the standard library only).
+
+The model choices it shares with MFTire are the documented ones
+(plugins/tires/mf_tire/mf_model.h): turn slip off (every zeta = 1), the
+friction decay with slip speed off, cos'(alpha) = cos(alpha), forward
+rolling (sgn Vcx = +1 on Dt, Dr), Mz' = -t (Fy - SVyk), an absent
+coefficient 0 (scaling factors 1, PKY4 2), inputs limited to the file's
+ranges (a one-signed slip range widened to the symmetric one), below FZMIN
+forces scaled by Fz / FZMIN, My's sign by tanh(vx / 0.1).
+
+Usage:
+  mf61_reference.py (--tir FILE | --json FILE) --points IN.csv --out OUT.csv
+IN.csv columns: kappa, alpha_rad, gamma_rad, Fz_N, p_Pa, vx_mps (header line).
+OUT.csv columns: Fx, Fy, Mx, My, Mz (header line), one row per point.
+"""
+
+import argparse
+import csv
+import json
+import math
+import sys
+
+
+# -- reading a property set ---------------------------------------------------
+
+SI_LENGTH = {"meter": 1.0, "m": 1.0, "mm": 1e-3, "millimeter": 1e-3, "cm": 1e-2, "km": 1e3}
+
+
+def read_tir(path):
+    """Keys of a TNO .tir file as {KEY: value}; numbers as float."""
+    out = {}
+    section = ""
+    with open(path, encoding="latin-1") as f:
+        for raw in f:
+            line = raw.strip()
+            if not line or line[0] in "$!":
+                continue
+            if line.startswith("["):
+                section = line.strip("[] ").upper()
+                continue
+            if "=" not in line:
+                continue  # a table row or header
+            key, value = line.split("=", 1)
+            key = key.strip().upper()
+            value = value.split("$", 1)[0].strip()
+            if value.startswith("'"):
+                value = value.strip("'")
+            else:
+                try:
+                    value = float(value)
+                except ValueError:
+                    continue
+            if key in out:
+                continue  # the first occurrence counts
+            out[key] = value
+    return out
+
+
+def read_json(path):
+    """The corpus's inline form: the .tir sections as JSON objects."""
+    with open(path) as f:
+        doc = json.load(f)
+    out = {}
+    for section, body in doc.items():
+        if section == "INERTIA" or not isinstance(body, dict):
+            continue
+        for key, value in body.items():
+            out.setdefault(key.upper(), float(value) if isinstance(value, (int, float)) else value)
+    return out
+
+
+def check_si(p):
+    units = {k: str(p.get(k, "")).lower() for k in ("LENGTH", "FORCE", "ANGLE")}
+    ok = units["LENGTH"] in ("", "meter", "m") and units["FORCE"] in ("", "newton", "n") and \
+        units["ANGLE"] in ("", "radians", "radian", "rad")
+    if not ok:
+        sys.exit("mf61_reference.py: only SI property files are supported, got %s" % units)
+
+
+def coefficient(p, key):
+    default = 1.0 if key.startswith("L") and key not in ("LONGVL",) else 0.0
+    if key == "PKY4":
+        default = 2.0
+    v = p.get(key, default)
+    return v if isinstance(v, float) else default
+
+
+# -- the equations -------------------------------------------------------------
+
+def sign(x):
+    return 1.0 if x >= 0 else -1.0
+
+
+def magic(B, C, D, E, x):
+    """D sin(C atan(B x - E (B x - atan(B x)))), eq. 4.6."""
+    return D * math.sin(C * math.atan(B * x - E * (B * x - math.atan(B * x))))
+
+
+def weight(B, C, E, x, shift):
+    """cos(C atan(B xs - E (B xs - atan(B xs)))) / the same at the shift (4.E54, 4.E64)."""
+    def g(u):
+        return math.cos(C * math.atan(B * u - E * (B * u - math.atan(B * u))))
+    return g(x + shift) / g(shift)
+
+
+def limits(lo, hi):
+    if lo < 0 < hi:
+        return lo, hi
+    m = max(abs(lo), abs(hi))
+    return -m, m
+
+
+def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
+    c = lambda k: coefficient(p, k)  # noqa: E731
+    eps = 1e-9
+    # the inputs within the fit's ranges
+    k_lo, k_hi = limits(p.get("KPUMIN", -1e9), p.get("KPUMAX", 1e9))
+    a_lo, a_hi = limits(p.get("ALPMIN", -1e9), p.get("ALPMAX", 1e9))
+    g_lo, g_hi = limits(p.get("CAMMIN", -1e9), p.get("CAMMAX", 1e9))
+    kappa = min(max(kappa, k_lo), k_hi)
+    alpha = min(max(alpha, a_lo), a_hi)
+    gamma = min(max(gamma, g_lo), g_hi)
+    pressure = min(max(pressure, p.get("PRESMIN", 0.0)), p.get("PRESMAX", 1e12))
+    fz_min, fz_max = p.get("FZMIN", 0.0), p.get("FZMAX", 1e12)
+    load_scale = Fz / fz_min if Fz < fz_min else 1.0
+    Fz = min(max(Fz, fz_min), fz_max)
+
+    R0 = p["UNLOADED_RADIUS"]
+    Fz0 = p["FNOMIN"]
+    V0 = p.get("LONGVL", 16.7)
+    pi0 = p.get("NOMPRES", 0.0)
+    Fz0p = Fz0 * c("LFZO")                                  # 4.E1
+    dfz = (Fz - Fz0p) / Fz0p                                # 4.E2a
+    dpi = (pressure - pi0) / pi0 if pi0 > 0 else 0.0        # 4.E2b
+    a_star = math.tan(alpha)                                # 4.E3
+    g_star = math.sin(gamma)                                # 4.E4
+    Amu = 10.0
+    lmux_s, lmuy_s = c("LMUX"), c("LMUY")                   # 4.E7 (no slip-speed decay)
+    lmux_p = Amu * lmux_s / (1 + (Amu - 1) * lmux_s)        # 4.E8
+    lmuy_p = Amu * lmuy_s / (1 + (Amu - 1) * lmuy_s)
+
+    # Fx0, 4.E9-4.E18
+    SHx = (c("PHX1") + c("PHX2") * dfz) * c("LHX")
+    SVx = Fz * (c("PVX1") + c("PVX2") * dfz) * c("LVX") * lmux_p
+    kx = kappa + SHx
+    Cx = c("PCX1") * c("LCX")
+    mux = (c("PDX1") + c("PDX2") * dfz) * (1 + c("PPX3") * dpi + c("PPX4") * dpi ** 2) * \
+        (1 - c("PDX3") * gamma ** 2) * lmux_s
+    Dx = mux * Fz
+    Ex = min(1.0, (c("PEX1") + c("PEX2") * dfz + c("PEX3") * dfz ** 2) * (1 - c("PEX4") * sign(kx)) * c("LEX"))
+    Kxk = Fz * (c("PKX1") + c("PKX2") * dfz) * math.exp(c("PKX3") * dfz) * \
+        (1 + c("PPX1") * dpi + c("PPX2") * dpi ** 2) * c("LKX")
+    Bx = Kxk / (Cx * Dx + sign(Cx * Dx) * eps)
+    Fx0 = magic(Bx, Cx, Dx, Ex, kx) + SVx
+
+    # Fy0, 4.E19-4.E30
+    Kya = c("PKY1") * Fz0p * (1 + c("PPY1") * dpi) * (1 - c("PKY3") * abs(g_star)) * \
+        math.sin(c("PKY4") * math.atan(Fz / Fz0p / ((c("PKY2") + c("PKY5") * g_star ** 2) * (1 + c("PPY2") * dpi)))) * \
+        c("LKY")
+    Kya_p = Kya + sign(Kya) * eps
+    SVyg = Fz * (c("PVY3") + c("PVY4") * dfz) * g_star * c("LKYC") * lmuy_p
+    SVy = Fz * (c("PVY1") + c("PVY2") * dfz) * c("LVY") * lmuy_p + SVyg
+    Kyg0 = Fz * (c("PKY6") + c("PKY7") * dfz) * (1 + c("PPY5") * dpi) * c("LKYC")
+    SHy = (c("PHY1") + c("PHY2") * dfz) * c("LHY") + (Kyg0 * g_star - SVyg) / Kya_p
+    ay = a_star + SHy
+    Cy = c("PCY1") * c("LCY")
+    muy = (c("PDY1") + c("PDY2") * dfz) * (1 + c("PPY3") * dpi + c("PPY4") * dpi ** 2) * \
+        (1 - c("PDY3") * g_star ** 2) * lmuy_s
+    Dy = muy * Fz
+    Ey = min(1.0, (c("PEY1") + c("PEY2") * dfz) *
+             (1 + c("PEY5") * g_star ** 2 - (c("PEY3") + c("PEY4") * g_star) * sign(ay)) * c("LEY"))
+    By = Kya / (Cy * Dy + sign(Cy * Dy) * eps)
+    Fy0 = magic(By, Cy, Dy, Ey, ay) + SVy
+
+    combined = int(abs(p.get("USE_MODE", 4.0))) % 10 != 3
+
+    # combined Fx, 4.E50-4.E57; combined Fy, 4.E58-4.E67
+    Fx, Fy, SVyk = Fx0, Fy0, 0.0
+    if combined:
+        Bxa = (c("RBX1") + c("RBX3") * g_star ** 2) * math.cos(math.atan(c("RBX2") * kappa)) * c("LXAL")
+        Exa = min(1.0, c("REX1") + c("REX2") * dfz)
+        Fx = weight(Bxa, c("RCX1"), Exa, a_star, c("RHX1")) * Fx0
+        DVyk = muy * Fz * (c("RVY1") + c("RVY2") * dfz + c("RVY3") * g_star) * math.cos(math.atan(c("RVY4") * a_star))
+        SVyk = DVyk * math.sin(c("RVY5") * math.atan(c("RVY6") * kappa)) * c("LVYKA")
+        Byk = (c("RBY1") + c("RBY4") * g_star ** 2) * math.cos(math.atan(c("RBY2") * (a_star - c("RBY3")))) * c("LYKA")
+        Eyk = min(1.0, c("REY1") + c("REY2") * dfz)
+        Fy = weight(Byk, c("RCY1"), Eyk, kappa, c("RHY1") + c("RHY2") * dfz) * Fy0 + SVyk
+
+    # Mz, 4.E31-4.E49 and 4.E71-4.E78
+    SHt = c("QHZ1") + c("QHZ2") * dfz + (c("QHZ3") + c("QHZ4") * dfz) * g_star
+    alpha_t = a_star + SHt
+    alpha_r = a_star + SHy + SVy / Kya_p
+    Bt = (c("QBZ1") + c("QBZ2") * dfz + c("QBZ3") * dfz ** 2) * \
+        (1 + c("QBZ5") * abs(g_star) + c("QBZ6") * g_star ** 2) * c("LKY") / lmuy_s
+    Ct = c("QCZ1")
+    Dt = Fz * (R0 / Fz0p) * (c("QDZ1") + c("QDZ2") * dfz) * (1 - c("PPZ1") * dpi) * c("LTR") * \
+        (1 + c("QDZ3") * abs(g_star) + c("QDZ4") * g_star ** 2)
+    Et = min(1.0, (c("QEZ1") + c("QEZ2") * dfz + c("QEZ3") * dfz ** 2) *
+             (1 + (c("QEZ4") + c("QEZ5") * g_star) * (2 / math.pi) * math.atan(Bt * Ct * alpha_t)))
+    Br = c("QBZ9") * c("LKY") / lmuy_s + c("QBZ10") * By * Cy
+    Dr = Fz * R0 * ((c("QDZ6") + c("QDZ7") * dfz) * c("LRES") +
+                    ((c("QDZ8") + c("QDZ9") * dfz) * (1 + c("PPZ2") * dpi) +
+                     (c("QDZ10") + c("QDZ11") * dfz) * abs(g_star)) * g_star * c("LKZC")) * lmuy_s * math.cos(alpha)
+    if combined:
+        ratio = (Kxk / Kya_p) ** 2 * kappa ** 2
+        alpha_t = math.sqrt(alpha_t ** 2 + ratio) * sign(alpha_t)
+        alpha_r = math.sqrt(alpha_r ** 2 + ratio) * sign(alpha_r)
+    trail = Dt * math.cos(Ct * math.atan(Bt * alpha_t - Et * (Bt * alpha_t - math.atan(Bt * alpha_t)))) * \
+        math.cos(alpha)
+    Mzr = Dr * math.cos(math.atan(Br * alpha_r))
+    if combined:
+        s = R0 * (c("SSZ1") + c("SSZ2") * (Fy / Fz0p) + (c("SSZ3") + c("SSZ4") * dfz) * g_star) * c("LS")
+        Mz = -trail * (Fy - SVyk) + Mzr + s * Fx
+    else:
+        Mz = -trail * Fy0 + Mzr
+
+    # Mx, 4.E69 with the QSX12-QSX14 terms; My, 4.E70
+    Mx = R0 * Fz * c("LMX") * (
+        c("QSX1") * c("LVMX") - c("QSX2") * gamma * (1 + c("PPMX1") * dpi) + c("QSX3") * Fy / Fz0 +
+        c("QSX4") * math.cos(c("QSX5") * math.atan((c("QSX6") * Fz / Fz0) ** 2)) *
+        math.sin(c("QSX7") * gamma + c("QSX8") * math.atan(c("QSX9") * Fy / Fz0)) +
+        c("QSX10") * math.atan(c("QSX11") * Fz / Fz0) * gamma) + \
+        R0 * c("LMX") * (Fy * (c("QSX13") + c("QSX14") * abs(gamma)) - Fz * c("QSX12") * gamma * abs(gamma))
+    vr = vx / V0
+    p_ratio = (pressure / pi0) ** c("QSY8") if pi0 > 0 else 1.0
+    My = -math.tanh(vx / 0.1) * Fz * R0 * c("LMY") * (
+        c("QSY1") + c("QSY2") * Fx / Fz0 + c("QSY3") * abs(vr) + c("QSY4") * vr ** 4 +
+        (c("QSY5") + c("QSY6") * Fz / Fz0) * gamma ** 2) * (Fz / Fz0) ** c("QSY7") * p_ratio
+
+    return [v * load_scale for v in (Fx, Fy, Mx, My, Mz)]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    src = ap.add_mutually_exclusive_group(required=True)
+    src.add_argument("--tir")
+    src.add_argument("--json")
+    ap.add_argument("--points", required=True)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    p = read_tir(args.tir) if args.tir else read_json(args.json)
+    check_si(p)
+    with open(args.points) as f, open(args.out, "w", newline="") as g:
+        rows = csv.reader(f)
+        next(rows)
+        w = csv.writer(g, lineterminator="\n")
+        w.writerow(["Fx", "Fy", "Mx", "My", "Mz"])
+        for r in rows:
+            kappa, alpha, gamma, Fz, pressure, vx = map(float, r)
+            w.writerow(["%.17g" % v for v in evaluate(p, kappa, alpha, gamma, Fz, pressure, vx)])
+
+
+if __name__ == "__main__":
+    main()
