@@ -50,3 +50,12 @@ target_link_libraries(test_mf_tire_reference PRIVATE motive_mf_model motive_regi
 target_compile_definitions(test_mf_tire_reference PRIVATE MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
                                                           MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                           MOTIVE_PYTHON3="${_mf_python3}")
+
+# MFTire, PacejkaTire and the finite element tires' refusal through the
+# registry, from every corpus file naming them
+motive_add_test(test_mf_tire tires/test_mf_tire.cpp)
+target_link_libraries(test_mf_tire PRIVATE motive_registry)
+target_compile_definitions(test_mf_tire PRIVATE MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins"
+                                                MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
+                                                MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_mf_tire motive_mf_tire motive_pacejka_tire motive_fea_tire_refusal)
