@@ -59,3 +59,9 @@ target_compile_definitions(test_mf_tire PRIVATE MOTIVE_TEST_PLUGIN_DIR="${PROJEC
                                                 MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
                                                 MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_mf_tire motive_mf_tire motive_pacejka_tire motive_fea_tire_refusal)
+
+# the MF 6.1 model against PAC2002 at zero camber and the file's closed forms
+motive_add_test(test_mf_tire_model tires/test_mf_tire_model.cpp)
+target_link_libraries(test_mf_tire_model PRIVATE motive_mf_model motive_pac02_model motive_registry)
+target_compile_definitions(test_mf_tire_model PRIVATE MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
+                                                      MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
