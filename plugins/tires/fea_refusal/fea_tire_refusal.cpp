@@ -83,7 +83,7 @@ class FeaTireRefusal final : public TireSubsystem {
   FeaTireRefusal(const ConfigValue& config, const CreateContext& context)
       : TireSubsystem(read_string(config, "Name", "tire")) {
     throw ConfigError(config.where, std::string(Kind::kTemplate) + " is a finite element tire and needs " +
-                                        Kind::kNeeds + ", which Motive does not have (no flexible-body module); " +
+                                        Kind::kNeeds + ", which Motive does not have yet (no flexible-body module); " +
                                         context.file +
                                         " cannot be simulated: use a force element tire (e.g. Pac02Tire, "
                                         "TMeasyTire) of the same size");
