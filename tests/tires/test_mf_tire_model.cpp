@@ -4,7 +4,7 @@
 //    nominal pressure an MF 5.2 file gives the same pure-slip Fx and Fy
 //    through both sets of equations (their differences are camber terms,
 //    PKY4 = 2 reproduces the 5.2 Ky, and MF 6.1's slip is tan(alpha)),
-//    on the corpus's FEDA files;
+//    on the corpus's FEDA files, and Mz up to the cos(alpha) each applies;
 //  - closed forms from the file's numbers: the slip stiffnesses at zero
 //    slip Kx = Fz (PKX1 + PKX2 dfz) e^(PKX3 dfz) (1 + PPX1 dpi + PPX2 dpi^2)
 //    and the peak mu_y Fz (Pacejka 2012 4.E15, 4.E25, 4.E13 with the
@@ -63,7 +63,12 @@ TEST_P(MFAgainstPac2002, PureSlipForcesAgreeAtZeroCamber) {
       q.alpha = 0.3 * x;
       m.alpha = std::atan(q.alpha);
       if (std::fabs(m.alpha) <= mf.coefficients.ALPMAX && std::fabs(q.alpha) <= pac.coefficients.ALPMAX) {
-        EXPECT_NEAR(mf61::evaluate(mf.coefficients, m).Fy, pac02::evaluate(pac.coefficients, q).Fy, 1e-9 * Fz)
+        const mf61::Forces fm = mf61::evaluate(mf.coefficients, m);
+        const pac02::Forces fp = pac02::evaluate(pac.coefficients, q);
+        EXPECT_NEAR(fm.Fy, fp.Fy, 1e-9 * Fz) << "alpha " << q.alpha << " Fz " << Fz;
+        // Mz: both take the trail and residual moment at the same argument,
+        // times cos(alpha) of their own alpha (the files' SSZ are 0)
+        EXPECT_NEAR(fm.Mz, fp.Mz * std::cos(m.alpha) / std::cos(q.alpha), 1e-9 * Fz * mf.coefficients.R0)
             << "alpha " << q.alpha << " Fz " << Fz;
         ++n;
       }
