@@ -10,8 +10,10 @@ so that the test test_mf_tire_reference compares two evaluations of the book.
 Pure Python (the standard library only).
 
 The model choices it shares with MFTire are the documented ones
-(plugins/tires/mf_tire/mf_model.h): turn slip off (every zeta = 1), the
-friction decay with slip speed off, cos'(alpha) = cos(alpha), forward
+(plugins/tires/mf_tire/mf_model.h): turn slip (sec. 4.3.3) when the set
+gives turn-slip coefficients, from the camber spin alone (no path
+curvature: zeta_7 = zeta_8 = 1), else every zeta = 1; the friction decay
+with slip speed off, cos'(alpha) = cos(alpha), forward
 rolling (sgn Vcx = +1 on Dt, Dr), Mz' = -t (Fy - SVyk), an absent
 coefficient 0 (scaling factors 1, PKY4 2), inputs limited to the file's
 ranges (a one-signed slip range widened to the symmetric one), below FZMIN
@@ -19,7 +21,9 @@ forces scaled by Fz / FZMIN, My's sign by tanh(vx / 0.1).
 
 Usage:
   mf61_reference.py (--tir FILE | --json FILE) --points IN.csv --out OUT.csv
-IN.csv columns: kappa, alpha_rad, gamma_rad, Fz_N, p_Pa, vx_mps (header line).
+IN.csv columns: kappa, alpha_rad, gamma_rad, Fz_N, p_Pa, vx_mps, omega_radps,
+vc_mps (header line): slips, camber, load, pressure, forward speed, wheel
+spin (> 0 rolling forward) and the contact speed Vc' of the turn slip.
 OUT.csv columns: Fx, Fy, Mx, My, Mz (header line), one row per point.
 """
 
@@ -119,7 +123,29 @@ def limits(lo, hi):
     return -m, m
 
 
-def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
+TURN_SLIP_KEYS = ("PDXP1", "PKYP1", "PDYP1", "PHYP1")
+
+
+def turn_slip_factors(p, c, dfz, kappa, a_star, g_star, omega, vc):
+    """zeta_0 .. zeta_6 and the spin phi (4.76-4.106), or all 1 without turn slip."""
+    z = {i: 1.0 for i in range(7)}
+    if not any(k in p for k in TURN_SLIP_KEYS):
+        return z, 0.0, 0.0, False
+    eps_gamma = c("PECP1") * (1 + c("PECP2") * dfz)               # 4.90
+    phi = (1 - eps_gamma) * omega * g_star / vc if vc > 0 else 0.0  # camber spin, psi_dot = 0
+    R0phi = p["UNLOADED_RADIUS"] * phi
+    z[0] = 0.0
+    Bxp = c("PDXP1") * (1 + c("PDXP2") * dfz) * math.cos(math.atan(c("PDXP3") * kappa))   # 4.106
+    z[1] = math.cos(math.atan(Bxp * R0phi))                                              # 4.105
+    Byp = c("PDYP1") * (1 + c("PDYP2") * dfz) * math.cos(math.atan(c("PDYP3") * a_star))  # 4.78
+    z[2] = math.cos(math.atan(Byp * (abs(R0phi) + c("PDYP4") * math.sqrt(abs(R0phi)))))   # 4.77
+    z[3] = math.cos(math.atan(c("PKYP1") * R0phi ** 2))                                   # 4.79
+    z[5] = math.cos(math.atan(c("QDTP1") * R0phi))                                        # 4.91
+    z[6] = math.cos(math.atan(c("QBRP1") * R0phi))                                        # 4.102
+    return z, phi, eps_gamma, True
+
+
+def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx, omega=0.0, vc=0.0):
     c = lambda k: coefficient(p, k)  # noqa: E731
     eps = 1e-9
     # the inputs within the fit's ranges
@@ -148,14 +174,16 @@ def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
     lmux_p = Amu * lmux_s / (1 + (Amu - 1) * lmux_s)        # 4.E8
     lmuy_p = Amu * lmuy_s / (1 + (Amu - 1) * lmuy_s)
 
+    z, phi, eps_gamma, turn = turn_slip_factors(p, c, dfz, kappa, a_star, g_star, omega, vc)
+
     # Fx0, 4.E9-4.E18
     SHx = (c("PHX1") + c("PHX2") * dfz) * c("LHX")
-    SVx = Fz * (c("PVX1") + c("PVX2") * dfz) * c("LVX") * lmux_p
+    SVx = Fz * (c("PVX1") + c("PVX2") * dfz) * c("LVX") * lmux_p * z[1]
     kx = kappa + SHx
     Cx = c("PCX1") * c("LCX")
     mux = (c("PDX1") + c("PDX2") * dfz) * (1 + c("PPX3") * dpi + c("PPX4") * dpi ** 2) * \
         (1 - c("PDX3") * gamma ** 2) * lmux_s
-    Dx = mux * Fz
+    Dx = mux * Fz * z[1]
     Ex = min(1.0, (c("PEX1") + c("PEX2") * dfz + c("PEX3") * dfz ** 2) * (1 - c("PEX4") * sign(kx)) * c("LEX"))
     Kxk = Fz * (c("PKX1") + c("PKX2") * dfz) * math.exp(c("PKX3") * dfz) * \
         (1 + c("PPX1") * dpi + c("PPX2") * dpi ** 2) * c("LKX")
@@ -163,19 +191,30 @@ def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
     Fx0 = magic(Bx, Cx, Dx, Ex, kx) + SVx
 
     # Fy0, 4.E19-4.E30
-    Kya = c("PKY1") * Fz0p * (1 + c("PPY1") * dpi) * (1 - c("PKY3") * abs(g_star)) * \
-        math.sin(c("PKY4") * math.atan(Fz / Fz0p / ((c("PKY2") + c("PKY5") * g_star ** 2) * (1 + c("PPY2") * dpi)))) * \
-        c("LKY")
+    def cornering_stiffness(gs):
+        return c("PKY1") * Fz0p * (1 + c("PPY1") * dpi) * (1 - c("PKY3") * abs(gs)) * \
+            math.sin(c("PKY4") * math.atan(Fz / Fz0p / ((c("PKY2") + c("PKY5") * gs ** 2) * (1 + c("PPY2") * dpi)))) * \
+            z[3] * c("LKY")
+    Kya = cornering_stiffness(g_star)
     Kya_p = Kya + sign(Kya) * eps
-    SVyg = Fz * (c("PVY3") + c("PVY4") * dfz) * g_star * c("LKYC") * lmuy_p
-    SVy = Fz * (c("PVY1") + c("PVY2") * dfz) * c("LVY") * lmuy_p + SVyg
+    SVyg = Fz * (c("PVY3") + c("PVY4") * dfz) * g_star * c("LKYC") * lmuy_p * z[2]
+    SVy = Fz * (c("PVY1") + c("PVY2") * dfz) * c("LVY") * lmuy_p * z[2] + SVyg
     Kyg0 = Fz * (c("PKY6") + c("PKY7") * dfz) * (1 + c("PPY5") * dpi) * c("LKYC")
-    SHy = (c("PHY1") + c("PHY2") * dfz) * c("LHY") + (Kyg0 * g_star - SVyg) / Kya_p
+    z4 = 1.0
+    if turn:
+        # the spin force (4.80-4.89) over the cornering stiffness at zero camber
+        Kya0 = cornering_stiffness(0.0)
+        CHyp, DHyp, EHyp = c("PHYP1"), c("PHYP2") + c("PHYP3") * dfz, min(1.0, c("PHYP4"))
+        KyRp0 = Kyg0 / (1 - eps_gamma)
+        BHyp = KyRp0 / (CHyp * DHyp * (Kya0 + sign(Kya0) * eps))
+        SHyp = magic(BHyp, CHyp, DHyp, EHyp, p["UNLOADED_RADIUS"] * phi)
+        z4 = 1 + SHyp - SVyg / Kya_p                                               # 4.84
+    SHy = (c("PHY1") + c("PHY2") * dfz) * c("LHY") + (Kyg0 * g_star - SVyg) / Kya_p * z[0] + z4 - 1
     ay = a_star + SHy
     Cy = c("PCY1") * c("LCY")
     muy = (c("PDY1") + c("PDY2") * dfz) * (1 + c("PPY3") * dpi + c("PPY4") * dpi ** 2) * \
         (1 - c("PDY3") * g_star ** 2) * lmuy_s
-    Dy = muy * Fz
+    Dy = muy * Fz * z[2]
     Ey = min(1.0, (c("PEY1") + c("PEY2") * dfz) *
              (1 + c("PEY5") * g_star ** 2 - (c("PEY3") + c("PEY4") * g_star) * sign(ay)) * c("LEY"))
     By = Kya / (Cy * Dy + sign(Cy * Dy) * eps)
@@ -189,7 +228,8 @@ def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
         Bxa = (c("RBX1") + c("RBX3") * g_star ** 2) * math.cos(math.atan(c("RBX2") * kappa)) * c("LXAL")
         Exa = min(1.0, c("REX1") + c("REX2") * dfz)
         Fx = weight(Bxa, c("RCX1"), Exa, a_star, c("RHX1")) * Fx0
-        DVyk = muy * Fz * (c("RVY1") + c("RVY2") * dfz + c("RVY3") * g_star) * math.cos(math.atan(c("RVY4") * a_star))
+        DVyk = muy * Fz * (c("RVY1") + c("RVY2") * dfz + c("RVY3") * g_star) * \
+            math.cos(math.atan(c("RVY4") * a_star)) * z[2]
         SVyk = DVyk * math.sin(c("RVY5") * math.atan(c("RVY6") * kappa)) * c("LVYKA")
         Byk = (c("RBY1") + c("RBY4") * g_star ** 2) * math.cos(math.atan(c("RBY2") * (a_star - c("RBY3")))) * c("LYKA")
         Eyk = min(1.0, c("REY1") + c("REY2") * dfz)
@@ -203,13 +243,14 @@ def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx):
         (1 + c("QBZ5") * abs(g_star) + c("QBZ6") * g_star ** 2) * c("LKY") / lmuy_s
     Ct = c("QCZ1")
     Dt = Fz * (R0 / Fz0p) * (c("QDZ1") + c("QDZ2") * dfz) * (1 - c("PPZ1") * dpi) * c("LTR") * \
-        (1 + c("QDZ3") * abs(g_star) + c("QDZ4") * g_star ** 2)
+        (1 + c("QDZ3") * abs(g_star) + c("QDZ4") * g_star ** 2) * z[5]
     Et = min(1.0, (c("QEZ1") + c("QEZ2") * dfz + c("QEZ3") * dfz ** 2) *
              (1 + (c("QEZ4") + c("QEZ5") * g_star) * (2 / math.pi) * math.atan(Bt * Ct * alpha_t)))
-    Br = c("QBZ9") * c("LKY") / lmuy_s + c("QBZ10") * By * Cy
-    Dr = Fz * R0 * ((c("QDZ6") + c("QDZ7") * dfz) * c("LRES") +
+    Br = (c("QBZ9") * c("LKY") / lmuy_s + c("QBZ10") * By * Cy) * z[6]
+    Dr = Fz * R0 * ((c("QDZ6") + c("QDZ7") * dfz) * c("LRES") * z[2] +
                     ((c("QDZ8") + c("QDZ9") * dfz) * (1 + c("PPZ2") * dpi) +
-                     (c("QDZ10") + c("QDZ11") * dfz) * abs(g_star)) * g_star * c("LKZC")) * lmuy_s * math.cos(alpha)
+                     (c("QDZ10") + c("QDZ11") * dfz) * abs(g_star)) * g_star * c("LKZC") * z[0]) * \
+        lmuy_s * math.cos(alpha)
     if combined:
         ratio = (Kxk / Kya_p) ** 2 * kappa ** 2
         alpha_t = math.sqrt(alpha_t ** 2 + ratio) * sign(alpha_t)
@@ -255,8 +296,8 @@ def main():
         w = csv.writer(g, lineterminator="\n")
         w.writerow(["Fx", "Fy", "Mx", "My", "Mz"])
         for r in rows:
-            kappa, alpha, gamma, Fz, pressure, vx = map(float, r)
-            w.writerow(["%.17g" % v for v in evaluate(p, kappa, alpha, gamma, Fz, pressure, vx)])
+            kappa, alpha, gamma, Fz, pressure, vx, omega, vc = map(float, r)
+            w.writerow(["%.17g" % v for v in evaluate(p, kappa, alpha, gamma, Fz, pressure, vx, omega, vc)])
 
 
 if __name__ == "__main__":

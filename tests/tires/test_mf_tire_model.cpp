@@ -9,7 +9,11 @@
 //    slip Kx = Fz (PKX1 + PKX2 dfz) e^(PKX3 dfz) (1 + PPX1 dpi + PPX2 dpi^2)
 //    and the peak mu_y Fz (Pacejka 2012 4.E15, 4.E25, 4.E13 with the
 //    pressure terms of Besselink et al. 2010) on Chrono's MF 6.1 set;
-//  - the inflation pressure spring: Fz at a deflection scales by 1 + PFZ1 dpi.
+//  - the inflation pressure spring: Fz at a deflection scales by 1 + PFZ1 dpi;
+//  - turn slip: the spin force that replaces the camber thrust with turn
+//    slip on (KyRphi0 = Kyg0 / (1 - eps_gamma), Pacejka 2012 4.89) gives
+//    back the no-turn-slip camber thrust at small camber, and its sign is
+//    the physical one (a wheel leaning right, gamma > 0, pushes right).
 #include "mf_model.h"
 #include "mf_params.h"
 #include "pac02_model.h"
@@ -133,6 +137,29 @@ TEST(MFClosedForms, PressureScalesTheVerticalSpringByOnePlusPfz1Dpi) {
   const double rho0 = nominal.vertical.static_deflection(kFz0);
   const double k = (nominal.vertical.force(rho0 + 1e-5, 0) - nominal.vertical.force(rho0 - 1e-5, 0)) / 2e-5;
   EXPECT_NEAR(k, 314931.2969, 0.01 * 314931.2969);
+}
+
+TEST(MFTurnSlip, CamberSpinGivesBackTheCamberThrustAtSmallCamber) {
+  if (!fs::exists(kCorpus)) GTEST_SKIP() << "no corpus at " << kCorpus;
+  const auto p = mf61_set();
+  ASSERT_TRUE(p.coefficients.turn_slip);
+  mf61::Coefficients off = p.coefficients;
+  off.turn_slip = false;
+  for (double gamma : {0.005, 0.01, 0.02}) {
+    mf61::Inputs in;
+    in.Fz = kFz0, in.p = kP0, in.gamma = gamma, in.vx = in.vc = 15;
+    in.omega = 15 / p.coefficients.R0;  // rolling on R0: phi = (1 - eps) sin(gamma) / R0
+    mf61::Inputs flat = in;
+    flat.gamma = 0;
+    // the camber thrust: Fy at gamma less Fy at zero camber (the residual shifts)
+    const double thrust_on = mf61::evaluate(p.coefficients, in).Fy - mf61::evaluate(p.coefficients, flat).Fy;
+    const double thrust_off = mf61::evaluate(off, in).Fy - mf61::evaluate(off, flat).Fy;
+    EXPECT_LT(thrust_off, 0) << "gamma " << gamma;  // leaning right pushes right (ISO: -y)
+    EXPECT_LT(thrust_on, 0) << "gamma " << gamma;
+    std::cout << "gamma " << gamma << ": camber thrust with turn slip " << thrust_on << " N, without " << thrust_off
+              << " N\n";
+    EXPECT_NEAR(thrust_on, thrust_off, 0.01 * std::fabs(thrust_off)) << "gamma " << gamma;
+  }
 }
 
 }  // namespace

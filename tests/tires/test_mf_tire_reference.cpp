@@ -1,9 +1,10 @@
 // MFTire's Magic Formula 6.1 against an independent evaluation of the same
 // equations: scripts/mf61_reference.py, written from Pacejka 2012 sec. 4.3.2
-// and Besselink et al. 2010 apart from the C++, run here on 150 points
-// (kappa, alpha, gamma, Fz, p, vx) per property set: the corpus's four FEDA
-// .tir files (MF 5.2 data, FITTYP 5, through the MF 6.1 equations) and
-// Chrono's MF 6.1 and 6.2 JSON sets (with the inflation pressure terms).
+// and Besselink et al. 2010 apart from the C++, run here on 154 points
+// (kappa, alpha, gamma, Fz, p, vx, spin) per property set: the corpus's four
+// FEDA .tir files (MF 5.2 data, FITTYP 5, through the MF 6.1 equations) and
+// Chrono's MF 6.1 and 6.2 JSON sets (with the inflation pressure terms and
+// the turn slip of the camber spin).
 // Fx, Fy, Mx, My, Mz agree within 1e-6 relative (1e-6 N or N m absolute
 // near zero): the two differ only in rounding.  Skips without python3 or
 // without the corpus.
@@ -36,12 +37,13 @@ const std::string kPython = MOTIVE_PYTHON3;
 
 struct Point {
   double kappa, alpha, gamma, Fz, p, vx;
+  double omega = 0, vc = 0;  // spin and contact speed (turn slip)
 };
 
 // 150 points spread over the slips, camber, load and pressure (a fixed
 // linear congruential sequence: the same points every run), a few of them
 // past the file's ranges to exercise the limits.
-std::vector<Point> points(double Fz0, double p0) {
+std::vector<Point> points(double Fz0, double p0, double R0) {
   std::uint64_t state = 12345;
   const auto uniform = [&state](double lo, double hi) {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -57,13 +59,17 @@ std::vector<Point> points(double Fz0, double p0) {
     q.Fz = uniform(0.3, 1.6) * Fz0;
     q.p = p0 > 0 ? uniform(0.75, 1.3) * p0 : 0;
     q.vx = uniform(2, 30);
+    // rolling at about the slip kappa on a radius a little under R0
+    q.omega = q.vx * (1 + q.kappa) / (0.97 * R0);
+    q.vc = std::hypot(q.vx, q.vx * std::tan(q.alpha));
     out.push_back(q);
   }
   // pure slips and the origin: the shifts alone
-  out.push_back({0, 0, 0, Fz0, p0, 10});
-  out.push_back({0.1, 0, 0, Fz0, p0, 10});
-  out.push_back({0, 0.1, 0, Fz0, p0, 10});
-  out.push_back({0, 0, 0.05, Fz0, p0, 10});
+  const double w = 10 / (0.97 * R0);
+  out.push_back({0, 0, 0, Fz0, p0, 10, w, 10});
+  out.push_back({0.1, 0, 0, Fz0, p0, 10, 1.1 * w, 10});
+  out.push_back({0, 0.1, 0, Fz0, p0, 10, w, 10});
+  out.push_back({0, 0, 0.05, Fz0, p0, 10, w, 10});
   return out;
 }
 
@@ -89,8 +95,10 @@ Errors compare(const Params& params, const std::string& source_flag, const fs::p
   {
     std::ofstream f(in_csv);
     f.precision(17);
-    f << "kappa,alpha_rad,gamma_rad,Fz_N,p_Pa,vx_mps\n";
-    for (const Point& q : pts) f << q.kappa << "," << q.alpha << "," << q.gamma << "," << q.Fz << "," << q.p << "," << q.vx << "\n";
+    f << "kappa,alpha_rad,gamma_rad,Fz_N,p_Pa,vx_mps,omega_radps,vc_mps\n";
+    for (const Point& q : pts)
+      f << q.kappa << "," << q.alpha << "," << q.gamma << "," << q.Fz << "," << q.p << "," << q.vx << "," << q.omega
+        << "," << q.vc << "\n";
   }
   const std::string cmd = "\"" + kPython + "\" \"" + kScript.string() + "\" " + source_flag + " \"" +
                           source.string() + "\" --points \"" + in_csv + "\" --out \"" + out_csv + "\"";
@@ -110,6 +118,7 @@ Errors compare(const Params& params, const std::string& source_flag, const fs::p
     row >> r[0] >> comma >> r[1] >> comma >> r[2] >> comma >> r[3] >> comma >> r[4];
     mf61::Inputs in;
     in.Fz = q.Fz, in.kappa = q.kappa, in.alpha = q.alpha, in.gamma = q.gamma, in.p = q.p, in.vx = q.vx;
+    in.omega = q.omega, in.vc = q.vc;
     in.combined = params.combined;
     const mf61::Forces f = mf61::evaluate(params.coefficients, in);
     const double got[5] = {f.Fx, f.Fy, f.Mx, f.My, f.Mz};
@@ -142,7 +151,7 @@ TEST_P(MFReferenceFeda, AgreesWithTheIndependentEvaluation) {
   skip_unless_ready();
   const fs::path tir = kCorpus / "feda/tires" / GetParam();
   const Params params = read_tir(tir.string());
-  const std::vector<Point> pts = points(params.coefficients.Fz0, 0);
+  const std::vector<Point> pts = points(params.coefficients.Fz0, 0, params.coefficients.R0);
   // the forces are not trivially zero: the test would pass on nothing
   mf61::Inputs in;
   in.Fz = params.coefficients.Fz0, in.kappa = -0.1, in.alpha = 0.1, in.vx = 10;
@@ -163,7 +172,8 @@ TEST_P(MFReferenceJson, AgreesWithTheIndependentEvaluationAcrossPressures) {
   const fs::path json = kCorpus / "generic/tire" / GetParam();
   const Params params = read_params(parse_file(json), {kCorpus.string()});
   ASSERT_GT(params.coefficients.p0, 0);
-  const std::vector<Point> pts = points(params.coefficients.Fz0, params.coefficients.p0);
+  const std::vector<Point> pts = points(params.coefficients.Fz0, params.coefficients.p0, params.coefficients.R0);
+  EXPECT_TRUE(params.coefficients.turn_slip);  // the sets give [TURNSLIP_COEFFICIENTS]
   // the pressure terms act: Ky and the peak change with p
   mf61::Inputs lo, hi;
   lo.Fz = hi.Fz = params.coefficients.Fz0, lo.alpha = hi.alpha = 0.02, lo.vx = hi.vx = 10;

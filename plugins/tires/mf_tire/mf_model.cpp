@@ -40,33 +40,60 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
   const double lmux_p = kAmu * lmux / (1 + (kAmu - 1) * lmux);
   const double lmuy_p = kAmu * lmuy / (1 + (kAmu - 1) * lmuy);
 
+  // turn slip factors (4.76-4.106); all 1 with turn slip off.  The camber
+  // spin phi; the path curvature term is not an input (mf_model.h).
+  double z0 = 1, z1 = 1, z2 = 1, z3 = 1, z5 = 1, z6 = 1, phi = 0, eps_g = 0;
+  if (c.turn_slip) {
+    eps_g = c.PECP1 * (1 + c.PECP2 * dfz);
+    phi = in.vc > 0 ? (1 - eps_g) * in.omega * gs / in.vc : 0;
+    const double Rphi = c.R0 * phi;
+    z0 = 0;
+    z1 = cos_atan(c.PDXP1 * (1 + c.PDXP2 * dfz) * cos_atan(c.PDXP3 * kappa) * Rphi);
+    const double Byphi = c.PDYP1 * (1 + c.PDYP2 * dfz) * cos_atan(c.PDYP3 * a);
+    z2 = cos_atan(Byphi * (std::fabs(Rphi) + c.PDYP4 * std::sqrt(std::fabs(Rphi))));
+    z3 = cos_atan(c.PKYP1 * Rphi * Rphi);
+    z5 = cos_atan(c.QDTP1 * Rphi);
+    z6 = cos_atan(c.QBRP1 * Rphi);
+  }
+
   // pure longitudinal slip, 4.E9-4.E18
   const double SHx = (c.PHX1 + c.PHX2 * dfz) * c.LHX;
   const double kx = kappa + SHx;
   const double Cx = c.PCX1 * c.LCX;
   const double mux = (c.PDX1 + c.PDX2 * dfz) * (1 + c.PPX3 * dpi + c.PPX4 * dpi * dpi) *
                      (1 - c.PDX3 * in.gamma * in.gamma) * lmux;
-  const double Dx = mux * Fz;
+  const double Dx = mux * Fz * z1;
   const double Ex = std::min(1.0, (c.PEX1 + c.PEX2 * dfz + c.PEX3 * dfz * dfz) * (1 - c.PEX4 * sgn(kx)) * c.LEX);
   const double Kx = Fz * (c.PKX1 + c.PKX2 * dfz) * std::exp(c.PKX3 * dfz) * (1 + c.PPX1 * dpi + c.PPX2 * dpi * dpi) *
                     c.LKX;
   const double Bx = Kx / with_eps(Cx * Dx);
-  const double SVx = Fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * lmux_p;
+  const double SVx = Fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * lmux_p * z1;
   const double Fx0 = Dx * std::sin(mf_angle(Bx, Cx, Ex, kx)) + SVx;
 
   // pure lateral slip, 4.E19-4.E30, with the camber stiffness Kyg0
   const double Cy = c.PCY1 * c.LCY;
   const double muy = (c.PDY1 + c.PDY2 * dfz) * (1 + c.PPY3 * dpi + c.PPY4 * dpi * dpi) * (1 - c.PDY3 * gs * gs) * lmuy;
-  const double Dy = muy * Fz;
+  const double Dy = muy * Fz * z2;
   const double Ky = c.PKY1 * Fz0s * (1 + c.PPY1 * dpi) * (1 - c.PKY3 * std::fabs(gs)) *
                     std::sin(c.PKY4 * std::atan(Fz / ((c.PKY2 + c.PKY5 * gs * gs) * (1 + c.PPY2 * dpi) * Fz0s))) *
-                    c.LKY;
+                    z3 * c.LKY;
   const double Kys = with_eps(Ky);  // Ky', 4.E39
   const double By = Ky / with_eps(Cy * Dy);
-  const double SVyg = Fz * (c.PVY3 + c.PVY4 * dfz) * gs * c.LKYC * lmuy_p;
-  const double SVy = Fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * lmuy_p + SVyg;
+  const double SVyg = Fz * (c.PVY3 + c.PVY4 * dfz) * gs * c.LKYC * lmuy_p * z2;
+  const double SVy = Fz * (c.PVY1 + c.PVY2 * dfz) * c.LVY * lmuy_p * z2 + SVyg;
   const double Kyg0 = Fz * (c.PKY6 + c.PKY7 * dfz) * (1 + c.PPY5 * dpi) * c.LKYC;
-  const double SHy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + (Kyg0 * gs - SVyg) / Kys;
+  // zeta_4: the spin force SHyphi (4.80-4.89) against the cornering
+  // stiffness at zero camber
+  double z4 = 1;
+  if (c.turn_slip) {
+    const double Ky0 = c.PKY1 * Fz0s * (1 + c.PPY1 * dpi) *
+                       std::sin(c.PKY4 * std::atan(Fz / (c.PKY2 * (1 + c.PPY2 * dpi) * Fz0s))) * z3 * c.LKY;
+    const double Chp = c.PHYP1, Dhp = c.PHYP2 + c.PHYP3 * dfz, Ehp = std::min(1.0, c.PHYP4);
+    const double Bhp = Chp * Dhp != 0 ? Kyg0 / (1 - eps_g) / (Chp * Dhp * with_eps(Ky0)) : 0;
+    const double SHyphi = Dhp * std::sin(mf_angle(Bhp, Chp, Ehp, c.R0 * phi));
+    z4 = 1 + SHyphi - SVyg / Kys;
+  }
+  const double SHy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + (Kyg0 * gs - SVyg) / Kys * z0 + z4 - 1;
   const double ay = a + SHy;
   const double Ey = std::min(1.0, (c.PEY1 + c.PEY2 * dfz) * (1 + c.PEY5 * gs * gs - (c.PEY3 + c.PEY4 * gs) * sgn(ay)) *
                                       c.LEY);
@@ -80,7 +107,7 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
     const double Gxa = std::cos(mf_angle(Bxa, c.RCX1, Exa, a + c.RHX1)) / std::cos(mf_angle(Bxa, c.RCX1, Exa, c.RHX1));
     Fx = Gxa * Fx0;
 
-    const double DVyk = muy * Fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs) * cos_atan(c.RVY4 * a);
+    const double DVyk = muy * Fz * (c.RVY1 + c.RVY2 * dfz + c.RVY3 * gs) * cos_atan(c.RVY4 * a) * z2;
     SVyk = DVyk * std::sin(c.RVY5 * std::atan(c.RVY6 * kappa)) * c.LVYKA;
     const double SHyk = c.RHY1 + c.RHY2 * dfz;
     const double Byk = (c.RBY1 + c.RBY4 * gs * gs) * cos_atan(c.RBY2 * (a - c.RBY3)) * c.LYKA;
@@ -101,15 +128,15 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
                     c.LKY / lmuy;
   const double Ct = c.QCZ1;
   const double Dt = Fz * (c.R0 / Fz0s) * (c.QDZ1 + c.QDZ2 * dfz) * (1 - c.PPZ1 * dpi) * c.LTR *
-                    (1 + c.QDZ3 * std::fabs(gs) + c.QDZ4 * gs * gs);
+                    (1 + c.QDZ3 * std::fabs(gs) + c.QDZ4 * gs * gs) * z5;
   const double Et = std::min(1.0, (c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) *
                                       (1 + (c.QEZ4 + c.QEZ5 * gs) * (2 / M_PI) * std::atan(Bt * Ct * at)));
-  const double Br = c.QBZ9 * c.LKY / lmuy + c.QBZ10 * By * Cy;
+  const double Br = (c.QBZ9 * c.LKY / lmuy + c.QBZ10 * By * Cy) * z6;
   const double cos_a = std::cos(in.alpha);
   const double Dr = Fz * c.R0 *
-                    ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES +
+                    ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES * z2 +
                      ((c.QDZ8 + c.QDZ9 * dfz) * (1 + c.PPZ2 * dpi) + (c.QDZ10 + c.QDZ11 * dfz) * std::fabs(gs)) * gs *
-                         c.LKZC) *
+                         c.LKZC * z0) *
                     lmuy * cos_a;
   double at_eq = at, ar_eq = ar;
   if (in.combined) {
@@ -118,7 +145,7 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
     ar_eq = std::sqrt(ar * ar + k2) * sgn(ar);
   }
   const double t = Dt * std::cos(mf_angle(Bt, Ct, Et, at_eq)) * cos_a;
-  const double Mzr = Dr * cos_atan(Br * ar_eq);  // Cr = zeta_7 = 1
+  const double Mzr = Dr * cos_atan(Br * ar_eq);  // Cr = zeta_7 = 1, + zeta_8 - 1 = 0 (phi_t = 0)
   Forces f;
   if (in.combined) {
     const double s = c.R0 * (c.SSZ1 + c.SSZ2 * (Fy / Fz0s) + (c.SSZ3 + c.SSZ4 * dfz) * gs) * c.LS;

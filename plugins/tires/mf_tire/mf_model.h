@@ -20,10 +20,23 @@
 // A = 10 (4.E8), on the vertical shifts.
 //
 // Slip angle: the MF 6.1 equations use alpha* = tan(alpha) sgn(vx) and
-// gamma* = sin(gamma) (4.E3, 4.E4).  Turn slip: every zeta_i = 1 (the book's
-// choice without path curvature); a file's turn-slip coefficients
-// (PDXP1 ...) are not used (mf_params.cpp warns).  Speed: vx enters only My
-// and the sign of the trail; LMUV (friction decay with slip speed) is 1.
+// gamma* = sin(gamma) (4.E3, 4.E4).  Speed: vx enters only My; LMUV
+// (friction decay with slip speed) is 1.
+//
+// Turn slip (Pacejka 2012 sec. 4.3.3, eqs. 4.76-4.106; MF-Tyre 6.1), on
+// when the file gives its coefficients ([TURNSLIP_COEFFICIENTS]), else
+// every zeta_i = 1.  On, the spin
+//   phi = -(psi_dot - (1 - eps_gamma) Omega sin(gamma)) / Vc,
+//   eps_gamma = PECP1 (1 + PECP2 dfz)   (4.90)
+// reduces Fx (zeta_1), the peak and shifts of Fy (zeta_2), Ky (zeta_3), the
+// trail (zeta_5) and the residual stiffness (zeta_6), and camber acts on Fy
+// through the spin force SHyphi (zeta_0 = 0, zeta_4 = 1 + SHyphi -
+// SVyg / Ky'; KyRphi0 = Kyg0 / (1 - eps_gamma), 4.80-4.89), which at small
+// spin gives back the camber thrust Kyg0 gamma* of the no-turn-slip form.
+// The path curvature psi_dot / Vc is not an input here (the contact patch
+// has no yaw rate), so phi is the camber spin alone and the turn-slip
+// moment factors zeta_7 and zeta_8 (of the path curvature phi_t) are 1.
+// Signs: ISO-W, Omega > 0 rolling forward (tire_contact.h's omega).
 //
 // An MF 5.2 file (FITTYP 5 or 6: the corpus's FEDA set) is evaluated by the
 // same MF 6.1 equations, its absent 6.1 coefficients 0 except PKY4 = 2
@@ -84,6 +97,11 @@ struct Coefficients {
   double QSX10 = 0, QSX11 = 0, QSX12 = 0, QSX13 = 0, QSX14 = 0, PPMX1 = 0;
   double QSY1 = 0, QSY2 = 0, QSY3 = 0, QSY4 = 0, QSY5 = 0, QSY6 = 0, QSY7 = 0, QSY8 = 0;
 
+  // [TURNSLIP_COEFFICIENTS]; turn_slip: the file gives them (see above)
+  bool turn_slip = false;
+  double PDXP1 = 0, PDXP2 = 0, PDXP3 = 0, PKYP1 = 0, PDYP1 = 0, PDYP2 = 0, PDYP3 = 0, PDYP4 = 0;
+  double PHYP1 = 0, PHYP2 = 0, PHYP3 = 0, PHYP4 = 0, PECP1 = 0, PECP2 = 0, QDTP1 = 0, QBRP1 = 0;
+
   // validity ranges the inputs are limited to; absent: no limit
   double KPUMIN = -HUGE_VAL, KPUMAX = HUGE_VAL;  // -
   double ALPMIN = -HUGE_VAL, ALPMAX = HUGE_VAL;  // rad
@@ -98,7 +116,9 @@ struct Inputs {
   double alpha = 0;   // rad, ISO-W sign
   double gamma = 0;   // rad
   double p = 0;       // inflation pressure, Pa (with p0 = 0: ignored)
-  double vx = 0;      // wheel centre speed along x, m/s (My, the trail's sign)
+  double vx = 0;      // wheel centre speed along x, m/s (My)
+  double omega = 0;   // wheel spin, rad/s, > 0 rolling forward (turn slip)
+  double vc = 0;      // contact speed Vc' > 0, m/s (turn slip; <= 0: no spin)
   double friction_scale = 1;  // road friction / measured friction: multiplies LMUX, LMUY
   bool combined = true;       // false: pure slip (USE_MODE 3)
   bool mirrored = false;      // mounted on the other side than measured

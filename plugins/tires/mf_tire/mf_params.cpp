@@ -43,6 +43,8 @@ constexpr motive_param kParams[] = {
            "Motive's key: the pressure the tire runs at (default the file's INFLPRES, else NOMPRES)")
         .greater_than(0).optional(),
     string("Contact Method", "\"single point\" or \"four point\" (Motive's key)").optional("single point"),
+    boolean("Turn Slip", "Motive's key: evaluate the camber spin's turn-slip factors (default: when the file gives "
+                         "[TURNSLIP_COEFFICIENTS])").optional("the file's"),
     any("Visualization", "meshes for display; not used by the simulation").optional(),
     any("MDI_HEADER", "inline .tir section").optional(),
     any("UNITS", "inline .tir section: units of the dimensional values").optional(),
@@ -97,6 +99,9 @@ constexpr Named kCoefficients[] = {
     MF_KEY(QSX8),  MF_KEY(QSX9),  MF_KEY(QSX10), MF_KEY(QSX11), MF_KEY(QSX12), MF_KEY(QSX13), MF_KEY(QSX14),
     MF_KEY(PPMX1), MF_KEY(QSY1),  MF_KEY(QSY2),  MF_KEY(QSY3),  MF_KEY(QSY4),  MF_KEY(QSY5),  MF_KEY(QSY6),
     MF_KEY(QSY7),  MF_KEY(QSY8),
+    MF_KEY(PDXP1), MF_KEY(PDXP2), MF_KEY(PDXP3), MF_KEY(PKYP1), MF_KEY(PDYP1), MF_KEY(PDYP2), MF_KEY(PDYP3),
+    MF_KEY(PDYP4), MF_KEY(PHYP1), MF_KEY(PHYP2), MF_KEY(PHYP3), MF_KEY(PHYP4), MF_KEY(PECP1), MF_KEY(PECP2),
+    MF_KEY(QDTP1), MF_KEY(QBRP1),
 };
 #undef MF_KEY
 
@@ -235,8 +240,11 @@ void collect_unused(const TirFile& f, const Where& where, Params& out) {
     other += (other.empty() ? "" : ", ") + e->key + " (" + where(e->key) + ")";
   }
   if (!turn_slip.empty())
-    out.warnings.push_back(f.file() + ": turn-slip coefficients not used (MFTire evaluates turn slip off, every "
-                                      "zeta = 1): " + turn_slip);
+    out.warnings.push_back(f.file() + ": turn-slip coefficients not used (" +
+                           (out.coefficients.turn_slip
+                                ? std::string("the path curvature is not an input: zeta_7 = zeta_8 = 1")
+                                : std::string("turn slip off, every zeta = 1")) +
+                           "): " + turn_slip);
   if (!other.empty())
     out.warnings.push_back(f.file() + ": coefficients the MF 6.1 equations do not have, kept but not used by MFTire" +
                            (out.fittyp < 61 ? " (this MF 5.2 set is PAC2002's: Pac02Tire reads it as fitted)" : "") +
@@ -244,7 +252,8 @@ void collect_unused(const TirFile& f, const Where& where, Params& out) {
 }
 
 // `pressure`: the pressure the tire runs at when not the file's INFLPRES.
-Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc, std::optional<double> pressure) {
+Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc, std::optional<double> pressure,
+                std::optional<bool> turn_slip_option) {
   Params out;
   Problems p;
   mf61::Coefficients& c = out.coefficients;
@@ -281,6 +290,11 @@ Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc,
                                                                   out.fittyp == 61 || out.fittyp == 62))
       p.add(where("FITTYP") + ": FITTYP: expected 5 or 6 (MF 5.2 data), 61 or 62 (MF 6.1, 6.2), got " +
             std::to_string(out.fittyp));
+    // turn slip on when the file gives its coefficients (mf_model.h)
+    c.turn_slip = turn_slip_option.value_or(f.number_or("PDXP1", dim::none) || f.number_or("PKYP1", dim::none) ||
+                                            f.number_or("PDYP1", dim::none) || f.number_or("PHYP1", dim::none));
+    if (c.turn_slip && c.PHYP1 * c.PHYP2 == 0)
+      p.add(where("PHYP1") + ": PHYP1, PHYP2: expected shape and peak factors != 0 with turn slip on");
     read_ranges(f, where, out, p);
     if (const auto mode = f.number_or("USE_MODE", dim::none)) out.combined = std::abs(static_cast<int>(*mode)) % 10 != 3;
     if (const tire_common::TirEntry* e = f.find("TYRESIDE")) {
@@ -349,7 +363,7 @@ Params read_tir(const std::string& path) {
   return from_tir(f, [&f](const std::string& key) {
     const tire_common::TirEntry* e = f.find(key);
     return e ? f.where(*e) : f.file();
-  }, nullptr, std::nullopt);
+  }, nullptr, std::nullopt, std::nullopt);
 }
 
 Params read_params(const ConfigValue& node, const std::vector<std::string>& data_path) {
@@ -359,6 +373,11 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
     if (!p->is_number() || !(p->number > 0))
       throw ConfigError(p->where, "expected a pressure > 0 Pa, got " + p->describe());
     pressure = p->number;
+  }
+  std::optional<bool> turn_slip;
+  if (const ConfigValue* t = node.find("Turn Slip")) {
+    if (!t->is_boolean()) throw ConfigError(t->where, "expected true or false, got " + t->describe());
+    turn_slip = t->boolean;
   }
   if (const ConfigValue* tir = node.find("TIR Specification File")) {
     if (!tir->is_string()) throw ConfigError(tir->where, "expected a file name, got " + tir->describe());
@@ -373,7 +392,7 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
       out = from_tir(f, [&f](const std::string& key) {
         const tire_common::TirEntry* e = f.find(key);
         return e ? f.where(*e) : f.file();
-      }, &tir->where, pressure);
+      }, &tir->where, pressure, turn_slip);
     } catch (const TirError& e) {
       throw ConfigError(tir->where, std::string("in ") + e.what());
     }
@@ -390,7 +409,7 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
       return (w != where.end() ? w->second : node.where).to_string();
     };
     try {
-      out = from_tir(f, at, &node.where, pressure);
+      out = from_tir(f, at, &node.where, pressure, turn_slip);
     } catch (const TirError& e) {
       throw ConfigError(node.where, e.what());
     }

@@ -59,6 +59,8 @@ ForceElementTire::Output MFTire::evaluate(const tire_common::Patch& k, double) {
   in.gamma = k.camber;
   in.p = params_.pressure;
   in.vx = k.vx;
+  in.omega = k.omega;
+  in.vc = std::max(std::hypot(k.vx, k.vy), params_.vx_low);  // Vc', kept finite at stand-still
   in.friction_scale = k.mu / params_.mu0;
   in.combined = params_.combined;
   in.mirrored = mirrored_;
