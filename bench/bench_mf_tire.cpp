@@ -1,6 +1,7 @@
 // Cost of one MF 6.1 force evaluation (plugins/tires/mf_tire, combined and
 // pure slip) on the FEDA property file of Chrono's corpus, and PAC2002 on the
-// same file for comparison, over a sweep of loads, slips, slip angles,
+// same file for comparison, and MF 6.1 with turn slip on Chrono's
+// MagicFormula61 set, over a sweep of loads, slips, slip angles,
 // camber and (MF 6.1) pressures, every other call mirrored.  The machine is
 // shared: figures are noisy; run with --benchmark_repetitions.  Needs the
 // corpus at ../shared/chrono-vehicle-data.
@@ -9,9 +10,13 @@
 #include "pac02_model.h"
 #include "pac02_params.h"
 
+#include "motive/registry/config_reader.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -51,6 +56,33 @@ void BM_MF61Evaluate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_MF61Evaluate)->Arg(1)->Arg(0)->ArgName("combined");
+
+// Chrono's MF 6.1 set (inline JSON form): pressure terms and turn slip on
+void BM_MF61EvaluateTurnSlip(benchmark::State& state) {
+  std::ifstream f(MOTIVE_CHRONO_DATA "/generic/tire/MagicFormula61_Parameters.json");
+  std::stringstream text;
+  text << f.rdbuf();
+  Diagnostics d;
+  const std::optional<ConfigValue> node = parse_json(text.str(), "MagicFormula61_Parameters.json", d);
+  if (!node) {
+    state.SkipWithError("cannot read MagicFormula61_Parameters.json");
+    return;
+  }
+  const mf61::Coefficients c = plugins::mf_tire::read_params(*node, {MOTIVE_CHRONO_DATA}).coefficients;
+  const std::vector<Sample> k = sweep();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Sample& q = k[i++ & 1023];
+    mf61::Inputs in;
+    in.Fz = 0.4 * q.Fz, in.kappa = q.kappa, in.alpha = q.alpha, in.gamma = q.gamma, in.p = 1.3 * q.p, in.vx = 12;
+    in.omega = 12 / 0.38, in.vc = 12;
+    in.mirrored = (i & 1) != 0;
+    const mf61::Forces out = mf61::evaluate(c, in);
+    benchmark::DoNotOptimize(out);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_MF61EvaluateTurnSlip);
 
 void BM_Pac02EvaluateFeda(benchmark::State& state) {
   const pac02::Coefficients c = plugins::pac02_tire::read_tir(kFeda).coefficients;
