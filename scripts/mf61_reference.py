@@ -21,6 +21,10 @@ forces scaled by Fz / FZMIN, My's sign by tanh(vx / 0.1).
 
 Usage:
   mf61_reference.py (--tir FILE | --json FILE) --points IN.csv --out OUT.csv
+  mf61_reference.py (--tir FILE | --json FILE) --rig RIG.csv --pressure PA --speed V
+    compares the rows of a `motive tire-rig` run (its measured kappa, alpha,
+    camber, Fz) with the equations; exit status 1 when a force or moment
+    differs by more than 1 % or 10 N (N m).
 IN.csv columns: kappa, alpha_rad, gamma_rad, Fz_N, p_Pa, vx_mps, omega_radps,
 vc_mps (header line): slips, camber, load, pressure, forward speed, wheel
 spin (> 0 rolling forward) and the contact speed Vc' of the turn slip.
@@ -280,16 +284,49 @@ def evaluate(p, kappa, alpha, gamma, Fz, pressure, vx, omega=0.0, vc=0.0):
     return [v * load_scale for v in (Fx, Fy, Mx, My, Mz)]
 
 
+def check_rig(p, path, pressure, speed):
+    """Largest differences between a tire-rig run and the equations at its slips."""
+    names = ("Fx", "Fy", "Mx", "My", "Mz")
+    worst = {k: (0.0, 0.0) for k in names}
+    bad = 0
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        kappa, alpha, gamma, Fz = (float(r[k]) for k in ("kappa", "alpha", "camber", "Fz"))
+        # rolling at the slip on about the unloaded radius: the spin only
+        # enters the turn slip, which the rig's zero camber leaves at phi = 0
+        omega = speed * (1 + kappa) / p["UNLOADED_RADIUS"]
+        vc = math.hypot(speed, speed * math.tan(alpha))
+        ref = dict(zip(names, evaluate(p, kappa, alpha, gamma, Fz, pressure, speed, omega, vc)))
+        for k in names:
+            d = abs(float(r[k]) - ref[k])
+            worst[k] = max(worst[k], (d, d / max(abs(ref[k]), 1.0)))
+            if d > max(10.0, 0.01 * abs(ref[k])):
+                bad += 1
+                print("%s: sweep %s kappa %.4f alpha %.4f Fz %.0f: rig %.2f, equations %.2f" %
+                      (k, r["sweep"], kappa, alpha, Fz, float(r[k]), ref[k]))
+    print("%d rig rows; max |difference| (relative): %s" %
+          (len(rows), ", ".join("%s %.3g (%.2g)" % (k, *worst[k]) for k in names)))
+    return 1 if bad or not rows else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     src = ap.add_mutually_exclusive_group(required=True)
     src.add_argument("--tir")
     src.add_argument("--json")
-    ap.add_argument("--points", required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--points")
+    ap.add_argument("--out")
+    ap.add_argument("--rig")
+    ap.add_argument("--pressure", type=float, default=0.0)
+    ap.add_argument("--speed", type=float, default=10.0)
     args = ap.parse_args()
     p = read_tir(args.tir) if args.tir else read_json(args.json)
     check_si(p)
+    if args.rig:
+        sys.exit(check_rig(p, args.rig, args.pressure, args.speed))
+    if not (args.points and args.out):
+        ap.error("--points and --out, or --rig")
     with open(args.points) as f, open(args.out, "w", newline="") as g:
         rows = csv.reader(f)
         next(rows)

@@ -65,3 +65,10 @@ motive_add_test(test_mf_tire_model tires/test_mf_tire_model.cpp)
 target_link_libraries(test_mf_tire_model PRIVATE motive_mf_model motive_pac02_model motive_registry)
 target_compile_definitions(test_mf_tire_model PRIVATE MOTIVE_CHRONO_DATA="${_pacejka_chrono_data}"
                                                       MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# the plugin end to end: `motive tire-rig` on Chrono's MF 6.1 set, its rows
+# against the independent equations at the slips the rig measured
+if(Python3_Interpreter_FOUND AND EXISTS ${_pacejka_chrono_data} AND TARGET motive)
+  add_test(NAME mf_tire_rig_vs_reference
+           COMMAND sh -c "\"$<TARGET_FILE:motive>\" tire-rig \"${CMAKE_CURRENT_SOURCE_DIR}/tires/mf61_rig.yaml\" --data-root \"${_pacejka_chrono_data}\" --output \"${CMAKE_CURRENT_BINARY_DIR}/mf61_rig.csv\" && \"${Python3_EXECUTABLE}\" \"${PROJECT_SOURCE_DIR}/scripts/mf61_reference.py\" --json \"${_pacejka_chrono_data}/generic/tire/MagicFormula61_Parameters.json\" --rig \"${CMAKE_CURRENT_BINARY_DIR}/mf61_rig.csv\" --pressure 260000 --speed 10")
+endif()
