@@ -139,6 +139,49 @@ TEST(MFClosedForms, PressureScalesTheVerticalSpringByOnePlusPfz1Dpi) {
   EXPECT_NEAR(k, 314931.2969, 0.01 * 314931.2969);
 }
 
+// A minimal inline set (the corpus's JSON form) and its errors: each names
+// the file, line, column and JSON pointer of the bad value.
+std::string minimal_set(const std::string& lateral_pdy1 = "1.0", const std::string& side = "'RIGHT'",
+                        const std::string& extra = "") {
+  std::string side_json = side;
+  for (char& ch : side_json)
+    if (ch == '\'') ch = '"';
+  return R"({"Type": "Tire", "Template": "MFTire", "Mass": 17, "Inertia": [0.4, 0.7, 0.4],)" + extra + R"(
+  "MODEL": {"FITTYP": 61, "TYRESIDE": )" + side_json + R"(},
+  "DIMENSION": {"UNLOADED_RADIUS": 0.39, "WIDTH": 0.25},
+  "VERTICAL": {"FNOMIN": 6000, "VERTICAL_STIFFNESS": 3e5, "VERTICAL_DAMPING": 500},
+  "LONGITUDINAL_COEFFICIENTS": {"PCX1": 1.6, "PDX1": 1.1, "PKX1": 30},
+  "LATERAL_COEFFICIENTS": {"PCY1": 1.4, "PDY1": )" + lateral_pdy1 + R"(, "PKY1": -25, "PKY2": 3}
+})";
+}
+
+std::string error_of(const std::string& text) {
+  Diagnostics d;
+  std::optional<ConfigValue> v = parse_json(text, "set.json", d);
+  EXPECT_TRUE(v) << d.to_string();
+  try {
+    plugins::mf_tire::read_params(*v, {});
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MFParams, MinimalInlineSetReadsAndBadValuesNameTheirPlace) {
+  EXPECT_EQ(error_of(minimal_set()), "");
+  const std::string text_coefficient = error_of(minimal_set("\"big\""));
+  EXPECT_NE(text_coefficient.find("set.json:6:"), std::string::npos) << text_coefficient;
+  EXPECT_NE(text_coefficient.find("/LATERAL_COEFFICIENTS/PDY1"), std::string::npos) << text_coefficient;
+  EXPECT_NE(text_coefficient.find("expected a number, got \"big\""), std::string::npos) << text_coefficient;
+  const std::string side = error_of(minimal_set("1.0", "'MIDDLE'"));
+  EXPECT_NE(side.find("/MODEL/TYRESIDE: TYRESIDE: expected 'LEFT', 'RIGHT' or 'UNKNOWN'"), std::string::npos) << side;
+  const std::string pressure = error_of(minimal_set("1.0", "'RIGHT'", R"( "Inflation Pressure [Pa]": -3,)"));
+  EXPECT_NE(pressure.find("/Inflation Pressure [Pa]: expected a pressure > 0 Pa, got -3"), std::string::npos)
+      << pressure;
+  const std::string missing = error_of(minimal_set("1.0", "'RIGHT'", R"( "Turn Slip": 1,)"));
+  EXPECT_NE(missing.find("/Turn Slip: expected true or false"), std::string::npos) << missing;
+}
+
 TEST(MFTurnSlip, CamberSpinGivesBackTheCamberThrustAtSmallCamber) {
   if (!fs::exists(kCorpus)) GTEST_SKIP() << "no corpus at " << kCorpus;
   const auto p = mf61_set();

@@ -118,6 +118,14 @@ bool quiet_section(const std::string& s) {
          s.find("_RANGE") != std::string::npos;
 }
 
+// The section a required key belongs in, for the message.
+std::string section_of(const std::string& key) {
+  if (key == "UNLOADED_RADIUS") return "DIMENSION";
+  if (key == "FNOMIN" || key.rfind("VERTICAL_", 0) == 0) return "VERTICAL";
+  if (key.size() == 4 && key[2] == 'X') return "LONGITUDINAL_COEFFICIENTS";
+  return "LATERAL_COEFFICIENTS";
+}
+
 struct Problems {
   std::vector<std::string> lines;
   void add(std::string s) { lines.push_back(std::move(s)); }
@@ -259,7 +267,7 @@ Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc,
   mf61::Coefficients& c = out.coefficients;
   try {
     for (const char* key : kRequired)
-      if (!f.number_or(key, dim::none)) p.add(f.file() + ": missing required key " + key);
+      if (!f.number_or(key, dim::none)) p.add(f.file() + ": missing required key " + key + " (" + section_of(key) + ")");
     p.throw_if_any(loc);
     for (const Named& n : kCoefficients)
       if (const auto v = f.number_or(n.key, dim::none)) c.*n.member = *v;
@@ -336,20 +344,44 @@ Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc,
 TirFile inline_tir(const ConfigValue& node, std::map<std::string, SourceLocation>& where) {
   std::ostringstream text;
   text.precision(17);
+  // every problem of the sections together, at the first one's location
+  std::vector<std::string> problems;
+  std::optional<SourceLocation> first;
+  const auto problem = [&](const SourceLocation& at, const std::string& what) {
+    // (the ConfigError names the first one's location itself)
+    problems.push_back(first ? at.to_string() + ": " + what : what);
+    if (!first) first = at;
+  };
   for (const char* section : kSections) {
     const ConfigValue* s = node.find(section);
     // [INERTIA]: the top-level Mass and Inertia are the tire's (and its
     // MASS would repeat [UNITS]'s key)
     if (!s || std::string(section) == "INERTIA") continue;
-    if (!s->is_object()) throw ConfigError(s->where, std::string(section) + ": expected an object of KEY: value");
+    if (!s->is_object()) {
+      problem(s->where, std::string(section) + ": expected an object of KEY: value, got " + s->describe());
+      continue;
+    }
+    // names and switches are text; every coefficient is a number
+    const std::string name = section;
+    const bool text_allowed = name == "MDI_HEADER" || name == "UNITS" || name == "MODEL";
     text << "[" << section << "]\n";
     for (const auto& [key, v] : s->members) {
-      if (v.is_number() && std::isfinite(v.number)) text << key << " = " << v.number << "\n";
-      else if (v.is_string() && v.string.find('\'') == std::string::npos) text << key << " = '" << v.string << "'\n";
-      else
-        throw ConfigError(v.where, key + ": expected a number or a string, got " + v.describe());
+      if (v.is_number() && std::isfinite(v.number)) {
+        text << key << " = " << v.number << "\n";
+      } else if (text_allowed && v.is_string() && v.string.find('\'') == std::string::npos) {
+        text << key << " = '" << v.string << "'\n";
+      } else {
+        problem(v.where, key + ": expected " + (text_allowed ? "a number or a name" : "a number") + ", got " +
+                             v.describe());
+        continue;
+      }
       where.emplace(key, v.where);
     }
+  }
+  if (!problems.empty()) {
+    std::string all;
+    for (const std::string& line : problems) all += (all.empty() ? "" : "\n") + line;
+    throw ConfigError(*first, all);
   }
   return TirFile::parse(text.str(), node.where.file_name() + " (inline property sections)");
 }
