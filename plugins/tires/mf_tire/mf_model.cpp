@@ -24,8 +24,9 @@ double mf_angle(double B, double C, double E, double x) {
 // cos(atan(x)) without the two transcendental calls
 double cos_atan(double x) { return 1 / std::sqrt(1 + x * x); }
 
-// The equations on the measured tire, inputs within the ranges; turn slip
-// off, every zeta_i = 1 (they are left out; mf_model.h).
+// The equations on the measured tire, inputs within the ranges; the
+// turn-slip factors zeta_i multiply in where the book has them (all 1 with
+// turn slip off; mf_model.h).
 Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail) {
   const double Fz = in.Fz;
   const double kappa = in.kappa;

@@ -66,7 +66,7 @@ constexpr motive_param kParams[] = {
     any("LATERAL_COEFFICIENTS", "inline .tir section: PCY1 ...").optional(),
     any("ROLLING_COEFFICIENTS", "inline .tir section: QSY1 ...").optional(),
     any("ALIGNING_COEFFICIENTS", "inline .tir section: QBZ1 ...").optional(),
-    any("TURNSLIP_COEFFICIENTS", "inline .tir section (not used: turn slip off)").optional(),
+    any("TURNSLIP_COEFFICIENTS", "inline .tir section: turn slip on when given (PDXP1 ... QBRP1)").optional(),
 };
 
 using Member = double mf61::Coefficients::*;
