@@ -1,5 +1,5 @@
 # The `motive` command line (docs/cli.md).
-add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp
+add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp run_tires.cpp run_trailer.cpp
   channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp
   cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp)
 # TBB: --threads caps its workers (tbb::global_control)

@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include "motive/plugin_api/params.h"
+#include "motive/plugin_api/wheel_ports.h"
 #include "motive/registry/plugin_registry.h"
 #include "motive/registry/text.h"
 
@@ -165,7 +166,10 @@ int run_validate(const Args& args) {
   while (first < tree.nodes().size() && tree.nodes()[first].type.empty() &&
          tree.nodes()[first].template_name == "SuspensionTestRig")
     ++first;
-  const bool composite = first < tree.nodes().size() && tree.nodes()[first].type == "Vehicle" &&
+  // a vehicle, or a trailer (built hitched to a fixed stand-in for the
+  // towing chassis, at the origin)
+  const bool trailer = first < tree.nodes().size() && tree.nodes()[first].type == TrailerSubsystem::kCategory;
+  const bool composite = first < tree.nodes().size() && (tree.nodes()[first].type == "Vehicle" || trailer) &&
                          registry.find(tree.nodes()[first].type, tree.nodes()[first].template_name);
   if (composite) {
     // a vehicle builds its children with the ports they need: build it whole,
@@ -178,7 +182,14 @@ int run_validate(const Args& args) {
       std::cout << "not built\n";
     } else {
       System system;
-      const Status st = s->initialize(BuildContext{system});
+      BuildContext ctx{system};
+      if (trailer) {
+        BodySpec towing;
+        towing.name = "towing vehicle (stand-in)";
+        towing.fixed = true;
+        ctx.attach_to = ctx.chassis = system.add_body(towing);
+      }
+      const Status st = s->initialize(ctx);
       if (!st.ok) {
         d.error(top.value().where, "cannot build: " + st.message, top.label());
         std::cout << "not built\n";

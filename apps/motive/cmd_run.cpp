@@ -112,23 +112,20 @@ class PhaseTimer {
   Clock::time_point start_;
 };
 
-std::vector<std::string> channel_names(std::size_t num_tires, const VehicleSubsystem* vehicle) {
+std::vector<std::string> channel_names(const std::vector<std::string>& wheels, const VehicleSubsystem* vehicle,
+                                       const VehicleSubsystem* trailer) {
   std::vector<std::string> n{"t", "x", "y", "z", "roll", "pitch", "yaw", "forward_speed", "lateral_acceleration",
                              "longitudinal_acceleration", "steering", "throttle", "braking", "engine_speed_rpm",
                              "gear"};
-  const char* corner[2] = {"L", "R"};
-  for (std::size_t k = 0; k < num_tires; ++k) {
-    const std::string w = std::to_string(k / 2) + corner[k % 2];
-    n.push_back("Fz_" + w), n.push_back("slip_" + w), n.push_back("slip_angle_" + w);
-  }
+  // per wheel, by its port's label ("0L", dual wheels "1LI", trailer "T0L")
+  for (const std::string& w : wheels) n.push_back("Fz_" + w), n.push_back("slip_" + w), n.push_back("slip_angle_" + w);
   // after the per-wheel triples, so the columns before keep their places
-  for (std::size_t k = 0; k < num_tires; ++k) {
-    const std::string w = std::to_string(k / 2) + corner[k % 2];
-    n.push_back("Fx_" + w), n.push_back("spin_" + w);
-  }
-  // the vehicle's own channels last (a tracked vehicle's sprockets and tracks)
-  if (vehicle)
-    for (const VehicleSubsystem::Channel& c : vehicle->channels()) n.push_back(c.name);
+  for (const std::string& w : wheels) n.push_back("Fx_" + w), n.push_back("spin_" + w);
+  // the vehicle's own channels last (a tracked vehicle's sprockets and
+  // tracks), then the trailer's (its speed, the hitch force)
+  for (const VehicleSubsystem* v : {vehicle, trailer})
+    if (v)
+      for (const VehicleSubsystem::Channel& c : v->channels()) n.push_back(c.name);
   return n;
 }
 
@@ -180,8 +177,10 @@ std::vector<double> channel_row(const RunAssembly& a, const VehicleState& state,
     row.push_back(r.force_K.x());
     row.push_back(k < a.spindles.size() ? a.system.body(a.spindles[k]).w_B.y() : 0.0);
   }
-  if (a.vehicle_sub)
-    for (const VehicleSubsystem::Channel& c : a.vehicle_sub->channels()) row.push_back(c.value);
+  for (const VehicleSubsystem* v : {static_cast<const VehicleSubsystem*>(a.vehicle_sub),
+                                    static_cast<const VehicleSubsystem*>(a.trailer_sub)})
+    if (v)
+      for (const VehicleSubsystem::Channel& c : v->channels()) row.push_back(c.value);
   return row;
 }
 
@@ -246,9 +245,10 @@ int run_run(const Args& args) {
     std::cerr << "motive run: cannot write '" << settings.output << "'\n";
     return kIo;
   }
-  ChannelTable channels(channel_names(a.tires.size(), a.vehicle_sub), csv);
+  ChannelTable channels(channel_names(a.tire_labels, a.vehicle_sub, a.trailer_sub), csv);
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   std::vector<Subsystem*> loop{a.vehicle.get()};
+  if (a.trailer) loop.push_back(a.trailer.get());
   for (auto& t : a.tires) loop.push_back(t.get());
   if (a.engine) loop.push_back(a.engine.get());
   if (a.transmission) loop.push_back(a.transmission.get());

@@ -130,25 +130,8 @@ bool instantiate_subsystems(RunAssembly& a, const ConfigTree& tree, PluginRegist
   a.transmission = make("Transmission Input File", false);
   a.vehicle_sub = dynamic_cast<VehicleSubsystem*>(a.vehicle.get());
   if (a.vehicle && !a.vehicle_sub) d.error(scenario.where, "\"Vehicle Input File\" does not name a vehicle");
-  if (d.has_errors()) return false;
-
-  // one tire per spindle, from the one tire file
-  const ConfigNode* tire_node = node_named_by(tree, "Tire Input File");
-  int spindles = 0;
-  for (int i = 0; i < a.vehicle_sub->num_children(); ++i)
-    if (std::string(a.vehicle_sub->child(i)->category()) == "Suspension") spindles += 2;
-  for (int k = 0; tire_node && k < spindles; ++k) {
-    SubsystemPtr t = instantiate_node(registry, tree, data, *tire_node, d);
-    if (!t) return false;
-    if (std::string(t->category()) != "Tire") {
-      d.error(scenario.where, "\"Tire Input File\" does not name a tire");
-      return false;
-    }
-    static const char* corner[2] = {"L", "R"};
-    t->rename(t->name() + " [axle " + std::to_string(k / 2) + " " + corner[k % 2] + "]");
-    a.tires.push_back(t);
-  }
-  return !d.has_errors();
+  if (d.has_errors() || !instantiate_trailer(a, tree, registry, data, d)) return false;
+  return instantiate_tires(a, tree, registry, data, d);
 }
 
 void build_system(RunAssembly& a, const RunSettings& s) {
@@ -163,20 +146,34 @@ void build_system(RunAssembly& a, const RunSettings& s) {
     Subsystem* c = a.vehicle_sub->child(i);
     const std::string cat = c->category();
     if (cat == "Chassis") a.chassis_sub = static_cast<ChassisSubsystem*>(c);
-    if (cat == "Suspension") {
-      auto* sus = static_cast<SuspensionSubsystem*>(c);
-      a.spindles.push_back(sus->spindle(Side::Left));
-      a.spindles.push_back(sus->spindle(Side::Right));
-    }
     if (cat == DrivelineSubsystem::kCategory) a.driveshaft = static_cast<DrivelineSubsystem*>(c)->driveshaft();
     // a tracked vehicle's driveline takes the transmission's output the same way
     if (cat == TrackDrivelineSubsystem::kCategory) a.driveshaft = static_cast<TrackDrivelineSubsystem*>(c)->driveshaft();
+  }
+  if (a.trailer) build_trailer(a, vc.X_WR());
+  // the wheel ports as built: the vehicle's, then the trailer's
+  {
+    std::vector<WheelMount> built = wheel_mounts_of(*a.vehicle_sub);
+    if (a.trailer_sub)
+      for (const WheelMount& m : wheel_mounts_of(*a.trailer_sub)) built.push_back(m);
+    for (std::size_t k = 0; k < a.tires.size() && k < built.size(); ++k) {
+      a.mounts[k] = built[k];
+      a.spindles.push_back(built[k].spindle);
+    }
   }
   auto* terrain = static_cast<TerrainSubsystem*>(a.terrain.get());
   for (std::size_t k = 0; k < a.tires.size(); ++k) {
     auto* tire = static_cast<TireSubsystem*>(a.tires[k].get());
     BuildContext tc(system);
     tc.attach_to = a.spindles[k];
+    // a dual wheel's tire sits off the spindle's centre
+    if (a.mounts[k].offset != 0) {
+      auto* offset = dynamic_cast<OffsetWheelTire*>(tire);
+      if (!offset)
+        throw std::runtime_error(tire->name() + ": this tire template cannot sit on a dual wheel (off its "
+                                 "spindle's centre); choose a force-element tire (TMeasy, Fiala, Pac02...)");
+      offset->set_wheel_offset(a.mounts[k].offset);
+    }
     tc.X_WV = vc.X_WR();  // the vehicle frame: a tire learns its side from it (Pac02Tire's TYRESIDE)
     check(tire->initialize(tc), tire->name());
     // the tire's mass and inertia ride on the spindle, as Chrono adds a

@@ -6,6 +6,7 @@
 #include "input_rate_limits.h"
 #include "motive/kernel/system.h"
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/wheel_ports.h"
 #include "motive/registry/plugin_registry.h"
 
 #include <string>
@@ -33,17 +34,37 @@ RunSettings read_run_settings(const ConfigValue& scenario, const std::string& ou
 struct RunAssembly {
   System system;
   SubsystemPtr vehicle, engine, transmission, terrain, driver;
-  std::vector<SubsystemPtr> tires;  // axle by axle, left then right
+  SubsystemPtr trailer;             // "Trailer Input File" (run_trailer.h), or null
+  std::vector<SubsystemPtr> tires;  // the vehicle's wheels (wheel_mounts_of), then the trailer's
+  // per tire: its wheel port, the unit (0 the vehicle, 1 the trailer), and
+  // its label for output channels ("0L", "1LI", trailer "T0L")
+  std::vector<WheelMount> mounts;
+  std::vector<int> tire_unit;
+  std::vector<std::string> tire_labels;
   VehicleSubsystem* vehicle_sub = nullptr;
+  TrailerSubsystem* trailer_sub = nullptr;
   const ChassisSubsystem* chassis_sub = nullptr;
   BodyId chassis;
   std::vector<BodyId> spindles;     // as the tires
+  BodyId trailer_chassis{-1};
   ShaftId crankshaft{-1}, driveshaft{-1};
 };
 
 // Instantiates the scenario's subsystems (errors to `d`; returns false then).
 bool instantiate_subsystems(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
                             Diagnostics& d);
+// The tires of the vehicle's and the trailer's wheels, from "Tire Input
+// File", "Front/Rear Tire Input File", "Axle Tire Input Files" and "Trailer
+// Tire Input File" (run_tires.cpp); errors to `d`.
+bool instantiate_tires(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
+                       Diagnostics& d);
+// The trailer "Trailer Input File" names, if any (run_trailer.cpp).
+bool instantiate_trailer(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
+                         Diagnostics& d);
+// Builds the trailer at the towing chassis's rear connector (after the
+// vehicle, before the tires); throws naming it.
+void build_trailer(RunAssembly& a, const Eigen::Isometry3d& X_WV);
+
 // Initializes them in order (terrain, vehicle, tires, engine, transmission,
 // driver), sets the initial speed and finalizes the system; throws on a
 // subsystem's error, naming it.

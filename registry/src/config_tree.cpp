@@ -132,6 +132,14 @@ struct ConfigTree::Loader {
     }
     if (!v.is_object()) return;
     for (const auto& [key, child] : v.members) {
+      // a list of files ("Axle Tire Input Files": one per axle)
+      if (ends_with(key, " Input Files") && child.is_array()) {
+        for (const ConfigValue& e : child.elements) {
+          if (e.is_string()) follow_reference(v, e, dir);
+          else diagnostics.error(e.where, "expected a file name (a string), got " + e.describe());
+        }
+        continue;
+      }
       if (!is_file_reference_key(key)) {
         walk(child, dir);
         continue;

@@ -1,6 +1,7 @@
 #include "motive/registry/plugin_registry.h"
 
 #include "motive/plugin_api/fingerprint.h"
+#include "motive/plugin_api/wheel_ports.h"
 #include "motive/registry/text.h"
 
 #include <boost/dll/runtime_symbol_info.hpp>
@@ -42,6 +43,8 @@ bool is_shared_library(const fs::path& p) {
 }
 
 bool known_category(const char* c) {
+  // and the towed units of wheel_ports.h
+  if (std::strcmp(c, TrailerSubsystem::kCategory) == 0) return true;
   return std::any_of(std::begin(kCategories), std::end(kCategories),
                      [&](const char* k) { return std::strcmp(k, c) == 0; });
 }

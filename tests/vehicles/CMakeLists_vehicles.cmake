@@ -69,7 +69,8 @@ add_dependencies(test_vehicles_independent_suspensions motive)
 # braking from speed (issue 14, item 5): momentum balance and a hand
 # calculation per wheel; builds the scenario as `motive run` does
 motive_add_test(test_vehicles_hmmwv_braking vehicles/test_hmmwv_braking.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/run_tires.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_trailer.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
 target_include_directories(test_vehicles_hmmwv_braking PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_vehicles_hmmwv_braking PRIVATE motive_registry)
 target_compile_definitions(test_vehicles_hmmwv_braking PRIVATE
@@ -142,7 +143,8 @@ add_dependencies(test_vehicles_chassis_connectors motive_chassis_connector_artic
 # Chrono's articulated vehicle (ACV) built as `motive run` builds it: its
 # turning circle at full articulation against the geometry by hand
 motive_add_test(test_vehicles_articulated_vehicle vehicles/test_articulated_vehicle.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/run_tires.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_trailer.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
 target_include_directories(test_vehicles_articulated_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_vehicles_articulated_vehicle PRIVATE motive_registry)
 target_compile_definitions(test_vehicles_articulated_vehicle PRIVATE
@@ -198,3 +200,22 @@ target_compile_definitions(test_vehicles_mtv_vehicle PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
 add_dependencies(test_vehicles_mtv_vehicle motive motive_balancer motive_solid_three_link_axle
   motive_toebar_leafspring_axle motive_rigid_chassis_rear motive_chassis_connector_torsion motive_rotary_arm)
+
+# issue 16: a trailer (WheeledTrailer) and per-axle tires through `motive run`
+# on Motive's HMMWV and Ultra Tow configs (about 10 s of CPU)
+motive_add_test(test_vehicles_trailer vehicles/test_trailer.cpp)
+target_compile_definitions(test_vehicles_trailer PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
+add_dependencies(test_vehicles_trailer motive)
+
+# issue 16: dual wheels on Chrono's city bus, built as `motive run` builds it
+# (about 10 s of CPU)
+motive_add_test(test_vehicles_dual_wheels vehicles/test_dual_wheels.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/run_tires.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_trailer.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+target_include_directories(test_vehicles_dual_wheels PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_vehicles_dual_wheels PRIVATE motive_registry)
+target_compile_definitions(test_vehicles_dual_wheels PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_vehicles_dual_wheels motive)

@@ -200,20 +200,30 @@ TEST(ArticulatedVehicle, BadChassisIndexesAreRefusedNamingFileAndKey) {
   std::printf("%s%s", self.c_str(), axle.c_str());
 }
 
-// Chrono's dual wheels (the city bus' rear axle) are refused before the run,
-// naming the file and the key, rather than built with two of four wheels.
-TEST(WheeledVehicleAxles, DualWheelsAreRefusedAsNotSupportedYet) {
+// Chrono's dual wheels (the city bus' rear axle) build (tests/vehicles/
+// test_dual_wheels.cpp); an axle with "Wheel Separation" that lacks one of
+// its four wheel files is refused before the run, naming the file and key.
+TEST(WheeledVehicleAxles, ADualWheelAxleWithoutItsFourWheelFilesIsRefused) {
   if (!fs::exists(kCorpus / "citybus/vehicle/CityBus_Vehicle.json")) GTEST_SKIP() << "no Chrono corpus";
+  std::ifstream in(kCorpus / "citybus/vehicle/CityBus_Vehicle.json");
+  std::string text{std::istreambuf_iterator<char>(in), {}};
+  const std::string outer = "\"Right Outside Wheel Input File\": \"citybus/wheel/CityBus_Wheel.json\",";
+  ASSERT_NE(text.find(outer), std::string::npos);
+  text.erase(text.find(outer), outer.size());
+  const fs::path dir = fs::temp_directory_path() / "motive-articulated-bad-bus";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad_bus.json") << text;
   Loaded l;
-  load(l, "citybus", "citybus/vehicle/CityBus_Vehicle.json");
+  load(l, "citybus", (dir / "bad_bus.json").string());
   PluginRegistry registry({MOTIVE_TEST_PLUGIN_DIR});
   registry.discover(l.d);
   cli::RunAssembly a;
   EXPECT_FALSE(cli::instantiate_subsystems(a, l.tree, registry, l.data, l.d));
   const std::string m = l.d.to_string();
-  EXPECT_NE(m.find("CityBus_Vehicle.json:24:27 /Axles/1/Wheel Separation: dual wheels"), std::string::npos) << m;
-  EXPECT_NE(m.find("not supported yet"), std::string::npos) << m;
+  EXPECT_NE(m.find("bad_bus.json:24:27 /Axles/1/Wheel Separation"), std::string::npos) << m;
+  EXPECT_NE(m.find("needs \"Right Outside Wheel Input File\""), std::string::npos) << m;
   fs::remove_all(l.dir);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ Status ForceElementTire::synchronize(double time, const DriverInputs&) noexcept 
   report_ = Report{};
   if (!system_ || wheel_.index <= 0) return {};
   return guarded([&] {
-    patch_ = tire_common::find_contact(system_->body(wheel_), terrain_, default_mu_, contact_radius_, contact_width_,
+    patch_ = tire_common::find_contact(wheel_kinematics(), terrain_, default_mu_, contact_radius_, contact_width_,
                                        method_);
     if (!patch_.in_contact) return;
     const Output out = evaluate(patch_, time);
@@ -66,10 +66,14 @@ Status ForceElementTire::advance(double step) noexcept {
     }
     tire_common::Patch now;
     if (system_ && wheel_.index > 0)
-      now = tire_common::find_contact(system_->body(wheel_), terrain_, default_mu_, contact_radius_, contact_width_,
+      now = tire_common::find_contact(wheel_kinematics(), terrain_, default_mu_, contact_radius_, contact_width_,
                                       method_);
     for (int i = 0; i < n; ++i) integrate(now, h);
   });
+}
+
+BodyKinematics ForceElementTire::wheel_kinematics() const {
+  return tire_common::offset_along_spin_axis(system_->body(wheel_), wheel_offset_);
 }
 
 tire_common::ContactMethod read_contact_method(const ConfigValue& config) {

@@ -19,11 +19,14 @@
 #include "tire_contact.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/wheel_ports.h"
 
 namespace motive::plugins {
 
-class ForceElementTire : public TireSubsystem {
+// It can sit on a dual wheel, off its body's origin (OffsetWheelTire).
+class ForceElementTire : public TireSubsystem, public OffsetWheelTire {
  public:
+  void set_wheel_offset(double offset) noexcept override { wheel_offset_ = offset; }
   // Keeps the system and the wheel body (ctx.attach_to); builds nothing.
   Status initialize(const BuildContext& ctx) noexcept override;
   // Finds the patch, evaluates the model and adds its force and moment to
@@ -97,8 +100,13 @@ class ForceElementTire : public TireSubsystem {
   bool find_contact_after_step_ = false;
 
  private:
+  // The wheel's centre and velocity: the body's, moved by the dual-wheel
+  // offset along its spin axis (set_wheel_offset).
+  BodyKinematics wheel_kinematics() const;
+
   System* system_ = nullptr;
   BodyId wheel_;
+  double wheel_offset_ = 0;  // m along the wheel body's y axis (set_wheel_offset)
   const TerrainSubsystem* terrain_ = nullptr;
   tire_common::Patch patch_;
   Report report_;

@@ -21,6 +21,15 @@ Ground sample(const TerrainSubsystem* terrain, double default_mu, double x, doub
 
 }  // namespace
 
+BodyKinematics offset_along_spin_axis(const BodyKinematics& b, double offset) {
+  if (offset == 0) return b;
+  BodyKinematics k = b;
+  const Vec3 s_B(0, offset, 0);
+  k.p_W = b.point_W(s_B);
+  k.v_W = b.point_velocity_W(s_B);
+  return k;
+}
+
 Patch find_contact(const BodyKinematics& b, const TerrainSubsystem* terrain, double default_mu, double r0,
                    double width, ContactMethod method) {
   Patch k;

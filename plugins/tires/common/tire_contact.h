@@ -41,6 +41,11 @@ struct Patch {
   double r0 = 0;                 // unloaded radius, m
 };
 
+// The kinematics of the point `offset` (m) along body b's y axis, with b's
+// orientation and spin: where a dual wheel sits on its spindle (Chrono's
+// ChWheel offset; the wheel's state is the spindle's moved along its axis).
+BodyKinematics offset_along_spin_axis(const BodyKinematics& b, double offset);
+
 // The disc (radius r0, width for four-point sampling) of the wheel body `b`
 // against `terrain` (nullptr: the plane z = 0 with friction default_mu).
 // Returns a Patch with in_contact false when the disc does not touch.

@@ -17,11 +17,9 @@
 // "Subchassis Index" hands that subchassis's beams to its suspension
 // (BuildContext::subchassis_beams), which chooses what attaches to them
 // (Chrono::Vehicle WheeledVehicle.cpp and ChSuspension::Initialize, release 9/10).
+#include "../common/axle_wheels.h"
 #include "motive/plugin_api/plugin_api.h"
 
-#include <Eigen/Eigenvalues>
-
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,14 +55,13 @@ constexpr motive_param kAxleParams[] = {
         .at_least(-1),
     param::integer("Subchassis Index", "the subchassis whose beams its suspension attaches to, by index in "
                    "Subchassis").optional("none").at_least(0),
-    // Chrono's dual wheels (ChAxle with four wheels, the outer ones at the
-    // separation on the same spindle): refused until the tires can sit off
-    // the spindle's centre
-    param::number("Wheel Separation", "m", "dual wheels: inner to outer wheel (not supported yet)").optional(),
-    param::file("Left Inside Wheel Input File", "dual wheels (not supported yet)").optional(),
-    param::file("Right Inside Wheel Input File", "dual wheels (not supported yet)").optional(),
-    param::file("Left Outside Wheel Input File", "dual wheels (not supported yet)").optional(),
-    param::file("Right Outside Wheel Input File", "dual wheels (not supported yet)").optional(),
+    // Chrono's dual wheels (ChAxle with four wheels on the two spindles,
+    // inner and outer at -/+ half the separation; axle_wheels.h)
+    param::number("Wheel Separation", "m", "dual wheels: inner to outer wheel centre").optional().greater_than(0),
+    param::file("Left Inside Wheel Input File", "dual wheels: inner left wheel").optional(),
+    param::file("Right Inside Wheel Input File", "dual wheels: inner right wheel").optional(),
+    param::file("Left Outside Wheel Input File", "dual wheels: outer left wheel").optional(),
+    param::file("Right Outside Wheel Input File", "dual wheels: outer right wheel").optional(),
 };
 constexpr motive_param kSteeringParams[] = {
     param::file("Input File", "the steering mechanism"),
@@ -113,7 +110,7 @@ Eigen::Isometry3d placement(const Vec3& p, const Quat& q = Quat::Identity()) {
   return X;
 }
 
-class WheeledVehicle final : public VehicleSubsystem {
+class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledVehicle";
   static constexpr const char* kMeaning = "chassis, axles with suspensions, wheels and brakes, steerings, a driveline";
@@ -139,7 +136,7 @@ class WheeledVehicle final : public VehicleSubsystem {
     std::string files[3];  // suspension, left and right wheel files as the vehicle file names them
     Eigen::Isometry3d X_VR = Eigen::Isometry3d::Identity();
     int steering = -1;
-    std::shared_ptr<Subsystem> wheel[2], brake[2];
+    vehicle_common::AxleWheels wheels;  // and brakes
     std::shared_ptr<Subsystem> antiroll_bar;
     Eigen::Isometry3d X_VA = Eigen::Isometry3d::Identity();  // the bar's frame in V
   };
@@ -183,9 +180,6 @@ class WheeledVehicle final : public VehicleSubsystem {
     const ConfigValue& axles = require(config, "Axles");
     if (axles.elements.empty()) throw ConfigError(axles.where, "a wheeled vehicle needs at least one axle");
     for (const ConfigValue& a : axles.elements) {
-      if (const ConfigValue* v = a.find("Wheel Separation"))
-        throw ConfigError(v->where, "dual wheels (\"Wheel Separation\", inside and outside wheel files) are not "
-                                    "supported yet");
       Axle axle;
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.unit = unit_index(a);
@@ -206,18 +200,7 @@ class WheeledVehicle final : public VehicleSubsystem {
                                            std::to_string(steerings_.size()) + " steering subsystem(s)");
       }
       order_.push_back(axle.suspension.get());
-      const char* wheel_keys[2] = {"Left Wheel Input File", "Right Wheel Input File"};
-      const char* brake_keys[2] = {"Left Brake Input File", "Right Brake Input File"};
-      for (int side = 0; side < 2; ++side) {
-        if (a.find(wheel_keys[side])) {
-          axle.wheel[side] = as<Subsystem>(make.create(a, wheel_keys[side]), a.where, "Wheel");
-          order_.push_back(axle.wheel[side].get());
-        }
-        if (a.find(brake_keys[side])) {
-          axle.brake[side] = as<Subsystem>(make.create(a, brake_keys[side]), a.where, "Brake");
-          order_.push_back(axle.brake[side].get());
-        }
-      }
+      axle.wheels = vehicle_common::read_axle_wheels(a, make, order_);
       if (a.find("Antirollbar Input File")) {
         axle.antiroll_bar = as<Subsystem>(make.create(a, "Antirollbar Input File"), a.where, "Antirollbar");
         axle.X_VA = unit_frame(axle.unit) * placement(read_vec3(a, "Antirollbar Location"));
@@ -276,36 +259,13 @@ class WheeledVehicle final : public VehicleSubsystem {
   Vec3 rear_connector(int k) const { return k < 0 ? chassis_->rear_connector_R() : rear_[k].chassis->rear_connector_R(); }
   BodyId unit_body(int k) const { return k < 0 ? chassis_->body() : rear_[k].chassis->body(); }
 
-  // The body Chrono integrates for a spindle is the spindle with its wheel
-  // (ChWheel::Initialize adds the wheel's mass and inertia to it); a
-  // spindle's file may leave moments at zero (Chrono's MTV axles), the sum
-  // must not.  The kernel checks again at finalize(), with the tire.
-  void require_positive_inertia(const Axle& a, int side) const {
-    const System* system = system_;
-    const BodyId spindle = a.suspension->spindle(side == 0 ? Side::Left : Side::Right);
-    if (!system || spindle.index < 0) return;
-    const Vec3 p = Eigen::SelfAdjointEigenSolver<Mat3>(system->body_inertia(spindle)).eigenvalues();
-    if (p.minCoeff() > 0) return;
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "[%g, %g, %g]", p[0], p[1], p[2]);
-    throw std::runtime_error("the " + std::string(side == 0 ? "left" : "right") + " spindle of " + a.files[0] +
-                             " with the wheel " + a.files[1 + side] +
-                             " has an inertia that is not positive definite (principal moments " + buf +
-                             " kg m^2): the spindle's \"Inertia\" and the wheel's must sum to positive moments");
-  }
-
   // Wheels and brakes carry their position; a suspension or steering file
   // used twice gets its axle or index.
   void name_children() {
-    const char* side_name[2] = {"left", "right"};
     for (std::size_t i = 0; i < axles_.size(); ++i) {
       Axle& a = axles_[i];
-      const std::string at = " [axle " + std::to_string(i);
-      for (int side = 0; side < 2; ++side) {
-        if (a.wheel[side]) a.wheel[side]->rename(a.wheel[side]->name() + at + " " + side_name[side] + "]");
-        if (a.brake[side]) a.brake[side]->rename(a.brake[side]->name() + at + " " + side_name[side] + "]");
-      }
-      if (a.antiroll_bar) a.antiroll_bar->rename(a.antiroll_bar->name() + at + "]");
+      vehicle_common::name_axle_wheels(a.wheels, static_cast<int>(i));
+      if (a.antiroll_bar) a.antiroll_bar->rename(a.antiroll_bar->name() + " [axle " + std::to_string(i) + "]");
     }
     auto used_twice = [this](const std::string& n) {
       int count = 0;
@@ -329,7 +289,6 @@ class WheeledVehicle final : public VehicleSubsystem {
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] {
-      system_ = &ctx.system;
       const Eigen::Isometry3d X_WV = ctx.X_WR();
       auto build = [&](Subsystem& s, BuildContext c) {
         c.X_WV = X_WV;
@@ -377,17 +336,7 @@ class WheeledVehicle final : public VehicleSubsystem {
           c.subchassis_beams = {sc.beam(Side::Left), sc.beam(Side::Right)};
         }
         build(*a.suspension, c);
-        for (int side = 0; side < 2; ++side) {
-          const Side s = side == 0 ? Side::Left : Side::Right;
-          BuildContext w(ctx.system);
-          w.X_VR = a.X_VR;
-          w.attach_to = a.suspension->spindle(s);
-          w.chassis = chassis;
-          w.reaction_body = a.suspension->upright(s);
-          if (a.wheel[side]) build(*a.wheel[side], w);
-          if (a.brake[side]) build(*a.brake[side], w);
-          if (a.wheel[side]) require_positive_inertia(a, side);
-        }
+        vehicle_common::build_axle_wheels(a.wheels, *a.suspension, ctx.system, X_WV, a.X_VR, chassis, a.files[0]);
         if (a.antiroll_bar) {
           BuildContext b(ctx.system);
           b.X_VR = a.X_VA;
@@ -454,12 +403,17 @@ class WheeledVehicle final : public VehicleSubsystem {
     return index >= 0 && index < num_children() ? order_[index] : nullptr;
   }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
+  std::vector<WheelMount> wheel_mounts() const override {
+    std::vector<WheelMount> mounts;
+    for (std::size_t i = 0; i < axles_.size(); ++i)
+      vehicle_common::append_wheel_mounts(axles_[i].wheels, *axles_[i].suspension, static_cast<int>(i), mounts);
+    return mounts;
+  }
 
  private:
   std::shared_ptr<ChassisSubsystem> chassis_;
   std::vector<RearUnit> rear_;
   std::vector<Subchassis> subchassis_;
-  const System* system_ = nullptr;  // during initialize()
   std::vector<Steering> steerings_;
   std::vector<Axle> axles_;
   std::shared_ptr<DrivelineSubsystem> driveline_;
