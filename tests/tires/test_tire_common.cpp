@@ -216,5 +216,30 @@ TEST(TireContact, ApplyActsAtTheContactPoint) {
   EXPECT_TRUE(dw.isApprox(c * alpha, 1e-4)) << dw.transpose() << " against " << c * alpha.transpose();
 }
 
+// A dual wheel's tire sits `offset` along the spindle's spin axis (Chrono's
+// ChWheel offset): its centre is there, and its velocity is the spindle's
+// plus w x r (rigid-body kinematics, by hand); a yawing spindle moves the
+// outer wheel's centre faster than its own.
+TEST(TireContact, AnOffsetWheelIsTheSpindleMovedAlongItsAxisWithRigidBodyVelocity) {
+  const double psi = 0.3, offset = 0.17;
+  const Mat3 R = rot(psi, Vec3::UnitZ());
+  const Vec3 w_B(0, 20, 0.5);  // spin and a yaw rate, body axes
+  const BodyKinematics s = wheel(Vec3(1, 2, 0.44), R, Vec3(10, 0, 0), w_B);
+  const BodyKinematics b = offset_along_spin_axis(s, offset);
+  const Vec3 r_W = offset * R.col(1);
+  EXPECT_TRUE(b.p_W.isApprox(s.p_W + r_W, 1e-12));
+  EXPECT_TRUE(b.v_W.isApprox(s.v_W + (R * w_B).cross(r_W), 1e-12));
+  EXPECT_TRUE(b.w_B.isApprox(w_B, 0) && b.R_WB.isApprox(R, 0));
+  // the yaw rate 0.5 rad/s about z at 0.17 m to the left slows the point: -0.085 m/s along x_B
+  EXPECT_NEAR((R.transpose() * (b.v_W - s.v_W)).x(), -0.5 * offset, 1e-12);
+  // its patch is the offset centre's: same deflection, the point moved by r
+  const Patch k0 = find_contact(s, nullptr, 0.8, kR0, kWidth, ContactMethod::SinglePoint);
+  const Patch k1 = find_contact(b, nullptr, 0.8, kR0, kWidth, ContactMethod::SinglePoint);
+  ASSERT_TRUE(k0.in_contact && k1.in_contact);
+  EXPECT_NEAR(k1.deflection, k0.deflection, 1e-12);
+  EXPECT_TRUE(k1.p_W.isApprox(k0.p_W + r_W, 1e-12));
+  EXPECT_TRUE(offset_along_spin_axis(s, 0).p_W == s.p_W);
+}
+
 }  // namespace
 }  // namespace motive::plugins::tire_common
