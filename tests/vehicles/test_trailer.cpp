@@ -186,7 +186,8 @@ TEST(Trailer, BadInputIsRefusedBeforeTheRunNamingTheFileAndTheKey) {
     const std::string log = log_of(dir);
     EXPECT_NE(log.find("test_trailer_chassis.yaml"), std::string::npos) << log;
     EXPECT_NE(log.find("Front Connector Location"), std::string::npos) << log;
-    EXPECT_NE(log.find("not ahead of axle 0"), std::string::npos) << log;
+    EXPECT_NE(log.find("not ahead of axle 0 (\"Suspension Location\" x = 0 m): a trailer's hitch must lie on its "
+                       "chassis ahead of its axles [Trailer WheeledTrailer]\n"), std::string::npos) << log;
     EXPECT_EQ(log.find("simulated"), std::string::npos) << log;
   }
   {  // a tire file as the trailer

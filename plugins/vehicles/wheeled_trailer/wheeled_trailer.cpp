@@ -63,6 +63,12 @@ std::shared_ptr<T> as(const std::shared_ptr<Subsystem>& s, const SourceLocation&
   return std::static_pointer_cast<T>(s);
 }
 
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 Eigen::Isometry3d placement(const Vec3& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = p;
@@ -103,30 +109,25 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.file = read_string(a, "Suspension Input File", "");
       axle.location_U = read_vec3(a, "Suspension Location");
-      if (!(hitch_U.x() > axle.location_U.x())) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "the hitch (\"Front Connector Location\" of %s, x = %g m) is not ahead of axle %zu "
-                      "(\"Suspension Location\" x = %g m): a trailer's hitch must lie on its chassis ahead of "
-                      "its axles [Trailer WheeledTrailer]",
-                      read_string(chassis, "Input File", "the chassis").c_str(), hitch_U.x(), i,
-                      axle.location_U.x());
-        throw ConfigError(require(chassis, "Input File").where, buf);
-      }
+      if (!(hitch_U.x() > axle.location_U.x()))
+        throw ConfigError(require(chassis, "Input File").where,
+                          "the hitch (\"Front Connector Location\" of " + read_string(chassis, "Input File", "") +
+                              ", x = " + number_text(hitch_U.x()) + " m) is not ahead of axle " + std::to_string(i) +
+                              " (\"Suspension Location\" x = " + number_text(axle.location_U.x()) +
+                              " m): a trailer's hitch must lie on its chassis ahead of its axles");
       order_.push_back(axle.suspension.get());
       axle.wheels = vehicle_common::read_axle_wheels(a, make, order_);
       vehicle_common::name_axle_wheels(axle.wheels, static_cast<int>(i));
       axles_.push_back(std::move(axle));
     }
-    // a suspension file used on two axles gets its axle's index
+    // a suspension file used on two axles: each suspension gets its axle's index
+    bool repeated = false;
     for (std::size_t i = 0; i < axles_.size(); ++i)
-      for (std::size_t j = 0; j < axles_.size(); ++j)
-        if (i != j && axles_[i].suspension->name() == axles_[j].suspension->name()) {
-          for (std::size_t k = 0; k < axles_.size(); ++k)
-            axles_[k].suspension->rename(axles_[k].suspension->name() + " [axle " + std::to_string(k) + "]");
-          i = j = axles_.size();
-          break;
-        }
+      for (std::size_t j = i + 1; j < axles_.size(); ++j)
+        repeated = repeated || axles_[i].suspension->name() == axles_[j].suspension->name();
+    if (repeated)
+      for (std::size_t k = 0; k < axles_.size(); ++k)
+        axles_[k].suspension->rename(axles_[k].suspension->name() + " [axle " + std::to_string(k) + "]");
   }
 
   Status initialize(const BuildContext& ctx) noexcept override {
@@ -144,7 +145,6 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
       // connector, axes of V
       Eigen::Isometry3d X_VU = ctx.X_VR;
       X_VU.translation() = ctx.X_VR.translation() - ctx.X_VR.linear() * chassis_->front_connector_R();
-      X_WU_ = ctx.X_WV * X_VU;
       BuildContext c(ctx.system);
       c.X_VR = X_VU;
       c.attach_to = towing_chassis_;
@@ -253,7 +253,6 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   const System* system_ = nullptr;
   BodyId towing_chassis_{-1};
   std::vector<ConstraintId> hitch_joints_;
-  Eigen::Isometry3d X_WU_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace
