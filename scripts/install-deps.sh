@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-filesystem-dev
           nlohmann-json3-dev libyaml-cpp-dev libtbb-dev googletest libgtest-dev libbenchmark-dev
-          libfcl-dev libpng-dev)
+          libfcl-dev libpng-dev
+          libhdf5-dev python3-h5py)  # motive run --output run.h5 (H5)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -2,6 +2,18 @@
 add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp
   channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp
   cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp)
+# --output run.h5: libhdf5's C API (Debian's libhdf5-dev, scripts/install-deps.sh).
+# FindHDF5 test-compiles a C file; motive_hdf5 carries the result to the
+# tests, which read the files back with the same API.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(motive_hdf5 INTERFACE)
+target_include_directories(motive_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(motive_hdf5 INTERFACE ${HDF5_LIBRARIES})
+target_compile_definitions(motive_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+target_sources(motive PRIVATE output_hdf5.cpp run_output.cpp run_divergence.cpp)
+target_link_libraries(motive PRIVATE motive_hdf5)
+target_compile_definitions(motive PRIVATE MOTIVE_VERSION="${PROJECT_VERSION}")
 # TBB: --threads caps its workers (tbb::global_control)
 find_package(TBB REQUIRED)
 target_link_libraries(motive PRIVATE motive_registry motive_kernel TBB::tbb)

@@ -14,9 +14,16 @@ namespace motive::cli {
 class ChannelTable {
  public:
   ChannelTable(std::vector<std::string> names, std::ostream& csv);
+  // Rows in memory only (`motive run --output run.h5` without --csv).
+  explicit ChannelTable(std::vector<std::string> names);
   // One row, in the order of the names.
   void add_row(const std::vector<double>& row);
-  ~ChannelTable() { csv_.flush(); }
+  ~ChannelTable() {
+    if (csv_) csv_->flush();
+  }
+  // Keeps the first `rows` rows; returns the CSV's length in bytes up to
+  // them (flushed), for the caller to cut the file there, or -1 without CSV.
+  long long truncate(std::size_t rows);
 
   const std::vector<std::string>& names() const { return names_; }
   std::size_t num_rows() const { return rows_.size(); }
@@ -26,7 +33,8 @@ class ChannelTable {
  private:
   std::vector<std::string> names_;
   std::vector<std::vector<double>> rows_;
-  std::ostream& csv_;
+  std::ostream* csv_ = nullptr;
+  std::vector<long long> row_offsets_;  // where each row starts in the CSV
   static constexpr std::size_t kFlushEvery = 50;  // rows
 };
 

@@ -27,6 +27,8 @@ struct Args {
   std::string dir;                       // --dir DIR
   std::string output;                    // --output FILE
   std::string report;                    // --report FILE (motive run: HTML page)
+  std::string csv;                       // --csv FILE (motive run: a CSV next to an HDF5 --output)
+  std::string command_line;              // the whole command, for the HDF5 file's metadata
   bool profile = false;                  // --profile (motive run: where the time goes)
   bool state_hash = false;               // --state-hash (motive run: a hash of the whole trajectory)
   int threads = 0;                       // --threads N (motive run), 0: not given

@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "report_html.h"
 #include "run_assembly.h"
+#include "run_output.h"
 #include "session.h"
 
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <iostream>
 #include <numbers>
 #include <optional>
+#include <sstream>
 
 #include <tbb/global_control.h>
 
@@ -23,16 +25,20 @@ namespace motive::cli {
 
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
                           [--report FILE] [--profile] [--threads N] [--state-hash]
-                          [--set KEY=VALUE]... [--trust-config-plugins]
+                          [--set KEY=VALUE]... [--trust-config-plugins] [--csv FILE]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
 writes the standard channels (time, pose, speed, accelerations at the driver,
 driver inputs, engine speed, gear, per-wheel normal load and slips) as CSV to
 the scenario's "Output" file or --output FILE.  Progress and the real-time
-factor go to standard error.
+factor go to standard error.  An output file ending in .h5 or .hdf5 is
+written as HDF5 instead (every channel with its unit and description, each
+body's pose and velocity, each tire's force and moment, the scenario text;
+docs/cli.md), and a CSV only when --csv FILE asks for one.
 
   --report FILE   also write an HTML page of plots (no network needed)
+  --csv FILE      with an HDF5 output, also write the channels as CSV
   --profile       print where the wall time went (driver, tires, powertrain,
                   vehicle subsystems, the kernel's step and inside it force
                   elements, constraints, assembly, factorization, solves)
@@ -51,7 +57,9 @@ factor go to standard error.
                   MOTIVE_PLUGIN_PATH, --plugin-dir)
 
 Exit codes: 0 done, 1 invalid scenario, 2 bad usage, 4 output not writable,
-5 the simulation failed (the CSV and report written so far stay readable).
+5 the simulation failed (the output and report written so far stay
+readable; the rows of a run-away before the failure are dropped, and the
+message says when the last good state was).
 )";
 
 namespace {
@@ -241,12 +249,18 @@ int run_run(const Args& args) {
     return kInvalid;
   }
 
-  std::ofstream csv(settings.output);
-  if (!csv) {
-    std::cerr << "motive run: cannot write '" << settings.output << "'\n";
-    return kIo;
+  RunOutput output;
+  {
+    std::ostringstream text;
+    text << std::ifstream(args.positional[0]).rdbuf();
+    const Hdf5Metadata metadata{args.positional[0], text.str(), MOTIVE_VERSION, args.command_line};
+    std::string error;
+    if (!output.open(settings.output, args.csv, channel_names(a.tires.size(), a.vehicle_sub), a, metadata, error)) {
+      std::cerr << "motive run: " << error << "\n";
+      return kIo;
+    }
   }
-  ChannelTable channels(channel_names(a.tires.size(), a.vehicle_sub), csv);
+  const ChannelTable& channels = output.table();
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   std::vector<Subsystem*> loop{a.vehicle.get()};
   for (auto& t : a.tires) loop.push_back(t.get());
@@ -286,7 +300,7 @@ int run_run(const Args& args) {
       }
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
-        channels.add_row(channel_row(a, state, in, com_R));
+        output.add_row(a, channel_row(a, state, in, com_R));
       }
       if (i == steps) break;
       System& system = a.system;
@@ -327,6 +341,18 @@ int run_run(const Args& args) {
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const double simulated = std::max(a.system.time(), 1e-12);
   std::cerr << "\n";
+  // a failed run's run-away rows are garbage: cut them before the report
+  RunOutput::Cut cut;
+  if (outcome != "completed") {
+    double mass = 0;
+    for (int b = 0; b < a.system.num_bodies(); ++b)
+      if (!a.system.body_fixed(BodyId{b})) mass += a.system.body_mass(BodyId{b});
+    cut = output.drop_run_away(0.5 * mass * 1.0 * 1.0);  // the whole mass at 1 m/s, J
+  }
+  if (!output.finish()) {
+    std::cerr << "motive run: cannot write '" << output.files() << "'\n";
+    status = kIo;
+  }
   if (!args.report.empty()) {
     ReportInfo info{read_string(scenario, "Name", args.positional[0]), args.positional[0], outcome, wall / simulated,
                     driver->path_W()};
@@ -343,12 +369,20 @@ int run_run(const Args& args) {
                  "step control: %ld of %ld steps retried with Newton's iterations, %ld halved, %ld kept unconverged\n",
                  retried.fast_fallbacks, retried.steps, retried.halvings, retried.unconverged_steps);
   if (outcome != "completed") {
-    std::cerr << "motive run: the simulation " << outcome << " (results so far in " << settings.output << ")\n";
+    std::cerr << "motive run: the simulation " << outcome << "\n";
+    if (cut.dropped > 0)
+      std::fprintf(stderr,
+                   "motive run: the last good state was at t = %.6g s (kinetic energy %.4g J); the %zu rows after "
+                   "it ran away (to %.4g J) and were dropped\n",
+                   cut.last_good_time, cut.energy_before, cut.dropped, cut.energy_last);
+    else if (cut.kept > 0)
+      std::fprintf(stderr, "motive run: the last state written was at t = %.6g s\n", cut.last_good_time);
+    std::cerr << "motive run: results up to it in " << output.files() << "\n";
     return kSimulation;
   }
   std::printf("simulated %.3f s in %.3f s wall: real-time factor %.4f, %.2f iterations a step; results in %s\n",
               a.system.time(), wall, wall / simulated, static_cast<double>(iterations) / std::max(steps, 1L),
-              settings.output.c_str());
+              output.files().c_str());
   if (args.state_hash) std::printf("state hash: %016llx over %ld steps\n", static_cast<unsigned long long>(state_hash.value), steps);
   if (args.profile) print_profile(profile, a.system.kernel_timings(), a.system.solver_statistics(), wall, simulated, steps);
   return status;

@@ -68,6 +68,8 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       if (!value(i, out.dir)) return false;
     } else if (a == "--output") {
       if (!value(i, out.output)) return false;
+    } else if (a == "--csv") {
+      if (!value(i, out.csv)) return false;
     } else if (a == "--report") {
       if (!value(i, out.report)) return false;
     } else if (a == "--profile") {
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
     if (command != c.name) continue;
     Args args;
     if (!parse_args({argv + 2, argv + argc}, command, args)) return kUsage;
+    for (int i = 0; i < argc; ++i) args.command_line += (i ? " " : "") + std::string(argv[i]);
     if (args.help) {
       std::cout << c.help;
       return kOk;

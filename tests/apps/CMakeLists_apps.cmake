@@ -10,3 +10,14 @@ add_dependencies(test_suspension_rig motive)
 motive_add_test(test_rig_measures apps/test_rig_measures.cpp ${PROJECT_SOURCE_DIR}/apps/motive/rig_measures.cpp)
 target_include_directories(test_rig_measures PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_rig_measures PRIVATE motive_plugin_api)
+# --output run.h5 (issues 15, 17): read back with libhdf5's C API
+motive_add_test(test_output_hdf5 apps/test_output_hdf5.cpp)
+target_link_libraries(test_output_hdf5 PRIVATE motive_hdf5)
+target_compile_definitions(test_output_hdf5 PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
+                                                  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_output_hdf5 motive)
+motive_add_test(test_output_hdf5_divergence apps/test_output_hdf5_divergence.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_divergence.cpp ${PROJECT_SOURCE_DIR}/apps/motive/run_output.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/output_hdf5.cpp ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
+target_include_directories(test_output_hdf5_divergence PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_output_hdf5_divergence PRIVATE motive_hdf5 motive_plugin_api motive_registry)
