@@ -50,7 +50,9 @@ bool string_attribute(hid_t object, const char* name, const std::string& value) 
 bool string_dataset(hid_t group, const char* name, const std::string& value) {
   const Handle type = string_type();
   const Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  const Handle d(H5Dcreate2(group, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  const Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(props.get(), false);
+  const Handle d(H5Dcreate2(group, name, type.get(), space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT), H5Dclose);
   const char* p = value.c_str();
   return d.ok() && H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) >= 0;
 }
@@ -88,6 +90,7 @@ struct Hdf5Output::Impl {
     const Handle space(H5Screate_simple(rank, dims, max_dims), H5Sclose);
     const Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     H5Pset_chunk(props.get(), rank, chunk);
+    H5Pset_obj_track_times(props.get(), false);  // no clock in the file: equal runs, equal bytes
     Series s;
     s.columns = columns;
     s.dataset = Handle(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, props.get(),
@@ -147,8 +150,10 @@ std::unique_ptr<Hdf5Output> Hdf5Output::create(const std::string& path, const Hd
     return nullptr;
   }
   const hid_t f = impl->file.get();
+  const Handle group_props(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(group_props.get(), false);
   auto group = [&](hid_t parent, const std::string& name) {
-    return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, group_props.get(), H5P_DEFAULT), H5Gclose);
   };
   bool ok = true;
   {

@@ -14,6 +14,8 @@
 // chunked and extendible; rows are written and the file flushed every
 // kFlushEvery rows and at the end, so a run that stops leaves a readable
 // file, and truncate() drops rows (a diverged run's last ones).
+// Uncompressed: byte shuffle and zlib level 1 saved 14 % of the DLC's file
+// (2.9 MB, the bodies' doubles vary in every digit) at 3x the write time.
 #pragma once
 
 #include "motive/kernel/types.h"
@@ -66,7 +68,7 @@ class Hdf5Output {
   bool flush();
   std::size_t num_rows() const;
 
-  static constexpr std::size_t kFlushEvery = 50;  // rows, as the CSV
+  static constexpr std::size_t kFlushEvery = 250;  // rows: 5 s at 50 Hz (a flush costs some 0.7 ms)
 
  private:
   struct Impl;

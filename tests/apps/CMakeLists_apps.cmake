@@ -21,3 +21,13 @@ motive_add_test(test_output_hdf5_divergence apps/test_output_hdf5_divergence.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/output_hdf5.cpp ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
 target_include_directories(test_output_hdf5_divergence PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_output_hdf5_divergence PRIVATE motive_hdf5 motive_plugin_api motive_registry)
+# the same file through h5py (python3-h5py), when the Python that has it is found
+find_program(MOTIVE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MOTIVE_PYTHON3)
+  execute_process(COMMAND ${MOTIVE_PYTHON3} -c "import h5py" RESULT_VARIABLE _no_h5py OUTPUT_QUIET ERROR_QUIET)
+  if(_no_h5py EQUAL 0)
+    add_test(NAME test_output_hdf5_h5py
+             COMMAND ${MOTIVE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/read_run_h5.py $<TARGET_FILE:motive>
+                     ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/output_hdf5_h5py)
+  endif()
+endif()

@@ -18,6 +18,8 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <thread>
+#include <chrono>
 
 namespace fs = std::filesystem;
 
@@ -155,6 +157,23 @@ TEST(OutputHdf5, WritesHdf5OnlyUnlessAskedForCsv) {
   EXPECT_EQ(files, 0);
   const test::Hdf5File f((dir / "only.h5").string());
   EXPECT_EQ(f.doubles("/channels/t").size(), 6u);
+}
+
+// No clock in the file (HDF5 stamps objects with their times by default):
+// the same run twice, a second apart, gives the same bytes.
+TEST(OutputHdf5, EqualRunsWriteEqualFiles) {
+  const fs::path dir = temp("hdf5_twice");
+  std::string first;
+  for (int k = 0; k < 2; ++k) {
+    if (k) std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    ASSERT_EQ(test::run_scenario(kConfigs / "scenarios" / "hmmwv_dlc.yaml", dir, "twice.h5",
+                                 "--data-root " + kConfigs.string() + " --set \"Duration [s]=0.1\""),
+              0);
+    const std::string bytes = test::slurp(dir / "twice.h5");
+    ASSERT_GT(bytes.size(), 1000u);
+    if (k) EXPECT_TRUE(bytes == first) << "the files differ";
+    first = bytes;
+  }
 }
 
 TEST(OutputHdf5, AnUnwritablePathExitsFour) {
