@@ -159,6 +159,19 @@ TEST(OutputHdf5, WritesHdf5OnlyUnlessAskedForCsv) {
   EXPECT_EQ(f.doubles("/channels/t").size(), 6u);
 }
 
+TEST(OutputHdf5, TheScenariosOutputFileChoosesHdf5ByItsExtension) {
+  const fs::path dir = temp("hdf5_scenario_output");
+  const fs::path file = dir / "from_scenario.hdf5";
+  const std::string cmd = std::string(MOTIVE_CLI) + " run " + (kConfigs / "scenarios" / "hmmwv_dlc.yaml").string() +
+                          " --data-root " + kConfigs.string() + " --set \"Duration [s]=0.1\" --set \"Output={File: " +
+                          file.string() + "}\" > " + (dir / "log").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << test::slurp(dir / "log");
+  const test::Hdf5File f(file.string());
+  ASSERT_TRUE(f.ok());
+  EXPECT_EQ(f.doubles("/channels/t").size(), 6u);
+}
+
 // No clock in the file (HDF5 stamps objects with their times by default):
 // the same run twice, a second apart, gives the same bytes.
 TEST(OutputHdf5, EqualRunsWriteEqualFiles) {
