@@ -249,6 +249,11 @@ int run_run(const Args& args) {
     return kInvalid;
   }
 
+  if (!args.csv.empty() && !is_hdf5_path(settings.output)) {
+    std::cerr << "motive run: --csv goes with an HDF5 output (.h5, .hdf5); '" << settings.output
+              << "' is a CSV already\n";
+    return kUsage;
+  }
   RunOutput output;
   {
     std::ostringstream text;

@@ -157,6 +157,11 @@ TEST(OutputHdf5, WritesHdf5OnlyUnlessAskedForCsv) {
   EXPECT_EQ(files, 0);
   const test::Hdf5File f((dir / "only.h5").string());
   EXPECT_EQ(f.doubles("/channels/t").size(), 6u);
+  // --csv next to a CSV output is a usage error
+  EXPECT_EQ(test::run_scenario(kConfigs / "scenarios" / "hmmwv_dlc.yaml", dir, "x.csv",
+                               "--data-root " + kConfigs.string() + " --csv " + (dir / "y.csv").string()),
+            2);
+  EXPECT_NE(test::slurp(dir / "x.csv.log").find("--csv goes with an HDF5 output"), std::string::npos);
 }
 
 TEST(OutputHdf5, TheScenariosOutputFileChoosesHdf5ByItsExtension) {
