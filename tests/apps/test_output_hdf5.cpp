@@ -243,7 +243,7 @@ TEST(OutputHdf5, ADivergingRunKeepsAReadableFileCutAtItsLastGoodState) {
   const std::vector<double> t = f.doubles("/channels/t"), z = f.doubles("/channels/z"),
                             u = f.doubles("/channels/forward_speed");
   ASSERT_FALSE(t.empty());
-  EXPECT_EQ(t.back(), last_good);
+  EXPECT_NEAR(t.back(), last_good, 1e-6);  // the message prints 6 digits
   EXPECT_LT(last_good, 0.05);
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_LT(std::abs(z[r] - 0.7), 1.0);
@@ -254,7 +254,7 @@ TEST(OutputHdf5, ADivergingRunKeepsAReadableFileCutAtItsLastGoodState) {
   EXPECT_EQ(dims, (std::vector<hsize_t>{t.size(), 3}));
   const CsvText csv = read_csv_text(dir / "run.csv");
   ASSERT_EQ(csv.rows.size(), t.size());
-  EXPECT_EQ(csv.rows.back()[0], csv_text(last_good));
+  EXPECT_EQ(csv.rows.back()[0], csv_text(t.back()));
 }
 
 }  // namespace
