@@ -354,7 +354,11 @@ int run_run(const Args& args) {
       if (!a.system.body_fixed(BodyId{b})) mass += a.system.body_mass(BodyId{b});
     cut = output.drop_run_away(0.5 * mass * 1.0 * 1.0);  // the whole mass at 1 m/s, J
   }
-  if (!output.finish()) {
+  std::string written = outcome;
+  if (cut.dropped > 0)
+    written += "; the last good state was at t = " + std::to_string(cut.last_good_time) + " s, the " +
+               std::to_string(cut.dropped) + " rows after it were dropped";
+  if (!output.finish(written)) {
     std::cerr << "motive run: cannot write '" << output.files() << "'\n";
     status = kIo;
   }

@@ -161,7 +161,8 @@ std::unique_ptr<Hdf5Output> Hdf5Output::create(const std::string& path, const Hd
     ok = m.ok() && string_dataset(m.get(), "scenario", metadata.scenario_text) &&
          string_attribute(m.get(), "scenario_file", metadata.scenario_file) &&
          string_attribute(m.get(), "motive_version", metadata.motive_version) &&
-         string_attribute(m.get(), "command_line", metadata.command_line);
+         string_attribute(m.get(), "command_line", metadata.command_line) &&
+         string_attribute(m.get(), "outcome", "running");
   }
   {
     const Handle g = group(f, "channels");
@@ -256,6 +257,16 @@ void Hdf5Output::truncate(std::size_t rows) {
 }
 
 bool Hdf5Output::flush() { return impl_->write_pending(); }
+
+void Hdf5Output::set_outcome(const std::string& outcome) {
+  const Handle m(H5Gopen2(impl_->file.get(), "metadata", H5P_DEFAULT), H5Gclose);
+  if (!m.ok()) {
+    impl_->failed = true;
+    return;
+  }
+  if (H5Aexists(m.get(), "outcome") > 0) H5Adelete(m.get(), "outcome");
+  if (!string_attribute(m.get(), "outcome", outcome)) impl_->failed = true;
+}
 
 std::size_t Hdf5Output::num_rows() const { return impl_->written + impl_->pending; }
 

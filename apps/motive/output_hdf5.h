@@ -8,8 +8,8 @@
 //   /bodies/<name>/angular_velocity float64 [N x 3], rad/s, in W
 //   /tires/<wheel>/force, moment  float64 [N x 3], N and N m, on the wheel in
 //                                 the contact frame K (x heading, z normal)
-//   /metadata                     attributes: scenario text and file, Motive
-//                                 version, command line
+//   /metadata                     the scenario text; attributes: its file,
+//                                 Motive version, command line, outcome
 // Row k of every dataset is the state at /channels/t[k].  The datasets are
 // chunked and extendible; rows are written and the file flushed every
 // kFlushEvery rows and at the end, so a run that stops leaves a readable
@@ -66,6 +66,9 @@ class Hdf5Output {
   void truncate(std::size_t rows);
   // Writes the pending rows and flushes the file.  False on a write error.
   bool flush();
+  // The run's outcome ("completed", "failed: ... last good state ..."), as
+  // /metadata's attribute "outcome" (replaced when set again).
+  void set_outcome(const std::string& outcome);
   std::size_t num_rows() const;
 
   static constexpr std::size_t kFlushEvery = 250;  // rows: 5 s at 50 Hz (a flush costs some 0.7 ms)

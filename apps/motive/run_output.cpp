@@ -88,7 +88,8 @@ RunOutput::Cut RunOutput::drop_run_away(double energy_floor) {
   return cut;
 }
 
-bool RunOutput::finish() {
+bool RunOutput::finish(const std::string& outcome) {
+  if (hdf5_) hdf5_->set_outcome(outcome);
   if (csv_.is_open()) {
     csv_.flush();
     if (!csv_) failed_ = true;

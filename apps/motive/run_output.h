@@ -35,8 +35,9 @@ class RunOutput {
   // After a failure: drops the rows after the last good one (none when the
   // run did not run away) from every output.
   Cut drop_run_away(double energy_floor);
-  // Writes what is pending; false when a file could not be written.
-  bool finish();
+  // Writes what is pending and the run's outcome (HDF5 metadata); false
+  // when a file could not be written.
+  bool finish(const std::string& outcome);
 
   const ChannelTable& table() const { return *table_; }
   // The files written, for messages ("a.h5 and a.csv").

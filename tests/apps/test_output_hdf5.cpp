@@ -110,6 +110,7 @@ TEST(OutputHdf5, ChannelsEqualTheCsvToTheLastDigit) {
   EXPECT_EQ(f.attribute("/metadata", "scenario_file"), scenario.string());
   EXPECT_FALSE(f.attribute("/metadata", "motive_version").empty());
   EXPECT_NE(f.attribute("/metadata", "command_line").find("--csv"), std::string::npos);
+  EXPECT_EQ(f.attribute("/metadata", "outcome"), "completed");
 
   // tires: the contact-frame force is the channels' Fz and Fx, value for value
   const std::vector<double> fz = f.doubles("/channels/Fz_1R"), fx = f.doubles("/channels/Fx_1R");
@@ -243,6 +244,9 @@ TEST(OutputHdf5, ADivergingRunKeepsAReadableFileCutAtItsLastGoodState) {
   const std::vector<double> t = f.doubles("/channels/t"), z = f.doubles("/channels/z"),
                             u = f.doubles("/channels/forward_speed");
   ASSERT_FALSE(t.empty());
+  const std::string outcome = f.attribute("/metadata", "outcome");
+  EXPECT_NE(outcome.find("failed: kinetic energy"), std::string::npos) << outcome;
+  EXPECT_NE(outcome.find("rows after it were dropped"), std::string::npos) << outcome;
   EXPECT_NEAR(t.back(), last_good, 1e-6);  // the message prints 6 digits
   EXPECT_LT(last_good, 0.05);
   for (std::size_t r = 0; r < t.size(); ++r) {

@@ -98,7 +98,7 @@ TEST(RunOutputCut, ARunAwayFromAKnownTimeIsDroppedFromBothFiles) {
   }
   ASSERT_NE(failure.find("diverged"), std::string::npos) << failure;
   const cli::RunOutput::Cut cut = out.drop_run_away(0.5 * m * 1.0);
-  EXPECT_TRUE(out.finish());
+  EXPECT_TRUE(out.finish("failed"));
   EXPECT_GT(cut.dropped, 5u);
   // the onset at 1 s; the energy passes 2 x 0.5 J + 0.5 J within a row of it
   EXPECT_GE(cut.last_good_time, onset - 0.011);
