@@ -1,7 +1,9 @@
 # The `motive` command line (docs/cli.md).
 add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp
   channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp
-  cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp)
+  cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp
+  scene.cpp scene_recorder.cpp replay_html.cpp replay_assets.cpp povray_writer.cpp scene_output.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/web/ReplayAssets.cmake)
 # TBB: --threads caps its workers (tbb::global_control)
 find_package(TBB REQUIRED)
 target_link_libraries(motive PRIVATE motive_registry motive_kernel TBB::tbb)

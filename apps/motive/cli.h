@@ -27,6 +27,8 @@ struct Args {
   std::string dir;                       // --dir DIR
   std::string output;                    // --output FILE
   std::string report;                    // --report FILE (motive run: HTML page)
+  std::string replay;                    // --replay FILE (motive run: 3-D replay page)
+  std::string povray;                    // --povray DIR (motive run: POV-Ray scenes)
   bool profile = false;                  // --profile (motive run: where the time goes)
   bool state_hash = false;               // --state-hash (motive run: a hash of the whole trajectory)
   int threads = 0;                       // --threads N (motive run), 0: not given

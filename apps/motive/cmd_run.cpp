@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "report_html.h"
 #include "run_assembly.h"
+#include "scene_output.h"
 #include "session.h"
 
 #include <chrono>
@@ -24,6 +25,7 @@ namespace motive::cli {
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
                           [--report FILE] [--profile] [--threads N] [--state-hash]
                           [--set KEY=VALUE]... [--trust-config-plugins]
+                          [--replay FILE.html] [--povray DIR]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -33,6 +35,12 @@ the scenario's "Output" file or --output FILE.  Progress and the real-time
 factor go to standard error.
 
   --report FILE   also write an HTML page of plots (no network needed)
+  --replay FILE.html
+                  also write a 3-D replay of the run: one page (no network
+                  needed) with the bodies, terrain, path and tire forces,
+                  a timeline, cameras and the channel plots
+  --povray DIR    also write POV-Ray scenes, one per output row, for
+                  scripts/render-povray.sh DIR
   --profile       print where the wall time went (driver, tires, powertrain,
                   vehicle subsystems, the kernel's step and inside it force
                   elements, constraints, assembly, factorization, solves)
@@ -248,6 +256,11 @@ int run_run(const Args& args) {
   }
   ChannelTable channels(channel_names(a.tires.size(), a.vehicle_sub), csv);
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
+  SceneOutput scene_output(args.replay, args.povray);
+  if (std::string error; !scene_output.open(a, driver->path_W(), error)) {
+    std::cerr << "motive run: " << error << "\n";
+    return kIo;
+  }
   std::vector<Subsystem*> loop{a.vehicle.get()};
   for (auto& t : a.tires) loop.push_back(t.get());
   if (a.engine) loop.push_back(a.engine.get());
@@ -287,6 +300,7 @@ int run_run(const Args& args) {
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
         channels.add_row(channel_row(a, state, in, com_R));
+        scene_output.add_frame(a);
       }
       if (i == steps) break;
       System& system = a.system;
@@ -334,6 +348,11 @@ int run_run(const Args& args) {
       std::cerr << "motive run: cannot write '" << args.report << "'\n";
       status = kIo;
     }
+  }
+  if (std::string error; !scene_output.finish(
+          channels, {read_string(scenario, "Name", args.positional[0]), args.positional[0], outcome}, error)) {
+    std::cerr << "motive run: " << error << "\n";
+    status = kIo;
   }
   // steps the kernel had to take again (System::step): a count that is not
   // zero says where the run needed shorter steps than it was given

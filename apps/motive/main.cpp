@@ -70,6 +70,10 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       if (!value(i, out.output)) return false;
     } else if (a == "--report") {
       if (!value(i, out.report)) return false;
+    } else if (a == "--replay") {
+      if (!value(i, out.replay)) return false;
+    } else if (a == "--povray") {
+      if (!value(i, out.povray)) return false;
     } else if (a == "--profile") {
       out.profile = true;
     } else if (a == "--state-hash") {

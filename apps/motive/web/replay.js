@@ -1,0 +1,431 @@
+// Motive's replay viewer: the run's bodies and terrain in 3-D (three.js) with
+// a timeline and the channel plots (uPlot) under it.  The data come from the
+// page's "motive-data" element (replay_html.cpp writes it): shapes as JSON,
+// poses, forces, channels and soil changes as base64 float32 / uint32.
+// World axes are ISO 8855 (x forward, y left, z up), the camera's up is z.
+(async function () {
+  'use strict';
+  const mark = {start: performance.now()};
+  const data = JSON.parse(document.getElementById('motive-data').textContent);
+  // three.js is an ES module: imported from a blob URL, as a page opened from
+  // disk has no server to name it by
+  const threeSource = document.getElementById('three-src').textContent;
+  const THREE = await import(URL.createObjectURL(new Blob([threeSource], { type: 'text/javascript' })));
+
+  mark.imported = performance.now();
+  function bytes(b64) {
+    const s = atob(b64);
+    const u = new Uint8Array(s.length);
+    for (let i = 0; i < s.length; ++i) u[i] = s.charCodeAt(i);
+    return u.buffer;
+  }
+  const f32 = (b64) => new Float32Array(bytes(b64));
+  const u32 = (b64) => new Uint32Array(bytes(b64));
+
+  // ---- page layout ------------------------------------------------------
+  document.body.innerHTML =
+    '<div id="view"></div>' +
+    '<div id="bar">' +
+    '<button id="play" title="play / pause (space)">&#9654;</button>' +
+    '<button id="back" title="one frame back">&#9664;&#9646;</button>' +
+    '<button id="fwd" title="one frame forward">&#9646;&#9654;</button>' +
+    '<input id="slider" type="range" min="0" step="any">' +
+    '<span id="clock"></span>' +
+    '<label>speed <select id="speed"></select></label>' +
+    '<label>camera <select id="camera"><option>chase</option><option>top</option>' +
+    '<option>side</option><option>orbit</option></select></label>' +
+    '<label><input id="arrows" type="checkbox"> tire forces</label>' +
+    '<span id="fps"></span></div>' +
+    '<div id="title"></div><div id="plots"></div>';
+  const $ = (id) => document.getElementById(id);
+  $('title').textContent = data.title + ' (' + data.scenario + '): ' + data.outcome;
+
+  // ---- the recording ----------------------------------------------------
+  const times = f32(data.times);
+  const poses = f32(data.poses);
+  const forces = f32(data.forces);
+  const nb = data.bodies.length, frames = data.frames;
+  const t0 = frames ? times[0] : 0, t1 = frames ? times[frames - 1] : 0;
+
+  // ---- renderer, scene, lights -------------------------------------------
+  const view = $('view');
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  view.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xcfe3f2);
+  const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 5000);
+  camera.up.set(0, 0, 1);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x667755, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(30, 40, 80);
+  scene.add(sun);
+
+  const materials = {
+    chassis: new THREE.MeshStandardMaterial({ color: 0x3f6fa8, transparent: true, opacity: 0.45, roughness: 0.6 }),
+    part: new THREE.MeshStandardMaterial({ color: 0xd9822b, roughness: 0.5 }),
+    tire: new THREE.MeshStandardMaterial({ color: 0x262626, roughness: 0.9 }),
+    track: new THREE.MeshStandardMaterial({ color: 0x5a5a5a, roughness: 0.7 }),
+    // polygon offset: a patch's top face lies on the terrain grid's surface
+    contact: new THREE.MeshStandardMaterial({ color: 0x8f9a7a, roughness: 0.9, polygonOffset: true, polygonOffsetFactor: 2, polygonOffsetUnits: 8 }),
+    spoke: new THREE.MeshStandardMaterial({ color: 0xbbbbbb, roughness: 0.5 }),
+  };
+
+  // one shape in its body's frame; cylinders and capsules along z_S
+  function shapeMesh(s) {
+    let g;
+    if (s.kind === 'box') g = new THREE.BoxGeometry(2 * s.half[0], 2 * s.half[1], 2 * s.half[2]);
+    else if (s.kind === 'sphere') g = new THREE.SphereGeometry(s.radius, 24, 16);
+    else if (s.kind === 'cylinder') g = new THREE.CylinderGeometry(s.radius, s.radius, 2 * s.half_length, 40).rotateX(Math.PI / 2);
+    else if (s.kind === 'capsule') g = new THREE.CapsuleGeometry(s.radius, 2 * s.half_length, 8, 20).rotateX(Math.PI / 2);
+    else {
+      g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(f32(s.vertices), 3));
+      g.setIndex(new THREE.BufferAttribute(u32(s.triangles), 1));
+      g.computeVertexNormals();
+    }
+    const m = new THREE.Mesh(g, materials[s.role] || materials.part);
+    if (s.kind === 'cylinder' && s.role === 'tire') {
+      // a bar across the tire's face, so its spin shows
+      const bar = new THREE.Mesh(new THREE.BoxGeometry(1.7 * s.radius, 0.12 * s.radius, 2.04 * s.half_length), materials.spoke);
+      m.add(bar);
+    }
+    m.position.set(s.p[0], s.p[1], s.p[2]);
+    m.quaternion.set(s.q[0], s.q[1], s.q[2], s.q[3]);
+    return m;
+  }
+
+  const groups = data.bodies.map((b) => {
+    const g = new THREE.Group();
+    g.name = b.name;
+    for (const s of b.shapes) g.add(shapeMesh(s));
+    scene.add(g);
+    return g;
+  });
+  for (const s of data.ground) scene.add(shapeMesh(s));
+  const chassisIndex = Math.max(0, data.bodies.findIndex((b) => b.shapes.some((s) => s.role === 'chassis')));
+
+  // ---- terrain: a height field coloured by its sinkage -------------------
+  const T = data.terrain;
+  const h0 = f32(T.heights);
+  let terrainMesh = null, terrainPos = null, terrainColor = null;
+  if (T.nx > 1 && T.ny > 1) {
+    let finiteMin = Infinity;
+    for (const h of h0) if (Number.isFinite(h)) finiteMin = Math.min(finiteMin, h);
+    if (!Number.isFinite(finiteMin)) finiteMin = 0;
+    for (let i = 0; i < h0.length; ++i) if (!Number.isFinite(h0[i])) h0[i] = finiteMin;
+    const n = T.nx * T.ny;
+    terrainPos = new Float32Array(3 * n);
+    terrainColor = new Float32Array(3 * n);
+    for (let iy = 0; iy < T.ny; ++iy)
+      for (let ix = 0; ix < T.nx; ++ix) {
+        const k = iy * T.nx + ix;
+        terrainPos[3 * k] = T.x0 + ix * T.dx;
+        terrainPos[3 * k + 1] = T.y0 + iy * T.dy;
+        terrainPos[3 * k + 2] = h0[k];
+      }
+    const index = new Uint32Array(6 * (T.nx - 1) * (T.ny - 1));
+    let j = 0;
+    for (let iy = 0; iy + 1 < T.ny; ++iy)
+      for (let ix = 0; ix + 1 < T.nx; ++ix) {
+        const k = iy * T.nx + ix;
+        index.set([k, k + 1, k + T.nx + 1, k, k + T.nx + 1, k + T.nx], j);
+        j += 6;
+      }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(terrainPos, 3));
+    g.setAttribute('color', new THREE.BufferAttribute(terrainColor, 3));
+    g.setIndex(new THREE.BufferAttribute(index, 1));
+    terrainMesh = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.95 }));
+    scene.add(terrainMesh);
+    colourTerrain(0, n);
+    g.computeVertexNormals();
+    // a grid of 1 m checks, so motion over flat ground shows
+    const grid = new THREE.GridHelper(Math.max(T.nx * T.dx, T.ny * T.dy), Math.round(Math.max(T.nx * T.dx, T.ny * T.dy) / 2), 0x9a9077, 0xa69c82);
+    grid.rotateX(Math.PI / 2);
+    grid.position.set(T.x0 + 0.5 * (T.nx - 1) * T.dx, T.y0 + 0.5 * (T.ny - 1) * T.dy, finiteMin + 0.01);
+    scene.add(grid);
+  }
+  // sinkage colour map: sand at rest, through orange to dark red at 0.1 m
+  // and more; a rise (a rut's side) lighter
+  function colourTerrain(from, to) {
+    for (let k = from; k < to; ++k) {
+      const sink = h0[k] - terrainPos[3 * k + 2];
+      const s = Math.max(0, Math.min(1, sink / 0.1));
+      const rise = Math.max(0, Math.min(1, -sink / 0.05));
+      terrainColor[3 * k] = 0.78 - 0.3 * s + 0.15 * rise;
+      terrainColor[3 * k + 1] = 0.72 - 0.55 * s + 0.15 * rise;
+      terrainColor[3 * k + 2] = 0.55 - 0.45 * s + 0.15 * rise;
+    }
+  }
+  // the soil's changes, applied up to a frame (from the start when going back)
+  const soilFrames = u32(data.soil.frames), soilCounts = u32(data.soil.counts);
+  const soilNodes = u32(data.soil.nodes), soilHeights = f32(data.soil.heights);
+  const soilStart = new Uint32Array(soilFrames.length + 1);
+  for (let i = 0; i < soilFrames.length; ++i) soilStart[i + 1] = soilStart[i] + soilCounts[i];
+  let soilApplied = 0;
+  function applySoil(frame) {
+    if (!terrainMesh || !soilFrames.length) return;
+    let target = 0;
+    while (target < soilFrames.length && soilFrames[target] <= frame) ++target;
+    if (target === soilApplied) return;
+    if (target < soilApplied) {
+      for (let k = 0; k < h0.length; ++k) terrainPos[3 * k + 2] = h0[k];
+      soilApplied = 0;
+      colourTerrain(0, h0.length);
+    }
+    for (let c = soilApplied; c < target; ++c)
+      for (let i = soilStart[c]; i < soilStart[c + 1]; ++i) {
+        const k = soilNodes[i];
+        terrainPos[3 * k + 2] = soilHeights[i];
+        colourTerrain(k, k + 1);
+      }
+    soilApplied = target;
+    const g = terrainMesh.geometry;
+    g.attributes.position.needsUpdate = true;
+    g.attributes.color.needsUpdate = true;
+    g.computeVertexNormals();
+  }
+
+  // ---- the driver's path and the tire forces ------------------------------
+  const path = f32(data.path);
+  if (path.length >= 6) {
+    const p = new Float32Array(path);
+    for (let i = 2; i < p.length; i += 3) p[i] += 0.03;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(p, 3));
+    scene.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: 0xc02020 })));
+  }
+  const arrows = [];
+  for (let k = 0; k < data.num_tires; ++k) {
+    const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, 0x11aa33, 0.2, 0.1);
+    a.visible = false;
+    scene.add(a);
+    arrows.push(a);
+  }
+  const kArrowScale = 1e-4;  // m of arrow per N: 10 kN shows as 1 m
+
+  // ---- posing the bodies at a time (between frames: lerp and slerp) --------
+  const qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+  let current = 0;  // the time shown, s
+  function frameAt(t) {
+    let lo = 0, hi = frames - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (times[mid] <= t) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+  function pose(t) {
+    if (!frames) return;
+    const i = frameAt(t), j = Math.min(i + 1, frames - 1);
+    const span = times[j] - times[i];
+    const a = span > 0 ? Math.max(0, Math.min(1, (t - times[i]) / span)) : 0;
+    for (let b = 0; b < nb; ++b) {
+      const P = poses, u = 7 * (i * nb + b), v = 7 * (j * nb + b);
+      groups[b].position.set(P[u] + a * (P[v] - P[u]), P[u + 1] + a * (P[v + 1] - P[u + 1]), P[u + 2] + a * (P[v + 2] - P[u + 2]));
+      qa.set(P[u + 3], P[u + 4], P[u + 5], P[u + 6]);
+      qb.set(P[v + 3], P[v + 4], P[v + 5], P[v + 6]);
+      groups[b].quaternion.slerpQuaternions(qa, qb, a);
+    }
+    const show = $('arrows').checked;
+    for (let k = 0; k < arrows.length; ++k) {
+      const o = 6 * (i * data.num_tires + k);
+      const F = new THREE.Vector3(forces[o + 3], forces[o + 4], forces[o + 5]);
+      const len = F.length() * kArrowScale;
+      arrows[k].visible = show && len > 1e-3;
+      if (arrows[k].visible) {
+        arrows[k].position.set(forces[o], forces[o + 1], forces[o + 2]);
+        arrows[k].setDirection(F.normalize());
+        arrows[k].setLength(len, Math.min(0.2, 0.3 * len), Math.min(0.1, 0.15 * len));
+      }
+    }
+    applySoil(i);
+  }
+
+  // ---- cameras -------------------------------------------------------------
+  const orbit = { azimuth: -2.4, elevation: 0.35, distance: 14, follow: true, target: new THREE.Vector3() };
+  function placeCamera() {
+    const c = groups.length ? groups[chassisIndex].position : new THREE.Vector3();
+    const q = groups.length ? groups[chassisIndex].quaternion : new THREE.Quaternion();
+    const heading = new THREE.Vector3(1, 0, 0).applyQuaternion(q);
+    heading.z = 0;
+    if (heading.lengthSq() < 1e-9) heading.set(1, 0, 0);
+    heading.normalize();
+    const mode = $('camera').value;
+    camera.up.set(0, 0, 1);
+    if (mode === 'chase') {
+      camera.position.copy(c).addScaledVector(heading, -11).add(new THREE.Vector3(0, 0, 4));
+    } else if (mode === 'top') {
+      camera.up.set(heading.x, heading.y, 0);
+      camera.position.set(c.x, c.y, c.z + 30);
+    } else if (mode === 'side') {
+      camera.position.set(c.x, c.y - 14, c.z + 1.5);
+    } else {
+      if (orbit.follow) orbit.target.copy(c);
+      const ce = Math.cos(orbit.elevation);
+      camera.position.set(orbit.target.x + orbit.distance * ce * Math.cos(orbit.azimuth),
+        orbit.target.y + orbit.distance * ce * Math.sin(orbit.azimuth),
+        orbit.target.z + orbit.distance * Math.sin(orbit.elevation));
+      camera.lookAt(orbit.target);
+      return;
+    }
+    camera.lookAt(c);
+  }
+  // free orbit: drag turns, the wheel zooms
+  let drag = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; });
+  window.addEventListener('pointerup', () => { drag = null; });
+  window.addEventListener('pointermove', (e) => {
+    if (!drag || $('camera').value !== 'orbit') return;
+    orbit.azimuth -= 0.008 * (e.clientX - drag.x);
+    orbit.elevation = Math.max(-0.1, Math.min(1.5, orbit.elevation + 0.008 * (e.clientY - drag.y)));
+    drag = { x: e.clientX, y: e.clientY };
+    needsRender = true;
+  });
+  renderer.domElement.addEventListener('wheel', (e) => {
+    if ($('camera').value !== 'orbit') return;
+    e.preventDefault();
+    orbit.distance = Math.max(1, Math.min(500, orbit.distance * Math.exp(0.001 * e.deltaY)));
+    needsRender = true;
+  }, { passive: false });
+
+  // ---- plots: uPlot, one cursor line at the replay's time ------------------
+  const channels = data.channels.map((c) => ({ name: c.name, data: f32(c.data) }));
+  const byName = Object.fromEntries(channels.map((c) => [c.name, c]));
+  const wanted = [['forward_speed'], ['steering', 'throttle', 'braking'], ['lateral_acceleration', 'yaw_rate', 'yaw'],
+    ['Fz_0L', 'Fz_0R', 'Fz_1L', 'Fz_1R']];
+  const palette = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e'];
+  const plots = [];
+  const tColumn = byName.t ? byName.t.data : times;
+  for (const set of wanted) {
+    const present = set.filter((n) => byName[n]);
+    if (!present.length || !window.uPlot) continue;
+    const div = document.createElement('div');
+    div.className = 'plot';
+    $('plots').appendChild(div);
+    const opts = {
+      width: 600, height: 170,
+      scales: { x: { time: false } },
+      series: [{ label: 't [s]' }].concat(present.map((n, i) => ({ label: n, stroke: palette[i % palette.length], width: 1.5 }))),
+      cursor: { drag: { x: false, y: false } },
+      legend: { live: true },
+    };
+    const u = new uPlot(opts, [Array.from(tColumn.subarray(0, data.rows))].concat(present.map((n) => Array.from(byName[n].data))), div);
+    u.over.addEventListener('click', (e) => seek(u.posToVal(e.offsetX, 'x')));
+    plots.push(u);
+  }
+  function layout() {
+    const w = Math.max(300, window.innerWidth - 20);
+    const h = Math.max(240, Math.round(window.innerHeight * 0.55));
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    const pw = Math.max(280, Math.floor((w - 40) / Math.min(2, Math.max(1, plots.length))));
+    for (const u of plots) u.setSize({ width: pw, height: 170 });
+    needsRender = true;
+  }
+  function moveCursors() {
+    for (const u of plots) {
+      const left = u.valToPos(current, 'x');
+      if (Number.isFinite(left)) u.setCursor({ left, top: 10 });
+    }
+  }
+
+  // ---- timeline ------------------------------------------------------------
+  const slider = $('slider');
+  slider.min = t0;
+  slider.max = t1;
+  slider.value = t0;
+  const speeds = [0.1, 0.25, 0.5, 1, 2, 5, 10];
+  for (const s of speeds) {
+    const o = document.createElement('option');
+    o.value = s;
+    o.textContent = s + 'x';
+    if (s === 1) o.selected = true;
+    $('speed').appendChild(o);
+  }
+  let playing = false, needsRender = true, last = null, shown = null;
+  function seek(t) {
+    current = Math.max(t0, Math.min(t1, Number(t)));
+    slider.value = current;
+    needsRender = true;
+  }
+  function frameStep(d) {
+    if (!frames) return;
+    playing = false;
+    $('play').innerHTML = '&#9654;';
+    const i = frameAt(current);
+    seek(times[Math.max(0, Math.min(frames - 1, i + d))]);
+  }
+  $('play').onclick = () => {
+    if (current >= t1) current = t0;
+    playing = !playing;
+    $('play').innerHTML = playing ? '&#10074;&#10074;' : '&#9654;';
+    last = null;
+  };
+  $('back').onclick = () => frameStep(-1);
+  $('fwd').onclick = () => frameStep(1);
+  slider.oninput = () => seek(slider.value);
+  $('camera').onchange = () => { needsRender = true; };
+  $('arrows').onchange = () => { needsRender = true; };
+  window.addEventListener('keydown', (e) => {
+    if (e.key === ' ') { e.preventDefault(); $('play').onclick(); }
+    else if (e.key === 'ArrowLeft') frameStep(-1);
+    else if (e.key === 'ArrowRight') frameStep(1);
+  });
+  window.addEventListener('resize', layout);
+
+  // frames drawn a second, over the last second
+  const drawn = [];
+  function tick(now) {
+    if (playing && last !== null) {
+      current += ((now - last) / 1000) * Number($('speed').value);
+      if (current >= t1) { current = t1; playing = false; $('play').innerHTML = '&#9654;'; }
+      slider.value = current;
+      needsRender = true;
+    }
+    last = now;
+    if (needsRender) {
+      pose(current);
+      placeCamera();
+      renderer.render(scene, camera);
+      moveCursors();
+      $('clock').textContent = 't = ' + current.toFixed(2) + ' / ' + t1.toFixed(2) + ' s';
+      needsRender = false;
+      shown = current;
+      drawn.push(now);
+    }
+    while (drawn.length && drawn[0] < now - 1000) drawn.shift();
+    $('fps').textContent = playing ? drawn.length + ' fps' : '';
+    requestAnimationFrame(tick);
+  }
+  mark.built = performance.now();
+  layout();
+  pose(current);
+  placeCamera();
+  renderer.render(scene, camera);
+  mark.drawn = performance.now();
+  requestAnimationFrame(tick);
+
+  // for tests and the console: seek, play, the camera, the frame rate
+  window.motiveReplay = {
+    ready: true,
+    marks: mark,  // ms since the navigation's start: script start, three.js imported, scene built, first frame
+    duration: t1,
+    frames,
+    bodies: nb,
+    time: () => current,
+    shown: () => shown,  // the time of the last frame drawn
+    openedMs: performance.now(),  // ms from the navigation's start to the first frame
+    seek: (t) => { seek(t); pose(current); placeCamera(); renderer.render(scene, camera); moveCursors(); shown = current; },
+    play: (speed) => { if (speed) $('speed').value = String(speed); if (!playing) $('play').onclick(); },
+    pause: () => { if (playing) $('play').onclick(); },
+    setCamera: (mode, follow) => { $('camera').value = mode; if (follow !== undefined) orbit.follow = follow; needsRender = true; },
+    fps: () => drawn.length,
+    cursorLeft: (k) => (plots[k] ? plots[k].cursor.left : null),
+  };
+})().catch((e) => {
+  console.error('motive replay: ' + (e && e.stack ? e.stack : e));
+  document.body.textContent = 'This replay could not be shown: ' + e;
+});

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""The replay page in a real browser: `motive run --replay` on the HMMWV
+double lane change (12 s), opened from disk by headless Chromium (Selenium).
+
+Checks: no console errors; the 3-D canvas is not blank and shows something
+other than the sky and the ground where the vehicle is (the middle of the
+chase camera's view); moving the slider to t = 10 s moves the vehicle (with
+the camera held still, the image changes where the vehicle was) and the
+plots' cursor; the frame rate of a headless playback is reported.
+
+Usage: test_replay_browser.py MOTIVE_CLI SOURCE_DIR WORK_DIR
+Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+SKIP = 77
+
+
+def main():
+    cli, source, work = sys.argv[1:4]
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        print("SKIP: python3-selenium is not installed (scripts/install-deps.sh installs it)")
+        return SKIP
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver_exe = shutil.which("chromedriver") or "/usr/bin/chromedriver"
+    if not chromium or not os.path.exists(driver_exe):
+        print("SKIP: chromium or chromium-driver is not installed (scripts/install-deps.sh installs them)")
+        return SKIP
+
+    os.makedirs(work, exist_ok=True)
+    page = os.path.join(work, "dlc_replay.html")
+    run = subprocess.run([cli, "run", os.path.join(source, "configs/scenarios/hmmwv_dlc.yaml"), "--data-root",
+                          os.path.join(source, "configs"), "--output", os.path.join(work, "dlc_replay.csv"),
+                          "--set", "Duration [s]=12", "--replay", page], capture_output=True, text=True)
+    if run.returncode != 0:
+        print(run.stdout, run.stderr)
+        print("FAIL: motive run --replay exited with", run.returncode)
+        return 1
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = chromium
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
+              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files"):
+        options.add_argument(a)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    browser = webdriver.Chrome(service=Service(driver_exe), options=options)
+    failures = []
+    try:
+        start = time.monotonic()
+        browser.get("file://" + os.path.abspath(page))
+        while time.monotonic() - start < 30:
+            if browser.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
+                break
+            time.sleep(0.02)
+        opened = time.monotonic() - start
+        first = browser.execute_script("return window.motiveReplay ? motiveReplay.openedMs : null")
+        print(f"page opened, first frame drawn {first / 1000 if first else float('nan'):.2f} s after the navigation "
+              f"started ({opened:.2f} s as the test saw it; headless, software WebGL)")
+        if not browser.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
+            failures.append("the replay did not become ready within 30 s")
+            raise RuntimeError
+
+        # the canvas's pixels in a region, as [r, g, b] rows (a 2-D copy of
+        # the WebGL canvas, read by the test, not by the viewer)
+        def pixels(x0, y0, w, h):
+            return browser.execute_script("""
+                const c = document.querySelector('#view canvas');
+                const k = document.createElement('canvas');
+                k.width = c.width; k.height = c.height;
+                const g = k.getContext('2d');
+                g.drawImage(c, 0, 0);
+                const sx = c.width / c.clientWidth;
+                const d = g.getImageData(Math.round(arguments[0] * c.width), Math.round(arguments[1] * c.height),
+                                         Math.max(1, Math.round(arguments[2] * c.width)),
+                                         Math.max(1, Math.round(arguments[3] * c.height))).data;
+                const out = [];
+                for (let i = 0; i < d.length; i += 4) out.push([d[i], d[i + 1], d[i + 2]]);
+                return out;""", x0, y0, w, h)
+
+        def distinct(px):
+            return len({tuple(p) for p in px})
+
+        def differing(a, b, tol=30):
+            return sum(1 for p, q in zip(a, b) if max(abs(p[i] - q[i]) for i in range(3)) > tol) / max(1, len(a))
+
+        sky = (0xcf, 0xe3, 0xf2)  # the viewer's background
+        whole = pixels(0, 0, 1, 1)
+        if distinct(whole) < 50:
+            failures.append(f"the canvas is (nearly) blank: {distinct(whole)} distinct colours")
+        # chase camera at t = 0: the vehicle sits in the middle of the view
+        middle = pixels(0.4, 0.35, 0.2, 0.3)
+        non_sky = sum(1 for p in middle if max(abs(p[i] - sky[i]) for i in range(3)) > 25) / len(middle)
+        dark_or_blue = sum(1 for p in middle if p[0] < 90 or (p[2] > p[0] + 25)) / len(middle)
+        print(f"middle of the chase view: {non_sky:.0%} not sky, {dark_or_blue:.0%} tire-dark or chassis-blue")
+        if dark_or_blue < 0.05:
+            failures.append("the middle of the chase view shows no vehicle (no tire-dark or chassis-blue pixels)")
+
+        # a camera held still: the vehicle leaves the place it had at t = 0
+        browser.execute_script("motiveReplay.setCamera('orbit', true); motiveReplay.seek(0);")
+        time.sleep(0.2)
+        browser.execute_script("motiveReplay.setCamera('orbit', false); motiveReplay.seek(0);")
+        time.sleep(0.2)
+        before = pixels(0.3, 0.25, 0.4, 0.5)
+        cursor0 = browser.execute_script("return motiveReplay.cursorLeft(0)")
+        slider = browser.find_element("id", "slider")
+        # the slider as a user moves it: set its value, fire its input event
+        browser.execute_script("arguments[0].value = 10; arguments[0].dispatchEvent(new Event('input'));", slider)
+        waited = time.monotonic()
+        while time.monotonic() - waited < 20 and browser.execute_script("return motiveReplay.shown()") != 10:
+            time.sleep(0.05)
+        t = browser.execute_script("return motiveReplay.time()")
+        after = pixels(0.3, 0.25, 0.4, 0.5)
+        cursor10 = browser.execute_script("return motiveReplay.cursorLeft(0)")
+        changed = differing(before, after)
+        print(f"slider to t = {t:.2f} s: {changed:.0%} of the vehicle's region changed; "
+              f"plot cursor {cursor0} -> {cursor10} px")
+        if abs(t - 10) > 1e-3:
+            failures.append(f"the slider set t = {t}, not 10 s")
+        if changed < 0.05:
+            failures.append("moving to t = 10 s did not change the image where the vehicle was")
+        if cursor0 is None or cursor10 is None or not cursor10 > cursor0 + 50:
+            failures.append(f"the plot cursor did not move right: {cursor0} -> {cursor10}")
+
+        # headless playback at 1x for 2 s, chase camera: frames a second
+        browser.execute_script("motiveReplay.setCamera('chase', true); motiveReplay.seek(1); motiveReplay.play(1);")
+        time.sleep(2.0)
+        fps = browser.execute_script("return motiveReplay.fps()")
+        browser.execute_script("motiveReplay.pause()")
+        print(f"headless playback: {fps} frames a second (software rendering; a GPU browser is faster)")
+        if not fps or fps < 1:
+            failures.append("the playback drew no frames")
+
+        errors = [e for e in browser.get_log("browser") if e.get("level") == "SEVERE"]
+        for e in errors:
+            print("console error:", e.get("message"))
+        if errors:
+            failures.append(f"{len(errors)} console error(s)")
+    except RuntimeError:
+        pass
+    finally:
+        browser.quit()
+    for f in failures:
+        print("FAIL:", f)
+    print("PASS" if not failures else f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
