@@ -111,6 +111,7 @@ void terrain(std::ostream& o, const HeightGrid& g) {
 }
 
 const char* const kPreamble = R"(// Motive's scene for POV-Ray (motive run --povray): the static part.
+#version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 0.4 }
 background { rgb <0.81, 0.89, 0.95> }
 sky_sphere { pigment { gradient y color_map { [0 rgb <0.85,0.9,0.95>] [1 rgb <0.45,0.62,0.85>] } } }
@@ -143,8 +144,11 @@ std::string write_povray(const std::string& dir, const Scene& scene, const Scene
     terrain(inc, scene.terrain);
     inc << "#declare motive_static = union {\n";
     if (scene.terrain.nx >= 2 && scene.terrain.ny >= 2) inc << "object { motive_terrain }\n";
+    // the patches a little below the terrain's surface, which covers their
+    // top faces (the two would flicker in and out of each other)
+    inc << "union {\n";
     for (const VisualShape& s : scene.ground_shapes) shape(inc, s);
-    inc << "sphere { <0,0,0>, 0 }\n}\n";
+    inc << "sphere { <0,0,0>, 0 } translate <0,0,-0.01> }\n}\n";
     if (!inc) return "cannot write '" + (base / "scene.inc").string() + "'";
   }
   const std::size_t nb = scene.bodies.size();

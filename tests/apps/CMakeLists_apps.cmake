@@ -10,3 +10,26 @@ add_dependencies(test_suspension_rig motive)
 motive_add_test(test_rig_measures apps/test_rig_measures.cpp ${PROJECT_SOURCE_DIR}/apps/motive/rig_measures.cpp)
 target_include_directories(test_rig_measures PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_rig_measures PRIVATE motive_plugin_api)
+# --replay and --povray (apps/motive/scene*, replay_*, povray_*): the scene's
+# shapes against hand calculations, base64 against RFC 4648's vectors, the
+# 20 s DLC replay's size and its frames against the CSV's rows, bad paths.
+motive_add_test(test_replay apps/test_replay.cpp ${PROJECT_SOURCE_DIR}/apps/motive/scene.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/replay_html.cpp ${PROJECT_SOURCE_DIR}/apps/motive/replay_assets.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
+target_include_directories(test_replay PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_replay PRIVATE motive_registry motive_plugin_api)
+target_compile_definitions(test_replay PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>" MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_replay motive)
+# The browser and POV-Ray checks, in Python: Debian's python3 (/usr/bin),
+# whose python3-selenium the install script adds, before any other on PATH.
+find_program(MOTIVE_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MOTIVE_SYSTEM_PYTHON3)
+  find_program(MOTIVE_SYSTEM_PYTHON3 python3)
+endif()
+if(MOTIVE_SYSTEM_PYTHON3)
+  add_test(NAME replay_browser COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_replay_browser.py
+           $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/replay_browser)
+  add_test(NAME povray_frame COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_povray.py
+           $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/povray_frame)
+  set_tests_properties(replay_browser povray_frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "replay")
+endif()
