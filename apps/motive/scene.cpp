@@ -154,8 +154,10 @@ Scene extract_scene(const RunAssembly& a, const std::vector<Vec3>& path_W, const
     SceneBody body{id, sys.body_name(id), {}};
     const bool is_chassis = id.index == a.chassis.index;
     if (shapes != on_body.end()) {
-      for (const ContactShapeSpec* s : shapes->second)
-        body.shapes.push_back(from_contact(s->shape, is_chassis ? VisualRole::Chassis : VisualRole::Track));
+      const VisualRole role = is_chassis                ? VisualRole::Chassis
+                              : tire_on.count(b) != 0 ? VisualRole::Tire
+                                                      : VisualRole::Track;
+      for (const ContactShapeSpec* s : shapes->second) body.shapes.push_back(from_contact(s->shape, role));
     } else if (const auto t = tire_on.find(b); t != tire_on.end()) {
       // the tire: spin axis y of the spindle, so z_S = y_B
       VisualShape v;
@@ -171,21 +173,38 @@ Scene extract_scene(const RunAssembly& a, const std::vector<Vec3>& path_W, const
     scene.bodies.push_back(std::move(body));
   }
 
-  // the terrain grid over the start and the path, with a margin
+  // the terrain grid over the start and the path, with a margin; then over
+  // only where the terrain is defined (a finite patch, an SCM soil's area),
+  // finer if the node budget allows
   const Vec3 start = sys.body(a.chassis).p_W;
   Vec3 lo = start, hi = start;
   for (const Vec3& p : path_W) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const double margin = path_W.empty() ? 5 * o.margin : o.margin;
   lo.array() -= margin, hi.array() += margin;
   HeightGrid& g = scene.terrain;
-  double d = o.grid_spacing;
-  const double area = (hi.x() - lo.x()) * (hi.y() - lo.y());
-  if (area / (d * d) > o.max_grid_nodes) d = std::sqrt(area / o.max_grid_nodes);
-  g.dx = g.dy = d;
-  g.x0 = lo.x(), g.y0 = lo.y();
-  g.nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / d)) + 1;
-  g.ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / d)) + 1;
-  if (a.terrain) sample_heights(*static_cast<const TerrainSubsystem*>(a.terrain.get()), g);
+  const auto* terrain = a.terrain ? static_cast<const TerrainSubsystem*>(a.terrain.get()) : nullptr;
+  auto grid_over = [&](const Vec3& from, const Vec3& to) {
+    double d = o.grid_spacing;
+    const double area = (to.x() - from.x()) * (to.y() - from.y());
+    if (area / (d * d) > o.max_grid_nodes) d = std::sqrt(area / o.max_grid_nodes);
+    g.dx = g.dy = d;
+    g.x0 = from.x(), g.y0 = from.y();
+    g.nx = static_cast<int>(std::ceil((to.x() - from.x()) / d)) + 1;
+    g.ny = static_cast<int>(std::ceil((to.y() - from.y()) / d)) + 1;
+    if (terrain) sample_heights(*terrain, g);
+  };
+  grid_over(lo, hi);
+  if (terrain) {
+    Vec3 flo = Vec3::Constant(std::numeric_limits<double>::max()), fhi = -flo;
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix)
+        if (std::isfinite(g.heights[static_cast<std::size_t>(iy) * g.nx + ix])) {
+          const Vec3 p(g.x0 + ix * g.dx, g.y0 + iy * g.dy, 0);
+          flo = flo.cwiseMin(p), fhi = fhi.cwiseMax(p);
+        }
+    if (flo.x() <= fhi.x() && (fhi.x() - flo.x()) * (fhi.y() - flo.y()) < 0.9 * (hi.x() - lo.x()) * (hi.y() - lo.y()))
+      grid_over(flo, fhi);
+  }
   return scene;
 }
 

@@ -31,9 +31,12 @@ struct SceneRecording {
 // Options of the terrain's re-sampling: every `terrain_every` frames, the
 // grid nodes within `terrain_radius` (m) of the chassis (where a wheel or a
 // track can have moved the soil), written when they moved by more than
-// `terrain_threshold` (m).
+// `terrain_threshold` (m).  Every 10th row (5 Hz at the usual 50 Hz) keeps
+// the re-sampling to some 3 % of the DLC's wall time on a rigid terrain
+// (bench/replay_rtf.sh), and a vehicle on soil (a few m/s) moves less than
+// the radius between two samples.
 struct RecorderOptions {
-  int terrain_every = 5;
+  int terrain_every = 10;
   double terrain_radius = 6;
   double terrain_threshold = 1e-3;
 };

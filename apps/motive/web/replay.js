@@ -321,7 +321,7 @@
     renderer.setSize(w, h);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
-    const pw = Math.max(280, Math.floor((w - 40) / Math.min(2, Math.max(1, plots.length))));
+    const pw = Math.max(280, Math.floor((w - 70) / Math.min(2, Math.max(1, plots.length))));
     for (const u of plots) u.setSize({ width: pw, height: 170 });
     needsRender = true;
   }
