@@ -47,7 +47,9 @@ def main():
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
-              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files"):
+              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files",
+              # headless Chromium paces animation frames at 0.5 Hz without these
+              "--disable-frame-rate-limit", "--disable-gpu-vsync"):
         options.add_argument(a)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     browser = webdriver.Chrome(service=Service(driver_exe), options=options)
@@ -133,7 +135,15 @@ def main():
         time.sleep(2.0)
         fps = browser.execute_script("return motiveReplay.fps()")
         browser.execute_script("motiveReplay.pause()")
-        print(f"headless playback: {fps} frames a second (software rendering; a GPU browser is faster)")
+        # what one frame costs the page (pose, camera, render, plot cursors),
+        # waiting for the GL commands to finish: the rate it could draw at
+        cost = browser.execute_script("""
+            const R = motiveReplay, gl = R.three.renderer.getContext();
+            const t = performance.now();
+            for (let i = 0; i < 20; ++i) { R.seek(2 + 0.37 * i); gl.finish(); }
+            return (performance.now() - t) / 20;""")
+        print(f"headless playback: {fps} frames a second; one frame costs {cost:.1f} ms "
+              f"({1000 / cost:.0f} frames a second at most; software rendering, a GPU browser is faster)")
         if not fps or fps < 1:
             failures.append("the playback drew no frames")
 

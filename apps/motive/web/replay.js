@@ -105,6 +105,7 @@
   for (const s of data.ground) scene.add(shapeMesh(s));
   const chassisIndex = Math.max(0, data.bodies.findIndex((b) => b.shapes.some((s) => s.role === 'chassis')));
 
+  mark.bodies = performance.now();
   // ---- terrain: a height field coloured by its sinkage -------------------
   const T = data.terrain;
   const h0 = f32(T.heights);
@@ -187,6 +188,7 @@
     g.computeVertexNormals();
   }
 
+  mark.terrain = performance.now();
   // ---- the driver's path and the tire forces ------------------------------
   const path = f32(data.path);
   if (path.length >= 6) {
@@ -315,6 +317,7 @@
     u.over.addEventListener('click', (e) => seek(u.posToVal(e.offsetX, 'x')));
     plots.push(u);
   }
+  mark.plots = performance.now();
   function layout() {
     const w = Math.max(300, window.innerWidth - 20);
     const h = Math.max(240, Math.round(window.innerHeight * 0.55));
@@ -411,7 +414,8 @@
   // for tests and the console: seek, play, the camera, the frame rate
   window.motiveReplay = {
     ready: true,
-    marks: mark,  // ms since the navigation's start: script start, three.js imported, scene built, first frame
+    marks: mark,
+    three: { THREE, scene, renderer, camera },  // for the console  // ms since the navigation's start: script start, three.js imported, scene built, first frame
     duration: t1,
     frames,
     bodies: nb,
