@@ -14,6 +14,7 @@ target_link_libraries(test_rig_measures PRIVATE motive_plugin_api)
 # shapes against hand calculations, base64 against RFC 4648's vectors, the
 # 20 s DLC replay's size and its frames against the CSV's rows, bad paths.
 motive_add_test(test_replay apps/test_replay.cpp ${PROJECT_SOURCE_DIR}/apps/motive/scene.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/scene_recorder.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/replay_html.cpp ${PROJECT_SOURCE_DIR}/apps/motive/replay_assets.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
 target_include_directories(test_replay PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)

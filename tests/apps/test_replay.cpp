@@ -7,6 +7,7 @@
 // paths are exit code 4.
 #include "replay_html.h"
 #include "scene.h"
+#include "scene_recorder.h"
 #include "support/temp_dir.h"
 #include "vehicles/cli_run.h"
 
@@ -81,6 +82,55 @@ TEST(Replay, SceneShapesFromContactShapesInertiaAndTerrain) {
   EXPECT_LE(g.y0, -10 + 1e-9);
   EXPECT_GE(g.x0 + (g.nx - 1) * g.dx, 40 - 1e-9);
   EXPECT_GE(g.y0 + (g.ny - 1) * g.dy, 14 - 1e-9);
+}
+
+// A terrain flat at z = 0 whose disc of 1 m around (5, 0) sinks by 5 cm
+// once the time passes 0.5 s: a soil's rut, known exactly.
+class SinkingTerrain final : public TerrainSubsystem {
+ public:
+  SinkingTerrain() : TerrainSubsystem("sinking") {}
+  Status initialize(const BuildContext&) noexcept override { return {}; }
+  Status synchronize(double t, const DriverInputs&) noexcept override { return time = t, Status{}; }
+  Status advance(double) noexcept override { return {}; }
+  BuildSummary built() const noexcept override { return {}; }
+  double height(double x, double y) const noexcept override {
+    return time > 0.5 && std::hypot(x - 5, y) < 1 ? -0.05 : 0.0;
+  }
+  Vec3 normal(double, double) const noexcept override { return Vec3::UnitZ(); }
+  double friction(double, double) const noexcept override { return 0.8; }
+  double time = 0;
+};
+
+// The recorder writes the nodes that moved, and only those: the nodes of
+// the grid inside the disc, within its radius of the chassis, once.
+TEST(Replay, RecorderWritesTheSoilsChangedNodesOnly) {
+  RunAssembly a;
+  a.chassis = a.system.add_body(BodySpec{"chassis", 100, Mat3::Identity() * 10, Vec3(4, 0, 1)});
+  auto terrain = std::make_shared<SinkingTerrain>();
+  a.terrain = terrain;
+  a.system.finalize();
+  const Scene scene = extract_scene(a, {Vec3(0, 0, 0), Vec3(10, 0, 0)});
+  const HeightGrid& g = scene.terrain;
+  RecorderOptions options;  // every 10th frame, 6 m around the chassis, 1 mm
+  SceneRecorder recorder(scene, options);
+  for (int f = 0; f < 40; ++f) {
+    terrain->time = 0.02 * f;
+    recorder.add_frame(a);
+  }
+  // the nodes strictly inside the disc, counted from the grid's numbers
+  std::vector<std::uint32_t> expected;
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = 0; ix < g.nx; ++ix)
+      if (std::hypot(g.x0 + ix * g.dx - 5, g.y0 + iy * g.dy) < 1)
+        expected.push_back(static_cast<std::uint32_t>(iy * g.nx + ix));
+  ASSERT_GT(expected.size(), 20u);
+  const SceneRecording& rec = recorder.recording();
+  ASSERT_EQ(rec.terrain.size(), 1u);  // t = 0.6 s (frame 30) is the first sample after the change
+  EXPECT_EQ(rec.terrain[0].frame, 30);
+  EXPECT_EQ(rec.terrain[0].nodes, expected);
+  for (const float h : rec.terrain[0].heights) EXPECT_FLOAT_EQ(h, -0.05f);
+  EXPECT_EQ(rec.times.size(), 40u);
+  EXPECT_EQ(rec.poses.size(), 40u * 7);
 }
 
 // base64 back to bytes, for reading the page
