@@ -202,10 +202,13 @@
   for (let k = 0; k < data.num_tires; ++k) {
     const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, 0x11aa33, 0.2, 0.1);
     a.visible = false;
+    // drawn over the tire that hides the arrow's foot
+    for (const m of [a.line.material, a.cone.material]) m.depthTest = false;
+    a.renderOrder = 10;
     scene.add(a);
     arrows.push(a);
   }
-  const kArrowScale = 1e-4;  // m of arrow per N: 10 kN shows as 1 m
+  const kArrowScale = 2e-4;  // m of arrow per N: 5 kN shows as 1 m
 
   // ---- posing the bodies at a time (between frames: lerp and slerp) --------
   const qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
