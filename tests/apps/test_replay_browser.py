@@ -109,7 +109,7 @@ def main():
         time.sleep(0.2)
         browser.execute_script("motiveReplay.setCamera('orbit', false); motiveReplay.seek(0);")
         time.sleep(0.2)
-        before = pixels(0.3, 0.25, 0.4, 0.5)
+        before = pixels(0.4, 0.3, 0.2, 0.4)
         cursor0 = browser.execute_script("return motiveReplay.cursorLeft(0)")
         slider = browser.find_element("id", "slider")
         # the slider as a user moves it: set its value, fire its input event
@@ -118,7 +118,7 @@ def main():
         while time.monotonic() - waited < 20 and browser.execute_script("return motiveReplay.shown()") != 10:
             time.sleep(0.05)
         t = browser.execute_script("return motiveReplay.time()")
-        after = pixels(0.3, 0.25, 0.4, 0.5)
+        after = pixels(0.4, 0.3, 0.2, 0.4)
         cursor10 = browser.execute_script("return motiveReplay.cursorLeft(0)")
         changed = differing(before, after)
         print(f"slider to t = {t:.2f} s: {changed:.0%} of the vehicle's region changed; "

@@ -52,6 +52,7 @@
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   view.appendChild(renderer.domElement);
+  mark.renderer = performance.now();
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xcfe3f2);
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 5000);
