@@ -5,7 +5,8 @@ packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-files
           nlohmann-json3-dev libyaml-cpp-dev libtbb-dev googletest libgtest-dev libbenchmark-dev
           libfcl-dev libpng-dev
           python3-minimal
-          libhdf5-dev python3-h5py)  # motive run --output run.h5 (H5)
+          libhdf5-dev python3-h5py  # motive run --output run.h5
+          nodejs npm chromium chromium-driver python3-selenium povray)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

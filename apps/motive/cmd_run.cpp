@@ -7,6 +7,7 @@
 #include "report_html.h"
 #include "run_assembly.h"
 #include "run_output.h"
+#include "scene_output.h"
 #include "session.h"
 
 #include <chrono>
@@ -26,6 +27,7 @@ namespace motive::cli {
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
                           [--report FILE] [--profile] [--threads N] [--state-hash]
                           [--set KEY=VALUE]... [--trust-config-plugins] [--csv FILE]
+                          [--replay FILE.html] [--povray DIR]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -39,6 +41,12 @@ docs/cli.md), and a CSV only when --csv FILE asks for one.
 
   --report FILE   also write an HTML page of plots (no network needed)
   --csv FILE      with an HDF5 output, also write the channels as CSV
+  --replay FILE.html
+                  also write a 3-D replay of the run: one page (no network
+                  needed) with the bodies, terrain, path and tire forces,
+                  a timeline, cameras and the channel plots
+  --povray DIR    also write POV-Ray scenes, one per output row, for
+                  scripts/render-povray.sh DIR
   --profile       print where the wall time went (driver, tires, powertrain,
                   vehicle subsystems, the kernel's step and inside it force
                   elements, constraints, assembly, factorization, solves)
@@ -266,6 +274,11 @@ int run_run(const Args& args) {
   }
   const ChannelTable& channels = output.table();
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
+  SceneOutput scene_output(args.replay, args.povray);
+  if (std::string error; !scene_output.open(a, driver->path_W(), error)) {
+    std::cerr << "motive run: " << error << "\n";
+    return kIo;
+  }
   std::vector<Subsystem*> loop{a.vehicle.get()};
   if (a.trailer) loop.push_back(a.trailer.get());
   for (auto& t : a.tires) loop.push_back(t.get());
@@ -306,6 +319,7 @@ int run_run(const Args& args) {
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
         output.add_row(a, channel_row(a, state, in, com_R));
+        scene_output.add_frame(a);
       }
       if (i == steps) break;
       System& system = a.system;
@@ -369,6 +383,11 @@ int run_run(const Args& args) {
       std::cerr << "motive run: cannot write '" << args.report << "'\n";
       status = kIo;
     }
+  }
+  if (std::string error; !scene_output.finish(
+          channels, {read_string(scenario, "Name", args.positional[0]), args.positional[0], outcome}, error)) {
+    std::cerr << "motive run: " << error << "\n";
+    status = kIo;
   }
   // steps the kernel had to take again (System::step): a count that is not
   // zero says where the run needed shorter steps than it was given
