@@ -157,7 +157,14 @@ void ContactStage::build(SystemImpl& system) {
       const double ma = system.body_models[ba].mass, mc = system.body_models[bc].mass;
       p.body_body = !c->is_static;
       p.mass = p.body_body ? ma * mc / (ma + mc) : ma;
-      p.proxy = p.body_body ? proxy_of(std::min(ba, bc), std::max(ba, bc)) : proxy_of(ba, -1);
+      const bool decoupled = p.body_body && (a->spec.matrix_coupling == ContactMatrixCoupling::BodyBlocks ||
+                                             c->spec.matrix_coupling == ContactMatrixCoupling::BodyBlocks);
+      if (decoupled) {
+        p.proxy = proxy_of(ba, -1);
+        p.proxy_C = proxy_of(bc, -1);
+      } else {
+        p.proxy = p.body_body ? proxy_of(std::min(ba, bc), std::max(ba, bc)) : proxy_of(ba, -1);
+      }
       p.material = combine(a->spec.material, c->spec.material);
       pairs_.push_back(p);
     }
@@ -183,6 +190,7 @@ void ContactStage::build(SystemImpl& system) {
     b.damping.assign(b.cols * b.cols, 0.0);
     system.add(std::make_unique<ContactProxy>(name, std::move(nodes), this, static_cast<int>(k)));
   }
+  dirty_blocks_.clear();
   results_.assign(pairs_.size(), {});
   scratch_.assign(pairs_.size(), {});
   resultants_.assign(system.body_models.size(), {});
@@ -269,25 +277,27 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   } else {
     for (int i = 0; i < count; ++i) evaluate_pair(kin, i);
   }
-  // serial reduction in pair order
-  for (ProxyBlock& b : blocks_) {
+  // serial reduction in pair order; only the blocks the last update wrote
+  // need zeroing (a tracked vehicle has thousands of pairs, few touching)
+  for (int k : dirty_blocks_) {
+    ProxyBlock& b = blocks_[k];
     std::fill(b.force.begin(), b.force.end(), 0.0);
     std::fill(b.stiffness.begin(), b.stiffness.end(), 0.0);
     std::fill(b.damping.begin(), b.damping.end(), 0.0);
     b.energy = 0;
+    b.dirty = false;
   }
+  dirty_blocks_.clear();
   points_.clear();
   for (ContactResultant& res : resultants_) res = {};
-  for (int i = 0; i < count; ++i) {
-    const PairResult& r = results_[i];
-    if (!r.touching) continue;
-    const ContactPair& p = pairs_[i];
-    ProxyBlock& b = blocks_[p.proxy];
-    const int body_A = shapes[p.shape_A].spec.body.index, body_C = shapes[p.shape_C].spec.body.index;
-    // proxy columns: its first node's six, then the second's; the pair's
-    // result has A's then C's
-    const bool flip = p.body_body && body_A > body_C;
-    auto col = [&](int k) { return flip ? (k + 6) % 12 : k; };
+  // adds rows/columns [first, first + b.cols) of the pair's 12 x 12 result,
+  // in the order `col` maps them, to block b
+  auto add_block = [&](int k, const PairResult& r, auto col) {
+    ProxyBlock& b = blocks_[k];
+    if (!b.dirty) {
+      b.dirty = true;
+      dirty_blocks_.push_back(k);
+    }
     for (int rr = 0; rr < b.cols; ++rr) {
       const int pr = col(rr);
       b.force[rr] += r.force[pr];
@@ -297,6 +307,24 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
         b.damping[rr * b.cols + cc] += r.damping(pr, pc);
       }
     }
+  };
+  for (int i = 0; i < count; ++i) {
+    const PairResult& r = results_[i];
+    if (!r.touching) continue;
+    const ContactPair& p = pairs_[i];
+    const int body_A = shapes[p.shape_A].spec.body.index, body_C = shapes[p.shape_C].spec.body.index;
+    if (p.proxy_C >= 0) {
+      // decoupled: each body keeps its own diagonal blocks of the pair's
+      // Jacobian, the cross blocks are left out of the iteration matrix
+      add_block(p.proxy, r, [](int k) { return k; });
+      add_block(p.proxy_C, r, [](int k) { return k + 6; });
+    } else {
+      // proxy columns: its first node's six, then the second's; the pair's
+      // result has A's then C's
+      const bool flip = p.body_body && body_A > body_C;
+      add_block(p.proxy, r, [flip](int k) { return flip ? (k + 6) % 12 : k; });
+    }
+    ProxyBlock& b = blocks_[p.proxy];
     b.energy += r.energy;
     for (const ContactPoint& c : r.points) {
       points_.push_back(c);

@@ -48,6 +48,9 @@ struct ContactShapeRecord {
 struct ContactPair {
   int shape_A = -1, shape_C = -1;  // A on a free body; C static or on another free body
   int proxy = -1;
+  // A decoupled body-body pair (ContactShapeSpec::matrix_coupling) gives its
+  // blocks to two single-body proxies: A's to `proxy`, C's to `proxy_C`
+  int proxy_C = -1;
   bool body_body = false;          // C on a free body: proxy columns 6..11 are C's
   PairMaterial material;
   double mass = 0;                 // effective mass, kg
@@ -66,6 +69,7 @@ struct ProxyBlock {
   int cols = 0;
   std::vector<double> force, stiffness, damping;
   double energy = 0;
+  bool dirty = false;  // written since the last zeroing
 };
 
 class ContactStage {
@@ -100,6 +104,7 @@ class ContactStage {
   std::vector<ContactResultant> resultants_;  // per body
   std::vector<std::vector<RawContact>> scratch_;  // per pair
   std::vector<double> weight_sums_;               // per body
+  std::vector<int> dirty_blocks_;  // blocks written by the last update, zeroed by the next
 };
 
 }  // namespace detail

@@ -2,3 +2,4 @@
 # tests/CMakeLists.txt.
 motive_add_test(test_contact kernel/test_contact.cpp)
 motive_add_test(test_contact_smc_friction kernel/test_contact_smc_friction.cpp)
+motive_add_test(test_contact_body_blocks kernel/test_contact_body_blocks.cpp)

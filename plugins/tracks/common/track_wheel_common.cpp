@@ -82,6 +82,12 @@ BuiltTrackWheel build_track_wheel(const BuildContext& ctx, const std::string& na
     spec.material = p.material.material;
     spec.group = kContactGroupTrackWheel;
     spec.mask = kContactMaskTrackWheel;
+    // a wheel may meet any shoe of its track: keep only each body's own
+    // blocks of the contact Jacobian in the iteration matrix, or every
+    // wheel-shoe pair would reserve a coupling block (contact.h).  Chrono's
+    // SMC system by default leaves contact out of the matrix altogether
+    // (ChSystemSMC, stiff contact off).
+    spec.matrix_coupling = ContactMatrixCoupling::BodyBlocks;
     sys.add_contact_shape(spec);
   }
   return b;

@@ -111,6 +111,16 @@ ContactShape read_obj_mesh(const std::string& path);
 inline constexpr std::uint32_t kContactGroupDefault = 1u;
 inline constexpr std::uint32_t kContactGroupVehicle = 2u;
 
+// How a contact between two free bodies enters the implicit integrator's
+// iteration matrix.  Full: the pair's whole 12 x 12 Jacobian, which reserves
+// the two bodies' coupling blocks in the fixed KKT pattern whether they touch
+// or not.  BodyBlocks: only each body's own 6 x 6 diagonal blocks (the force
+// itself stays exact); the cross terms are treated explicitly, as in a
+// block-Jacobi splitting, so a long chain of bodies that may touch many
+// others (track shoes against every wheel of their track) keeps a pattern
+// linear in its length.  A pair is BodyBlocks when either shape asks for it.
+enum class ContactMatrixCoupling { Full, BodyBlocks };
+
 struct ContactShapeSpec {
   std::string name;
   BodyId body = kGround;
@@ -120,6 +130,7 @@ struct ContactShapeSpec {
   // non-zero; shapes on one body never collide.
   std::uint32_t group = 1;
   std::uint32_t mask = 0xffffffffu;
+  ContactMatrixCoupling matrix_coupling = ContactMatrixCoupling::Full;
 };
 
 enum class ContactForceModel {
