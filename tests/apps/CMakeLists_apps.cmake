@@ -30,6 +30,7 @@ if(MOTIVE_PYTHON3)
              COMMAND ${MOTIVE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/read_run_h5.py $<TARGET_FILE:motive>
                      ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/output_hdf5_h5py)
   endif()
+endif()
 # --replay and --povray (apps/motive/scene*, replay_*, povray_*): the scene's
 # shapes against hand calculations, base64 against RFC 4648's vectors, the
 # 20 s DLC replay's size and its frames against the CSV's rows, bad paths.
