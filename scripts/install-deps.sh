@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-filesystem-dev
           nlohmann-json3-dev libyaml-cpp-dev libtbb-dev googletest libgtest-dev libbenchmark-dev
           libfcl-dev libpng-dev)
+packages+=(clang libclang-rt-14-dev)  # the fuzz preset (scripts/fuzz.sh): clang's libFuzzer and sanitizers
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,9 +1,15 @@
 # One executable per test file; each links the kernel and GoogleTest.
+# Those in MOTIVE_FAST_TESTS (fast_tests.cmake) carry the label `fast`.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fast_tests.cmake)
 function(motive_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE motive_kernel GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernel/src)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(name IN_LIST MOTIVE_FAST_TESTS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fast)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 include(kernel/CMakeLists_kernel.cmake)
@@ -17,7 +23,8 @@ foreach(fragment kernel/CMakeLists_reference.cmake registry/CMakeLists_registry.
                  tires/CMakeLists_lugre.cmake tires/CMakeLists_rigid_tire.cmake apps/CMakeLists_apps.cmake
                  terrain/CMakeLists_scm.cmake terrain/CMakeLists_rigid_shapes.cmake
                  kernel/CMakeLists_fcl.cmake terrain/CMakeLists_scm_output.cmake
-                 tracks/CMakeLists_tracks.cmake)
+                 tracks/CMakeLists_tracks.cmake
+                 fuzz/CMakeLists_fuzz.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${fragment})
     include(${fragment})
   endif()

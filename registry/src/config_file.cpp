@@ -39,7 +39,17 @@ std::optional<ConfigValue> read_config_file(const std::filesystem::path& path, c
     in.read(text.data(), static_cast<std::streamsize>(size));
     text.resize(static_cast<std::size_t>(in.gcount()));
   } else {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // no size known (a pipe, a device such as /dev/zero): read at most one
+    // byte past the limit, so an endless source ends in the same error
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      text.append(buffer, static_cast<std::size_t>(in.gcount()));
+      if (text.size() > limits.max_file_bytes) {
+        diagnostics.error(file, "the file is more than the reader's limit of " +
+                                    std::to_string(limits.max_file_bytes) + " bytes");
+        return std::nullopt;
+      }
+    }
   }
   const std::string ext = path.extension().string();
   if (ext == ".yaml" || ext == ".yml") return parse_yaml(text, display, diagnostics, limits);

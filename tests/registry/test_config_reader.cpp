@@ -339,5 +339,16 @@ TEST(ConfigReader, FileSizeLimitNamesTheFile) {
   std::filesystem::remove(path);
 }
 
+// A file of no known size (a device, a pipe) is read up to the same limit:
+// "Input File": "/dev/zero" ends in an error, not in exhausted memory.
+TEST(ConfigReader, EndlessFileStopsAtTheSizeLimit) {
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  ReadLimits limits;
+  limits.max_file_bytes = 1 << 20;
+  Diagnostics d;
+  EXPECT_FALSE(read_config_file("/dev/zero", "zero.json", d, limits));
+  EXPECT_EQ(d.to_string(), "zero.json: the file is more than the reader's limit of 1048576 bytes\n");
+}
+
 }  // namespace
 }  // namespace motive

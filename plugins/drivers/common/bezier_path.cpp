@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -138,11 +139,16 @@ BezierPath read_path_file(const std::string& path, const std::string& display_na
       (header.values[1] != 3 && header.values[1] != 9))
     fail(header.line, "expected a header \"N C\" with N >= 2 points and C = 9 (point, in-, out-control) or 3 "
                       "(points only) columns");
+  // compared before the cast: a count beyond size_t (1e300) would be
+  // undefined behaviour to convert
+  if (header.values[0] != static_cast<double>(table.rows.size() - 1)) {
+    char announced[400];
+    std::snprintf(announced, sizeof announced, "%.0f", header.values[0]);
+    fail(table.rows.back().line, "the header announces " + std::string(announced) + " points, the file has " +
+                                     std::to_string(table.rows.size() - 1));
+  }
   const auto n = static_cast<std::size_t>(header.values[0]);
   const auto c = static_cast<std::size_t>(header.values[1]);
-  if (table.rows.size() - 1 != n)
-    fail(table.rows.back().line, "the header announces " + std::to_string(n) + " points, the file has " +
-                                     std::to_string(table.rows.size() - 1));
   std::vector<Vec3> p, in, out;
   for (std::size_t r = 1; r <= n; ++r) {
     const TextRow& row = table.rows[r];

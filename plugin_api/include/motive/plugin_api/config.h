@@ -36,6 +36,16 @@ class ConfigValue {
   enum class Kind { Null, Boolean, Number, String, Array, Object };
   using Member = std::pair<std::string, ConfigValue>;
 
+  // Defined out of line: clang with libstdc++ cannot instantiate the
+  // implicit ones while Member (a pair holding this incomplete class) is
+  // being defined.
+  ConfigValue();
+  ~ConfigValue();
+  ConfigValue(const ConfigValue&);
+  ConfigValue(ConfigValue&&) noexcept;
+  ConfigValue& operator=(const ConfigValue&);
+  ConfigValue& operator=(ConfigValue&&) noexcept;
+
   Kind kind = Kind::Null;
   bool boolean = false;
   double number = 0;

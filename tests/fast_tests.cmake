@@ -1,0 +1,14 @@
+# The `fast` label: unit tests of the kernel, the config reader and
+# registry, the tire models and the loaders that need no plugin library and
+# run in seconds, so that scripts/run-sanitize.sh can build and run them
+# under ASan and UBSan in a few minutes (`ctest -L fast`).
+set(MOTIVE_FAST_TESTS
+  # kernel
+  test_sparse_ldl test_joints test_force_elements test_shafts test_model_errors test_checkpoint
+  test_free_rigid_body
+  # config reading and the registry's parameter checks
+  test_registry_plugin_api test_registry_config_reader test_registry_config_tree test_registry_validate
+  # tire models and the .tir reader
+  test_tir_file test_pac02_model test_pac89_model test_fiala test_tmsimple test_tmeasy_model test_lugre_model
+  # driver data and path files, and every input that ever crashed a loader
+  test_bezier_path test_driver_data test_fuzz_regressions)
