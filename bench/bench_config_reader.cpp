@@ -9,6 +9,9 @@
 // line.  Prints the file's size, each read's wall time, and the growth of the
 // peak resident set (getrusage ru_maxrss) over the reads, per file byte.
 // The machine is shared: timings are noisy; take the minimum of the repeats.
+// Also prints the number of values and the peak bytes per value: with
+// ~12 file bytes per value in "ordinary" content, the 10x target means
+// ~110 bytes per value for the whole tree.
 #include "motive/registry/config_reader.h"
 
 #include <sys/resource.h>
@@ -60,6 +63,14 @@ std::string make_text(const std::string& kind, std::size_t bytes) {
   return text;
 }
 
+// values in the tree (every scalar, array and object), for the cost per value
+std::size_t count_values(const motive::ConfigValue& v) {
+  std::size_t n = 1;
+  for (const motive::ConfigValue& e : v.elements) n += count_values(e);
+  for (const auto& m : v.members) n += count_values(m.second);
+  return n;
+}
+
 long peak_kb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -89,6 +100,7 @@ int main(int argc, char** argv) {
   const long base_kb = peak_kb();
   std::printf("%s: %.1f MB\n", kind.c_str(), size / (1 << 20));
   double best = 1e30, best_cpu = 1e30;
+  std::size_t values = 0;
   for (int r = 0; r < repeats; ++r) {
     motive::Diagnostics d;
     const double c0 = cpu_seconds();
@@ -100,6 +112,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s", d.to_string().c_str());
       return 1;
     }
+    values = count_values(*root);
     best = std::min(best, s);
     best_cpu = std::min(best_cpu, c);
     std::printf("  read %d: %.3f s wall, %.3f s cpu\n", r + 1, s, c);
@@ -107,6 +120,9 @@ int main(int argc, char** argv) {
   const double grown = (peak_kb() - base_kb) * 1024.0;
   std::printf("  best %.3f s wall, %.3f s cpu; peak resident set grew %.1f MB = %.1f x the file\n", best, best_cpu,
               grown / (1 << 20), grown / size);
+  // where the memory goes: the tree's values against the text they come from
+  std::printf("  %zu values, %.1f file bytes per value; sizeof(ConfigValue) %zu bytes; peak %.0f bytes per value\n",
+              values, size / values, sizeof(motive::ConfigValue), grown / values);
   std::filesystem::remove(path);
   return 0;
 }
