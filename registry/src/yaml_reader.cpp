@@ -1,6 +1,7 @@
 // YAML into the same ConfigValue tree as JSON, positions from yaml-cpp's marks.
 #include "motive/registry/config_reader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -110,6 +111,12 @@ std::optional<ConfigValue> parse_yaml(const std::string& text, const std::string
     const YAML::Node root = YAML::Load(text);
     return Converter(name, diagnostics, limits).convert(root, "", 0);
   } catch (const LimitPassed&) {
+    return std::nullopt;
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard (its parser recurses) fires before the
+    // converter's depth limit, with the words "bad file": say what it is
+    diagnostics.error({name, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},
+                      "YAML nesting deeper than the YAML parser's limit of " + std::to_string(e.depth()) + " levels");
     return std::nullopt;
   } catch (const YAML::Exception& e) {
     diagnostics.error({name, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0, ""},

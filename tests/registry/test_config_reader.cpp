@@ -339,6 +339,15 @@ TEST(ConfigReader, FileSizeLimitNamesTheFile) {
   std::filesystem::remove(path);
 }
 
+// yaml-cpp's parser recurses and guards itself before the converter's own
+// depth limit is reached; its refusal ("bad file") is reworded.
+TEST(ConfigReader, DeepYamlNestingIsNamed) {
+  Diagnostics d;
+  EXPECT_FALSE(parse_yaml(std::string(1000, '[') + std::string(1000, ']'), "deep.yaml", d));
+  EXPECT_TRUE(d.contains("deep.yaml:1:")) << d.to_string();
+  EXPECT_TRUE(d.contains("YAML nesting deeper than the YAML parser's limit of ")) << d.to_string();
+}
+
 // A file of no known size (a device, a pipe) is read up to the same limit:
 // "Input File": "/dev/zero" ends in an error, not in exhausted memory.
 TEST(ConfigReader, EndlessFileStopsAtTheSizeLimit) {
