@@ -183,6 +183,8 @@ TEST(PathFilesBad, RefusedNamingFileAndLine) {
   };
   EXPECT_EQ(message("2 9\n0 0 0 0 0 0 1 0 0\n10 0 0 9 0 0\n"), "p.txt:3: expected 9 numbers, got 6");
   EXPECT_EQ(message("3 3\n0 0 0\n10 0 0\n"), "p.txt:3: the header announces 3 points, the file has 2");
+  // a count beyond any size (once cast to size_t unchecked: undefined behaviour)
+  EXPECT_EQ(message("1e300 3\n0 0 0\n10 0 0\n"), "p.txt:3: the header announces 1e+300 points, the file has 2");
   EXPECT_EQ(message("2 3\n0 0 0\n10 zero 0\n"), "p.txt:3: expected a number, got \"zero\"");
   EXPECT_NE(message("2 4\n0 0 0 0\n1 1 1 1\n").find("p.txt:1: expected a header"), std::string::npos);
   EXPECT_NE(message("").find("p.txt:0: empty path file"), std::string::npos);

@@ -142,8 +142,8 @@ BezierPath read_path_file(const std::string& path, const std::string& display_na
   // compared before the cast: a count beyond size_t (1e300) would be
   // undefined behaviour to convert
   if (header.values[0] != static_cast<double>(table.rows.size() - 1)) {
-    char announced[400];
-    std::snprintf(announced, sizeof announced, "%.0f", header.values[0]);
+    char announced[32];
+    std::snprintf(announced, sizeof announced, header.values[0] < 1e15 ? "%.0f" : "%g", header.values[0]);
     fail(table.rows.back().line, "the header announces " + std::string(announced) + " points, the file has " +
                                      std::to_string(table.rows.size() - 1));
   }
