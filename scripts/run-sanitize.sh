@@ -20,7 +20,10 @@ built=$(date +%s)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 status=0
-ctest --test-dir build/debug-sanitize -L fast --output-on-failure -j"$jobs" --timeout 600 || status=$?
+# the 19 MB one-line curve is the release suite's and the benchmark's
+# (2 of the job's ~4 minutes under ASan)
+ctest --test-dir build/debug-sanitize -L fast -E 'ConfigReader.MillionPointCurveOnOneLineKeepsColumns' \
+  --output-on-failure -j"$jobs" --timeout 600 || status=$?
 done_at=$(date +%s)
 echo "sanitizer job: build $((built - start)) s, tests $((done_at - built)) s ($(wc -w <<<"$targets") test executables, label fast)"
 exit $status

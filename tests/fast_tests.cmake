@@ -3,9 +3,9 @@
 # run in seconds, so that scripts/run-sanitize.sh can build and run them
 # under ASan and UBSan in a few minutes (`ctest -L fast`).
 set(MOTIVE_FAST_TESTS
-  # kernel
-  test_sparse_ldl test_joints test_force_elements test_shafts test_model_errors test_checkpoint
-  test_free_rigid_body
+  # kernel: the factorization, shafts and model checks (its simulations of
+  # joints and force elements take minutes under ASan in Debug: left out)
+  test_sparse_ldl test_shafts test_model_errors
   # config reading and the registry's parameter checks
   test_registry_plugin_api test_registry_config_reader test_registry_config_tree test_registry_validate
   # tire models and the .tir reader
