@@ -7,6 +7,7 @@ packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-files
           python3-minimal
           libhdf5-dev python3-h5py  # motive run --output run.h5
           nodejs npm chromium chromium-driver python3-selenium povray)
+packages+=(clang libclang-rt-14-dev)  # the fuzz preset (scripts/fuzz.sh): clang's libFuzzer and sanitizers
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

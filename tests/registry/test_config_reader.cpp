@@ -339,5 +339,25 @@ TEST(ConfigReader, FileSizeLimitNamesTheFile) {
   std::filesystem::remove(path);
 }
 
+// yaml-cpp's parser recurses and guards itself before the converter's own
+// depth limit is reached; its refusal ("bad file") is reworded.
+TEST(ConfigReader, DeepYamlNestingIsNamed) {
+  Diagnostics d;
+  EXPECT_FALSE(parse_yaml(std::string(1000, '[') + std::string(1000, ']'), "deep.yaml", d));
+  EXPECT_TRUE(d.contains("deep.yaml:1:")) << d.to_string();
+  EXPECT_TRUE(d.contains("YAML nesting deeper than the YAML parser's limit of ")) << d.to_string();
+}
+
+// A file of no known size (a device, a pipe) is read up to the same limit:
+// "Input File": "/dev/zero" ends in an error, not in exhausted memory.
+TEST(ConfigReader, EndlessFileStopsAtTheSizeLimit) {
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  ReadLimits limits;
+  limits.max_file_bytes = 1 << 20;
+  Diagnostics d;
+  EXPECT_FALSE(read_config_file("/dev/zero", "zero.json", d, limits));
+  EXPECT_EQ(d.to_string(), "zero.json: the file is more than the reader's limit of 1048576 bytes\n");
+}
+
 }  // namespace
 }  // namespace motive
