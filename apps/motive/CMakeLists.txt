@@ -1,6 +1,6 @@
 # The `motive` command line (docs/cli.md).
 add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp
-  channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp
+  channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp vehicle_bundle.cpp validate_listing.cpp
   cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp)
 # TBB: --threads caps its workers (tbb::global_control)
 find_package(TBB REQUIRED)

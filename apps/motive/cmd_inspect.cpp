@@ -1,11 +1,14 @@
 // motive plugins, motive describe, motive validate.
 #include "cli.h"
+#include "validate_listing.h"
+#include "vehicle_bundle.h"
 
 #include "motive/plugin_api/params.h"
 #include "motive/registry/plugin_registry.h"
 #include "motive/registry/text.h"
 
 #include <iostream>
+#include <optional>
 
 namespace motive::cli {
 
@@ -165,12 +168,16 @@ int run_validate(const Args& args) {
   while (first < tree.nodes().size() && tree.nodes()[first].type.empty() &&
          tree.nodes()[first].template_name == "SuspensionTestRig")
     ++first;
+  std::optional<FittingFiles> fitting;
   const bool composite = first < tree.nodes().size() && tree.nodes()[first].type == "Vehicle" &&
                          registry.find(tree.nodes()[first].type, tree.nodes()[first].template_name);
-  if (composite) {
+  // a vehicle bundle (vehicle_bundle.h) is checked through the files it names
+  const VehicleParts parts = composite ? vehicle_parts(tree, &tree.nodes()[first], d) : VehicleParts{};
+  if (composite && !parts.vehicle) std::cout << "  vehicle bundle " << tree.nodes()[first].file->display << ": no vehicle\n";
+  if (composite && parts.vehicle) {
     // a vehicle builds its children with the ports they need: build it whole,
     // then check the assembly in the kernel
-    const ConfigNode& top = tree.nodes()[first];
+    const ConfigNode& top = *parts.vehicle;
     SubsystemPtr s = registry.instantiate(top, options, data, d, &tree);
     std::cout << "  " << top.label() << " '" << top.name << "' (" << top.file->display << "): ";
     auto* vehicle = dynamic_cast<VehicleSubsystem*>(s.get());
@@ -199,6 +206,20 @@ int run_validate(const Args& args) {
         }
       }
     }
+    // the bundle's tire and powertrain, each on its own
+    for (const ConfigNode* part : {parts.tire, parts.engine, parts.transmission}) {
+      if (!part) continue;
+      ++subsystems;
+      SubsystemPtr p = registry.instantiate(*part, options, data, d);
+      std::cout << "  " << part->label() << " '" << part->name << "' (" << part->file->display << "): ";
+      if (!p) {
+        std::cout << "not built\n";
+        continue;
+      }
+      std::cout << "valid\n";
+      ++built;
+    }
+    fitting = fitting_files(top, data, registry, top.template_name.find("Tracked") == std::string::npos);
   }
   for (std::size_t k = first; k < tree.nodes().size(); ++k) {
     const ConfigNode& node = tree.nodes()[k];
@@ -233,6 +254,7 @@ int run_validate(const Args& args) {
             << count(total.bodies, "body", "bodies") << ", " << count(total.shafts, "shaft", "shafts") << ", "
             << count(total.joints, "joint", "joints") << ", "
             << count(total.forces, "force element", "force elements") << "\n";
+  if (fitting) print_fitting_files(*fitting, std::cout);
   require_something_to_build(tree, d);
   std::cerr << d.to_string();
   if (d.has_errors()) {

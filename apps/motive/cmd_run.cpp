@@ -234,11 +234,19 @@ int run_run(const Args& args) {
     std::cerr << d.to_string() << args.positional[0] << ": " << d.num_errors() << " error(s)\n";
     return kInvalid;
   }
+  std::cerr << d.to_string();  // warnings (a vehicle bundle replacing the scenario's tire...)
   try {
     build_system(a, settings);
   } catch (const std::exception& e) {
     std::cerr << "motive run: " << args.positional[0] << ": " << e.what() << "\n";
     return kInvalid;
+  }
+  {
+    // what the ground carries at rest: every moving body with the tires on it
+    double mass = 0;
+    for (int i = 0; i < a.system.num_bodies(); ++i)
+      if (!a.system.body_fixed(BodyId{i})) mass += a.system.body_mass(BodyId{i});
+    std::fprintf(stderr, "moving mass: %.2f kg\n", mass);
   }
 
   std::ofstream csv(settings.output);

@@ -90,6 +90,10 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
       out.positional.push_back(a);
     }
   }
+  // Chrono's vehicle data (its repository's data/vehicle folder), the
+  // variable the tests read too (tests/support/chrono_data.h): after the
+  // --data-root folders
+  if (const char* chrono = std::getenv("MOTIVE_CHRONO_DATA"); chrono && *chrono) out.data_roots.emplace_back(chrono);
   return true;
 }
 

@@ -1,5 +1,6 @@
 #include "run_assembly.h"
 #include "session.h"
+#include "vehicle_bundle.h"
 
 #include <cmath>
 #include <numbers>
@@ -115,25 +116,34 @@ RunSettings read_run_settings(const ConfigValue& scenario, const std::string& ou
 bool instantiate_subsystems(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
                             Diagnostics& d) {
   const ConfigValue& scenario = tree.files()[0]->root;
-  auto make = [&](const char* key, bool required) -> SubsystemPtr {
-    const ConfigNode* n = node_named_by(tree, key);
+  // a vehicle bundle (vehicle_bundle.h) brings its own tire and powertrain
+  const VehicleParts parts = vehicle_parts(tree, node_named_by(tree, "Vehicle Input File"), d);
+  auto part = [&](const char* key, const ConfigNode* from_bundle) {
+    const ConfigNode* own = node_named_by(tree, key);
+    if (from_bundle && own)
+      d.warning(own->reference_name->where, std::string("\"") + key + "\" is replaced by the one the vehicle bundle " +
+                                                parts.bundle->file->display + " names");
+    return from_bundle ? from_bundle : own;
+  };
+  auto make = [&](const char* key, const ConfigNode* n, bool required) -> SubsystemPtr {
     if (!n) {
       if (required) d.error(scenario.where, std::string("missing \"") + key + "\"");
       return nullptr;
     }
     return instantiate_node(registry, tree, data, *n, d);
   };
-  a.vehicle = make("Vehicle Input File", true);
-  a.terrain = make("Terrain Input File", true);
-  a.driver = make("Driver Input File", true);
-  a.engine = make("Engine Input File", false);
-  a.transmission = make("Transmission Input File", false);
+  if (d.has_errors()) return false;
+  a.vehicle = make("Vehicle Input File", parts.vehicle, true);
+  a.terrain = make("Terrain Input File", node_named_by(tree, "Terrain Input File"), true);
+  a.driver = make("Driver Input File", node_named_by(tree, "Driver Input File"), true);
+  a.engine = make("Engine Input File", part("Engine Input File", parts.engine), false);
+  a.transmission = make("Transmission Input File", part("Transmission Input File", parts.transmission), false);
   a.vehicle_sub = dynamic_cast<VehicleSubsystem*>(a.vehicle.get());
   if (a.vehicle && !a.vehicle_sub) d.error(scenario.where, "\"Vehicle Input File\" does not name a vehicle");
   if (d.has_errors()) return false;
 
   // one tire per spindle, from the one tire file
-  const ConfigNode* tire_node = node_named_by(tree, "Tire Input File");
+  const ConfigNode* tire_node = part("Tire Input File", parts.tire);
   int spindles = 0;
   for (int i = 0; i < a.vehicle_sub->num_children(); ++i)
     if (std::string(a.vehicle_sub->child(i)->category()) == "Suspension") spindles += 2;
