@@ -5,6 +5,7 @@
 // camber equal to its roll, mirror symmetry, the UAZ's RotaryArm full lock
 // from the arm, draglink, kingpin and toe-bar geometry solved by hand, and
 // refused input naming file and key.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "vehicles/cli_run.h"
 
@@ -23,7 +24,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 using V3 = Eigen::Vector3d;
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 #define REQUIRE_CORPUS()                                                         \
   if (!fs::exists(kCorpus / "hmmwv")) GTEST_SKIP() << "no Chrono vehicle data at " << kCorpus

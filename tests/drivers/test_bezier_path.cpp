@@ -3,6 +3,7 @@
 // the C2 interpolation of point-only files; Chrono's path files as they are
 // and bad ones; the double lane change's geometry against the NATO AVTP
 // 03-160 numbers (run 50 m, ramp 28.93 m, width 3.6105 m, lane 25 m).
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include <gtest/gtest.h>
 
@@ -142,9 +143,9 @@ TEST(DoubleLaneChange, GeometryMatchesTheSpecNumbers) {
 class PathFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data at " << MOTIVE_CHRONO_DATA;
+    if (!fs::is_directory(motive_test::chrono_data_dir())) GTEST_SKIP() << "no Chrono vehicle data at " << motive_test::chrono_data_dir().string();
   }
-  static std::string corpus(const std::string& name) { return std::string(MOTIVE_CHRONO_DATA) + "/" + name; }
+  static std::string corpus(const std::string& name) { return motive_test::chrono_data_dir().string() + "/" + name; }
 };
 
 TEST_F(PathFiles, ChronoPathFilesAsTheyAre) {

@@ -1,6 +1,7 @@
 // Driver data files: linear interpolation at and between sample times, held
 // outside them; Chrono's driver files as they are; bad files refused naming
 // file and line.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include <gtest/gtest.h>
 
@@ -74,9 +75,9 @@ TEST(DriverData, SixthColumnIsTheGearHeldBetweenLines) {
 }
 
 TEST(DriverData, ChronoDriverFilesAsTheyAre) {
-  if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data";
+  if (!fs::is_directory(motive_test::chrono_data_dir())) GTEST_SKIP() << "no Chrono vehicle data";
   int n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(MOTIVE_CHRONO_DATA)) {
+  for (const auto& e : fs::recursive_directory_iterator(motive_test::chrono_data_dir())) {
     if (e.path().extension() != ".txt" || e.path().parent_path().filename() != "driver") continue;
     SCOPED_TRACE(e.path().string());
     const DriverData d = read_driver_data(e.path().string(), e.path().filename().string());
@@ -84,7 +85,7 @@ TEST(DriverData, ChronoDriverFilesAsTheyAre) {
     ++n;
   }
   EXPECT_GE(n, 7);
-  const DriverData s = read_driver_data(std::string(MOTIVE_CHRONO_DATA) + "/generic/driver/Sample_Maneuver.txt", "s");
+  const DriverData s = read_driver_data(motive_test::chrono_data_dir().string() + "/generic/driver/Sample_Maneuver.txt", "s");
   EXPECT_DOUBLE_EQ(s.at(4.0).steering, 0.25);
 }
 

@@ -1,6 +1,7 @@
 // Drivers PathFollower and DataDriver through the registry: the examples in
 // configs/drivers/, commands from observed states, checkpoints, and bad
 // configs and data files refused naming the file (and line) at fault.
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include <gtest/gtest.h>
@@ -91,8 +92,8 @@ TEST(PathFollowerPlugin, CheckpointRestoresTheControllers) {
 }
 
 TEST(PathFollowerPlugin, ChronoPathFileExample) {
-  if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data";
-  const Loaded l = load({MOTIVE_CHRONO_DATA, kConfigs}, "PathFollower_ISO_file.json");
+  if (!fs::is_directory(motive_test::chrono_data_dir())) GTEST_SKIP() << "no Chrono vehicle data";
+  const Loaded l = load({motive_test::chrono_data_dir().string(), kConfigs}, "PathFollower_ISO_file.json");
   ASSERT_NE(l.driver(), nullptr) << l.messages;
   // on the path's start line (y = -125) heading +x: no steering
   EXPECT_NEAR(drive(*l.driver(), at(0, -110, -125, 0, 10)).steering, 0, 1e-9);

@@ -1,5 +1,9 @@
 # The `motive` command line: exit codes, --help, errors on stderr.
 #   cmake -DMOTIVE=... -DDUPLICATE_DIR=... -DCORPUS=... -P cli_test.cmake
+# Chrono's vehicle data: MOTIVE_CHRONO_DATA at test time overrides the default
+if(DEFINED ENV{MOTIVE_CHRONO_DATA} AND NOT "$ENV{MOTIVE_CHRONO_DATA}" STREQUAL "")
+  set(CORPUS $ENV{MOTIVE_CHRONO_DATA})
+endif()
 string(RANDOM LENGTH 8 _id)
 set(tmp /tmp/motive-cli-test-${_id})
 file(REMOVE_RECURSE ${tmp})

@@ -2,6 +2,7 @@
 // four that are malformed in the corpus itself), every node whose template
 // Motive implements validates and builds, every other node gets the 'no
 // plugin provides' message, and every vehicle's tree of files resolves.
+#include "support/chrono_data.h"
 #include "motive/registry/plugin_registry.h"
 
 #include <gtest/gtest.h>
@@ -43,7 +44,7 @@ const std::set<std::string> kAbsentReferences = {
 class ChronoCorpus : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+    root_ = motive_test::chrono_data_dir();
     if (!fs::is_directory(root_)) GTEST_SKIP() << "no Chrono vehicle data at " << root_;
     root_ = fs::canonical(root_);
     for (const auto& e : fs::recursive_directory_iterator(root_))

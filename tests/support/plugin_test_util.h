@@ -3,6 +3,7 @@
 // Files including it define MOTIVE_SOURCE_DIR and MOTIVE_TEST_PLUGIN_DIR.
 #pragma once
 
+#include "support/chrono_data.h"
 #include "motive/registry/plugin_registry.h"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@
 namespace motive::test {
 
 inline std::filesystem::path corpus_dir() {
-  return std::filesystem::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+  return motive_test::chrono_data_dir();
 }
 
 class TempFolder {

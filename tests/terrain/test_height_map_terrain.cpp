@@ -6,6 +6,7 @@
 // same slope as a mesh, on the kernel contact the terrain registers:
 // a = g sin(theta) / (1 + I / (m r^2)) = 5/7 g sin(theta) (rigid-body
 // dynamics, e.g. Meriam & Kraige, Engineering Mechanics: Dynamics, 6/6).
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include <gtest/gtest.h>
@@ -183,17 +184,17 @@ TEST(RigidShapes, BadHeightMapsNameFileAndKey) {
 class RigidShapesCorpus : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data at " << MOTIVE_CHRONO_DATA;
+    if (!fs::is_directory(motive_test::chrono_data_dir())) GTEST_SKIP() << "no Chrono vehicle data at " << motive_test::chrono_data_dir().string();
   }
 };
 
 TEST_F(RigidShapesCorpus, EveryRigidFileLoadsOrCannotFindItsFiles) {
   int loaded = 0, missing = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(MOTIVE_CHRONO_DATA) / "terrain")) {
+  for (const auto& e : fs::directory_iterator(motive_test::chrono_data_dir() / "terrain")) {
     const std::string name = e.path().filename().string();
     if (name.rfind("Rigid", 0) != 0 || e.path().extension() != ".json") continue;
     SCOPED_TRACE(name);
-    const Loaded l = load(MOTIVE_CHRONO_DATA, "terrain/" + name);
+    const Loaded l = load(motive_test::chrono_data_dir().string(), "terrain/" + name);
     if (l.terrain()) {
       ++loaded;
       EXPECT_FALSE(std::isnan(l.terrain()->height(0, 0)));
@@ -206,7 +207,7 @@ TEST_F(RigidShapesCorpus, EveryRigidFileLoadsOrCannotFindItsFiles) {
   }
   EXPECT_EQ(loaded, 1);  // RigidPlane.json
   EXPECT_GE(missing, 12);
-  const Loaded patches = load(MOTIVE_CHRONO_DATA, "terrain/RigidPatches.json");
+  const Loaded patches = load(motive_test::chrono_data_dir().string(), "terrain/RigidPatches.json");
   EXPECT_NE(patches.messages.find("/Patches/2/Geometry/Height Map Filename: cannot find the file "
                                   "\"terrain/height_maps/bump64.bmp\""),
             std::string::npos)
@@ -221,7 +222,7 @@ TEST_F(RigidShapesCorpus, EveryRigidFileLoadsOrCannotFindItsFiles) {
 TEST_F(RigidShapesCorpus, RigidHeightMapWithOurImage) {
   const fs::path data = dir() / "data";
   fs::create_directories(data / "terrain" / "height_maps");
-  fs::copy_file(fs::path(MOTIVE_CHRONO_DATA) / "terrain" / "RigidHeightMap.json", data / "terrain" / "hm.json",
+  fs::copy_file(motive_test::chrono_data_dir() / "terrain" / "RigidHeightMap.json", data / "terrain" / "hm.json",
                 fs::copy_options::overwrite_existing);
   test::write_gray_bmp((data / "terrain" / "height_maps" / "bump64.bmp").string(), ramp(4), 24, false);
   const Loaded l = load(data, "terrain/hm.json");

@@ -3,6 +3,7 @@
 // as it is, bad values.  Mesh and height-map patches, and the corpus files
 // that name meshes and images it does not ship: test_rigid_mesh.cpp,
 // test_height_map*.cpp.
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include <gtest/gtest.h>
@@ -94,12 +95,12 @@ TEST(RigidTerrain, BadValuesAreConfigErrors) {
 class RigidTerrainCorpus : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::is_directory(MOTIVE_CHRONO_DATA)) GTEST_SKIP() << "no Chrono vehicle data at " << MOTIVE_CHRONO_DATA;
+    if (!fs::is_directory(motive_test::chrono_data_dir())) GTEST_SKIP() << "no Chrono vehicle data at " << motive_test::chrono_data_dir().string();
   }
 };
 
 TEST_F(RigidTerrainCorpus, RigidPlaneAsItIs) {
-  const Loaded l = load(MOTIVE_CHRONO_DATA, "terrain/RigidPlane.json");
+  const Loaded l = load(motive_test::chrono_data_dir().string(), "terrain/RigidPlane.json");
   ASSERT_NE(l.terrain(), nullptr) << l.messages;
   EXPECT_EQ(l.messages.find("warning"), std::string::npos) << l.messages;  // every key known
   EXPECT_DOUBLE_EQ(l.terrain()->height(0, 0), 0);

@@ -6,6 +6,7 @@
 // and the pressure under a flat box from Bekker's p = k_phi z^n (Wong, Theory
 // of Ground Vehicles, 4th ed., eq. 2.52, k_c = 0).  Chrono's co-simulation
 // SCM files are read through the registry.
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include "scm_output.h"
@@ -383,7 +384,7 @@ class ScmOutputCosim : public ::testing::TestWithParam<CosimFile> {};
 
 TEST_P(ScmOutputCosim, ChronosCosimFileLoadsThroughTheRegistry) {
   const CosimFile c = GetParam();
-  const fs::path path = fs::path(MOTIVE_CHRONO_DATA) / "cosim/terrain" / c.name;
+  const fs::path path = motive_test::chrono_data_dir() / "cosim/terrain" / c.name;
   if (!fs::exists(path)) GTEST_SKIP() << "no Chrono data at " << path;
   Diagnostics d;
   ConfigFile file;
@@ -429,7 +430,7 @@ TEST_P(ScmOutputCosim, ChronosCosimFileLoadsThroughTheRegistry) {
 // with "Type": "SCM" and no "Template" to (Terrain, SCMTerrain).
 TEST_P(ScmOutputCosim, ChronosCosimFileLoadsThroughTheConfigTree) {
   const CosimFile c = GetParam();
-  const fs::path dir = fs::path(MOTIVE_CHRONO_DATA) / "cosim/terrain";
+  const fs::path dir = motive_test::chrono_data_dir() / "cosim/terrain";
   if (!fs::exists(dir / c.name)) GTEST_SKIP() << "no Chrono data at " << dir / c.name;
   Diagnostics d;
   const ConfigTree tree = ConfigTree::load(c.name, DataPath::standard({dir}, false), d, false);

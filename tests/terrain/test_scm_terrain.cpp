@@ -5,6 +5,7 @@
 // sinkage of Wong's rigid-wheel analysis (Theory of Ground Vehicles, 4th
 // ed., sec. 2.4.1: vertical equilibrium W = b int p(z(x)) dx over the front
 // half of the contact, p Bekker's pressure), evaluated here by quadrature.
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include "scm_params.h"
@@ -52,7 +53,7 @@ std::string soil_json(const std::string& stiffness, const std::string& friction_
 }
 
 TEST(ScmTerrainParams, ReadsChronosScmJsonAsItIs) {
-  const fs::path file = fs::path(MOTIVE_CHRONO_DATA) / "cosim/terrain/scm_soft.json";
+  const fs::path file = motive_test::chrono_data_dir() / "cosim/terrain/scm_soft.json";
   if (!fs::exists(file)) GTEST_SKIP() << "no Chrono data at " << file;
   std::ifstream in(file);
   std::stringstream text;

@@ -6,6 +6,7 @@
 // sec. 7.1) on Fiala's opt-in relaxation model, while its default
 // steady-state model (Chrono's) has no lag; and a locked wheel pushed below friction comes to rest on its
 // carcass spring at the deflection the closed forms give and does not creep.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "tires/tmsimple_van.h"
 #include "motive/kernel/system.h"
@@ -398,7 +399,7 @@ TEST(TMsimpleTirePlugin, BadInputIsRefusedWithFileAndPointer) {
 }
 
 TEST(FialaAndTMsimpleTires, EveryCorpusFileBuildsAndCarriesItsLoad) {
-  const fs::path corpus(MOTIVE_CHRONO_DATA);
+  const fs::path corpus = motive_test::chrono_data_dir();
   if (!fs::is_directory(corpus)) GTEST_SKIP() << "no Chrono vehicle data at " << corpus;
   for (const char* name : {"hmmwv/tire/HMMWV_FialaTire.json", "hmmwv/tire/HMMWV_Fiala_converted.json",
                            "generic/tire/FialaTire.json", "hmmwv/tire/HMMWV_TMsimpleTire.json",

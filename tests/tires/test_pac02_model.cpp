@@ -12,6 +12,7 @@
 //    measured on (MF-Tyre's TYRESIDE convention), against the reference at
 //    -alpha, -gamma;
 //  - the validity ranges: inputs limited to them, linear below FZMIN.
+#include "support/chrono_data.h"
 #include "pac02_model.h"
 #include "pac02_params.h"
 
@@ -171,7 +172,7 @@ void expect_matches_reference(const fs::path& file) {
 TEST(Pac02Model, SteadyStateEqualsThePac2002EquationsOnTheHmmwvSet) { expect_matches_reference(own_hmmwv()); }
 
 TEST(Pac02Model, SteadyStateEqualsThePac2002EquationsOnMscsExampleSet) {
-  const fs::path file = fs::path(MOTIVE_CHRONO_DATA) / "hmmwv/pactest.tir";
+  const fs::path file = motive_test::chrono_data_dir() / "hmmwv/pactest.tir";
   if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
   expect_matches_reference(file);
 }
@@ -439,7 +440,7 @@ TEST(Pac02Model, SlipsAndCamberBeyondTheirRangesGiveTheForcesAtTheBounds) {
 }
 
 TEST(Pac02Model, OneSidedSlipRangeIsWidenedWithAWarning) {
-  const fs::path file = fs::path(MOTIVE_CHRONO_DATA) / "feda/tires/335_65R22_5_G275MSA_60psi.tir";
+  const fs::path file = motive_test::chrono_data_dir() / "feda/tires/335_65R22_5_G275MSA_60psi.tir";
   if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
   const plugins::pac02_tire::Params params = plugins::pac02_tire::read_tir(file.string());
   const Coeffs p = load_plain(file);

@@ -1,6 +1,7 @@
 // Pac02Tire's parameters: Chrono's JSON forms (a property file by name, or
 // the coefficients inline), the property files of the corpus, and errors
 // that name file, line and key.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "pac02_params.h"
 #include "tir_file.h"
@@ -32,7 +33,7 @@ ConfigValue parse_file(const fs::path& path) {
   return parse(s.str(), path.string());
 }
 
-const fs::path kCorpus = MOTIVE_CHRONO_DATA;
+const fs::path kCorpus = motive_test::chrono_data_dir();
 const fs::path kOwn = fs::path(MOTIVE_SOURCE_DIR) / "configs";
 
 TEST(Pac02Params, ReadsMotivesHmmwvYamlAndItsPropertyFile) {

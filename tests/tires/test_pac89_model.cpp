@@ -3,6 +3,7 @@
 // SAE 890087: Fz in kN, slip in percent and degrees), its sign in Motive's
 // convention, the friction ellipse of combined slip, and the corpus's Pac89
 // files read as they are.
+#include "support/chrono_data.h"
 #include "pac89_model.h"
 #include "pac89_params.h"
 
@@ -111,7 +112,7 @@ TEST(Pac89Model, CamberReducesTheCorneringStiffnessByA5) {
 }
 
 TEST(Pac89Params, CorpusFilesLoad) {
-  const fs::path root = MOTIVE_CHRONO_DATA;
+  const fs::path root = motive_test::chrono_data_dir();
   if (!fs::is_directory(root)) GTEST_SKIP() << "no Chrono vehicle data at " << root;
   for (const char* f : {"hmmwv/tire/HMMWV_Pac89Tire.json", "Nissan_Patrol/json/suv_Pac89Tire.json"}) {
     SCOPED_TRACE(f);

@@ -5,6 +5,7 @@
 // a driven wheel accelerates as T r / (I + m r^2) without slip; a side force
 // drifts it at the speed of Chrono's viscous tangential law; Motive's mesh
 // tire carries its load; bad input names the file and key.
+#include "support/chrono_data.h"
 #include "support/subsystem_loader.h"
 #include "support/temp_dir.h"
 #include "motive/kernel/system.h"
@@ -96,7 +97,7 @@ double effective_modulus(double E1, double nu1, double E2, double nu2) {
 }
 
 TEST(RigidTire, CorpusFilesLoadAsTheyAre) {
-  const fs::path corpus(MOTIVE_CHRONO_DATA);
+  const fs::path corpus = motive_test::chrono_data_dir();
   if (!fs::exists(corpus)) GTEST_SKIP() << "no Chrono vehicle data at " << corpus;
   int cylinders = 0;
   for (const auto& entry : fs::recursive_directory_iterator(corpus)) {

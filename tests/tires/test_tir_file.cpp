@@ -2,6 +2,7 @@
 // sections, comments, quoted strings, tables, [UNITS] conversion to SI,
 // keys kept and reported when unused, and errors that name file, line and
 // key.  The corpus's .tir files all load (skipped without the corpus).
+#include "support/chrono_data.h"
 #include "tir_file.h"
 
 #include <gtest/gtest.h>
@@ -152,7 +153,7 @@ TEST(TirFile, RepeatedKeyIsARemarkAndTheFirstWins) {
 }
 
 TEST(TirFile, EveryCorpusFileLoads) {
-  const fs::path root = MOTIVE_CHRONO_DATA;
+  const fs::path root = motive_test::chrono_data_dir();
   if (!fs::is_directory(root)) GTEST_SKIP() << "no Chrono vehicle data at " << root;
   int n = 0;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -173,7 +174,7 @@ TEST(TirFile, MotivesOwnHmmwvFileHasTheCorpusNumbers) {
   const TirFile mine = TirFile::read(own.string());
   EXPECT_DOUBLE_EQ(mine.number("UNLOADED_RADIUS", dim::length), 0.4699);
   EXPECT_DOUBLE_EQ(mine.number("PKY1", dim::none), -10.289);
-  const fs::path corpus = fs::path(MOTIVE_CHRONO_DATA) / "hmmwv/tire/HMMWV_Pac02Tire.tir";
+  const fs::path corpus = motive_test::chrono_data_dir() / "hmmwv/tire/HMMWV_Pac02Tire.tir";
   if (!fs::is_regular_file(corpus)) GTEST_SKIP() << "no corpus file " << corpus;
   const TirFile theirs = TirFile::read(corpus.string());
   for (const char* key : {"FNOMIN", "LFZO", "PCX1", "PKX1", "PDY1", "PKY2", "QBZ1", "QDZ1", "RBX1", "PTY1", "LCZ"})

@@ -3,6 +3,7 @@
 // file of a template in Chrono's corpus (MOTIVE_CHRONO_DATA) when present.
 #pragma once
 
+#include "support/chrono_data.h"
 #include "motive/registry/config_reader.h"
 #include "motive/registry/validate.h"
 
@@ -43,7 +44,7 @@ inline std::string replaced(std::string text, const std::string& from, const std
   return text.replace(at, from.size(), to);
 }
 
-inline std::filesystem::path corpus() { return std::filesystem::path(MOTIVE_CHRONO_DATA); }
+inline std::filesystem::path corpus() { return motive_test::chrono_data_dir(); }
 
 inline ConfigValue read_file(const std::filesystem::path& path, const std::string& display) {
   Diagnostics d;

@@ -32,7 +32,8 @@ set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin
   motive_translational_damper_suspension motive_simple_track_driveline motive_rigid_terrain motive_data_driver
   motive_engine_simple motive_automatic_transmission_simple_map motive_sprocket_single_pin)
 motive_add_test(test_tracks_tracked_vehicle tracks/test_tracked_vehicle.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/vehicle_bundle.cpp)
 target_include_directories(test_tracks_tracked_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 find_package(TBB REQUIRED)
 target_link_libraries(test_tracks_tracked_vehicle PRIVATE motive_registry TBB::tbb)

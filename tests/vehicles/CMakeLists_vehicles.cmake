@@ -69,7 +69,8 @@ add_dependencies(test_vehicles_independent_suspensions motive)
 # braking from speed (issue 14, item 5): momentum balance and a hand
 # calculation per wheel; builds the scenario as `motive run` does
 motive_add_test(test_vehicles_hmmwv_braking vehicles/test_hmmwv_braking.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/vehicle_bundle.cpp)
 target_include_directories(test_vehicles_hmmwv_braking PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_vehicles_hmmwv_braking PRIVATE motive_registry)
 target_compile_definitions(test_vehicles_hmmwv_braking PRIVATE
@@ -142,7 +143,8 @@ add_dependencies(test_vehicles_chassis_connectors motive_chassis_connector_artic
 # Chrono's articulated vehicle (ACV) built as `motive run` builds it: its
 # turning circle at full articulation against the geometry by hand
 motive_add_test(test_vehicles_articulated_vehicle vehicles/test_articulated_vehicle.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/vehicle_bundle.cpp)
 target_include_directories(test_vehicles_articulated_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_vehicles_articulated_vehicle PRIVATE motive_registry)
 target_compile_definitions(test_vehicles_articulated_vehicle PRIVATE

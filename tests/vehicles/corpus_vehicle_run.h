@@ -4,6 +4,7 @@
 // suspension family.
 #pragma once
 
+#include "support/chrono_data.h"
 #include "cli_run.h"
 #include "motive/registry/config_tree.h"
 
@@ -21,7 +22,7 @@
 namespace test {
 
 inline const std::filesystem::path kCorpus =
-    std::filesystem::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+    motive_test::chrono_data_dir();
 
 // Every "Mass" below `v`.
 inline double file_masses(const motive::ConfigValue& v) {

@@ -13,6 +13,7 @@
 // O-front axle-J and O-rear axle-J share the side OJ).  Check (issue 16): the
 // radius within 10 %.  Bad rear-unit and axle chassis indexes are refused
 // naming file and key.
+#include "support/chrono_data.h"
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -31,7 +32,7 @@ namespace fs = std::filesystem;
 namespace motive {
 namespace {
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 constexpr double kPi = std::numbers::pi;
 
 // Least-squares circle through points (Kasa's algebraic fit): x^2 + y^2 +

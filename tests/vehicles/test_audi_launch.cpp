@@ -10,6 +10,7 @@
 //  - Newton's second law over the first 2 s of the launch: the tires'
 //    longitudinal impulse over the mass (from the static sum of normal
 //    loads while braked) equals the change of speed within 2 %.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "cli_run.h"
 
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 constexpr double kThrottleAt = 2.0;  // s, drivers/DataDriver_HalfThrottle.txt
 
 // The first number after `key` in a JSON file, as written.

@@ -4,6 +4,7 @@
 // on two threads (the kernel's split factorization and TBB's contact and
 // soil loops).  The reference is the run itself repeated: determinism is
 // the property checked.  Each scenario runs its first 0.5 s (--set).
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "cli_run.h"
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 std::vector<std::string> shipped_scenarios() {
   std::vector<std::string> out;
@@ -49,7 +50,7 @@ TEST_P(Determinism, SameStateHashForRepeatedRunsAndAnyThreadCount) {
   const std::string scenario = GetParam();
   // the Audi scenario runs Chrono's files
   const bool corpus = scenario.rfind("audi", 0) == 0;
-  if (corpus && !fs::exists(kCorpus / "audi")) GTEST_SKIP() << "no ../shared/chrono-vehicle-data";
+  if (corpus && !fs::exists(kCorpus / "audi")) GTEST_SKIP() << "no Chrono vehicle data at " << kCorpus;
   const std::string root = corpus ? kCorpus.string() : kConfigs.string();
   const fs::path dir = fs::path(test_support::process_temp_dir()) / ("determinism_" + scenario);
   fs::create_directories(dir);

@@ -13,6 +13,7 @@
 // mrad per metre in Motive at the time of writing; bounded here at 5 mrad
 // per metre until the cause is known (Chrono's own run is the reference to
 // compare with).
+#include "support/chrono_data.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 namespace motive {
 namespace {
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 TEST(GatorVehicle, ParkedItWeighsWhatItsFilesSayAndItDrivesStraight) {
   if (!fs::exists(kCorpus / "gator/json/Gator_Vehicle.json")) GTEST_SKIP() << "no Chrono corpus";

@@ -15,6 +15,7 @@
 //  - the same after accelerating from rest to 17.5 m/s at full throttle (the
 //    wheels, driveline and engine turning as driving left them);
 //  - the same with Chrono's BrakeShafts files in place of the BrakeSimple ones.
+#include "support/chrono_data.h"
 #include "run_assembly.h"
 #include "session.h"
 
@@ -34,7 +35,7 @@ namespace motive {
 namespace {
 
 const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 // TMeasy's longitudinal peak and sliding force at load Fz, N, for the
 // HMMWV's tire file (Load Index 108: 1000 kg; Truck): Rill's quadratic

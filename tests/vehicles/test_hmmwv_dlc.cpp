@@ -3,6 +3,7 @@
 // the lane change and returns to its lane, its tire slip angles stay in a
 // physical range, it shifts up in order, two runs write identical CSVs, and
 // the fast mode follows the Newton trajectory.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "cli_run.h"
 
@@ -88,7 +89,7 @@ TEST(HmmwvDlc, ChronosOwnFilesDriveTheSameTrajectory) {
   // the same scenario with the vehicle, tire, engine and transmission read
   // from Chrono's files instead of Motive's configs: the same numbers, so
   // the same CSV to the last digit
-  const fs::path corpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+  const fs::path corpus = motive_test::chrono_data_dir();
   if (!fs::exists(corpus / "hmmwv/vehicle/HMMWV_Vehicle_4WD.json")) GTEST_SKIP() << "no Chrono corpus";
   const fs::path configs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
   const fs::path dir = fs::path(test_support::process_temp_dir()) / "hmmwv_dlc_chrono";

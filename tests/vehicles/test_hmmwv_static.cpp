@@ -3,6 +3,7 @@
 // docs/vehicle_assembly.md: after settling, the tires' normal loads balance
 // the weight (0.5 %), left equals right, and their moment about the lateral
 // axis balances the weight's (2 %): statics, independent of the models.
+#include "support/chrono_data.h"
 #include "motive/registry/plugin_registry.h"
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 namespace motive {
 namespace {
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 struct Loaded {
   ConfigTree tree;

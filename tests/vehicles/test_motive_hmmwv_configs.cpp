@@ -6,6 +6,7 @@
 // and initial pose, every count, and the state after a short drive must come
 // out identical (within 1e-12; bitwise in practice).
 // Without the shared folder only Motive's tree is built and its counts checked.
+#include "support/chrono_data.h"
 #include "motive/registry/plugin_registry.h"
 
 #include <gtest/gtest.h>
@@ -25,7 +26,7 @@ namespace motive {
 namespace {
 
 const fs::path kConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 // the four files a scenario names, relative to their data folder
 struct Files {

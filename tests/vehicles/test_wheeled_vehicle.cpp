@@ -2,6 +2,7 @@
 // and double-wishbone files as two axles, placed at their suspension
 // locations (positions checked against the files' numbers), and the config
 // errors an assembly must report.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "motive/registry/plugin_registry.h"
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 namespace motive {
 namespace {
 
-const fs::path kCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+const fs::path kCorpus = motive_test::chrono_data_dir();
 
 class WheeledVehicleTest : public ::testing::Test {
  protected:
