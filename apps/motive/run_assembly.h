@@ -55,9 +55,10 @@ bool instantiate_subsystems(RunAssembly& a, const ConfigTree& tree, PluginRegist
                             Diagnostics& d);
 // The tires of the vehicle's and the trailer's wheels, from "Tire Input
 // File", "Front/Rear Tire Input File", "Axle Tire Input Files" and "Trailer
-// Tire Input File" (run_tires.cpp); errors to `d`.
+// Tire Input File" (run_tires.cpp); errors to `d`.  `tire_file` stands for
+// "Tire Input File" (a vehicle bundle's own tire replaces the scenario's).
 bool instantiate_tires(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
-                       Diagnostics& d);
+                       Diagnostics& d, const ConfigNode* tire_file);
 // The trailer "Trailer Input File" names, if any (run_trailer.cpp).
 bool instantiate_trailer(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
                          Diagnostics& d);

@@ -44,14 +44,14 @@ std::string wheel_name(const WheelMount& m, bool trailer) {
 }  // namespace
 
 bool instantiate_tires(RunAssembly& a, const ConfigTree& tree, PluginRegistry& registry, const DataPath& data,
-                       Diagnostics& d) {
+                       Diagnostics& d, const ConfigNode* tire_file) {
   const ConfigValue& scenario = tree.files()[0]->root;
   const std::vector<WheelMount> mounts = wheel_mounts_of(*a.vehicle_sub);
   int axles = 0;
   for (const auto& m : mounts) axles = std::max(axles, m.axle + 1);
 
   // the file of each axle, by the precedence above
-  const ConfigNode* all = node_named_by(tree, "Tire Input File");
+  const ConfigNode* all = tire_file;
   const ConfigNode* front = node_named_by(tree, "Front Tire Input File");
   const ConfigNode* rear = node_named_by(tree, "Rear Tire Input File");
   std::vector<const ConfigNode*> per_axle(static_cast<std::size_t>(axles), nullptr);
