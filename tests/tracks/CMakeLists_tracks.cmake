@@ -31,15 +31,21 @@ set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin
   motive_rigid_chassis motive_track_brake_simple motive_translational_idler motive_double_track_wheel
   motive_translational_damper_suspension motive_simple_track_driveline motive_rigid_terrain motive_data_driver
   motive_engine_simple motive_automatic_transmission_simple_map motive_sprocket_single_pin)
-motive_add_test(test_tracks_tracked_vehicle tracks/test_tracked_vehicle.cpp
-  ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
-target_include_directories(test_tracks_tracked_vehicle PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+# one executable per file (tests/tracks/test_tracked_vehicle*.cpp, sharing m113_fixture.h)
 find_package(TBB REQUIRED)
-target_link_libraries(test_tracks_tracked_vehicle PRIVATE motive_registry TBB::tbb)
-target_compile_definitions(test_tracks_tracked_vehicle PRIVATE
-  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
-add_dependencies(test_tracks_tracked_vehicle ${_motive_m113_plugins})
+function(motive_add_tracked_vehicle_test t)
+  motive_add_test(test_tracks_${t} tracks/test_${t}.cpp
+    ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  target_include_directories(test_tracks_${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+  target_link_libraries(test_tracks_${t} PRIVATE motive_registry TBB::tbb)
+  target_compile_definitions(test_tracks_${t} PRIVATE
+    MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+  add_dependencies(test_tracks_${t} ${_motive_m113_plugins})
+endfunction()
+motive_add_tracked_vehicle_test(tracked_vehicle)
+# parked and braked (TCHECK): weight, creep, tension
+motive_add_tracked_vehicle_test(tracked_vehicle_parked)
 
 # the sprockets (TSPROCKET): the tooth profiles (plugins/tracks/common/sprocket_profile), compiled in directly
 motive_add_test(test_tracks_sprocket_profile tracks/test_sprocket_profile.cpp

@@ -1,0 +1,26 @@
+# Issue 12: the M113 (single-pin track, configs/vehicles/m113) parked on a
+# flat rigid patch with full brakes (ramped in over 0.1 s) for 12 s: it
+# settles onto its shoes from the drop and should then stay put (the check
+# of bench/m113_checks.sh: less than 1 mm of travel over the last 10 s).
+# Newton's iterations: in fast mode the braked sprockets slip (the one
+# linearized iteration overshoots the 10 kN m brake torque).
+Name: M113 parked
+Vehicle Input File: vehicles/m113/M113_Vehicle_SinglePin.yaml
+Engine Input File: vehicles/m113/M113_EngineSimple.yaml
+Transmission Input File: vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml
+Terrain Input File: terrain/flat_300x20.yaml
+Driver Input File: drivers/DataDriver_Brake.json
+
+Initial Location [m]: [0, 0, 0.6]
+Initial Yaw (deg): 0
+Initial Forward Speed [m/s]: 0
+
+Duration [s]: 12
+Vehicle Step [s]: 5.0e-4
+
+Output:
+  File: m113_parked.csv
+  Rate [Hz]: 50
+
+Integrator:
+  Mode: newton

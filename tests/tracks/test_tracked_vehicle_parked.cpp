@@ -1,0 +1,76 @@
+// The M113 parked (configs/vehicles/m113): the tensioner as assembled and
+// the symmetric variant's load on its two tracks.
+//   - as wrapped, each idler's tensioner is |"Location Chassis" - "Location
+//     Carrier"| = 0.5 m long against its "Free Length" of 0.75 m, so
+//     Chrono's law F = Preload - k (l - l0) (Chrono::Vehicle
+//     ChTranslationalIdler with utils::LinearSpringDamperForce, release
+//     9/10) gives 20 kN + 1e6 N/m x 0.25 m = 270 kN before the first step,
+//     a hand calculation from the file's numbers.  The files' "Preload" is
+//     the force at the free length, not the static track tension: the
+//     carrier can only move out by the chain's slack (centimetres), so the
+//     settled force stays far above 20 kN (printed; about 160 kN);
+//   - the symmetric variant (M113_Vehicle_SinglePin_Symmetric.yaml, the
+//     right track the left one mirrored) parked and braked: the ground's
+//     normal forces on all shoes sum to the weight within 0.5 % and the two
+//     sides carry the same within 1 %; the chassis travel over the measured
+//     0.5 s is printed (see bench/m113_checks.sh for the 10 s check).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "m113_fixture.h"
+
+namespace motive {
+namespace {
+
+using m113::M113;
+
+TEST(TrackedVehicleParked, TensionerStartsAtTheFilesSpringLaw) {
+  M113 m;
+  ASSERT_TRUE(m.load("tensioner")) << m.d.to_string();
+  m.build();
+  // M113_DoubleIdler_{Left,Right}.yaml: Preload 20000 N, Free Length 0.75 m,
+  // Spring Coefficient 1e6 N/m, ends at x 0 and 0.5 m of the idler frame
+  const double preload = 20000, k = 1e6, free_length = 0.75, length = 0.5;
+  const double expected = preload - k * (length - free_length);
+  for (int side = 0; side < 2; ++side)
+    EXPECT_NEAR(m.track(side)->report().idler_tension, expected, 1e-6 * expected) << "side " << side;
+}
+
+TEST(TrackedVehicleParked, SymmetricVariantLoadsBothTracksEqually) {
+  M113 m;
+  ASSERT_TRUE(m.load("parked-symmetric", "vehicles/m113/M113_Vehicle_SinglePin_Symmetric.yaml")) << m.d.to_string();
+  // Newton's iterations: in fast mode the braked sprockets slip (the one
+  // linearized iteration overshoots the 10 kN m brake torque) and the
+  // settling chassis sits 0.7 % light after 2 s
+  m.build();
+  ASSERT_EQ(m.track(0)->num_shoes(), m.track(1)->num_shoes());
+  DriverInputs braked;
+  braked.braking = 1;
+  const double settle = 2.0, measure = 0.5;
+  Vec3 start = Vec3::Zero();
+  std::array<double, 2> sum{0, 0};
+  int samples = 0;
+  while (m.a.system.time() < settle + measure - 1e-9) {
+    m.step(braked);
+    if (HasFatalFailure()) return;
+    if (std::abs(m.a.system.time() - settle) < 0.5 * m.settings.step) start = m.a.system.body(m.a.chassis).p_W;
+    if (m.a.system.time() > settle) {
+      const auto f = m.ground_normal_forces();
+      sum[0] += f[0], sum[1] += f[1];
+      ++samples;
+    }
+  }
+  const double left = sum[0] / samples, right = sum[1] / samples, W = m.weight();
+  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N\n", W, left, right);
+  EXPECT_NEAR(left + right, W, 0.005 * W);
+  EXPECT_NEAR(left, right, 0.01 * 0.5 * W);
+  std::printf("chassis moved %.4f m over the measured %.1f s\n",
+              (m.a.system.body(m.a.chassis).p_W - start).head<2>().norm(), measure);
+  for (int side = 0; side < 2; ++side)
+    std::printf("side %d: tensioner %.1f N (file preload 20000 N at its free length)\n", side,
+                m.track(side)->report().idler_tension);
+}
+
+}  // namespace
+}  // namespace motive
