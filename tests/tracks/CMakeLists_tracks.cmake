@@ -46,6 +46,8 @@ endfunction()
 motive_add_tracked_vehicle_test(tracked_vehicle)
 # parked and braked (TCHECK): weight, creep, tension
 motive_add_tracked_vehicle_test(tracked_vehicle_parked)
+# the symmetric variant at full throttle, straight and steered (TCHECK)
+motive_add_tracked_vehicle_test(tracked_vehicle_drive)
 
 # the sprockets (TSPROCKET): the tooth profiles (plugins/tracks/common/sprocket_profile), compiled in directly
 motive_add_test(test_tracks_sprocket_profile tracks/test_sprocket_profile.cpp
