@@ -80,8 +80,11 @@ TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
   // left = right within 1 % of a side's load, but for the right track's
   // 64th shoe (18.02 kg: Chrono's right running gear is 8.5 cm longer)
   EXPECT_NEAR(right - left, 18.02 * 9.81, 0.01 * 0.5 * W);
-  // reported, not checked: the braked chassis still creeps (the SMC
-  // friction law is viscous below its Coulomb cap)
+  // reported, not checked: 2 s after the drop the braked chassis still
+  // rocks in pitch and surge (period about 1.3 s, its amplitude halving
+  // every 2 s; its mean position holds within 0.4 mm over 2-12 s:
+  // bench/m113_checks.sh parked), the shoes sliding on the SMC law, which
+  // is viscous below its Coulomb cap
   std::printf("chassis moved %.4f m over the measured %.1f s\n",
               (m.a.system.body(m.a.chassis).p_W - start).head<2>().norm(), measure);
   for (int side = 0; side < 2; ++side) {
