@@ -2,8 +2,8 @@
 # flat rigid patch with full brakes (ramped in over 0.1 s) for 12 s: it
 # settles onto its shoes from the drop and should then stay put (the check
 # of bench/m113_checks.sh: less than 1 mm of travel over the last 10 s).
-# Newton's iterations: in fast mode the braked sprockets slip (the one
-# linearized iteration overshoots the 10 kN m brake torque).
+# Newton's iterations: in fast mode the braked sprockets slip for about a
+# second as the wrapped chain snaps taut (docs/plugins.md, issue 12's checks).
 Name: M113 parked
 Vehicle Input File: vehicles/m113/M113_Vehicle_SinglePin.yaml
 Engine Input File: vehicles/m113/M113_EngineSimple.yaml

@@ -1,10 +1,13 @@
 // The symmetric M113 (configs/vehicles/m113/M113_Vehicle_SinglePin_Symmetric,
 // the right track the left one mirrored) driving at full throttle from rest
 // on flat rigid ground, in fast mode (one linearized iteration a step of
-// 0.5 ms; no braked start: in fast mode a braked sprocket slips, see
-// test_tracked_vehicle_parked.cpp).
+// 0.5 ms; no braked start: in fast mode the braked sprockets slip for
+// a second as the wrapped chain snaps taut, docs/plugins.md).
 //   - straight, zero steering, 10 s: the chassis stays within 0.1 m of its
-//     start line (a mirror-symmetric vehicle has no reason to turn), the
+//     start line (a mirror-symmetric vehicle has no reason to turn: what
+//     drift there is, is rounding amplified by the pins' engagement, 0.029 m
+//     from this start at the origin, 0.138 m from the scenarios' x = -100 m,
+//     bench/m113_checks.sh straight), the
 //     speed rises (its settling is printed: it still rises at 10 s), and
 //     the engaged gears never repeat a gear of an earlier shift (no hunting);
 //   - steering 0.5 from 3 s: it turns left (positive yaw rate, ISO 8855) on

@@ -40,9 +40,10 @@ TEST(TrackedVehicleParked, TensionerStartsAtTheFilesSpringLaw) {
 TEST(TrackedVehicleParked, SymmetricVariantLoadsBothTracksEqually) {
   M113 m;
   ASSERT_TRUE(m.load("parked-symmetric", "vehicles/m113/M113_Vehicle_SinglePin_Symmetric.yaml")) << m.d.to_string();
-  // Newton's iterations: in fast mode the braked sprockets slip (the one
-  // linearized iteration overshoots the 10 kN m brake torque) and the
-  // settling chassis sits 0.7 % light after 2 s
+  // Newton's iterations: in fast mode the braked sprockets slip far longer
+  // as the wrapped chain snaps taut (the pins load the teeth with +-40 kN m
+  // against the 10 kN m brake, and one linearized iteration chatters on the
+  // stiff pin contact), and the settling chassis sits 0.7 % light after 2 s
   m.build();
   ASSERT_EQ(m.track(0)->num_shoes(), m.track(1)->num_shoes());
   DriverInputs braked;
