@@ -54,3 +54,22 @@ target_include_directories(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/pl
 # double-pin and band-bushing shoes (TDRIVE)
 motive_add_tracks_test(track_shoe_double_pin motive_track_shoe_double_pin)
 motive_add_tracks_test(track_shoe_band_bushing motive_track_shoe_band_bushing)
+
+# the M113's double-pin and band-bushing variants and the Marder (TVAR),
+# from Chrono's corpus, built as `motive run` builds them
+set(_motive_track_variant_plugins ${_motive_m113_plugins} motive_track_assembly_double_pin
+  motive_track_shoe_double_pin motive_sprocket_double_pin motive_track_assembly_band_bushing
+  motive_track_shoe_band_bushing motive_sprocket_band motive_track_driveline_bds motive_track_brake_shafts
+  motive_scm_terrain)
+function(motive_add_tracked_run_test t)
+  motive_add_test(test_tracks_${t} tracks/test_${t}.cpp
+    ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+  target_include_directories(test_tracks_${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(test_tracks_${t} PRIVATE motive_registry TBB::tbb)
+  target_compile_definitions(test_tracks_${t} PRIVATE
+    MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+  add_dependencies(test_tracks_${t} ${_motive_track_variant_plugins})
+endfunction()
+motive_add_tracked_run_test(tracked_variants)
+motive_add_tracked_run_test(tracked_scm)

@@ -113,6 +113,10 @@ void SCMTerrain::find_shapes() {
   for (int s = 0; s < system.num_contact_shapes(); ++s) {
     const ContactShapeSpec& spec = system.contact_shape(s);
     if (spec.body.index <= 0 || system.body_fixed(spec.body)) continue;
+    // the soil is terrain, in the default contact group (contact.h): a shape
+    // whose mask leaves that group out never touches it (a tracked vehicle's
+    // road wheels and the shoes' wheel-side boxes: only the shoes' pads do)
+    if (!(spec.mask & kContactGroupDefault)) continue;
     const ContactShape* ray_shape = &spec.shape;
     if (spec.shape.kind == ShapeKind::ConvexHull) {
       // the rays see a hull as the closed mesh of its faces (hull_mesh.h)
