@@ -38,6 +38,16 @@ Variant double_pin() {
   return v;
 }
 
+Variant marder() {
+  Variant v{"Marder", {}};
+  v.scenario.vehicle = "Marder/vehicle/marder_sp_joints_shafts.json";
+  v.scenario.engine = "Marder/powertrain/Marder_EngineSimple.json";
+  v.scenario.transmission = "Marder/powertrain/Marder_AutomaticTransmissionSimpleMap.json";
+  v.scenario.x = -100;
+  v.scenario.z = 0.9;  // Chrono's demo_VEH_Marder's initial height (0.6 puts its shoes 20 cm into the ground)
+  return v;
+}
+
 void parks_on_its_shoes(const Variant& v) {
   if (!test::track_corpus_present()) GTEST_SKIP() << "no corpus at " << test::kTrackCorpus;
   TrackedRun r;
@@ -83,6 +93,8 @@ void drives_at_full_throttle(const Variant& v) {
 
 TEST(TrackedVariants, DoublePinParksOnItsShoes) { parks_on_its_shoes(double_pin()); }
 TEST(TrackedVariants, DoublePinDrivesAtFullThrottle) { drives_at_full_throttle(double_pin()); }
+TEST(TrackedVariants, MarderParksOnItsShoes) { parks_on_its_shoes(marder()); }
+TEST(TrackedVariants, MarderDrivesAtFullThrottle) { drives_at_full_throttle(marder()); }
 
 }  // namespace
 }  // namespace motive
