@@ -8,7 +8,8 @@
 # its corpus files.  The band-bushing M113 (105 + 106 treads with bushed web
 # segments) runs only with BAND=1: it needs steps of 1.25e-4 s (at 5e-4 s
 # nearly every step is retried and halved, Chrono's demo_VEH_M113_Band uses
-# 5e-5 s) and costs about 200-250x real time here (some 20 minutes).
+# 5e-5 s); measured: 698 s wall for the 5 s (RTF 140, 24129 of 40000 steps
+# still halved), 0.82 m/s at 5 s.
 # Timings on a shared machine are noisy: repeat.
 #   bench/m113_variants.sh          (after building the motive target)
 #   DURATION=0.3 BAND=1 bench/m113_variants.sh
