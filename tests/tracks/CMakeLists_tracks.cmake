@@ -73,7 +73,9 @@ set(_motive_track_variant_plugins ${_motive_m113_plugins} motive_track_assembly_
   motive_scm_terrain)
 function(motive_add_tracked_run_test t)
   motive_add_test(test_tracks_${t} tracks/test_${t}.cpp
-    ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp)
+    ${PROJECT_SOURCE_DIR}/apps/motive/run_assembly.cpp ${PROJECT_SOURCE_DIR}/apps/motive/run_tires.cpp
+    ${PROJECT_SOURCE_DIR}/apps/motive/run_trailer.cpp ${PROJECT_SOURCE_DIR}/apps/motive/session.cpp
+    ${PROJECT_SOURCE_DIR}/apps/motive/vehicle_bundle.cpp)
   target_include_directories(test_tracks_${t} PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(test_tracks_${t} PRIVATE motive_registry TBB::tbb)
   target_compile_definitions(test_tracks_${t} PRIVATE

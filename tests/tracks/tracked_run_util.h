@@ -7,6 +7,7 @@
 // (test_tracked_scm.cpp).
 #pragma once
 
+#include "support/chrono_data.h"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,7 +27,7 @@ namespace motive::test {
 namespace fs = std::filesystem;
 
 inline const fs::path kTrackConfigs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
-inline const fs::path kTrackCorpus = fs::path(MOTIVE_SOURCE_DIR) / ".." / "shared" / "chrono-vehicle-data";
+inline const fs::path kTrackCorpus = motive_test::chrono_data_dir();
 
 inline bool track_corpus_present() { return fs::exists(kTrackCorpus / "M113" / "vehicle"); }
 
