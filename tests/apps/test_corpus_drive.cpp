@@ -154,9 +154,9 @@ TEST(CorpusDrive, EveryValidatingWheeledVehicleSettlesAndDrivesStraight) {
     check("line", drift <= 0.1, "drifted " + std::to_string(drift) + " m from its line");
   }
   std::cout << validated << " validated, " << driven << " driven, " << refused << " refused\n";
-  // 41 of the corpus's 48 wheeled vehicle files validate (the others lack a
+  // 42 of the corpus's 48 wheeled vehicle files validate (the others lack a
   // file or have dual wheels, checked above); every one builds and runs
-  EXPECT_GE(validated, 41);
+  EXPECT_GE(validated, 42);
   std::error_code ec;
   fs::remove_all(dir, ec);
 }
