@@ -6,12 +6,17 @@ packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-files
           libfcl-dev libpng-dev
           python3-minimal
           libhdf5-dev python3-h5py  # motive run --output run.h5
-          nodejs npm chromium chromium-driver python3-selenium povray)
+          chromium chromium-driver python3-selenium povray)
 packages+=(clang libclang-rt-14-dev)  # the fuzz preset (scripts/fuzz.sh): clang's libFuzzer and sanitizers
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node and npm (the replay page's build): Debian's nodejs and npm, unless the
+# commands are there already (a nodejs from elsewhere, e.g. NodeSource's,
+# carries its own npm and conflicts with Debian's npm package)
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
 if ((${#missing[@]})); then
   echo "installing: ${missing[*]}"
   sudo_cmd=()
