@@ -149,6 +149,7 @@ class MFReferenceFeda : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MFReferenceFeda, AgreesWithTheIndependentEvaluation) {
   skip_unless_ready();
+  if (IsSkipped()) return;
   const fs::path tir = kCorpus / "feda/tires" / GetParam();
   const Params params = read_tir(tir.string());
   const std::vector<Point> pts = points(params.coefficients.Fz0, 0, params.coefficients.R0);
@@ -169,6 +170,7 @@ class MFReferenceJson : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MFReferenceJson, AgreesWithTheIndependentEvaluationAcrossPressures) {
   skip_unless_ready();
+  if (IsSkipped()) return;
   const fs::path json = kCorpus / "generic/tire" / GetParam();
   const Params params = read_params(parse_file(json), {kCorpus.string()});
   ASSERT_GT(params.coefficients.p0, 0);
