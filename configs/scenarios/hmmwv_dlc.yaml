@@ -5,7 +5,9 @@ Name: HMMWV double lane change
 Vehicle Input File: vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml
 Tire Input File: vehicles/hmmwv/HMMWV_TMeasyTire.yaml
 Engine Input File: vehicles/hmmwv/HMMWV_EngineShafts.yaml
-Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml
+# Chrono's transmission numbers with a 0.3 s "Shift Duration": an
+# instantaneous shift rolls the chassis (docs/gear_shifts.md)
+Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts_Powershift.yaml
 Terrain Input File: terrain/flat_300x20.yaml
 Driver Input File: drivers/PathFollower_DLC.json
 

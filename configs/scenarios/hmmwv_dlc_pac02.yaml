@@ -5,7 +5,7 @@ Name: HMMWV double lane change (Pac02Tire)
 Vehicle Input File: vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml
 Tire Input File: vehicles/hmmwv/HMMWV_Pac02Tire.yaml
 Engine Input File: vehicles/hmmwv/HMMWV_EngineShafts.yaml
-Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml
+Transmission Input File: vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts_Powershift.yaml
 Terrain Input File: terrain/flat_300x20.yaml
 Driver Input File: drivers/PathFollower_DLC.json
 

@@ -79,6 +79,14 @@ TEST(HmmwvDlc, PassesTheLaneChangeAndIsDeterministic) {
     }
   }
   EXPECT_GT(gear, 1);
+  // the 1-2 and 2-3 upshifts fall on the straight run-in (x < x0): with the
+  // main job's 0.3 s "Shift Duration" they do not jolt the chassis (an
+  // instantaneous shift there gave 7.6 m/s^2 at the driver, docs/gear_shifts.md)
+  double worst_ay = 0;
+  const int AY = c.column("lateral_acceleration");
+  for (const auto& r : c.rows)
+    if (r[X] < x0 - 5 && r[V] > 0.5) worst_ay = std::max(worst_ay, std::abs(r[AY]));
+  EXPECT_LT(worst_ay, 1.5);
   EXPECT_NEAR(y_max, width, width);         // reached the other lane without leaving the path by a lane width
   EXPECT_LT(worst_in_lane, 0.5);            // held the other lane
   EXPECT_LT(worst_after, 0.3);              // back in its own lane
@@ -88,7 +96,9 @@ TEST(HmmwvDlc, PassesTheLaneChangeAndIsDeterministic) {
 TEST(HmmwvDlc, ChronosOwnFilesDriveTheSameTrajectory) {
   // the same scenario with the vehicle, tire, engine and transmission read
   // from Chrono's files instead of Motive's configs: the same numbers, so
-  // the same CSV to the last digit
+  // the same CSV to the last digit.  The main job shifts over Motive's opt-in
+  // "Shift Duration", which Chrono's file lacks, so both sides here use the
+  // instantaneous shift.
   const fs::path corpus = motive_test::chrono_data_dir();
   if (!fs::exists(corpus / "hmmwv/vehicle/HMMWV_Vehicle_4WD.json")) GTEST_SKIP() << "no Chrono corpus";
   const fs::path configs = fs::path(MOTIVE_SOURCE_DIR) / "configs";
@@ -103,9 +113,12 @@ TEST(HmmwvDlc, ChronosOwnFilesDriveTheSameTrajectory) {
   swap("vehicles/hmmwv/HMMWV_Vehicle_4WD.yaml", "hmmwv/vehicle/HMMWV_Vehicle_4WD.json");
   swap("vehicles/hmmwv/HMMWV_TMeasyTire.yaml", "hmmwv/tire/HMMWV_TMeasyTire.json");
   swap("vehicles/hmmwv/HMMWV_EngineShafts.yaml", "hmmwv/powertrain/HMMWV_EngineShafts.json");
-  swap("vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml", "hmmwv/powertrain/HMMWV_AutomaticTransmissionShafts.json");
+  const std::string powershift = "vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts_Powershift.yaml";
+  swap(powershift, "hmmwv/powertrain/HMMWV_AutomaticTransmissionShafts.json");
   std::ofstream(dir / "chrono.yaml") << scenario;
-  std::ofstream(dir / "motive.yaml") << slurp(configs / "scenarios/hmmwv_dlc.yaml");
+  scenario = slurp(configs / "scenarios/hmmwv_dlc.yaml");
+  swap(powershift, "vehicles/hmmwv/HMMWV_AutomaticTransmissionShafts.yaml");
+  std::ofstream(dir / "motive.yaml") << scenario;
   const std::string roots = "--data-root " + configs.string() + " --data-root " + corpus.string();
   ASSERT_EQ(test::run_scenario(dir / "chrono.yaml", dir, "chrono.csv", roots), 0) << slurp(dir / "chrono.csv.log");
   ASSERT_EQ(test::run_scenario(dir / "motive.yaml", dir, "motive.csv", roots), 0) << slurp(dir / "motive.csv.log");
