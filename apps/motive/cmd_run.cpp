@@ -275,6 +275,7 @@ int run_run(const Args& args) {
     text << std::ifstream(args.positional[0]).rdbuf();
     const Hdf5Metadata metadata{args.positional[0], text.str(), MOTIVE_VERSION, args.command_line};
     std::string error;
+    output.set_soil_snapshot_interval(settings.soil_snapshot_interval);
     if (!output.open(settings.output, args.csv, channel_names(a.tire_labels, a.vehicle_sub, a.trailer_sub), a, metadata, error)) {
       std::cerr << "motive run: " << error << "\n";
       return kIo;

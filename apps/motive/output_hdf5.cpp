@@ -3,7 +3,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
+#include <memory>
 
 namespace motive::cli {
 
@@ -74,11 +76,55 @@ struct Series {
   std::vector<double> pending;  // rows not written yet, row-major
 };
 
+// One extendible 1-D dataset of a fixed-size type, written at once.
+struct Column {
+  Handle dataset;
+  hid_t memory_type = H5I_INVALID_HID;
+  hsize_t size = 0;
+
+  bool open(hid_t parent, const char* name, hid_t file_type, hid_t memory, const char* unit, const char* description) {
+    const hsize_t dims[1] = {0}, max_dims[1] = {H5S_UNLIMITED}, chunk[1] = {4096};
+    const Handle space(H5Screate_simple(1, dims, max_dims), H5Sclose);
+    const Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    H5Pset_chunk(props.get(), 1, chunk);
+    H5Pset_obj_track_times(props.get(), false);
+    dataset = Handle(H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT), H5Dclose);
+    memory_type = memory;
+    return dataset.ok() && string_attribute(dataset.get(), "unit", unit) &&
+           string_attribute(dataset.get(), "description", description);
+  }
+  bool append(const void* values, hsize_t count) {
+    if (count == 0) return true;
+    const hsize_t start[1] = {size}, n[1] = {count}, total[1] = {size + count};
+    if (H5Dset_extent(dataset.get(), total) < 0) return false;
+    const Handle file_space(H5Dget_space(dataset.get()), H5Sclose);
+    const Handle memory(H5Screate_simple(1, n, nullptr), H5Sclose);
+    if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, n, nullptr) < 0 ||
+        H5Dwrite(dataset.get(), memory_type, memory.get(), file_space.get(), H5P_DEFAULT, values) < 0)
+      return false;
+    size += count;
+    return true;
+  }
+  bool shrink(hsize_t to) {
+    const hsize_t dims[1] = {to};
+    size = to;
+    return H5Dset_extent(dataset.get(), dims) >= 0;
+  }
+};
+
+// /soil: the snapshots' index columns and the nodes' columns
+struct SoilSnapshots {
+  Column time, row, first;   // one entry a snapshot
+  Column i, j, sinkage, pressure;  // one entry a node
+  std::vector<std::size_t> rows, firsts;  // as written, for truncate()
+};
+
 struct Hdf5Output::Impl {
   Handle file;
   std::vector<Series> channels, bodies, tires;  // bodies: 4 a body; tires: 2 a tire
   std::size_t written = 0, pending = 0;
   bool failed = false;
+  std::unique_ptr<SoilSnapshots> soil;
 
   bool open_series(hid_t parent, const std::string& name, int columns, const char* unit, const char* description,
                    std::vector<Series>& into, const std::string& csv_column = {}) {
@@ -234,8 +280,73 @@ void Hdf5Output::add_row(const std::vector<double>& channels, const std::vector<
   if (++m.pending >= kFlushEvery) m.write_pending();
 }
 
+bool Hdf5Output::open_soil(const SoilGridFrame& grid) {
+  Impl& m = *impl_;
+  auto soil = std::make_unique<SoilSnapshots>();
+  const Handle g(H5Gcreate2(m.file.get(), "soil", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  bool ok = g.ok();
+  const Handle scalar(H5Screate(H5S_SCALAR), H5Sclose);
+  for (auto [name, value] : {std::pair{"x_min", grid.x_min}, std::pair{"y_min", grid.y_min},
+                             std::pair{"spacing", grid.spacing}}) {
+    const Handle a(H5Acreate2(g.get(), name, H5T_IEEE_F64LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    ok = ok && a.ok() && H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) >= 0;
+  }
+  ok = ok && string_attribute(g.get(), "unit", "m") &&
+       string_attribute(g.get(), "description", "node (i, j) at (x_min + i spacing, y_min + j spacing) in W");
+  ok = ok && soil->time.open(g.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, "s", "the snapshot's time");
+  ok = ok && soil->row.open(g.get(), "row", H5T_STD_U64LE, H5T_NATIVE_UINT64, "-", "the snapshot's row of /channels");
+  ok = ok && soil->first.open(g.get(), "first", H5T_STD_U64LE, H5T_NATIVE_UINT64, "-",
+                              "the index of the snapshot's first node in i, j, sinkage, pressure");
+  ok = ok && soil->i.open(g.get(), "i", H5T_STD_I32LE, H5T_NATIVE_INT32, "-", "the node's index along x");
+  ok = ok && soil->j.open(g.get(), "j", H5T_STD_I32LE, H5T_NATIVE_INT32, "-", "the node's index along y");
+  ok = ok && soil->sinkage.open(g.get(), "sinkage", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, "m",
+                                "below the undisturbed surface (negative on a bulldozed rim)");
+  ok = ok && soil->pressure.open(g.get(), "pressure", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, "Pa",
+                                 "the normal pressure of the last step");
+  if (!ok) {
+    m.failed = true;
+    return false;
+  }
+  m.soil = std::move(soil);
+  return true;
+}
+
+void Hdf5Output::add_soil_snapshot(double t, std::size_t row, const std::vector<SoilNodeState>& nodes) {
+  Impl& m = *impl_;
+  if (!m.soil) return;
+  SoilSnapshots& s = *m.soil;
+  const std::uint64_t r = row, first = s.i.size;
+  std::vector<std::int32_t> i(nodes.size()), j(nodes.size());
+  std::vector<float> sinkage(nodes.size()), pressure(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    i[k] = nodes[k].i, j[k] = nodes[k].j;
+    sinkage[k] = static_cast<float>(nodes[k].sinkage), pressure[k] = static_cast<float>(nodes[k].pressure);
+  }
+  const hsize_t n = nodes.size();
+  const bool ok = s.time.append(&t, 1) && s.row.append(&r, 1) && s.first.append(&first, 1) &&
+                  s.i.append(i.data(), n) && s.j.append(j.data(), n) && s.sinkage.append(sinkage.data(), n) &&
+                  s.pressure.append(pressure.data(), n);
+  if (!ok) m.failed = true;
+  s.rows.push_back(row);
+  s.firsts.push_back(first);
+}
+
 void Hdf5Output::truncate(std::size_t rows) {
   Impl& m = *impl_;
+  if (m.soil) {
+    // the snapshots taken at the rows dropped go with them
+    SoilSnapshots& s = *m.soil;
+    std::size_t keep = 0;
+    while (keep < s.rows.size() && s.rows[keep] < rows) ++keep;
+    if (keep < s.rows.size()) {
+      const hsize_t nodes = s.firsts[keep];
+      bool ok = s.time.shrink(keep) && s.row.shrink(keep) && s.first.shrink(keep);
+      for (Column* c : {&s.i, &s.j, &s.sinkage, &s.pressure}) ok = c->shrink(nodes) && ok;
+      if (!ok) m.failed = true;
+      s.rows.resize(keep);
+      s.firsts.resize(keep);
+    }
+  }
   if (rows >= m.written + m.pending) return;
   if (rows >= m.written) {
     const std::size_t keep = rows - m.written;

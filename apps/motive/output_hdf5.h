@@ -8,6 +8,15 @@
 //   /bodies/<name>/angular_velocity float64 [N x 3], rad/s, in W
 //   /tires/<wheel>/force, moment  float64 [N x 3], N and N m, on the wheel in
 //                                 the contact frame K (x heading, z normal)
+//   /soil                         a deformable soil's sinkage snapshots (a
+//                                 terrain with SoilNodesPort): attributes
+//                                 x_min, y_min, spacing (m) place node (i, j);
+//                                 per snapshot k: time [M] (s), row [M] (its
+//                                 /channels row), first [M] (its first node);
+//                                 per node: i, j (int32), sinkage (float32, m),
+//                                 pressure (float32, Pa); snapshot k holds the
+//                                 nodes first[k] .. first[k+1] - 1 (the last to
+//                                 the end), every node stored at its time
 //   /metadata                     the scenario text; attributes: its file,
 //                                 Motive version, command line, outcome
 // Row k of every dataset is the state at /channels/t[k].  The datasets are
@@ -19,6 +28,7 @@
 #pragma once
 
 #include "motive/kernel/types.h"
+#include "motive/plugin_api/terrain_ports.h"
 
 #include <memory>
 #include <string>
@@ -62,7 +72,13 @@ class Hdf5Output {
   // One row: the channels in the order given, each body and each tire.
   void add_row(const std::vector<double>& channels, const std::vector<Hdf5BodyRow>& bodies,
                const std::vector<Hdf5TireRow>& tires);
-  // Keeps the first `rows` rows (written or pending), drops the rest.
+  // Creates /soil with the grid's frame; false on a write error.
+  bool open_soil(const SoilGridFrame& grid);
+  // One snapshot of the soil's stored nodes at the state of channel row
+  // `row` (time `t`); written at once (snapshots are few).
+  void add_soil_snapshot(double t, std::size_t row, const std::vector<SoilNodeState>& nodes);
+  // Keeps the first `rows` rows (written or pending), drops the rest (and
+  // the soil snapshots of the rows dropped).
   void truncate(std::size_t rows);
   // Writes the pending rows and flushes the file.  False on a write error.
   bool flush();

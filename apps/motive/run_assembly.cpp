@@ -91,6 +91,10 @@ RunSettings read_run_settings(const ConfigValue& scenario, const std::string& ou
       if (s.output.empty()) s.output = read_string(*o, "File", "");
       s.output_rate = read_number(*o, "Rate [Hz]", 50);
       if (!(s.output_rate > 0)) d.error(require(*o, "Rate [Hz]").where, "the output rate must be > 0 Hz");
+      s.soil_snapshot_interval = read_number(*o, "Soil Snapshot Interval [s]", s.soil_snapshot_interval);
+      if (!(s.soil_snapshot_interval >= 0))
+        d.error(require(*o, "Soil Snapshot Interval [s]").where,
+                "the soil snapshot interval must be >= 0 s (0: no snapshots)");
     }
     if (s.output.empty()) s.output = "motive_run.csv";
     IntegratorSettings& in = s.integrator;

@@ -23,6 +23,7 @@ struct RunSettings {
   double forward_speed = 0;   // initial, m/s
   double drag = 0;            // 1/2 rho Cd A, kg/m
   double output_rate = 50;    // Hz
+  double soil_snapshot_interval = 1;  // s, "Soil Snapshot Interval [s]": HDF5 output of a deformable soil
   std::string output;         // CSV file
   IntegratorSettings integrator;
   cli::InputRateLimits input_rate_limits;  // "Driver Input Rate Limits"

@@ -1,6 +1,7 @@
 #include "run_output.h"
 #include "run_divergence.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace motive::cli {
@@ -42,7 +43,20 @@ bool RunOutput::open(const std::string& output, const std::string& csv, const st
     error = "cannot write '" + hdf5_path_ + "': " + why;
     return false;
   }
+  if (const auto* soil = dynamic_cast<const SoilNodesPort*>(a.terrain.get()); soil && soil_interval_ > 0) {
+    if (!hdf5_->open_soil(soil->soil_grid())) {
+      error = "cannot write '" + hdf5_path_ + "': cannot create its /soil group";
+      return false;
+    }
+    soil_ = soil;
+  }
   return true;
+}
+
+void RunOutput::soil_snapshot(double t) {
+  std::vector<SoilNodeState> nodes;
+  soil_->stored_soil_nodes(nodes);
+  hdf5_->add_soil_snapshot(t, hdf5_->num_rows() - 1, nodes);
 }
 
 void RunOutput::add_row(const RunAssembly& a, const std::vector<double>& row) {
@@ -61,6 +75,12 @@ void RunOutput::add_row(const RunAssembly& a, const std::vector<double>& row) {
     tires.push_back({r.force_K, r.moment_K});
   }
   hdf5_->add_row(row, bodies, tires);
+  // the rows' times carry rounding: 1e-9 s early counts as on time
+  const double t = row.empty() ? 0 : row[0];
+  if (soil_ && t >= next_soil_t_ - 1e-9) {
+    soil_snapshot(t);
+    next_soil_t_ += soil_interval_ * std::max(1.0, std::floor((t - next_soil_t_) / soil_interval_ + 1 + 1e-9));
+  }
 }
 
 RunOutput::Cut RunOutput::drop_run_away(double energy_floor) {

@@ -8,6 +8,7 @@
 #include "channel_table.h"
 #include "output_hdf5.h"
 #include "run_assembly.h"
+#include "motive/plugin_api/terrain_ports.h"
 
 #include <fstream>
 #include <memory>
@@ -23,6 +24,10 @@ class RunOutput {
   // written.  `csv` is the extra CSV asked for next to an HDF5 `output`.
   bool open(const std::string& output, const std::string& csv, const std::vector<std::string>& names,
             const RunAssembly& a, const Hdf5Metadata& metadata, std::string& error);
+  // The soil's sinkage snapshots in an HDF5 file (a terrain with
+  // SoilNodesPort): one at the first row, then at the first row at or past
+  // every `interval` s of simulated time; 0 writes none.  Before open().
+  void set_soil_snapshot_interval(double interval) { soil_interval_ = interval; }
   // One row of channels (in the order of the names) at the system's state.
   void add_row(const RunAssembly& a, const std::vector<double>& row);
 
@@ -51,6 +56,10 @@ class RunOutput {
   std::vector<double> kinetic_energy_;  // J, at each row
   std::vector<BodyId> bodies_;          // the moving bodies, in the HDF5 file
   bool failed_ = false;
+  const SoilNodesPort* soil_ = nullptr;  // the terrain's, with an HDF5 file
+  double soil_interval_ = 1.0;           // s
+  double next_soil_t_ = 0;               // s
+  void soil_snapshot(double t);
 };
 
 }  // namespace motive::cli

@@ -4,7 +4,8 @@
 // body and tire datasets consistent with the channels and with kinematics
 // (finite differences of the positions against the velocities), the
 // scenario text; an unwritable path exits 4; a run that diverges exits 5
-// with a readable file cut at its last good state (issue 17).
+// with a readable file cut at its last good state (issue 17); a deformable
+// soil's sinkage snapshots end at the soil's own grid file.
 #include "apps/hdf5_read.h"
 #include "support/temp_dir.h"
 #include "vehicles/cli_run.h"
@@ -259,6 +260,77 @@ TEST(OutputHdf5, ADivergingRunKeepsAReadableFileCutAtItsLastGoodState) {
   const CsvText csv = read_csv_text(dir / "run.csv");
   ASSERT_EQ(csv.rows.size(), t.size());
   EXPECT_EQ(csv.rows.back()[0], csv_text(t.back()));
+}
+
+// The SCM soil's sinkage snapshots (its SoilNodesPort): one at each multiple
+// of "Soil Snapshot Interval [s]" (0.5 s) at the row of that time, each
+// holding more stored nodes than the one before (a node is stored from the
+// first step a wheel touches it, and the HMMWV drives on); the last one, at
+// the end of the run, equals the grid file the SCM plugin writes itself
+// (its <prefix>_sinkage.csv, another writer), node by node to float32's
+// precision.  With an interval of 0 the file has no /soil.
+TEST(OutputHdf5, SoilSnapshotsEndAtTheSoilsOwnGridFile) {
+  const fs::path dir = temp("soil");
+  auto replace = [](std::string& text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  std::string terrain = test::slurp(kConfigs / "terrain" / "scm_50x50.yaml");
+  replace(terrain, "Prefix: out/hmmwv_scm", "Prefix: " + (dir / "grid").string());
+  std::ofstream(dir / "terrain.yaml") << terrain;
+  std::string scenario = test::slurp(kConfigs / "scenarios" / "hmmwv_scm.yaml");
+  replace(scenario, "Terrain Input File: terrain/scm_50x50.yaml", "Terrain Input File: " + (dir / "terrain.yaml").string());
+  replace(scenario, "Duration [s]: 10", "Duration [s]: 2");
+  replace(scenario, "Rate [Hz]: 50", "Rate [Hz]: 50\n  Soil Snapshot Interval [s]: 0.5");
+  std::ofstream(dir / "scm.yaml") << scenario;
+  ASSERT_EQ(test::run_scenario(dir / "scm.yaml", dir, "scm.h5", "--data-root " + kConfigs.string()), 0)
+      << test::slurp(dir / "scm.h5.log");
+
+  const test::Hdf5File f((dir / "scm.h5").string());
+  ASSERT_TRUE(f.ok());
+  const std::vector<double> time = f.doubles("/soil/time"), row = f.doubles("/soil/row"), first = f.doubles("/soil/first");
+  const std::vector<double> t = f.doubles("/channels/t");
+  ASSERT_EQ(time.size(), 5u);
+  ASSERT_EQ(row.size(), 5u);
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    EXPECT_NEAR(time[k], 0.5 * k, 1e-9);
+    ASSERT_LT(row[k], t.size());
+    EXPECT_EQ(t[static_cast<std::size_t>(row[k])], time[k]);
+  }
+  const std::vector<double> i = f.doubles("/soil/i"), j = f.doubles("/soil/j"), sinkage = f.doubles("/soil/sinkage");
+  ASSERT_EQ(i.size(), sinkage.size());
+  std::vector<double> count(first.size());
+  for (std::size_t k = 0; k < first.size(); ++k)
+    count[k] = (k + 1 < first.size() ? first[k + 1] : static_cast<double>(i.size())) - first[k];
+  for (std::size_t k = 1; k < count.size(); ++k) EXPECT_GE(count[k], count[k - 1]) << "snapshot " << k;
+  EXPECT_GT(static_cast<double>(i.size()) - first.back(), 100);
+
+  // the grid file: i, j, x, y, sinkage, plastic sinkage, pressure
+  std::map<std::pair<int, int>, double> grid;
+  std::ifstream csv(dir / "grid_sinkage.csv");
+  ASSERT_TRUE(csv) << "no grid file";
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::stringstream fields(line);
+    std::vector<double> v;
+    for (std::string x; std::getline(fields, x, ',');) v.push_back(std::stod(x));
+    ASSERT_GE(v.size(), 5u);
+    grid[{static_cast<int>(v[0]), static_cast<int>(v[1])}] = v[4];
+  }
+  const auto begin = static_cast<std::size_t>(first.back());
+  ASSERT_EQ(grid.size(), i.size() - begin);
+  for (std::size_t k = begin; k < i.size(); ++k) {
+    const auto it = grid.find({static_cast<int>(i[k]), static_cast<int>(j[k])});
+    ASSERT_NE(it, grid.end()) << "node " << i[k] << ", " << j[k];
+    EXPECT_NEAR(sinkage[k], it->second, 1e-7 * std::abs(it->second) + 1e-9);
+  }
+
+  replace(scenario, "Soil Snapshot Interval [s]: 0.5", "Soil Snapshot Interval [s]: 0");
+  std::ofstream(dir / "none.yaml") << scenario;
+  ASSERT_EQ(test::run_scenario(dir / "none.yaml", dir, "none.h5", "--data-root " + kConfigs.string()), 0);
+  EXPECT_FALSE(test::Hdf5File((dir / "none.h5").string()).exists("/soil"));
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "scm_soil.h"
 
 #include "motive/plugin_api/subsystem.h"
+#include "motive/plugin_api/terrain_ports.h"
 
 #include <deque>
 #include <memory>
@@ -37,7 +38,7 @@ namespace scm {
 class SoilElement;
 }
 
-class SCMTerrain : public TerrainSubsystem {
+class SCMTerrain : public TerrainSubsystem, public SoilNodesPort {
  public:
   static constexpr const char* kTemplate = "SCMTerrain";
   static constexpr const char* kMeaning =
@@ -60,6 +61,10 @@ class SCMTerrain : public TerrainSubsystem {
   // The soil's resultant on the body in the last step (centre of pressure,
   // largest sinkage as the depth); false when the body touched no soil.
   bool load_on(BodyId body, ContactResultant& out) const noexcept override;
+
+  // SoilNodesPort (scm_soil_nodes_port.cpp): the stored nodes for output files
+  SoilGridFrame soil_grid() const noexcept override;
+  void stored_soil_nodes(std::vector<SoilNodeState>& out) const override;
 
   const scm::SoilGrid& soil() const noexcept { return soil_; }
   scm::SoilGrid& soil() noexcept { return soil_; }
