@@ -3,8 +3,8 @@
 //  - the PAC2002 equations (MSC ADAMS/Tire PAC2002 manual; Pacejka 2006,
 //    sec. 4.3.2) evaluated again here, straight from the documentation, on
 //    coefficients this test reads itself from the property files (published
-//    sets: Motive's HMMWV file, and the corpus's pactest.tir, MSC's 235/60R16
-//    PAC2002 example);
+//    sets: Motive's HMMWV file, the corpus's pactest.tir, MSC's 235/60R16
+//    PAC2002 example, and Chrono's Audi file);
 //  - the closed forms of the slip and cornering stiffness at zero slip;
 //  - the peak D = mu Fz, reached where the shape factor C > 1 allows it;
 //  - odd symmetry of the curves without shifts and asymmetry terms;
@@ -173,6 +173,14 @@ TEST(Pac02Model, SteadyStateEqualsThePac2002EquationsOnTheHmmwvSet) { expect_mat
 
 TEST(Pac02Model, SteadyStateEqualsThePac2002EquationsOnMscsExampleSet) {
   const fs::path file = motive_test::chrono_data_dir() / "hmmwv/pactest.tir";
+  if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
+  expect_matches_reference(file);
+}
+
+// Chrono's Audi 245/40 R18 (issue 14.3's launch): a set without combined-slip
+// coefficients, where the weighting functions must be 1.
+TEST(Pac02Model, SteadyStateEqualsThePac2002EquationsOnChronosAudiSet) {
+  const fs::path file = motive_test::chrono_data_dir() / "audi/json/audi_Pac02Tire.tir";
   if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
   expect_matches_reference(file);
 }

@@ -102,7 +102,9 @@ target_compile_definitions(test_vehicles_hmmwv_launch PRIVATE
 add_dependencies(test_vehicles_hmmwv_launch motive)
 
 # issue 14: Chrono's Audi at half throttle through `motive run` (drive
-# ratio in first gear, momentum balance; skipped without the corpus)
+# ratio in first gear, momentum balance, the engine map's torque balance
+# through the ratios and inertias, the undriven wheels' rolling radius;
+# skipped without the corpus)
 motive_add_test(test_vehicles_audi_launch vehicles/test_audi_launch.cpp)
 target_compile_definitions(test_vehicles_audi_launch PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MOTIVE_CLI="$<TARGET_FILE:motive>")
