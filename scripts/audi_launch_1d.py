@@ -25,7 +25,10 @@ eqs. 4.E9-4.E18; no alpha on a straight line):
           B kappa limited to +-(pi/2 - 0.01) and B = K / (C D + 0.1); below
           1 m/s a Dahl bristle (stiffness 1e5 N/m, damping 5e3 N s/m, limit
           (mu_road / mu0) Fz, trapezoidal rule over the step) whose force is
-          blended into the MF force by a sine step between 1 and 3 m/s;
+          blended into the MF force by a sine step between 1 and 3 m/s (its
+          friction-ellipsis combination is left out: with the slip angle of
+          a straight line, the shifts S_Hy + S_Vy / K_y of 0.6 mrad, it
+          scales Fx by less than 0.1 % at the driven wheels' slip);
   motive  Motive's Pac02Tire (plugins/tires/pac02/pac02_tire.cpp): first-
           order relaxation of kappa over sigma_kappa (PTX1..3, at least
           120 m/s x step), the 10 ms tread damper, same r_e.
@@ -124,7 +127,8 @@ def fx_pure(c, kappa, Fz, mu_scale, chrono):
     dfz = (Fz - Fz0) / Fz0
     Cx = c["PCX1"] * c.get("LCX", 1)
     SHx = (c["PHX1"] + c["PHX2"] * dfz) * c.get("LHX", 1)
-    SVx = Fz * (c["PVX1"] + c["PVX2"] * dfz) * c.get("LVX", 1) * c.get("LMUX", 1) * mu_scale
+    # Motive scales S_Vx with the road's friction (it multiplies LMUX), Chrono does not
+    SVx = Fz * (c["PVX1"] + c["PVX2"] * dfz) * c.get("LVX", 1) * c.get("LMUX", 1) * (1 if chrono else mu_scale)
     kx = kappa + SHx
     Ex = min(1.0, (c["PEX1"] + c["PEX2"] * dfz + c["PEX3"] * dfz * dfz) * (1 - c["PEX4"] * (1 if kx >= 0 else -1)) * c.get("LEX", 1))
     Dx = mu_scale * (c["PDX1"] + c["PDX2"] * dfz) * c.get("LMUX", 1) * Fz
