@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -62,7 +63,9 @@ struct Ref {
 };
 
 // PAC2002 steady state, combined slip, ISO-W sign (alpha = atan(vy/|vx|)).
-Ref reference(const Coeffs& p, double Fz, double kappa, double alpha, double gamma) {
+// x1_limit: the bound on the arguments Bx kx, By ay of Fx0, Fy0 (Chrono's
+// ChPac02Tire limits them to pi/2 - 0.01); infinite: the manual's formula.
+Ref reference(const Coeffs& p, double Fz, double kappa, double alpha, double gamma, double x1_limit = HUGE_VAL) {
   auto q = [&](const char* k) { return get(p, k); };
   auto sign = [](double x) { return x >= 0 ? 1.0 : -1.0; };
   const double R0 = q("UNLOADED_RADIUS");
@@ -80,7 +83,8 @@ Ref reference(const Coeffs& p, double Fz, double kappa, double alpha, double gam
   if (Ex > 1) Ex = 1;
   const double Kx = Fz * (q("PKX1") + q("PKX2") * dfz) * std::exp(q("PKX3") * dfz) * q("LKX");
   const double Bx = Kx / (Cx * Dx);
-  const double Fx0 = Dx * std::sin(Cx * std::atan(Bx * kx - Ex * (Bx * kx - std::atan(Bx * kx)))) + SVx;
+  const double X1 = std::clamp(Bx * kx, -x1_limit, x1_limit);
+  const double Fx0 = Dx * std::sin(Cx * std::atan(X1 - Ex * (X1 - std::atan(X1)))) + SVx;
 
   // Fy0
   const double SHy = (q("PHY1") + q("PHY2") * dfz) * q("LHY") + q("PHY3") * gy;
@@ -94,7 +98,8 @@ Ref reference(const Coeffs& p, double Fz, double kappa, double alpha, double gam
   const double Ky = q("PKY1") * q("FNOMIN") * std::sin(2 * std::atan(Fz / (q("PKY2") * Fz0))) *
                     (1 - q("PKY3") * std::fabs(gy)) * q("LFZO") * q("LKY");
   const double By = Ky / (Cy * Dy);
-  const double Fy0 = Dy * std::sin(Cy * std::atan(By * ay - Ey * (By * ay - std::atan(By * ay)))) + SVy;
+  const double Y1 = std::clamp(By * ay, -x1_limit, x1_limit);
+  const double Fy0 = Dy * std::sin(Cy * std::atan(Y1 - Ey * (Y1 - std::atan(Y1)))) + SVy;
 
   // combined Fx
   const double Bxa = q("RBX1") * std::cos(std::atan(q("RBX2") * kappa)) * q("LXAL");
@@ -460,6 +465,124 @@ TEST(Pac02Model, OneSidedSlipRangeIsWidenedWithAWarning) {
   EXPECT_TRUE(warned);
   // so a driven wheel still has a drive force
   EXPECT_GT(at_full(params.coefficients, params.coefficients.Fz0, 0.05, 0, 0, false).Fx, 0);
+}
+
+// ---- Chrono's slip limits ("Slip Curve": "chrono", ChPac02Tire release 9/10) ----
+
+constexpr double kChronoX1 = M_PI / 2 - 0.01;  // ChPac02Tire's bound on Bx kx and By ay
+
+// Pure-slip Fx0 and Fy0 at nominal load, zero camber, by hand from the file's
+// numbers (PAC2002 manual; Pacejka 2006, 4.E9-4.E30 at dfz = 0), the
+// argument B x replaced by x1 when given.
+struct PureSlip {
+  double B, C, D, E, Sh, Sv;
+  double at(double x, double x1_limit = HUGE_VAL) const {
+    const double X1 = std::clamp(B * (x + Sh), -x1_limit, x1_limit);
+    return D * std::sin(C * std::atan(X1 - E * (X1 - std::atan(X1)))) + Sv;
+  }
+};
+PureSlip longitudinal_by_hand(const Coeffs& p, double sign_of_slip) {
+  auto q = [&](const char* k) { return get(p, k); };
+  const double Fz = q("FNOMIN") * q("LFZO");  // dfz = 0
+  PureSlip x;
+  x.C = q("PCX1") * q("LCX");
+  x.D = q("PDX1") * q("LMUX") * Fz;
+  x.E = std::min(1.0, q("PEX1") * (1 - q("PEX4") * sign_of_slip) * q("LEX"));
+  x.B = Fz * q("PKX1") * q("LKX") / (x.C * x.D);
+  x.Sh = q("PHX1") * q("LHX");
+  x.Sv = Fz * q("PVX1") * q("LVX") * q("LMUX");
+  return x;
+}
+PureSlip lateral_by_hand(const Coeffs& p, double sign_of_slip) {
+  auto q = [&](const char* k) { return get(p, k); };
+  const double Fz = q("FNOMIN") * q("LFZO");
+  PureSlip y;
+  y.C = q("PCY1") * q("LCY");
+  y.D = q("PDY1") * q("LMUY") * Fz;
+  y.E = std::min(1.0, q("PEY1") * (1 - q("PEY3") * sign_of_slip) * q("LEY"));
+  y.B = q("PKY1") * q("FNOMIN") * std::sin(2 * std::atan(1 / q("PKY2"))) * q("LFZO") * q("LKY") / (y.C * y.D);
+  y.Sh = q("PHY1") * q("LHY");
+  y.Sv = Fz * q("PVY1") * q("LVY") * q("LMUY");
+  return y;
+}
+
+pac02::Forces pure(const pac02::Coefficients& c, double kappa, double alpha, bool chrono) {
+  pac02::Inputs in;
+  in.Fz = c.Fz0 * c.LFZO, in.kappa = kappa, in.alpha = alpha, in.combined = false;
+  in.chrono_slip_limits = chrono;
+  return pac02::evaluate(c, in);
+}
+
+void expect_pure_slip_limits(const fs::path& file) {
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(file.string()).coefficients;
+  const Coeffs p = load_plain(file);
+  for (double kappa : {-0.8, -0.3, 0.25, 0.5, 0.9}) {
+    const PureSlip x = longitudinal_by_hand(p, kappa + get(p, "PHX1") >= 0 ? 1 : -1);
+    SCOPED_TRACE(file.filename().string() + " kappa " + std::to_string(kappa));
+    ASSERT_GT(std::fabs(x.B * (kappa + x.Sh)), kChronoX1);  // past the bound: the limit acts
+    EXPECT_NEAR(pure(c, kappa, 0, true).Fx, x.at(kappa, kChronoX1), 1e-9 * x.D);
+    EXPECT_NEAR(pure(c, kappa, 0, false).Fx, x.at(kappa), 1e-9 * x.D);
+  }
+  for (double alpha : {-0.8, -0.45, 0.45, 0.8, 1.2}) {
+    const PureSlip y = lateral_by_hand(p, alpha + get(p, "PHY1") >= 0 ? 1 : -1);
+    SCOPED_TRACE(file.filename().string() + " alpha " + std::to_string(alpha));
+    ASSERT_GT(std::fabs(y.B * (alpha + y.Sh)), kChronoX1);
+    EXPECT_NEAR(pure(c, 0, alpha, true).Fy, y.at(alpha, kChronoX1), 1e-9 * std::fabs(y.D));
+    EXPECT_NEAR(pure(c, 0, alpha, false).Fy, y.at(alpha), 1e-9 * std::fabs(y.D));
+  }
+  // within the bound the two agree
+  EXPECT_DOUBLE_EQ(pure(c, 0.01, 0.02, true).Fx, pure(c, 0.01, 0.02, false).Fx);
+  EXPECT_DOUBLE_EQ(pure(c, 0.01, 0.02, true).Fy, pure(c, 0.01, 0.02, false).Fy);
+}
+
+// Past the slip where Bx kx reaches pi/2 - 0.01, Chrono's Fx0 stays at the
+// formula's value there, and the full curve (the opt-in "full") falls on.
+TEST(Pac02ChronoLimits, PureSlipForcesPastTheBoundAreTheFormulaAtTheBoundOnTheAudiSet) {
+  const fs::path file = motive_test::chrono_data_dir() / "audi/json/audi_Pac02Tire.tir";
+  if (!fs::is_regular_file(file)) GTEST_SKIP() << "no corpus file " << file;
+  expect_pure_slip_limits(file);
+  // docs/powertrain.md's figures: Chrono's plateau is within 1 % of the peak
+  // D (the bound is just short of the peak's argument), and at kappa = 1 the
+  // file's curve has fallen to 0.72 of D (a hand evaluation of the file's
+  // numbers at the nominal load gives 0.717)
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(file.string()).coefficients;
+  const PureSlip x = longitudinal_by_hand(load_plain(file), 1);
+  const double plateau = pure(c, 1.0, 0, true).Fx, curve = pure(c, 1.0, 0, false).Fx;
+  EXPECT_GT(plateau, 0.99 * x.D);
+  EXPECT_NEAR(curve / x.D, 0.72, 0.01);
+}
+
+TEST(Pac02ChronoLimits, PureSlipForcesPastTheBoundAreTheFormulaAtTheBoundOnTheHmmwvSet) {
+  expect_pure_slip_limits(own_hmmwv());
+}
+
+// Combined slip: the limited Fx0, Fy0 go through the weighting functions and
+// Mz as usual, and kappa is limited to [-1, 1] (so slips past it give the
+// forces at 1); the test's own equations with the limit on B x.
+TEST(Pac02ChronoLimits, CombinedSlipIsTheEquationsWithTheLimitedArguments) {
+  const fs::path file = own_hmmwv();
+  const pac02::Coefficients c = plugins::pac02_tire::read_tir(file.string()).coefficients;
+  const Coeffs p = load_plain(file);
+  const double Fz0 = get(p, "FNOMIN") * get(p, "LFZO");
+  for (double load : {0.5, 1.0, 1.6})
+    for (double kappa : {-1.4, -0.5, -0.05, 0.0, 0.03, 0.3, 1.0, 1.3})
+      for (double alpha : {-0.5, -0.05, 0.02, 0.2, 0.6}) {
+        pac02::Inputs in;
+        in.Fz = load * Fz0, in.kappa = kappa, in.alpha = alpha, in.gamma = 0.02, in.chrono_slip_limits = true;
+        const pac02::Forces f = pac02::evaluate(c, in);
+        const Ref r = reference(p, in.Fz, std::clamp(kappa, -1.0, 1.0), alpha, in.gamma, kChronoX1);
+        SCOPED_TRACE("Fz " + std::to_string(in.Fz) + " kappa " + std::to_string(kappa) + " alpha " +
+                     std::to_string(alpha));
+        EXPECT_NEAR(f.Fx, r.Fx, 1e-9 * in.Fz);
+        EXPECT_NEAR(f.Fy, r.Fy, 1e-9 * in.Fz);
+        EXPECT_NEAR(f.Mz, r.Mz, 1e-9 * in.Fz);
+      }
+  // and the limit changes something there: the full curve differs at kappa 1.3
+  pac02::Inputs in;
+  in.Fz = Fz0, in.kappa = 1.3, in.alpha = 0.2;
+  const double Fx_full = pac02::evaluate(c, in).Fx;
+  in.chrono_slip_limits = true;
+  EXPECT_GT(std::fabs(pac02::evaluate(c, in).Fx - Fx_full), 0.02 * Fz0);
 }
 
 }  // namespace

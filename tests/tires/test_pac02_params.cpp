@@ -276,6 +276,27 @@ TEST(Pac02Params, JsonTyresideOverridesTheFilesAndIsChecked) {
   }
 }
 
+// "Slip Curve": Chrono's slip limits unless "full" is asked for; anything
+// else is an error naming the file and the expected values.
+TEST(Pac02Params, SlipCurveIsChronoUnlessFullIsAskedFor) {
+  const fs::path tir = write("curve.tir", kTir);
+  const std::string head = R"({"Mass": 10, "Inertia": [1, 2, 1], "TIR Specification File": ")" + tir.string() + "\"";
+  EXPECT_TRUE(read_params(parse(head + "}"), {}).chrono_slip_limits);
+  EXPECT_TRUE(read_tir(tir.string()).chrono_slip_limits);
+  EXPECT_TRUE(read_params(parse(head + R"(, "Slip Curve": "chrono"})"), {}).chrono_slip_limits);
+  EXPECT_FALSE(read_params(parse(head + R"(, "Slip Curve": "full"})"), {}).chrono_slip_limits);
+  try {
+    read_params(parse(head + R"(,
+  "Slip Curve": "capped"})", "curve.json"), {});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("curve.json:2"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"full\""), std::string::npos) << m;
+    EXPECT_NE(m.find("capped"), std::string::npos) << m;
+  }
+}
+
 TEST(Pac02Params, TurnSlipCoefficientsAreWarnedAboutAsNotUsed) {
   const Params p = read_tir(write("turn.tir", kTir + "PDYP1 = 0.4\nPKYP1 = 1\n").string());
   bool found = false;

@@ -111,6 +111,80 @@ TEST(Pac89Model, CamberReducesTheCorneringStiffnessByA5) {
   EXPECT_NEAR(s2 / s0, 1 - 0.01 * 2, 1e-6);
 }
 
+// ---- Chrono's limits ("Slip Curve": "chrono", ChPac89Tire release 9/10) ----
+
+pac89::Forces at_limited(const pac89::Coefficients& c, double Fz, double kappa, double alpha, double gamma, bool chrono) {
+  pac89::Inputs in;
+  in.Fz = Fz, in.kappa = kappa, in.alpha = alpha, in.gamma = gamma, in.chrono_limits = chrono;
+  return pac89::evaluate(c, in);
+}
+
+// The paper's Y(X) by hand: D sin(C atan(B X1 - E (B X1 - atan(B X1)))) + Sv.
+double magic(double B, double C, double D, double E, double X1, double Sv) {
+  return D * std::sin(C * std::atan(B * X1 - E * (B * X1 - std::atan(B * X1)))) + Sv;
+}
+
+// kappa is limited to [-1, 1]: Fx at 140 % slip is the paper's curve at
+// 100 %, by hand from the file's b0..b10 (Sh = b9 Fz + b10 = 0 on it);
+// "full" gives the curve at 140 %.
+TEST(Pac89ChronoLimits, LongitudinalSlipPastOneGivesTheCurveAtOne) {
+  const pac89::Coefficients c = own_hmmwv().coefficients;
+  const double* b = c.b;
+  ASSERT_EQ(b[9], 0);
+  ASSERT_EQ(b[10], 0);
+  for (double Fz_kN : {3.0, 6.0}) {
+    const double C = b[0], D = b[1] * Fz_kN * Fz_kN + b[2] * Fz_kN;
+    const double B = (b[3] * Fz_kN * Fz_kN + b[4] * Fz_kN) * std::exp(-b[5] * Fz_kN) / (C * D);
+    const double E = b[6] * Fz_kN * Fz_kN + b[7] * Fz_kN + b[8];
+    for (double sign : {1.0, -1.0}) {
+      EXPECT_NEAR(at_limited(c, 1000 * Fz_kN, 1.4 * sign, 0, 0, true).Fx, magic(B, C, D, E, 100 * sign, 0), 1e-9 * D);
+      EXPECT_NEAR(at_limited(c, 1000 * Fz_kN, 1.4 * sign, 0, 0, false).Fx, magic(B, C, D, E, 140 * sign, 0), 1e-9 * D);
+    }
+    // and the limit changes the force there
+    EXPECT_GT(std::fabs(magic(B, C, D, E, 100, 0) - magic(B, C, D, E, 140, 0)), 1e-3 * D);
+  }
+}
+
+// The camber is limited to +-3 deg: with a5 = 0.01 per degree, the
+// cornering stiffness at 5 deg camber is BCD (1 - 0.03), the paper's form at
+// 3 deg; "full": (1 - 0.05).
+TEST(Pac89ChronoLimits, CamberPastThreeDegreesActsAsThreeDegrees) {
+  pac89::Coefficients c = own_hmmwv().coefficients;
+  c.a[5] = 0.01;
+  const double h = 1e-7, Fz = 6000;
+  const auto slope = [&](bool chrono) {
+    return (at_limited(c, Fz, 0, h, 5 * kDeg, chrono).Fy - at_limited(c, Fz, 0, -h, 5 * kDeg, chrono).Fy) / (2 * h);
+  };
+  const double bcd = c.a[3] * std::sin(2 * std::atan(6.0 / c.a[4])) / kDeg;  // N/rad at zero camber
+  EXPECT_NEAR(slope(true), -bcd * (1 - 0.03), 1e-5 * bcd);
+  EXPECT_NEAR(slope(false), -bcd * (1 - 0.05), 1e-5 * bcd);
+}
+
+// The shifted slip angle X1 = alpha + Sh of Fy and Mz is limited to
+// +-89.5 deg: at 89.7 deg (Sh = 0 on the file) Fy and Mz are the paper's
+// curves at 89.5 deg, by hand.
+TEST(Pac89ChronoLimits, ShiftedSlipAngleIsLimitedTo89Point5Degrees) {
+  const pac89::Coefficients c = own_hmmwv().coefficients;
+  const double* a = c.a;
+  const double* k = c.c;
+  const double Fz_kN = 6, alpha = -89.7 * kDeg;  // Motive's sign: +89.7 deg in the paper's
+  const double Cy = a[0], Dy = a[1] * Fz_kN * Fz_kN + a[2] * Fz_kN;
+  const double By = a[3] * std::sin(2 * std::atan(Fz_kN / a[4])) / (Cy * Dy), Ey = a[6] * Fz_kN + a[7];
+  const double Cz = k[0], Dz = k[1] * Fz_kN * Fz_kN + k[2] * Fz_kN;
+  const double Bz = (k[3] * Fz_kN * Fz_kN + k[4] * Fz_kN) / (Cz * Dz), Ez = k[7] * Fz_kN * Fz_kN + k[8] * Fz_kN + k[9];
+  const pac89::Forces lim = at_limited(c, 1000 * Fz_kN, 0, alpha, 0, true);
+  const pac89::Forces full = at_limited(c, 1000 * Fz_kN, 0, alpha, 0, false);
+  EXPECT_NEAR(lim.Fy, magic(By, Cy, Dy, Ey, 89.5, 0), 1e-9 * Dy);
+  EXPECT_NEAR(lim.Mz, magic(Bz, Cz, Dz, Ez, 89.5, 0), 1e-9 * std::fabs(Dz));
+  EXPECT_NEAR(full.Fy, magic(By, Cy, Dy, Ey, 89.7, 0), 1e-9 * Dy);
+  EXPECT_NEAR(full.Mz, magic(Bz, Cz, Dz, Ez, 89.7, 0), 1e-9 * std::fabs(Dz));
+  // within the limits the two agree
+  const pac89::Forces a1 = at_limited(c, 5000, 0.05, 0.1, 0.02, true), a2 = at_limited(c, 5000, 0.05, 0.1, 0.02, false);
+  EXPECT_DOUBLE_EQ(a1.Fx, a2.Fx);
+  EXPECT_DOUBLE_EQ(a1.Fy, a2.Fy);
+  EXPECT_DOUBLE_EQ(a1.Mz, a2.Mz);
+}
+
 TEST(Pac89Params, CorpusFilesLoad) {
   const fs::path root = motive_test::chrono_data_dir();
   if (!fs::is_directory(root)) GTEST_SKIP() << "no Chrono vehicle data at " << root;
@@ -147,6 +221,36 @@ TEST(Pac89Params, ErrorsNameFileAndKey) {
     EXPECT_NE(m.find("\"a13\""), std::string::npos) << m;
     EXPECT_NE(m.find("\"b10\""), std::string::npos) << m;
     EXPECT_NE(m.find("Vertical Stiffness"), std::string::npos) << m;
+  }
+}
+
+
+TEST(Pac89Params, SlipCurveIsChronoUnlessFullIsAskedFor) {
+  EXPECT_TRUE(own_hmmwv().chrono_limits);
+  const std::string body = R"("Mass": 37.6, "Inertia": [3.84, 6.69, 3.84],
+    "Design Parameters": {"Unloaded Radius": 0.464, "Width": 0.318, "Vertical Damping": 5, "Vertical Stiffness": 3e5},
+    "Lateral Coefficients": {"a0": 1.5, "a1": 0, "a2": 800, "a3": 2600, "a4": 48, "a5": 0, "a6": 0, "a7": 0,
+      "a8": 0, "a9": 0, "a10": 0, "a11": 0, "a12": 0, "a13": 0},
+    "Longitudinal Coefficients": {"b0": 1.5, "b1": 0, "b2": 1000, "b3": 0, "b4": 200, "b5": 0, "b6": 0, "b7": 0,
+      "b8": 0, "b9": 0, "b10": 0},
+    "Aligning Coefficients": {"c0": 2.3, "c1": 1, "c2": 3, "c3": 0, "c4": -1, "c5": 0, "c6": 0, "c7": 0, "c8": 0,
+      "c9": 0, "c10": 0, "c11": 0, "c12": 0, "c13": 0, "c14": 0, "c15": 0, "c16": 0, "c17": 0})";
+  const auto read = [&](const std::string& extra) {
+    Diagnostics d;
+    const std::optional<ConfigValue> v = parse_json("{" + body + extra + "}", "curve89.json", d);
+    EXPECT_TRUE(v) << d.to_string();
+    return read_params(*v);
+  };
+  EXPECT_TRUE(read("").chrono_limits);
+  EXPECT_FALSE(read(R"(, "Slip Curve": "full")").chrono_limits);
+  try {
+    read(R"(, "Slip Curve": true)");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("curve89.json:8"), std::string::npos) << m;
+    EXPECT_NE(m.find("/Slip Curve"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"chrono\""), std::string::npos) << m;
   }
 }
 

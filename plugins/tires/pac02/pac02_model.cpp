@@ -13,9 +13,15 @@ double sgn(double x) { return x >= 0 ? 1.0 : -1.0; }
 
 // The Magic Formula's sine (or cosine) argument, Pacejka 2006 eq. 4.6:
 // C atan(B x - E (B x - atan(B x))).
-double mf_angle(double B, double C, double E, double x) {
+// With the product B x given (Bx), for the limited argument.
+double mf_angle_of(double Bx, double C, double E) { return C * std::atan(Bx - E * (Bx - std::atan(Bx))); }
+double mf_angle(double B, double C, double E, double x) { return mf_angle_of(B * x, C, E); }
+
+// The argument B x of Fx0 or Fy0, limited to +-kChronoArgumentLimit when
+// Chrono's slip limits are on (pac02_model.h).
+double argument(double B, double x, bool chrono) {
   const double Bx = B * x;
-  return C * std::atan(Bx - E * (Bx - std::atan(Bx)));
+  return chrono ? std::clamp(Bx, -kChronoArgumentLimit, kChronoArgumentLimit) : Bx;
 }
 
 // Exact identities that save a transcendental call each in the hot path:
@@ -45,7 +51,7 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
   const double Kx = Fz * (c.PKX1 + c.PKX2 * dfz) * std::exp(c.PKX3 * dfz) * c.LKX;
   const double Bx = std::fabs(Cx * Dx) > kEps ? Kx / (Cx * Dx) : 0;
   const double SVx = Fz * (c.PVX1 + c.PVX2 * dfz) * c.LVX * LMUX;
-  const double Fx0 = Dx * std::sin(mf_angle(Bx, Cx, Ex, kx)) + SVx;
+  const double Fx0 = Dx * std::sin(mf_angle_of(argument(Bx, kx, in.chrono_slip_limits), Cx, Ex)) + SVx;
 
   // pure lateral slip, 4.E19-4.E30
   const double SHy = (c.PHY1 + c.PHY2 * dfz) * c.LHY + c.PHY3 * gy;  // zeta_0 = zeta_4 = 1
@@ -58,7 +64,7 @@ Forces evaluate_measured(const Coefficients& c, const Inputs& in, Detail* detail
                     c.LKY;  // zeta_3 = 1; Dy: zeta_2 = 1
   const double By = std::fabs(Cy * Dy) > kEps ? Ky / (Cy * Dy) : 0;
   const double SVy = Fz * ((c.PVY1 + c.PVY2 * dfz) * c.LVY + (c.PVY3 + c.PVY4 * dfz) * gy) * LMUY;
-  const double Fy0 = Dy * std::sin(mf_angle(By, Cy, Ey, ay)) + SVy;
+  const double Fy0 = Dy * std::sin(mf_angle_of(argument(By, ay, in.chrono_slip_limits), Cy, Ey)) + SVy;
 
   // combined slip, 4.E50-4.E67: weighting functions Gxa, Gyk
   double Fx = Fx0, Fy = Fy0, SVyk = 0;
@@ -132,6 +138,11 @@ Forces evaluate(const Coefficients& c, const Inputs& in, Detail* detail) {
   if (in.mirrored) m.alpha = -in.alpha, m.gamma = -in.gamma;
   m.kappa = std::clamp(m.kappa, c.KPUMIN, c.KPUMAX);
   m.alpha = std::clamp(m.alpha, c.ALPMIN, c.ALPMAX);
+  if (in.chrono_slip_limits) {
+    // ChPac02Tire's bounds (pac02_model.h), besides the file's ranges
+    m.kappa = std::clamp(m.kappa, -kChronoKappaLimit, kChronoKappaLimit);
+    m.alpha = std::clamp(m.alpha, -kChronoArgumentLimit, kChronoArgumentLimit);
+  }
   m.gamma = std::clamp(m.gamma, c.CAMMIN, c.CAMMAX);
   m.Fz = std::clamp(in.Fz, c.FZMIN, c.FZMAX);
   Forces f = evaluate_measured(c, m, detail);

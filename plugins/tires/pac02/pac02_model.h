@@ -37,6 +37,18 @@
 // (Inputs::mirrored).  The ranges are the measured tire's, applied to the
 // mirrored inputs.
 //
+// Chrono's slip limits (Inputs::chrono_slip_limits, Pac02Tire's default,
+// "Slip Curve": "chrono"): Chrono::Vehicle's ChPac02Tire (release 9/10)
+// limits kappa to [-1, 1] and alpha to +-(pi/2 - 0.01) before the formula,
+// and the Magic Formula's arguments X1 = Bx kx and Y1 = By ay of Fx0 and Fy0
+// to +-(pi/2 - 0.01) (kChronoArgumentLimit): past the slip where B x reaches
+// that bound (just past the peak on the corpus's sets), Fx0 and Fy0 stay at
+// their value there instead of falling along the fitted curve.  The limited
+// Fx0, Fy0 then enter the combined-slip weighting and Mz as usual; the
+// trail's and the weighting functions' own arguments are not limited (nor
+// are they in ChPac02Tire).  Off (the default of Inputs, "Slip Curve":
+// "full"): the file's whole curve, as the PAC2002 manual evaluates it.
+//
 // Sign convention: ISO-W as in the TNO/ADAMS .tir files (x forward, y left,
 // z up).  The slip angle is tan(alpha) = vy / |vx| (positive when the wheel
 // moves to the left of its heading), the convention the files' coefficients
@@ -106,7 +118,13 @@ struct Inputs {
   // mounted on the other side than the data were measured on: the mirror
   // image of the measured tire (see above)
   bool mirrored = false;
+  // Chrono's slip limits (see above); false: the full curve
+  bool chrono_slip_limits = false;
 };
+
+// The bound of kappa and of the arguments B x with chrono_slip_limits.
+constexpr double kChronoKappaLimit = 1.0;
+constexpr double kChronoArgumentLimit = M_PI / 2 - 0.01;
 
 struct Forces {
   double Fx = 0, Fy = 0;       // N

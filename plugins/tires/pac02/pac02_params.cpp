@@ -45,6 +45,12 @@ constexpr motive_param kParams[] = {
     any("Overturning Coefficients", "inline form: QSX1..QSX3").optional(),
     any("Rolling Coefficients", "inline form: QSY1..QSY4").optional(),
     string("Contact Method", "\"single point\" or \"four point\" (Motive's key)").optional("single point"),
+    string("Slip Curve",
+           "\"chrono\": as Chrono::Vehicle's ChPac02Tire (release 9/10), kappa limited to [-1, 1], alpha and "
+           "the Magic Formula's arguments Bx kappa, By alpha of Fx0, Fy0 to +-(pi/2 - 0.01), so past about the "
+           "peak Fx0 and Fy0 stay constant; \"full\" (Motive's key): the file's whole curve, falling past the "
+           "peak as fitted (the PAC2002 manual's evaluation)")
+        .optional("chrono"),
     any("Visualization", "meshes for display; not used by the simulation").optional(),
 };
 
@@ -414,6 +420,11 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
   if (const ConfigValue* m = node.find("Use Mode")) {
     if (!m->is_number()) throw ConfigError(m->where, "expected 3 or 4, got " + m->describe());
     out.combined = std::abs(static_cast<int>(m->number)) % 10 != 3;
+  }
+  if (const ConfigValue* curve = node.find("Slip Curve")) {
+    if (!curve->is_string() || (curve->string != "chrono" && curve->string != "full"))
+      throw ConfigError(curve->where, "expected \"chrono\" or \"full\", got " + curve->describe());
+    out.chrono_slip_limits = curve->string == "chrono";
   }
   const ConfigValue& mass = require(node, "Mass");
   if (!mass.is_number() || !(mass.number > 0))

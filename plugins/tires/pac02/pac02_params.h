@@ -33,6 +33,9 @@ struct Params {
   pac02::Coefficients coefficients;
   tire_common::VerticalLoad vertical;
   bool combined = true;  // |USE_MODE| mod 10 == 4 (or absent); 3: uncombined
+  // "Slip Curve": "chrono" (true): ChPac02Tire's slip limits; "full": the
+  // file's whole curve (pac02_model.h, Inputs::chrono_slip_limits)
+  bool chrono_slip_limits = true;
 
   // slip states (pac02_tire.h): the file's PTX/PTY or fixed lengths
   bool file_relaxation = false;

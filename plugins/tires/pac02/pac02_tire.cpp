@@ -85,6 +85,7 @@ ForceElementTire::Output Pac02Tire::evaluate(const tire_common::Patch& k, double
   in.friction_scale = k.mu / params_.mu0;
   in.combined = params_.combined;
   in.mirrored = mirrored_;
+  in.chrono_slip_limits = params_.chrono_slip_limits;
   pac02::Detail d;
   const pac02::Forces f = pac02::evaluate(c, in, &d);
 

@@ -1,5 +1,6 @@
 #include "pac89_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace motive::pac89 {
@@ -58,17 +59,31 @@ Curve aligning(const Coefficients& k, double Fz, double g) {
 
 Forces evaluate(const Coefficients& k, const Inputs& in) {
   const double Fz = in.Fz / 1000;  // kN
-  const double g = in.gamma * kDeg;
-  const double alpha_deg = -in.alpha * kDeg;  // the paper's sign
+  const bool chrono = in.chrono_limits;
+  double g = in.gamma * kDeg, kappa = in.kappa, alpha = in.alpha;
+  if (chrono) {
+    // ChPac89Tire's bounds on its inputs (pac89_model.h)
+    g = std::clamp(g, -kChronoCamberLimit, kChronoCamberLimit);
+    kappa = std::clamp(kappa, -kChronoKappaLimit, kChronoKappaLimit);
+    alpha = std::clamp(alpha, -kChronoAlphaLimit, kChronoAlphaLimit);
+  }
+  const double alpha_deg = -alpha * kDeg;  // the paper's sign
   Curve x = longitudinal(k, Fz), y = lateral(k, Fz, g);
   const Curve z = aligning(k, Fz, g);
+  // the curve at the slip angle whose shifted value X1 = alpha + Sh is
+  // limited to +-89.5 deg (ChPac89Tire, Fy and Mz) when Chrono's limits are on
+  const auto at_angle = [chrono](const Curve& c, double a_deg) {
+    if (!chrono) return c(a_deg);
+    const double x1 = std::clamp(a_deg + c.Sh, -kChronoShiftedAlphaLimit, kChronoShiftedAlphaLimit);
+    return c(x1 - c.Sh);
+  };
   // road friction scales the peaks, keeping the slopes BCD
   x.B /= in.friction_scale, x.D *= in.friction_scale;
   y.B /= in.friction_scale, y.D *= in.friction_scale;
   Forces f;
-  f.Fx = x(100 * in.kappa);
-  f.Fy = y(alpha_deg);
-  f.Mz = z(alpha_deg);
+  f.Fx = x(100 * kappa);
+  f.Fy = at_angle(y, alpha_deg);
+  f.Mz = at_angle(z, alpha_deg);
   // friction ellipse: the pure-slip resultant, limited to the peaks
   const double Dx = std::fabs(x.D), Dy = std::fabs(y.D);
   if (Dx > kEps && Dy > kEps) {

@@ -22,7 +22,16 @@
 // <= 1, keeping the direction of the pure-slip resultant (Motive's choice,
 // not the paper's; the friction ellipse is the classic bound on combined
 // tire forces).
+//
+// Chrono's limits (Inputs::chrono_limits, Pac89Tire's default, "Slip
+// Curve": "chrono"): Chrono::Vehicle's ChPac89Tire (release 9/10) limits
+// kappa to [-1, 1] (+-100 %), the slip angle to +-(pi/2 - 0.001) and the
+// camber to +-3 deg before the formula, and the shifted slip angle
+// X1 = alpha + Sh of Fy and Mz to +-89.5 deg.  Off (the default of Inputs,
+// "full"): the curves at the slips as they come.
 #pragma once
+
+#include <cmath>
 
 namespace motive::pac89 {
 
@@ -38,7 +47,14 @@ struct Inputs {
   double alpha = 0;  // rad, Motive's sign
   double gamma = 0;  // rad
   double friction_scale = 1;  // road friction over the friction of the measurement; scales D
+  bool chrono_limits = false;  // Chrono's limits (see above); false: none
 };
+
+// ChPac89Tire's bounds (see above), in the paper's units where they act.
+constexpr double kChronoKappaLimit = 1.0;              // -
+constexpr double kChronoAlphaLimit = M_PI / 2 - 0.001;  // rad
+constexpr double kChronoCamberLimit = 3.0;              // deg
+constexpr double kChronoShiftedAlphaLimit = 89.5;       // deg
 
 struct Forces {
   double Fx = 0, Fy = 0, Mz = 0;  // N, N, N m (ISO)

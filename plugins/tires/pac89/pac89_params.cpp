@@ -40,6 +40,11 @@ constexpr motive_param kParams[] = {
     any("Longitudinal Coefficients", "b0..b10 (slip in percent)"),
     any("Aligning Coefficients", "c0..c17"),
     string("Contact Method", "\"single point\" or \"four point\" (Motive's key)").optional("single point"),
+    string("Slip Curve",
+           "\"chrono\": as Chrono::Vehicle's ChPac89Tire (release 9/10), kappa limited to [-1, 1], the slip "
+           "angle to +-(pi/2 - 0.001), the camber to +-3 deg and the shifted slip angle alpha + Sh of Fy, Mz to "
+           "+-89.5 deg; \"full\" (Motive's key): no limits, the curves at the slips as they come")
+        .optional("chrono"),
     any("Visualization", "meshes for display; not used by the simulation").optional(),
 };
 
@@ -123,6 +128,12 @@ Params read_params(const ConfigValue& node) {
                                         "\"Vertical Curve Data\" table)", p)) {
       out.vertical = tire_common::VerticalLoad(*k, damping);
     }
+  }
+  if (const ConfigValue* curve = node.find("Slip Curve")) {
+    if (curve->is_string() && (curve->string == "chrono" || curve->string == "full"))
+      out.chrono_limits = curve->string == "chrono";
+    else
+      p.add(curve->where, "expected \"chrono\" or \"full\", got " + curve->describe());
   }
   read_group(node, "Lateral Coefficients", 'a', out.coefficients.a, p);
   read_group(node, "Longitudinal Coefficients", 'b', out.coefficients.b, p);

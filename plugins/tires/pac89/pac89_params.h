@@ -24,6 +24,9 @@ struct Params {
   double rolling_resistance = 0;  // My = -fr Fz r0
   tire_common::VerticalLoad vertical;
   pac89::Coefficients coefficients;
+  // "Slip Curve": "chrono" (true): ChPac89Tire's limits; "full": none
+  // (pac89_model.h, Inputs::chrono_limits)
+  bool chrono_limits = true;
 };
 
 std::span<const motive_param> parameter_description();

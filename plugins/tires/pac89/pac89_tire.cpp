@@ -50,6 +50,7 @@ ForceElementTire::Output Pac89Tire::evaluate(const tire_common::Patch& k, double
   in.alpha = std::atan(slips_.tan_alpha);
   in.gamma = k.camber;
   in.friction_scale = k.mu / params_.mu0;
+  in.chrono_limits = params_.chrono_limits;
   const pac89::Forces f = pac89::evaluate(params_.coefficients, in);
 
   // the damper of Pac02Tire (pac02_tire.h), always on; Fx rises with
