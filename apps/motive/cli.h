@@ -34,6 +34,9 @@ struct Args {
   bool profile = false;                  // --profile (motive run: where the time goes)
   bool state_hash = false;               // --state-hash (motive run: a hash of the whole trajectory)
   int threads = 0;                       // --threads N (motive run), 0: not given
+  double checkpoint_at = -1;             // --checkpoint-at T FILE (motive run), s; < 0: not given
+  std::string checkpoint_file;           //   its FILE
+  std::string restart;                   // --restart FILE (motive run)
   bool strict = false;                   // --strict
   bool trust_config_plugins = false;     // --trust-config-plugins
   std::vector<std::pair<std::string, std::string>> sets;  // --set KEY=VALUE (repeatable)

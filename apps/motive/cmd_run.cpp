@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "report_html.h"
 #include "run_assembly.h"
+#include "run_checkpoint.h"
 #include "run_output.h"
 #include "scene_output.h"
 #include "session.h"
@@ -28,6 +29,7 @@ const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... 
                           [--report FILE] [--profile] [--threads N] [--state-hash]
                           [--set KEY=VALUE]... [--trust-config-plugins] [--csv FILE]
                           [--replay FILE.html] [--povray DIR]
+                          [--checkpoint-at T FILE] [--restart FILE]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -56,6 +58,15 @@ docs/cli.md), and a CSV only when --csv FILE asks for one.
                   on all cores.  The results are the same for any N.
   --state-hash    print a hash of the whole state over every step (equal
                   hashes: bitwise equal runs, e.g. with --threads 1 and 2)
+  --checkpoint-at T FILE
+                  write the whole state (kernel, every subsystem's own
+                  states, soil, driver, the output's position) at the first
+                  output row at or after T s to FILE, and go on
+  --restart FILE  continue from a checkpoint of this scenario and build:
+                  the output (header, then the rows from the checkpoint's
+                  time on) equals the uninterrupted run's, bit for bit; a
+                  checkpoint of another scenario, config or build, or a
+                  damaged file, is refused (exit code 1) naming the difference
   --set KEY=VALUE replace (or add) a top-level key of the scenario before it
                   is read, the value in YAML (repeatable): --set "Duration
                   [s]=2" --set "Vehicle Input File=uaz/vehicle/UAZBUS_Vehicle.json"
@@ -264,6 +275,29 @@ int run_run(const Args& args) {
     std::fprintf(stderr, "moving mass: %.2f kg\n", mass);
   }
 
+  std::vector<Subsystem*> loop{a.vehicle.get()};
+  if (a.trailer) loop.push_back(a.trailer.get());
+  for (auto& t : a.tires) loop.push_back(t.get());
+  if (a.engine) loop.push_back(a.engine.get());
+  if (a.transmission) loop.push_back(a.transmission.get());
+  // a deformable terrain (SCMTerrain) adds its loads on the bodies over it
+  loop.push_back(a.terrain.get());
+  auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
+  const double h = settings.step;
+  const long steps = static_cast<long>(std::ceil(settings.duration / h - 1e-9));
+  const long output_every = std::max(1L, std::lround(1 / (settings.output_rate * h)));
+  // --restart: the loop resumes at the checkpoint's step, whose driver
+  // inputs and output row it saved (run_checkpoint.h)
+  RunPosition resumed;
+  if (!args.restart.empty())
+    if (const int r = restart_run(*session, args, a, loop, *driver, resumed); r != kOk) return r;
+  // --checkpoint-at: written at the first output row at or after T
+  const long checkpoint_at = args.checkpoint_at >= 0 ? checkpoint_step(args.checkpoint_at, h, output_every) : -1;
+  if (checkpoint_at > steps || (checkpoint_at >= 0 && checkpoint_at < resumed.step)) {
+    std::cerr << "motive run: --checkpoint-at " << args.checkpoint_at << " s lies outside the run\n";
+    return kUsage;
+  }
+
   if (!args.csv.empty() && !is_hdf5_path(settings.output)) {
     std::cerr << "motive run: --csv goes with an HDF5 output (.h5, .hdf5); '" << settings.output
               << "' is a CSV already\n";
@@ -281,41 +315,33 @@ int run_run(const Args& args) {
     }
   }
   const ChannelTable& channels = output.table();
-  auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   SceneOutput scene_output(args.replay, args.povray);
   if (std::string error; !scene_output.open(a, driver->path_W(), error)) {
     std::cerr << "motive run: " << error << "\n";
     return kIo;
   }
-  std::vector<Subsystem*> loop{a.vehicle.get()};
-  if (a.trailer) loop.push_back(a.trailer.get());
-  for (auto& t : a.tires) loop.push_back(t.get());
-  if (a.engine) loop.push_back(a.engine.get());
-  if (a.transmission) loop.push_back(a.transmission.get());
-  // a deformable terrain (SCMTerrain) adds its loads on the bodies over it
-  loop.push_back(a.terrain.get());
   auto* terrain = static_cast<TerrainSubsystem*>(a.terrain.get());
   const Vec3 com_R = a.chassis_sub ? a.chassis_sub->com_R() : Vec3::Zero();
   const Eigen::Isometry3d X_VD = a.chassis_sub ? a.chassis_sub->driver_position_R() : Eigen::Isometry3d::Identity();
-  const double h = settings.step;
-  const long steps = static_cast<long>(std::ceil(settings.duration / h - 1e-9));
-  const long output_every = std::max(1L, std::lround(1 / (settings.output_rate * h)));
   Profile profile;
   Profile* const timing = args.profile ? &profile : nullptr;
   long iterations = 0;
   std::string outcome = "completed";
   const auto start = Clock::now();
-  int next_report = 1;
+  int next_report = 1 + static_cast<int>(10 * resumed.step / std::max(steps, 1L));
   auto check = [](const Status& s, const std::string& what) {
     if (!s.ok) throw std::runtime_error(what + ": " + s.message);
   };
   DriverInputs applied;  // what reached the vehicle last step
   StateHash state_hash;
   try {
-    for (long i = 0; i <= steps; ++i) {
+    for (long i = resumed.step; i <= steps; ++i) {
       const VehicleState state = observe(a, com_R, X_VD);
       DriverInputs in;
-      {
+      const bool resuming = !args.restart.empty() && i == resumed.step;
+      if (resuming) {
+        in = applied = resumed.inputs;
+      } else {
         PhaseTimer t(timing, Profile::Driver);
         driver->observe(state);
         check(driver->synchronize(state.time, {}), "driver");
@@ -326,8 +352,12 @@ int run_run(const Args& args) {
       }
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
-        output.add_row(a, channel_row(a, state, in, com_R));
+        std::vector<double> row = resuming ? resumed.row : channel_row(a, state, in, com_R);
+        output.add_row(a, row);
         scene_output.add_frame(a);
+        if (i == checkpoint_at)
+          if (std::string error; !write_run_checkpoint(*session, args, a, loop, *driver, {i, in, row}, error))
+            throw std::runtime_error(error);
       }
       if (i == steps) break;
       System& system = a.system;

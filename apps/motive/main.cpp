@@ -89,6 +89,17 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
         return false;
       }
       out.threads = static_cast<int>(t);
+    } else if (a == "--checkpoint-at") {
+      // T FILE: the time, s, then the file
+      if (!value(i, v) || !value(i, out.checkpoint_file)) return false;
+      char* end = nullptr;
+      out.checkpoint_at = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(out.checkpoint_at >= 0)) {
+        std::cerr << "motive " << command << ": --checkpoint-at needs a time >= 0 s and a file, got '" << v << "'\n";
+        return false;
+      }
+    } else if (a == "--restart") {
+      if (!value(i, out.restart)) return false;
     } else if (a.size() > 1 && a[0] == '-') {
       std::cerr << "motive " << command << ": unknown option " << a << " (see motive " << command << " --help)\n";
       return false;

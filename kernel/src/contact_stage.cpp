@@ -360,4 +360,49 @@ ContactResultant ContactStage::resultant(BodyId b) const {
   return resultants_[b.index];
 }
 
+// points: count, then shape_A, shape_C, point, normal, depth, force (12
+// values each); resultants: count, then points, depth, force, torque, point
+// (11 each)
+void ContactStage::save_report(std::vector<double>& out) const {
+  out.push_back(static_cast<double>(points_.size()));
+  for (const ContactPoint& c : points_) {
+    out.push_back(c.shape_A), out.push_back(c.shape_C);
+    for (const Vec3* v : {&c.point_W, &c.normal_W}) out.insert(out.end(), v->data(), v->data() + 3);
+    out.push_back(c.depth);
+    out.insert(out.end(), c.force_W.data(), c.force_W.data() + 3);
+  }
+  out.push_back(static_cast<double>(resultants_.size()));
+  for (const ContactResultant& r : resultants_) {
+    out.push_back(r.points), out.push_back(r.depth);
+    for (const Vec3* v : {&r.force_W, &r.torque_W, &r.point_W}) out.insert(out.end(), v->data(), v->data() + 3);
+  }
+}
+
+long ContactStage::restore_report(const double* in, std::size_t n) {
+  std::size_t k = 0;
+  if (n < 1 || !(in[0] >= 0) || in[0] > static_cast<double>((n - 1) / 12)) return -1;
+  const auto points = static_cast<std::size_t>(in[k++]);
+  if (n < 2 + 12 * points || in[1 + 12 * points] != static_cast<double>(resultants_.size()) ||
+      n < 2 + 12 * points + 11 * resultants_.size())
+    return -1;
+  points_.resize(points);
+  for (ContactPoint& c : points_) {
+    c.shape_A = static_cast<int>(in[k]), c.shape_C = static_cast<int>(in[k + 1]);
+    c.point_W = Vec3(in[k + 2], in[k + 3], in[k + 4]);
+    c.normal_W = Vec3(in[k + 5], in[k + 6], in[k + 7]);
+    c.depth = in[k + 8];
+    c.force_W = Vec3(in[k + 9], in[k + 10], in[k + 11]);
+    k += 12;
+  }
+  ++k;  // the resultants' count, checked above
+  for (ContactResultant& r : resultants_) {
+    r.points = static_cast<int>(in[k]), r.depth = in[k + 1];
+    r.force_W = Vec3(in[k + 2], in[k + 3], in[k + 4]);
+    r.torque_W = Vec3(in[k + 5], in[k + 6], in[k + 7]);
+    r.point_W = Vec3(in[k + 8], in[k + 9], in[k + 10]);
+    k += 11;
+  }
+  return static_cast<long>(k);
+}
+
 }  // namespace motive::detail

@@ -92,6 +92,12 @@ class ContactStage {
   const ProxyBlock& block(int proxy) const { return blocks_[proxy]; }
   std::span<const ContactPoint> contacts() const { return points_; }
   ContactResultant resultant(BodyId b) const;
+  // The last update's points and resultants as doubles, for a checkpoint
+  // (System::save_state): what the tires read back before the next step.
+  void save_report(std::vector<double>& out) const;
+  // Restores them from in[0, n); the values read, or -1 when they do not
+  // fit (another system's checkpoint).
+  long restore_report(const double* in, std::size_t n);
   int num_pairs() const { return static_cast<int>(pairs_.size()); }
 
  private:

@@ -1,6 +1,7 @@
 // State access of System: kinematics, reactions, energies, momenta,
 // violations, checkpoints, loads set by outside systems.
 #include "system_impl.h"
+#include "contact_stage.h"
 
 #include <cmath>
 
@@ -252,6 +253,9 @@ std::vector<double> System::save_state() const {
   out.insert(out.end(), s.accel.data(), s.accel.data() + s.accel.size());
   out.insert(out.end(), s.lambda.data(), s.lambda.data() + s.lambda.size());
   for (SlipMode mode : s.slip) out.push_back(static_cast<double>(static_cast<int>(mode)));
+  // the contacts as of the last force evaluation: a rigid tire reports them
+  // at the next step's start, before the kernel evaluates again
+  if (s.contact) s.contact->save_report(out);
   return out;
 }
 
@@ -259,7 +263,8 @@ void System::restore_state(const std::vector<double>& state) {
   auto& s = *impl_;
   const std::size_t expected = 1 + 13 * s.bodies.size() + 2 * s.shafts.size() + 2 * s.vdot.size() +
                                s.lambda.size() + s.slip.size();
-  if (state.size() != expected)
+  // (the contacts' part, after these, varies with the number of points)
+  if (state.size() < expected + (s.contact ? 2 : 0) || (!s.contact && state.size() != expected))
     throw ModelError("restore_state: the checkpoint has " + std::to_string(state.size()) + " values, this system needs " +
                      std::to_string(expected));
   std::size_t k = 0;
@@ -280,6 +285,13 @@ void System::restore_state(const std::vector<double>& state) {
   for (Eigen::Index i = 0; i < s.accel.size(); ++i) s.accel[i] = state[k++];
   for (Eigen::Index i = 0; i < s.lambda.size(); ++i) s.lambda[i] = state[k++];
   for (auto& mode : s.slip) mode = static_cast<SlipMode>(static_cast<int>(state[k++]));
+  if (s.contact) {
+    const long read = s.contact->restore_report(state.data() + k, state.size() - k);
+    if (read < 0 || k + static_cast<std::size_t>(read) != state.size())
+      throw ModelError("restore_state: the checkpoint's contacts do not fit this system's " +
+                       std::to_string(s.contact->shapes.size()) + " contact shapes and " +
+                       std::to_string(s.bodies.size()) + " bodies");
+  }
 }
 
 KinematicsView System::kinematics() const { return impl_->view(); }

@@ -62,3 +62,10 @@ foreach(t test_vehicle_bundle test_corpus_drive)
   target_compile_definitions(${t} PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>" MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${t} motive)
 endforeach()
+# Issue 17: --checkpoint-at / --restart, bit for bit against the uninterrupted
+# run (each DLC tire, SCM soil) and the refusals (apps/motive/checkpoint_file.h)
+motive_add_test(test_checkpoint_restart apps/test_checkpoint_restart.cpp ${PROJECT_SOURCE_DIR}/apps/motive/checkpoint_file.cpp)
+target_include_directories(test_checkpoint_restart PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_compile_definitions(test_checkpoint_restart PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
+                                                         MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_checkpoint_restart motive)

@@ -146,7 +146,7 @@ TEST(FialaTirePlugin, CarriesTheStaticLoadAtTheSpringsDeflection) {
   Rig rig;
   ASSERT_TRUE(rig.load(kFiala)) << rig.diagnostics.to_string();
   EXPECT_STREQ(rig.tire().category(), "Tire");
-  EXPECT_EQ(rig.tire().num_states(), 2);
+  EXPECT_EQ(rig.tire().num_states(), 3);  // the two slips, the vehicle step
   rig.build(0.46, 100, Vec3::UnitX(), Vec3::Zero(), 0);
   rig.run(2.0, 2e-3);
   const double dz = (kLoad + 37.6 * g) / 326332;
@@ -156,7 +156,7 @@ TEST(FialaTirePlugin, CarriesTheStaticLoadAtTheSpringsDeflection) {
 TEST(TMsimpleTirePlugin, CarriesTheStaticLoadAtTheSpringsDeflection) {
   Rig rig;
   ASSERT_TRUE(rig.load(kTMsimple)) << rig.diagnostics.to_string();
-  EXPECT_EQ(rig.tire().num_states(), 2);
+  EXPECT_EQ(rig.tire().num_states(), 3);  // the two slips, the vehicle step
   rig.build(0.36, 100, Vec3::UnitX(), Vec3::Zero(), 0);
   rig.run(2.0, 2e-3);
   const double dz = (kLoad + 19.8 * g) / 163954;
@@ -232,7 +232,7 @@ TEST(FialaTirePlugin, SteadyStateModelHasNoSlipLag) {
 TEST(FialaTirePlugin, SteadyStateModelHasNoStates) {
   Rig rig;
   ASSERT_TRUE(rig.load(kFialaSteady)) << rig.diagnostics.to_string();
-  EXPECT_EQ(rig.tire().num_states(), 0);
+  EXPECT_EQ(rig.tire().num_states(), 1);  // the vehicle step
 }
 
 TEST(TMsimpleTirePlugin, SlipAngleStepRisesAsFirstOrderLagOfSigmaOverV) {
@@ -296,7 +296,7 @@ void expect_no_creep(const char* config, double r0, double stiffness, double exp
   const Vec3 push(1000, 0, 0);
   rig.run(3.0, 2e-3, push);
   const double x3 = rig.system.body(rig.sled_).p_W.x();
-  double state[2];
+  double state[3];
   rig.tire().save_state(state);
   rig.run(7.0, 2e-3, push);
   const double x10 = rig.system.body(rig.sled_).p_W.x();

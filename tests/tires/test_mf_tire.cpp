@@ -65,7 +65,7 @@ class CorpusTireOnRig : public tire_rig::TirePluginRig, public ::testing::WithPa
 TEST_P(CorpusTireOnRig, CarriesTheStaticLoadAtTheFilesDeflection) {
   const CorpusTire& t = GetParam();
   EXPECT_EQ(tree_.nodes()[0].template_name, t.template_name);
-  EXPECT_EQ(tire_->num_states(), 2);
+  EXPECT_EQ(tire_->num_states(), 3);  // the two slips, the vehicle step
   EXPECT_DOUBLE_EQ(tire().unloaded_radius(), t.R0);
   const double W = (400 + 37.6) * 9.81;
   const double dz = static_deflection(t, W);

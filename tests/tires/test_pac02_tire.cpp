@@ -27,7 +27,7 @@ class Pac02TirePlugin : public tire_rig::TirePluginRig {
 
 TEST_F(Pac02TirePlugin, CarriesTheStaticLoadAtItsDeflection) {
   EXPECT_STREQ(tire_->category(), "Tire");
-  EXPECT_EQ(tire_->num_states(), 2);
+  EXPECT_EQ(tire_->num_states(), 3);  // the two slips, the vehicle step
   EXPECT_DOUBLE_EQ(tire().unloaded_radius(), 0.4699);
   // VERTICAL_STIFFNESS 1e6 N/m times LCZ 0.4419 carries carrier and wheel
   // (the sled's weight goes into its joint).  The file's damping is light

@@ -25,7 +25,7 @@ class Pac89TirePlugin : public tire_rig::TirePluginRig {
 
 TEST_F(Pac89TirePlugin, CarriesTheStaticLoadAtItsDeflection) {
   EXPECT_STREQ(tire_->category(), "Tire");
-  EXPECT_EQ(tire_->num_states(), 2);
+  EXPECT_EQ(tire_->num_states(), 3);  // the two slips, the vehicle step
   EXPECT_DOUBLE_EQ(tire().unloaded_radius(), 0.464);
   build_sled_rig(0.464, 400, 0);
   run(2.0, 2e-3);

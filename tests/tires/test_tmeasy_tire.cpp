@@ -63,7 +63,7 @@ class TMeasyTirePlugin : public tire_rig::TirePluginRig {
 
 TEST_F(TMeasyTirePlugin, CarriesTheStaticLoadAtItsDeflection) {
   EXPECT_STREQ(tire_->category(), "Tire");
-  EXPECT_EQ(tire_->num_states(), 2);
+  EXPECT_EQ(tire_->num_states(), 3);  // the two deflections, the vehicle step
   build(0.47, 400, 0);
   system_.finalize();
   run(2.0, 2e-3);
@@ -85,12 +85,12 @@ TEST_F(TMeasyTirePlugin, SpinOnTheSpotIsBrakedByTheTire) {
   EXPECT_LT(std::fabs(w), 1.0);  // 5 rad/s decays to near rest against the ground
   EXPECT_TRUE(std::isfinite(w));
   // the tread deflection is the tire's state: save and restore reproduce it
-  double s[2];
+  double s[3];
   tire_->save_state(s);
   EXPECT_NE(s[0], 0.0);
-  const double saved[2] = {s[0], s[1]};
+  const double saved[3] = {s[0], s[1], s[2]};
   tire_->restore_state(saved);
-  double t[2];
+  double t[3];
   tire_->save_state(t);
   EXPECT_EQ(t[0], s[0]);
 }

@@ -3,7 +3,7 @@
 # plugin and the tests link; scm_plugin.cpp holds the registration alone.
 find_package(TBB REQUIRED)
 add_library(motive_scm_model STATIC scm_params.cpp vertical_ray.cpp scm_soil.cpp scm_output.cpp scm_terrain.cpp
-            soil_element.cpp hull_mesh.cpp node_store.cpp)
+            soil_element.cpp hull_mesh.cpp node_store.cpp scm_checkpoint.cpp)
 target_include_directories(motive_scm_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motive_scm_model PUBLIC motive_plugin_api TBB::tbb)
 set_target_properties(motive_scm_model PROPERTIES

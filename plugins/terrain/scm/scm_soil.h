@@ -171,6 +171,7 @@ class SoilGrid {
   }
 
  private:
+  friend struct SoilGridState;  // checkpoints (scm_checkpoint.cpp)
   struct Work;
   void find_rows(std::span<const SoilContactBody> bodies);
   void find_body_rows(std::span<const SoilContactBody> bodies, std::size_t body);

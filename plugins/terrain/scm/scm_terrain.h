@@ -17,7 +17,8 @@
 // surface has left the patch.
 //
 // Soil state (the plastic sinkage of every touched node) lives in the
-// sparse grid, outside the state block (its size changes as it grows).
+// sparse grid, outside the kernel's state block (its size changes as it
+// grows); num_states/save_state/restore_state give it in the growing form.
 #pragma once
 
 #include "scm_params.h"
@@ -53,6 +54,12 @@ class SCMTerrain : public TerrainSubsystem {
   Status synchronize(double time, const DriverInputs& inputs) noexcept override;
   Status advance(double) noexcept override { return {}; }
   BuildSummary built() const noexcept override { return {}; }
+  // The soil (every touched node, the contact lists, the last loads) in the
+  // growing form of motive/plugin_api/growing_state.h (scm_checkpoint.cpp);
+  // restore_state into a terrain whose soil is untouched.
+  int num_states() const noexcept override;
+  void save_state(double* out) const noexcept override;
+  void restore_state(const double* in) noexcept override;
 
   double height(double x, double y) const noexcept override { return soil_.height(x, y); }
   Vec3 normal(double x, double y) const noexcept override;

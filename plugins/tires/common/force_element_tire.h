@@ -44,6 +44,19 @@ class ForceElementTire : public TireSubsystem, public OffsetWheelTire {
   Report report() const noexcept override { return report_; }
   const tire_common::Patch& patch() const noexcept { return patch_; }
 
+  // The tire's own state: the model's (num_model_states()), then the frame's
+  // vehicle step (vehicle_step_, which the next synchronize() uses: a run
+  // restarted from a checkpoint needs it before its first advance()).
+  int num_states() const noexcept final { return num_model_states() + 1; }
+  void save_state(double* out) const noexcept final {
+    save_model_state(out);
+    out[num_model_states()] = vehicle_step_;
+  }
+  void restore_state(const double* in) noexcept final {
+    restore_model_state(in);
+    vehicle_step_ = in[num_model_states()];
+  }
+
   // What the model's parameters give (set_properties()).
   double unloaded_radius() const noexcept override { return contact_radius_; }
   double width() const noexcept override { return contact_width_; }
@@ -79,6 +92,10 @@ class ForceElementTire : public TireSubsystem, public OffsetWheelTire {
   virtual void integrate(const tire_common::Patch& patch, double h) {
     (void)patch, (void)h;
   }
+  // The model's states (slips, tread deflections), as doubles; default none.
+  virtual int num_model_states() const noexcept { return 0; }
+  virtual void save_model_state(double* out) const noexcept { (void)out; }
+  virtual void restore_model_state(const double* in) noexcept { (void)in; }
 
   double contact_radius_;
   double contact_width_;

@@ -42,11 +42,11 @@ class FialaTire final : public ForceElementTire {
 
   FialaTire(const ConfigValue& config, const CreateContext& context);
 
-  int num_states() const noexcept override { return relaxed() ? 2 : 0; }
-  void save_state(double* out) const noexcept override {
+  int num_model_states() const noexcept override { return relaxed() ? 2 : 0; }
+  void save_model_state(double* out) const noexcept override {
     if (relaxed()) out[0] = slip_.u, out[1] = slip_.w;
   }
-  void restore_state(const double* in) noexcept override {
+  void restore_model_state(const double* in) noexcept override {
     if (relaxed()) slip_.u = in[0], slip_.w = in[1];
   }
 

@@ -32,9 +32,9 @@ class MFTire final : public ForceElementTire {
 
   MFTire(const ConfigValue& config, const CreateContext& context);
 
-  int num_states() const noexcept override { return 2; }
-  void save_state(double* out) const noexcept override { out[0] = slips_.kappa, out[1] = slips_.tan_alpha; }
-  void restore_state(const double* in) noexcept override { slips_.kappa = in[0], slips_.tan_alpha = in[1]; }
+  int num_model_states() const noexcept override { return 2; }
+  void save_model_state(double* out) const noexcept override { out[0] = slips_.kappa, out[1] = slips_.tan_alpha; }
+  void restore_model_state(const double* in) noexcept override { slips_.kappa = in[0], slips_.tan_alpha = in[1]; }
 
   const Params& params() const noexcept { return params_; }
   Status initialize(const BuildContext& ctx) noexcept override;

@@ -85,9 +85,9 @@ class PacejkaTire final : public ForceElementTire {
     for (const std::string& w : params_.warnings) std::cerr << "warning: " << w << " [Tire PacejkaTire]\n";
   }
 
-  int num_states() const noexcept override { return 2; }
-  void save_state(double* out) const noexcept override { out[0] = slips_.kappa, out[1] = slips_.tan_alpha; }
-  void restore_state(const double* in) noexcept override { slips_.kappa = in[0], slips_.tan_alpha = in[1]; }
+  int num_model_states() const noexcept override { return 2; }
+  void save_model_state(double* out) const noexcept override { out[0] = slips_.kappa, out[1] = slips_.tan_alpha; }
+  void restore_model_state(const double* in) noexcept override { slips_.kappa = in[0], slips_.tan_alpha = in[1]; }
 
   // the side the wheel is mounted on against TYRESIDE, as Pac02Tire
   Status initialize(const BuildContext& ctx) noexcept override {

@@ -6,7 +6,7 @@
 // evaluate() turns it into slips and forces, integrate(h) advances the tread
 // deflections of Rill's first-order tire dynamics (sec. 3.5, with the
 // stand-still change that tmeasy_model.h explains).  Those two deflections
-// are the tire's state (num_states() == 2).
+// are the tire's state (num_model_states() == 2).
 #pragma once
 
 #include "force_element_tire.h"
@@ -27,9 +27,9 @@ class TMeasyTire final : public ForceElementTire {
 
   TMeasyTire(const ConfigValue& config, const CreateContext& context);
 
-  int num_states() const noexcept override { return 2; }
-  void save_state(double* out) const noexcept override { out[0] = xe_, out[1] = ye_; }
-  void restore_state(const double* in) noexcept override { xe_ = in[0], ye_ = in[1]; }
+  int num_model_states() const noexcept override { return 2; }
+  void save_model_state(double* out) const noexcept override { out[0] = xe_, out[1] = ye_; }
+  void restore_model_state(const double* in) noexcept override { xe_ = in[0], ye_ = in[1]; }
 
   const Params& params() const noexcept { return params_; }
 

@@ -6,7 +6,7 @@
 //
 // The contact patch comes from the shared tire frame (force_element_tire.h).
 // evaluate() turns the relaxed slips into forces; integrate(h) advances the
-// two slip states (num_states() == 2) with the patch found after the
+// two slip states (num_model_states() == 2) with the patch found after the
 // vehicle's step (find_contact_after_step_, force_element_tire.h explains
 // why).  The report gives the relaxed slips kappa' and alpha' (Motive's
 // sign), the ones the forces come from.  The aligning moment is the
@@ -36,9 +36,9 @@ class TMsimpleTire final : public ForceElementTire {
 
   TMsimpleTire(const ConfigValue& config, const CreateContext& context);
 
-  int num_states() const noexcept override { return 2; }
-  void save_state(double* out) const noexcept override { out[0] = slip_.u, out[1] = slip_.w; }
-  void restore_state(const double* in) noexcept override { slip_.u = in[0], slip_.w = in[1]; }
+  int num_model_states() const noexcept override { return 2; }
+  void save_model_state(double* out) const noexcept override { out[0] = slip_.u, out[1] = slip_.w; }
+  void restore_model_state(const double* in) noexcept override { slip_.u = in[0], slip_.w = in[1]; }
 
   const Params& params() const noexcept { return params_; }
 
