@@ -87,6 +87,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.string(c.header.build);
   w.string(c.header.scenario);
   w.raw(c.header.scenario_hash);
+  w.string(c.header.options);
   w.raw(static_cast<std::uint32_t>(c.header.files.size()));
   for (const auto& [path, hash] : c.header.files) w.string(path), w.raw(hash);
   w.raw(c.header.time);
@@ -110,10 +111,20 @@ std::optional<Checkpoint> decode_checkpoint(std::string_view bytes, std::string&
     if (version != kCheckpointVersion)
       throw std::runtime_error("format version " + std::to_string(version) + ", this build reads version " +
                                std::to_string(kCheckpointVersion));
+    // the checksum before any field: a cut or changed file is refused as
+    // such, not by what its garbled lengths would read
+    if (bytes.size() < sizeof kCheckpointMagic + 4 + 8)
+      throw std::runtime_error("the file is truncated: " + std::to_string(bytes.size()) + " bytes");
+    std::uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+    if (stored != fnv1a(bytes.substr(0, bytes.size() - 8)))
+      throw std::runtime_error("the file is truncated or corrupt: its last 8 bytes are not the checksum of the " +
+                               std::to_string(bytes.size() - 8) + " before them");
     Checkpoint c;
     c.header.build = r.string("the build");
     c.header.scenario = r.string("the scenario's path");
     c.header.scenario_hash = r.raw<std::uint64_t>("the scenario's hash");
+    c.header.options = r.string("the --set options");
     const auto files = r.raw<std::uint32_t>("the number of config files");
     for (std::uint32_t k = 0; k < files; ++k) {
       std::string path = r.string("a config file's path");
@@ -171,8 +182,16 @@ std::string compare_runs(const CheckpointHeader& file, const CheckpointHeader& n
   if (file.build != now.build)
     diff += "the build differs: the checkpoint was written by '" + file.build + "', this is '" + now.build + "'\n";
   if (file.scenario_hash != now.scenario_hash)
-    diff += "the scenario differs: the checkpoint is of '" + file.scenario + "', this run is '" + now.scenario +
-            "' (its text or --set options are not the same)\n";
+    diff += "the scenario differs: the checkpoint is of '" + file.scenario + "', this run is of '" + now.scenario +
+            "'" + (file.scenario == now.scenario ? " (the file changed since)" : "") + "\n";
+  if (file.options != now.options) {
+    auto listed = [](const std::string& o) { return o.empty() ? std::string("none") : o.substr(0, o.size() - 1); };
+    std::string a = listed(file.options), b = listed(now.options);
+    for (std::string* t : {&a, &b})
+      for (char& c : *t)
+        if (c == '\n') c = ';';
+    diff += "the --set options differ: the checkpoint's run had " + a + ", this run has " + b + "\n";
+  }
   for (const auto& [path, hash] : file.files) {
     bool found = false;
     for (const auto& [p, h] : now.files)

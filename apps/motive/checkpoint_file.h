@@ -8,13 +8,14 @@
 //   "MOTIVECK"                        8 bytes
 //   format version                    u32
 //   build                             string (u32 length, bytes)
-//   scenario path, scenario hash      string, u64 (FNV-1a of its text and the --set options)
+//   scenario path, scenario hash      string, u64 (FNV-1a of its text)
+//   --set options                     string ("KEY=VALUE" lines)
 //   config files                      u32 count, then per file: string path, u64 hash of its bytes
 //   time, step                        f64 (s), i64 (the run loop's step index)
 //   sections                          u32 count, then per section: string name, u64 count, count x f64
 //   checksum                          u64, FNV-1a of every byte before it
-// A reader refuses a file with another magic or version, a file cut short
-// (naming what it was reading and where), a checksum that does not match,
+// A reader refuses a file with another magic or version, a checksum that
+// does not match (a file cut short or changed), fields that do not fit,
 // and (compare_runs) a header of another build, scenario or config file.
 #pragma once
 
@@ -28,7 +29,7 @@
 namespace motive::cli {
 
 inline constexpr char kCheckpointMagic[8] = {'M', 'O', 'T', 'I', 'V', 'E', 'C', 'K'};
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 // FNV-1a, 64 bits (Fowler, Noll, Vo; the IETF draft draft-eastlake-fnv).
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 14695981039346656037ull);
@@ -37,7 +38,8 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed = 146959810393466
 struct CheckpointHeader {
   std::string build;                 // compiler, libraries, version and the executable's hash
   std::string scenario;              // the scenario's path as given (for messages only)
-  std::uint64_t scenario_hash = 0;   // its text and the --set options
+  std::uint64_t scenario_hash = 0;   // of its text
+  std::string options;               // the --set options, "KEY=VALUE\n" each
   std::vector<std::pair<std::string, std::uint64_t>> files;  // every config file read, its bytes' hash
   double time = 0;                   // s, the state's time
   std::int64_t step = 0;             // the run loop's step index at that time

@@ -328,6 +328,7 @@ int run_run(const Args& args) {
   long iterations = 0;
   std::string outcome = "completed";
   const auto start = Clock::now();
+  const double start_time = a.system.time();  // s, the checkpoint's on --restart
   int next_report = 1 + static_cast<int>(10 * resumed.step / std::max(steps, 1L));
   auto check = [](const Status& s, const std::string& what) {
     if (!s.ok) throw std::runtime_error(what + ": " + s.message);
@@ -388,7 +389,7 @@ int run_run(const Args& args) {
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         std::cerr << "\r[" << std::string(next_report, '#') << std::string(10 - next_report, ' ') << "] t = "
                   << system.time() << " s, " << state.forward_speed << " m/s, real-time factor "
-                  << wall / system.time() << std::flush;
+                  << wall / (system.time() - start_time) << std::flush;
         ++next_report;
       }
     }
@@ -396,7 +397,7 @@ int run_run(const Args& args) {
     outcome = std::string("failed: ") + e.what();
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  const double simulated = std::max(a.system.time(), 1e-12);
+  const double simulated = std::max(a.system.time() - start_time, 1e-12);
   std::cerr << "\n";
   // a failed run's run-away rows are garbage: cut them before the report
   RunOutput::Cut cut;
@@ -447,7 +448,7 @@ int run_run(const Args& args) {
     return kSimulation;
   }
   std::printf("simulated %.3f s in %.3f s wall: real-time factor %.4f, %.2f iterations a step; results in %s\n",
-              a.system.time(), wall, wall / simulated, static_cast<double>(iterations) / std::max(steps, 1L),
+              simulated, wall, wall / simulated, static_cast<double>(iterations) / std::max(steps - resumed.step, 1L),
               output.files().c_str());
   if (args.state_hash) std::printf("state hash: %016llx over %ld steps\n", static_cast<unsigned long long>(state_hash.value), steps);
   if (args.profile) print_profile(profile, a.system.kernel_timings(), a.system.solver_statistics(), wall, simulated, steps);

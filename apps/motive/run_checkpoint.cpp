@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 namespace motive::cli {
 
@@ -43,9 +44,18 @@ std::vector<std::pair<std::string, Subsystem*>> named(const std::vector<Subsyste
   return out;
 }
 
+// The subsystem's own state; throws when save_state() wrote past the
+// num_states() it declared (a guard value after the block catches it).
 std::vector<double> own_state(const Subsystem& s) {
-  std::vector<double> v(static_cast<std::size_t>(std::max(0, s.num_states())));
+  const auto n = static_cast<std::size_t>(std::max(0, s.num_states()));
+  constexpr double kGuard = 0x1.b16b00b5p-1000;
+  std::vector<double> v(n + 1, 0.0);
+  v[n] = kGuard;
   s.save_state(v.data());
+  if (v[n] != kGuard)
+    throw std::runtime_error(std::string(s.category()) + " '" + s.name() + "' saved more than the " +
+                             std::to_string(n) + " states it declares");
+  v.pop_back();
   return v;
 }
 
@@ -61,9 +71,8 @@ CheckpointHeader describe_run(const Session& session, const Args& args, double t
   for (const PluginInfo& p : session.registry->plugins()) code = fnv1a(file_text(p.file), code);
   h.build = std::string(MOTIVE_BUILD_FINGERPRINT_TEXT) + "; motive " + MOTIVE_VERSION + "; code " + hex(code);
   h.scenario = args.positional.at(0);
-  std::uint64_t scenario = fnv1a(file_text(args.positional[0]));
-  for (const auto& [key, value] : args.sets) scenario = fnv1a(key + "=" + value + "\n", scenario);
-  h.scenario_hash = scenario;
+  h.scenario_hash = fnv1a(file_text(args.positional[0]));
+  for (const auto& [key, value] : args.sets) h.options += key + "=" + value + "\n";
   for (const auto& f : session.tree.files()) h.files.emplace_back(f->display, fnv1a(file_text(f->path)));
   h.time = time;
   h.step = step;
@@ -147,7 +156,13 @@ int restart_run(const Session& session, const Args& args, RunAssembly& a, const 
     std::cerr << "motive run: the checkpoint '" << args.restart << "' is not of this run:\n" << diff;
     return kInvalid;
   }
-  if (!restore_checkpoint(*c, a, loop, driver, position, error)) {
+  bool restored = false;
+  try {
+    restored = restore_checkpoint(*c, a, loop, driver, position, error);
+  } catch (const std::exception& e) {
+    error = std::string(e.what()) + "\n";
+  }
+  if (!restored) {
     std::cerr << "motive run: the checkpoint '" << args.restart << "' does not fit this run:\n" << error;
     return kInvalid;
   }

@@ -174,7 +174,31 @@ TEST(CheckpointRefused, AnotherScenariosCheckpointNamesTheScenario) {
   EXPECT_EQ(run(kConfigs / "scenarios" / "hmmwv_dlc.yaml",
                 duration(3) + "--output " + (dir / "y.csv").string() + " --restart " + ckpt.string(), dir / "y.log"),
             1);
-  EXPECT_NE(read(dir / "y.log").find("the scenario differs"), std::string::npos) << read(dir / "y.log");
+  const std::string y = read(dir / "y.log");
+  EXPECT_NE(y.find("the --set options differ: the checkpoint's run had Duration [s]=2.000000, this run has "
+                   "Duration [s]=3.000000"),
+            std::string::npos)
+      << y;
+  EXPECT_EQ(y.find("the scenario differs"), std::string::npos) << y;
+}
+
+TEST(CheckpointRefused, AScenarioFileChangedSinceIsNamed) {
+  const fs::path dir = temp("refused_scenario_changed");
+  const fs::path scenario = dir / "dlc.yaml";
+  fs::copy_file(kConfigs / "scenarios" / "hmmwv_dlc.yaml", scenario, fs::copy_options::overwrite_existing);
+  ASSERT_EQ(run(scenario, duration(1) + "--output " + (dir / "a.csv").string() + " --checkpoint-at 0.5 " +
+                              (dir / "a.ckpt").string(),
+                dir / "a.log"),
+            0)
+      << read(dir / "a.log");
+  std::ofstream(scenario, std::ios::app) << "# changed after the checkpoint\n";
+  EXPECT_EQ(run(scenario, duration(1) + "--output " + (dir / "b.csv").string() + " --restart " +
+                              (dir / "a.ckpt").string(),
+                dir / "b.log"),
+            1);
+  const std::string log = read(dir / "b.log");
+  EXPECT_NE(log.find("the scenario differs"), std::string::npos) << log;
+  EXPECT_NE(log.find("(the file changed since)"), std::string::npos) << log;
 }
 
 TEST(CheckpointRefused, AChangedConfigFileIsNamed) {
