@@ -9,6 +9,7 @@
 // not fit, and truncated or corrupt files (every cut and every flipped
 // byte of a real file: refused with a message, never a crash).
 #include "checkpoint_file.h"
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -75,8 +76,10 @@ std::string rows_from(const std::string& full, const std::string& restarted) {
   return full.substr(0, header_end) + full.substr(at + 1);
 }
 
-double first_row_time(const std::string& csv) {
-  const std::size_t start = csv.find('\n') + 1;
+// The time of row k (from 0) of a CSV.
+double row_time(const std::string& csv, int k = 0) {
+  std::size_t start = csv.find('\n') + 1;
+  for (int r = 0; r < k; ++r) start = csv.find('\n', start) + 1;
   return std::stod(csv.substr(start, csv.find(',', start) - start));
 }
 
@@ -84,6 +87,7 @@ struct Case {
   const char* scenario;
   double duration, checkpoint;  // s
   const char* extra;            // of the restarted run only
+  bool chrono_data = false;     // its files are Chrono's (skipped without them)
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
@@ -96,7 +100,12 @@ TEST_P(CheckpointRestart, TheRestartedCsvEqualsTheUninterruptedRunsFromTheCheckp
   const Case& c = GetParam();
   const fs::path scenario = kConfigs / "scenarios" / c.scenario;
   const fs::path dir = temp(fs::path(c.scenario).stem().string());
-  const std::string d = duration(c.duration);
+  std::string d = duration(c.duration);
+  if (c.chrono_data) {
+    const fs::path chrono = motive_test::chrono_data_dir();
+    if (!fs::exists(chrono)) GTEST_SKIP() << "Chrono's vehicle data not found at " << chrono;
+    d += "--data-root \"" + chrono.string() + "\" ";
+  }
   ASSERT_EQ(run(scenario, d + "--output " + (dir / "full.csv").string(), dir / "full.log"), 0)
       << read(dir / "full.log");
   ASSERT_EQ(run(scenario,
@@ -113,15 +122,14 @@ TEST_P(CheckpointRestart, TheRestartedCsvEqualsTheUninterruptedRunsFromTheCheckp
   const std::string full = read(dir / "full.csv"), restarted = read(dir / "restart.csv");
   // writing the checkpoint changes nothing of the run itself
   EXPECT_TRUE(read(dir / "ckpt.csv") == full);
-  // the restart begins at the first output row at or after T (rows at 50 Hz)
-  const double t0 = first_row_time(restarted);
+  // the restart begins at the first output row at or after T, and has the
+  // rows from there to the end, (duration - t0) / (the rows' spacing) + 1
+  const double t0 = row_time(restarted), dt = row_time(full, 1) - row_time(full, 0);
   EXPECT_GE(t0, c.checkpoint - 1e-9);
-  EXPECT_LT(t0, c.checkpoint + 0.02 + 1e-9);
+  EXPECT_LT(t0, c.checkpoint + dt - 1e-9);
   const std::string expected = rows_from(full, restarted);
   ASSERT_FALSE(expected.empty()) << "the restart's first row is no row of the uninterrupted run";
-  // rows from T to the end: (duration - t0) * 50 Hz + 1
-  EXPECT_EQ(std::count(restarted.begin(), restarted.end(), '\n'),
-            1 + std::lround((c.duration - t0) * 50) + 1);
+  EXPECT_EQ(std::count(restarted.begin(), restarted.end(), '\n'), 1 + std::lround((c.duration - t0) / dt) + 1);
   EXPECT_TRUE(restarted == expected) << "the restarted run's CSV differs from the uninterrupted run's from t = "
                                      << t0 << " s on";
 }
@@ -139,7 +147,11 @@ INSTANTIATE_TEST_SUITE_P(
                       // SCM soil, the checkpoint between output rows (1.21 s: the row at 1.22 s)
                       Case{"hmmwv_scm.yaml", 2, 1.21, ""},
                       // and restarted on another number of threads
-                      Case{"hmmwv_scm.yaml", 2, 1.5, "--threads 2"}),
+                      Case{"hmmwv_scm.yaml", 2, 1.5, "--threads 2"},
+                      // a trailer; a tracked vehicle; Chrono's Audi (Pac02 from
+                      // Chrono's file, map engine, simple-map gearbox shifting 1-2 after T)
+                      Case{"hmmwv_trailer.yaml", 2, 1, ""}, Case{"m113_turn.yaml", 0.4, 0.2, ""},
+                      Case{"audi_half_throttle.yaml", 7, 6, "", true}),  // shifts at 6.36 s
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n = fs::path(info.param.scenario).stem().string() + (*info.param.extra ? "_threads2" : "");
       for (char& ch : n)
@@ -263,6 +275,37 @@ TEST(CheckpointRefused, AnotherBuildAndASectionThatDoesNotFitAreNamed) {
     EXPECT_NE(log.find("section '" + driver_name + "' is missing"), std::string::npos) << log;
     EXPECT_NE(log.find("section 'Driver:nobody' belongs to no subsystem"), std::string::npos) << log;
   }
+}
+
+TEST(CheckpointRestored, ATireStateChangedInTheFileChangesTheContinuation) {
+  // the sections are what the restart runs on: one tire's tread deflection
+  // (TMeasy's first state) moved by 1 mm changes the rows after the first
+  const fs::path dir = temp("restored_changed");
+  const fs::path ckpt = dlc_checkpoint(dir);
+  std::string error;
+  std::optional<Checkpoint> c = decode_checkpoint(read(ckpt), error);
+  ASSERT_TRUE(c) << error;
+  const fs::path scenario = kConfigs / "scenarios" / "hmmwv_dlc.yaml";
+  const std::string restart = duration(2) + "--output ";
+  ASSERT_EQ(run(scenario, restart + (dir / "same.csv").string() + " --restart " + ckpt.string(), dir / "same.log"), 0)
+      << read(dir / "same.log");
+  for (auto& s : c->sections)
+    if (s.name.rfind("Tire:", 0) == 0) {
+      ASSERT_EQ(s.values.size(), 3u);  // TMeasy: two tread deflections, the vehicle step
+      s.values[0] += 1e-3;
+      break;
+    }
+  write(dir / "changed.ckpt", encode_checkpoint(*c));
+  ASSERT_EQ(run(scenario, restart + (dir / "changed.csv").string() + " --restart " + (dir / "changed.ckpt").string(),
+                dir / "changed.log"),
+            0)
+      << read(dir / "changed.log");
+  const std::string same = read(dir / "same.csv"), changed = read(dir / "changed.csv");
+  EXPECT_EQ(rows_from(read(dir / "dlc.csv"), same), same);
+  // the first row is the saved one; the next differ
+  const std::size_t second = same.find('\n', same.find('\n') + 1) + 1;
+  EXPECT_EQ(changed.substr(0, second), same.substr(0, second));
+  EXPECT_NE(changed, same);
 }
 
 TEST(CheckpointRefused, EveryTruncationAndEveryFlippedByteIsRefusedWithAMessage) {
