@@ -129,7 +129,15 @@ bool restore_checkpoint(const Checkpoint& c, RunAssembly& a, const std::vector<S
     error = std::string("section 'kernel': ") + e.what() + "\n";
     return false;
   }
-  for (const auto& [name, s] : subsystems) s->restore_state(c.find(name)->values.data());
+  for (const auto& [name, s] : subsystems) {
+    const std::vector<double>& saved = c.find(name)->values;
+    s->restore_state(saved.data());
+    // a growing state the subsystem found inconsistent it leaves alone
+    if (is_growing_state(saved.data(), saved.size()) && static_cast<std::size_t>(s->num_states()) != saved.size())
+      error += "section '" + name + "': the subsystem did not take its " + std::to_string(saved.size()) +
+               " values (their counts do not fit)\n";
+  }
+  if (!error.empty()) return false;
   const std::vector<double>& r = run->values;
   position.step = static_cast<std::int64_t>(r[0]);
   position.inputs.steering = r[1], position.inputs.throttle = r[2], position.inputs.braking = r[3];

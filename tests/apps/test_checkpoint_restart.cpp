@@ -308,6 +308,41 @@ TEST(CheckpointRestored, ATireStateChangedInTheFileChangesTheContinuation) {
   EXPECT_NE(changed, same);
 }
 
+TEST(CheckpointRefused, SoilWhoseCountsDoNotFitItsSectionIsNotTaken) {
+  // SCM's growing block (scm_checkpoint.cpp): the stored nodes' count one
+  // more, or a node off the grid, in a file whose checksum is right
+  const fs::path dir = temp("refused_soil");
+  const fs::path scenario = kConfigs / "scenarios" / "hmmwv_scm.yaml";
+  const std::string d = duration(0.6);
+  ASSERT_EQ(run(scenario, d + "--output " + (dir / "a.csv").string() + " --checkpoint-at 0.3 " +
+                              (dir / "a.ckpt").string(),
+                dir / "a.log"),
+            0)
+      << read(dir / "a.log");
+  std::string error;
+  const std::optional<Checkpoint> c = decode_checkpoint(read(dir / "a.ckpt"), error);
+  ASSERT_TRUE(c) << error;
+  std::size_t soil = 0;
+  for (std::size_t k = 0; k < c->sections.size(); ++k)
+    if (c->sections[k].name.rfind("Terrain:", 0) == 0) soil = k;
+  ASSERT_GT(soil, 0u);
+  // mark, length, started, last time, top, update count, disjoint, node count
+  const std::vector<double>& v = c->sections[soil].values;
+  ASSERT_GT(v.size(), 8u);
+  ASSERT_GT(v[7], 0) << "the wheels touch the soil from the start";
+  for (const auto& [at, value] : {std::pair{std::size_t{7}, v[7] + 1}, std::pair{std::size_t{8}, -5.0}}) {
+    Checkpoint bad = *c;
+    bad.sections[soil].values[at] = value;
+    write(dir / "bad.ckpt", encode_checkpoint(bad));
+    EXPECT_EQ(run(scenario, d + "--output " + (dir / "b.csv").string() + " --restart " + (dir / "bad.ckpt").string(),
+                  dir / "b.log"),
+              1);
+    const std::string log = read(dir / "b.log");
+    EXPECT_NE(log.find("section '" + c->sections[soil].name + "': the subsystem did not take its"), std::string::npos)
+        << log;
+  }
+}
+
 TEST(CheckpointRefused, EveryTruncationAndEveryFlippedByteIsRefusedWithAMessage) {
   const fs::path dir = temp("refused_truncated");
   const std::string bytes = read(dlc_checkpoint(dir));

@@ -55,6 +55,35 @@ struct SoilGridState {
     }
   }
 
+  // Whether the grid's part at `in` lies within [in, end) and names nodes of
+  // the grid (read before restore() writes anything); `in` moves past it.
+  static bool fits(const SoilGrid& g, const double*& in, const double* end) {
+    auto take = [&](std::size_t n) {
+      if (n > static_cast<std::size_t>(end - in)) return false;
+      in += n;
+      return true;
+    };
+    auto count = [&](std::size_t& n) {
+      if (in >= end || !(*in >= 0) || *in > static_cast<double>(end - in)) return false;
+      n = static_cast<std::size_t>(*in++);
+      return true;
+    };
+    auto node = [&](double i, double j) { return i >= 0 && j >= 0 && i <= g.nx_ && j <= g.ny_; };
+    std::size_t n = 0;
+    if (!take(3) || !count(n)) return false;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!node(in[0], in[1]) || !take(kNodeValues)) return false;
+    }
+    if (!count(n)) return false;
+    for (std::size_t k = 0; k < n; ++k) {
+      std::size_t m = 0;
+      if (!count(m)) return false;
+      for (std::size_t p = 0; p < m; ++p)
+        if (!(end - in >= 2 && node(in[0], in[1])) || !take(2)) return false;
+    }
+    return true;
+  }
+
   // Into an untouched grid: the nodes are stored in the order saved, which
   // makes their tiles in the order the saved run made them.
   static void restore(SoilGrid& g, const double*& in) {
@@ -104,7 +133,17 @@ void SCMTerrain::save_state(double* out) const noexcept {
 }
 
 void SCMTerrain::restore_state(const double* in) noexcept {
-  // the caller checked the form and the length (is_growing_state)
+  // the caller checked the form and the length (is_growing_state); a block
+  // whose counts do not fit it, or name nodes off the grid, is left alone
+  // (the caller then finds num_states() unlike the block's length)
+  {
+    const double* end = in + static_cast<std::size_t>(in[1]);
+    const double* p = in + 4;
+    std::size_t loads = 0;
+    if (end - in < 4 || !scm::SoilGridState::fits(soil_, p, end) || p >= end || !(*p >= 0)) return;
+    loads = static_cast<std::size_t>(*p++);
+    if (static_cast<std::size_t>(end - p) != scm::kLoadValues * loads) return;
+  }
   in += 2;
   started_ = *in++ != 0;
   last_time_ = *in++;
