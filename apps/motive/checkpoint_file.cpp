@@ -1,6 +1,7 @@
 // The checkpoint file's format (checkpoint_file.h).
 #include "checkpoint_file.h"
 
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -154,14 +155,33 @@ std::optional<Checkpoint> decode_checkpoint(std::string_view bytes, std::string&
 }
 
 bool write_checkpoint(const std::string& path, const Checkpoint& c, std::string& error) {
-  const std::string bytes = encode_checkpoint(c);
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!f) {
-    error = "cannot write the checkpoint '" + path + "'";
+  // into a file beside it, renamed when whole: a run stopped while writing
+  // leaves the last checkpoint as it was
+  const std::string bytes = encode_checkpoint(c), part = path + ".part";
+  {
+    std::ofstream f(part, std::ios::binary | std::ios::trunc);
+    if (f) f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (f) f.close();
+    if (!f) {
+      error = "cannot write the checkpoint '" + path + "'";
+      std::remove(part.c_str());
+      return false;
+    }
+  }
+  if (std::rename(part.c_str(), path.c_str()) != 0) {
+    error = "cannot write the checkpoint '" + path + "' (renaming '" + part + "' to it failed)";
+    std::remove(part.c_str());
     return false;
   }
   return true;
+}
+
+bool checkpoint_writable(const std::string& path, std::string& error) {
+  const std::string part = path + ".part";
+  const bool ok = static_cast<bool>(std::ofstream(part, std::ios::binary | std::ios::trunc));
+  std::remove(part.c_str());
+  if (!ok) error = "cannot write the checkpoint '" + path + "'";
+  return ok;
 }
 
 std::optional<Checkpoint> read_checkpoint(const std::string& path, std::string& error) {

@@ -63,6 +63,8 @@ std::string encode_checkpoint(const Checkpoint& c);
 std::optional<Checkpoint> decode_checkpoint(std::string_view bytes, std::string& error);
 
 bool write_checkpoint(const std::string& path, const Checkpoint& c, std::string& error);
+// Whether a checkpoint can be written at `path` (tried before the run).
+bool checkpoint_writable(const std::string& path, std::string& error);
 std::optional<Checkpoint> read_checkpoint(const std::string& path, std::string& error);
 
 // Empty when `file` (the checkpoint's header) belongs to the run `now`

@@ -297,6 +297,10 @@ int run_run(const Args& args) {
     std::cerr << "motive run: --checkpoint-at " << args.checkpoint_at << " s lies outside the run\n";
     return kUsage;
   }
+  if (std::string error; checkpoint_at >= 0 && !checkpoint_writable(args.checkpoint_file, error)) {
+    std::cerr << "motive run: " << error << "\n";
+    return kIo;
+  }
 
   if (!args.csv.empty() && !is_hdf5_path(settings.output)) {
     std::cerr << "motive run: --csv goes with an HDF5 output (.h5, .hdf5); '" << settings.output

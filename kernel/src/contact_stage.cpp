@@ -385,6 +385,10 @@ long ContactStage::restore_report(const double* in, std::size_t n) {
   if (n < 2 + 12 * points || in[1 + 12 * points] != static_cast<double>(resultants_.size()) ||
       n < 2 + 12 * points + 11 * resultants_.size())
     return -1;
+  const double shape_count = static_cast<double>(shapes.size());
+  for (std::size_t p = 0; p < points; ++p)
+    for (int side = 0; side < 2; ++side)
+      if (const double s = in[1 + 12 * p + side]; !(s >= 0 && s < shape_count)) return -1;
   points_.resize(points);
   for (ContactPoint& c : points_) {
     c.shape_A = static_cast<int>(in[k]), c.shape_C = static_cast<int>(in[k + 1]);

@@ -394,6 +394,14 @@ TEST(CheckpointOptions, ATimePastTheRunIsABadCommandLine) {
   EXPECT_NE(read(dir / "x.log").find("--checkpoint-at 5 s lies outside the run"), std::string::npos)
       << read(dir / "x.log");
   EXPECT_EQ(run(kConfigs / "scenarios" / "hmmwv_dlc.yaml", "--checkpoint-at -1 x.ckpt", dir / "y.log"), 2);
+  // a file that cannot be written: exit code 4 before the run
+  EXPECT_EQ(run(kConfigs / "scenarios" / "hmmwv_dlc.yaml",
+                duration(1) + "--output " + (dir / "z.csv").string() + " --checkpoint-at 0.5 " +
+                    (dir / "no" / "such" / "folder" / "z.ckpt").string(),
+                dir / "z.log"),
+            4);
+  EXPECT_NE(read(dir / "z.log").find("cannot write the checkpoint"), std::string::npos) << read(dir / "z.log");
+  EXPECT_FALSE(fs::exists(dir / "z.csv"));
 }
 
 }  // namespace
