@@ -289,8 +289,14 @@ int run_run(const Args& args) {
   // --restart: the loop resumes at the checkpoint's step, whose driver
   // inputs and output row it saved (run_checkpoint.h)
   RunPosition resumed;
-  if (!args.restart.empty())
+  if (!args.restart.empty()) {
     if (const int r = restart_run(*session, args, a, loop, *driver, resumed); r != kOk) return r;
+    const std::size_t channels = channel_names(a.tire_labels, a.vehicle_sub, a.trailer_sub).size();
+    if (std::string error; !position_fits(resumed, steps, output_every, channels, error)) {
+      std::cerr << "motive run: the checkpoint '" << args.restart << "' does not fit this run: " << error << "\n";
+      return kInvalid;
+    }
+  }
   // --checkpoint-at: written at the first output row at or after T
   const long checkpoint_at = args.checkpoint_at >= 0 ? checkpoint_step(args.checkpoint_at, h, output_every) : -1;
   if (checkpoint_at > steps || (checkpoint_at >= 0 && checkpoint_at < resumed.step)) {

@@ -178,6 +178,15 @@ int restart_run(const Session& session, const Args& args, RunAssembly& a, const 
   return kOk;
 }
 
+bool position_fits(const RunPosition& p, long steps, long output_every, std::size_t channels, std::string& error) {
+  if (p.step < 0 || p.step > steps || p.step % output_every != 0)
+    error = "its step " + std::to_string(p.step) + " is no output row of this run's " + std::to_string(steps) +
+            " steps (a row every " + std::to_string(output_every) + ")";
+  else if (p.row.size() != channels)
+    error = "its row has " + std::to_string(p.row.size()) + " channels, this run writes " + std::to_string(channels);
+  return error.empty();
+}
+
 bool write_run_checkpoint(const Session& session, const Args& args, const RunAssembly& a,
                           const std::vector<Subsystem*>& loop, const Subsystem& driver, const RunPosition& position,
                           std::string& error) {

@@ -56,6 +56,11 @@ long checkpoint_step(double T, double h, long output_every);
 int restart_run(const Session& session, const Args& args, RunAssembly& a, const std::vector<Subsystem*>& loop,
                 Subsystem& driver, RunPosition& position);
 
+// Whether a restored position lies on an output row of a run of `steps`
+// steps with a row every `output_every`, with a row of `channels` values;
+// else `error` says why.
+bool position_fits(const RunPosition& p, long steps, long output_every, std::size_t channels, std::string& error);
+
 // --checkpoint-at T FILE: writes the run's state at `position`; false with
 // `error` when the file cannot be written.
 bool write_run_checkpoint(const Session& session, const Args& args, const RunAssembly& a,

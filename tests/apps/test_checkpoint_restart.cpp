@@ -275,6 +275,21 @@ TEST(CheckpointRefused, AnotherBuildAndASectionThatDoesNotFitAreNamed) {
     EXPECT_NE(log.find("section '" + driver_name + "' is missing"), std::string::npos) << log;
     EXPECT_NE(log.find("section 'Driver:nobody' belongs to no subsystem"), std::string::npos) << log;
   }
+  {
+    // the loop's position: a row one channel short; a step between rows
+    for (int k = 0; k < 2; ++k) {
+      Checkpoint other = *c;
+      std::vector<double>& run_values = other.sections.back().values;
+      ASSERT_EQ(other.sections.back().name, "run");
+      if (k == 0) run_values.pop_back();
+      else run_values[0] += 1;
+      write(dir / "run.ckpt", encode_checkpoint(other));
+      EXPECT_EQ(run(scenario, restart + (dir / "run.ckpt").string(), dir / "run.log"), 1);
+      const std::string log = read(dir / "run.log");
+      EXPECT_NE(log.find(k == 0 ? "channels, this run writes" : "is no output row of this run"), std::string::npos)
+          << log;
+    }
+  }
 }
 
 TEST(CheckpointRestored, ATireStateChangedInTheFileChangesTheContinuation) {
