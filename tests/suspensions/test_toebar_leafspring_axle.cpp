@@ -3,9 +3,10 @@
 // (its wheel centres mirror each other); on Chrono's UAZ vehicles (UAZBUS,
 // UAZ469) the RotaryArm steers it through the draglink and the toe bar to
 // the wheel angles the arm geometry gives by hand (the arm turned by minus
-// the input times its maximum angle, the left knuckle turned about its
-// kingpin until the draglink has its length again, the right one until the
-// toe bar has); the axle's vertical rate is the leaf spring's; a
+// the input times its maximum angle, the knuckle holding the draglink (the
+// left one, the right one where its point has y < 0: the UAZ469) turned
+// about its kingpin until the draglink has its length again, the other one
+// until the toe bar has); the axle's vertical rate is the leaf spring's; a
 // coincident kingpin is refused naming file and key.
 #include <gtest/gtest.h>
 
@@ -90,9 +91,19 @@ HandAngles by_hand(const ConfigValue& axle, const ConfigValue& arm, double input
   const Vec3 a_l = (kl - ku).normalized();
   const Vec3 ku_r = test::mirrored(ku), a_r = (test::mirrored(kl) - ku_r).normalized(), tk_r = test::mirrored(tk);
   const double draglink = (dc - kd).norm(), toe_bar = (tk - tk_r).norm();
-  const double left = root([&](double t) { return (dc_now - turned(kd, ku, a_l, t)).norm() - draglink; });
-  const Vec3 tk_l_now = turned(tk, ku, a_l, left);
-  const double right = root([&](double t) { return (tk_l_now - turned(tk_r, ku_r, a_r, t)).norm() - toe_bar; });
+  // the draglink turns the knuckle on its side of the centre plane (Chrono's
+  // rule: y < 0 is the right knuckle, as the UAZ469's file has it), the toe
+  // bar the other one
+  double left = 0, right = 0;
+  if (kd.y() >= 0) {
+    left = root([&](double t) { return (dc_now - turned(kd, ku, a_l, t)).norm() - draglink; });
+    const Vec3 tk_l_now = turned(tk, ku, a_l, left);
+    right = root([&](double t) { return (tk_l_now - turned(tk_r, ku_r, a_r, t)).norm() - toe_bar; });
+  } else {
+    right = root([&](double t) { return (dc_now - turned(kd, ku_r, a_r, t)).norm() - draglink; });
+    const Vec3 tk_r_now = turned(tk_r, ku_r, a_r, right);
+    left = root([&](double t) { return (tk_r_now - turned(tk, ku, a_l, t)).norm() - toe_bar; });
+  }
   HandAngles h;
   h.left = test::steer_angle(Eigen::AngleAxisd(left, a_l) * Vec3::UnitY());
   h.right = test::steer_angle(Eigen::AngleAxisd(right, a_r) * Vec3::UnitY());

@@ -21,6 +21,9 @@ Params read(const ConfigValue& config) {
   for (const NamedPoint* q : {&kl, &ku, &tk}) axle::require_left(*q);
   p.kingpin_lower_R = kl.p_R, p.kingpin_upper_R = ku.p_R, p.knuckle_draglink_R = kd.p_R;
   p.tierod_knuckle_R = tk.p_R, p.draglink_chassis_R = dc.p_R;
+  // a draglink point right of the centre plane is on the right knuckle
+  // (Chrono's ToeBar readers; the UAZ469's front axle is such a file)
+  p.right_knuckle_steers = kd.p_R.y() < 0;
   return p;
 }
 

@@ -3,7 +3,10 @@
 // turning on the axle tube about its kingpin and carrying the spindle; the
 // toe bar (Chrono's "Tierod") joining the knuckles, spherical on the left
 // and universal on the right; and the draglink from the steering link (the
-// chassis when not steered) to the left knuckle.  Each template builds its
+// chassis when not steered) to the left knuckle, or to the right one where
+// the file's "Location Draglink" has y < 0 (the rule of every Chrono ToeBar
+// reader: ToeBarLeafspringAxle, ToeBarRigidPanhardAxle,
+// SAEToeBarLeafspringAxle, release 9/10).  Each template builds its
 // own tube, guide and springs, then this on its tube.
 //
 // Frames as in wishbone_common.h and axle_common.h.
@@ -23,7 +26,7 @@ inline constexpr motive_param kKnuckleParams[] = {
     vector3("Inertia", "kg m^2", "principal moments, knuckle axes (those of the spindle at design)").greater_than(0),
     vector3("Location Lower", "m", "lower kingpin point on the axle, left side"),
     vector3("Location Upper", "m", "upper kingpin point on the axle, left side"),
-    vector3("Location Draglink", "m", "the draglink's universal joint on the left knuckle"),
+    vector3("Location Draglink", "m", "the draglink's universal joint: on the left knuckle, on the right one if y < 0"),
     number("Radius", "m", "for display only").optional(),
 };
 
@@ -45,16 +48,16 @@ inline constexpr motive_param kDraglinkParams[] = {
 struct Params {
   axle::DiagBody knuckle;
   Vec3 knuckle_com_R = Vec3::Zero(), kingpin_lower_R = Vec3::Zero(), kingpin_upper_R = Vec3::Zero();
-  Vec3 knuckle_draglink_R = Vec3::Zero();  // left knuckle
+  Vec3 knuckle_draglink_R = Vec3::Zero();  // on the knuckle that steers, as the file gives it
   axle::DiagBody tierod;
   Vec3 tierod_knuckle_R = Vec3::Zero();  // left side
   axle::DiagBody draglink;
   Vec3 draglink_chassis_R = Vec3::Zero();
-  // Chrono's SAEToeBarLeafspringAxle differs in two ways, which its reader
-  // sets: its knuckles take the chassis' axes (not the spindle's), and a
-  // "Location Draglink" with y < 0 joins the draglink to the right knuckle
-  // at that point (isLeftKnuckleActuated false).
+  // Chrono's SAEToeBarLeafspringAxle's knuckles take the chassis' axes (not
+  // the spindle's), which its reader sets.
   bool knuckle_axes_of_chassis = false;
+  // "Location Draglink" with y < 0: the draglink joins the right knuckle at
+  // that point (Chrono's readers: isLeftKnuckleActuated false), set by read().
   bool right_knuckle_steers = false;
 };
 

@@ -35,7 +35,6 @@ SAEToeBarLeafspringAxle::SAEToeBarLeafspringAxle(const ConfigValue& config, cons
   p.sae = sae_leaf::read(config);
   p.steering = toebar::read(config);
   p.steering.knuckle_axes_of_chassis = true;
-  p.steering.right_knuckle_steers = p.steering.knuckle_draglink_R.y() < 0;
 }
 
 Status SAEToeBarLeafspringAxle::initialize(const BuildContext& ctx) noexcept {

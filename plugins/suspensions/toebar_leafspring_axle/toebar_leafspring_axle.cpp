@@ -15,7 +15,7 @@ constexpr motive_param kParams[] = {
     object("Knuckle", kKnuckleParams, "the steering knuckle turning on the axle about the kingpin"),
     object("Axle Tube", kTubeParams, "the beam, rolling and rising on its guide"),
     object("Tierod", kTierodParams, "the toe bar joining the knuckles"),
-    object("Draglink", kDraglinkParams, "steering link (or chassis) to the left knuckle"),
+    object("Draglink", kDraglinkParams, "steering link (or chassis) to the left knuckle (the right one if the knuckle's draglink point has y < 0)"),
     object("Spring", kSpringParams, "the leaf spring's rate, chassis to axle"),
     object("Shock", kShockParams, "damper between chassis and axle"),
     object("Axle", kAxleParams, "the axle shaft driving the spindle"),

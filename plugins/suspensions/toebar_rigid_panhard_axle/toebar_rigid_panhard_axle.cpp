@@ -15,7 +15,7 @@ constexpr motive_param kParams[] = {
     object("Knuckle", kKnuckleParams, "the steering knuckle turning on the axle about the kingpin"),
     object("Axle Tube", kTubeParams, "the beam carrying both knuckles, on a planar guide"),
     object("Tierod", kTierodParams, "the toe bar joining the knuckles"),
-    object("Draglink", kDraglinkParams, "steering link (or chassis) to the left knuckle"),
+    object("Draglink", kDraglinkParams, "steering link (or chassis) to the left knuckle (the right one if the knuckle's draglink point has y < 0)"),
     object("Panhard Rod", kPanhardParams, "lateral rod, axle tube to chassis"),
     object("Anti Roll Bar", kArbParams, "torsion bar on the chassis, its arms on the axle tube"),
     object("Spring", kSpringParams, "spring between chassis and axle tube"),
