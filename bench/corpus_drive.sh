@@ -3,9 +3,11 @@
 # straight_line.yaml (braked 2 s, then half throttle, zero steering, 10 s),
 # with the first tire, engine and transmission `motive validate` lists as
 # fitting it from its own folder (semi-empirical tires first), on one core,
-# started 1 cm above where a first 2 s drop came to rest.
+# started 1 cm above where a first drop from 0.9 m, braked for 10 s, came
+# to rest.
 # Prints a Markdown table: vehicle, moving mass, settled chassis height,
-# ground loads against the weight at rest, speed 5 s and 10 s after the
+# ground loads against the weight at rest (the drop's last 0.5 s, as
+# test_corpus_drive), speed 5 s and 10 s after the
 # throttle, the largest sideways drift from its line, downshifts, RTF; then
 # the vehicles that do not validate, with the reason.  Timings are noisy on
 # a shared machine: run it twice and compare.
@@ -34,12 +36,17 @@ for f in $(cd "$corpus" && grep -rlE '"Template"\s*:\s*"WheeledVehicle"' --inclu
   sets=(--set "Vehicle Input File=$f" --set "Tire Input File=$tire")
   [[ -n $engine ]] && sets+=(--set "Engine Input File=$engine")
   [[ -n $trans ]] && sets+=(--set "Transmission Input File=$trans")
-  # the start height: where a first 2 s drop from 0.9 m came to rest, plus
-  # 1 cm (a low car dropped from high is still bouncing at 2 s)
+  # the start height: where a first drop from 0.9 m, braked for 10 s, came
+  # to rest, plus 1 cm; the loads at rest are that drop's last 0.5 s (a
+  # vehicle started in its design configuration still rocks at 2 s)
   z0=0.9
+  rest_load=nan
   if "$cli" run configs/scenarios/straight_line.yaml --data-root "$corpus" --data-root configs "${sets[@]}" \
-      --set "Duration [s]=2" --set "Initial Location [m]=[-480, 0, $z0]" --output "$out/drop.csv" >"$out/drop.log" 2>&1; then
+      --set "Duration [s]=10" --set "Initial Location [m]=[-480, 0, $z0]" \
+      --set "Driver Input File=drivers/DataDriver_Brake.json" --output "$out/drop.csv" >"$out/drop.log" 2>&1; then
     z0=$(awk -F, 'END { printf "%.3f", $4 + 0.01 }' "$out/drop.csv")
+    rest_load=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i ~ /^Fz_/) fz[++n] = i; next }
+      $1 >= 9.5 - 1e-6 { for (k = 1; k <= n; ++k) s += $fz[k]; m++ } END { printf "%.6f", s / m }' "$out/drop.csv")
   fi
   sets+=(--set "Initial Location [m]=[-480, 0, $z0]")
   if ! "${pin[@]}" "$cli" run configs/scenarios/straight_line.yaml --threads 1 --data-root "$corpus" \
@@ -49,11 +56,10 @@ for f in $(cd "$corpus" && grep -rlE '"Template"\s*:\s*"WheeledVehicle"' --inclu
   fi
   mass=$(sed -n 's/^moving mass: \([0-9.]*\) kg/\1/p' "$out/run.log")
   rtf=$(sed -n 's/.*real-time factor \([0-9.]*\),.*/\1/p' "$out/run.log" | tail -1)
-  awk -F, -v m="$mass" -v name="$f" -v tire="$(basename "$tire")" -v rtf="$rtf" '
+  awk -F, -v m="$mass" -v name="$f" -v tire="$(basename "$tire")" -v rtf="$rtf" -v rest="$rest_load" '
     NR == 1 { for (i = 1; i <= NF; ++i) { c[$i] = i; if ($i ~ /^Fz_/) fz[++nfz] = i } next }
     {
       t = $c["t"]
-      if (t >= 1.5 && t <= 2.0) { s = 0; for (k = 1; k <= nfz; ++k) s += $fz[k]; load += s; nl++ }
       if (t <= 2.0 + 1e-6) { z2 = $c["z"]; y2 = $c["y"] }
       if (t > 2.0) { d = $c["y"] - y2; if (d < 0) d = -d; if (d > drift) drift = d
                      if ($c["gear"] < gear) down++ }
@@ -62,7 +68,7 @@ for f in $(cd "$corpus" && grep -rlE '"Template"\s*:\s*"WheeledVehicle"' --inclu
       v10 = $c["forward_speed"]
     }
     END { printf "| %s | %s | %.0f | %.3f | %+.4f | %.2f | %.2f | %.3f | %d | %.4f |\n",
-                 name, tire, m, z2, load / nl / (m * 9.81) - 1, v5, v10, drift, down, rtf }' "$out/run.csv"
+                 name, tire, m, z2, rest / (m * 9.81) - 1, v5, v10, drift, down, rtf }' "$out/run.csv"
 done
 echo
 for s in "${skipped[@]}"; do echo "- not validating: $s"; done

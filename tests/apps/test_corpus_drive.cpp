@@ -2,15 +2,19 @@
 // first tire, engine and transmission `motive validate` lists as fitting it
 // from its own folder, through configs/scenarios/straight_line.yaml (braked
 // 2 s, then half throttle and zero steering for 10 s), started 1 cm above
-// where a first 2 s drop came to rest.  References: at rest the ground
-// carries the weight of every moving body (static equilibrium, 0.5 %); at
-// constant throttle on flat ground without drag the speed rises (no loss
-// over 5 cm/s in a second, 1 m/s gained from 3 to 12 s: a governed engine
-// may level off) and an automatic gearbox never shifts down; with zero steering a vehicle
+// where a first drop from 0.9 m, braked for 10 s, came to rest.  References:
+// at rest (the drop's last 0.5 s; a vehicle started in its design
+// configuration still rocks on its springs at 2 s, the Nissan SUV by +-11 %
+// of its weight, and the 15 t city bus needs some 8 s) the ground carries the
+// weight of every moving body (static equilibrium, 0.5 %); at constant
+// throttle on flat ground without drag the speed rises (no loss over 5 cm/s
+// in a second, 1 m/s gained from 3 to 12 s: a governed engine may level off)
+// and an automatic gearbox never shifts down; with zero steering a vehicle
 // symmetric about its centre plane keeps its line (0.1 m).  Where a corpus
-// vehicle's own files make it fail a check (not Motive's model), the
-// vehicle is listed below with the reason and its figures are printed.
-// bench/corpus_drive.sh prints the same figures as a table.
+// vehicle's own files make it fail a check (not Motive's model), the vehicle
+// is listed below with the reason and its figures are printed
+// (docs/corpus_drive.md).  bench/corpus_drive.sh prints the same figures as
+// a table.
 #include "apps/corpus_drive_run.h"
 #include "support/chrono_data.h"
 
@@ -86,12 +90,14 @@ TEST(CorpusDrive, EveryValidatingWheeledVehicleSettlesAndDrivesStraight) {
       ASSERT_FALSE(f.empty()) << "no " << key << " listed:\n" << listing;
       kv.emplace_back(key, f);
     }
-    // where a first 2 s drop from 0.9 m comes to rest
+    // where a first drop from 0.9 m, braked, comes to rest in 10 s
     auto drop = kv;
-    drop.emplace_back("Duration [s]", "2");
+    drop.emplace_back("Duration [s]", "10");
     drop.emplace_back("Initial Location [m]", "[-480, 0, 0.9]");
+    drop.emplace_back("Driver Input File", "drivers/DataDriver_Brake.json");
     ASSERT_EQ(run_scenario(scenario, dir, "drop.csv", roots + sets(drop)), 0) << slurp(dir / "drop.csv.log");
-    const double z_rest = read_csv(dir / "drop.csv").rows.back()[3];
+    const Csv rest = read_csv(dir / "drop.csv");
+    const double z_rest = rest.rows.back()[3];
     kv.emplace_back("Initial Location [m]", "[-480, 0, " + std::to_string(z_rest + 0.01) + "]");
     if (run_scenario(scenario, dir, "run.csv", roots + sets(kv) + " --threads 1") != 0) {
       const std::string log = slurp(dir / "run.csv.log");
@@ -106,15 +112,16 @@ TEST(CorpusDrive, EveryValidatingWheeledVehicleSettlesAndDrivesStraight) {
     ASSERT_GT(mass, 0);
     ++driven;
 
-    // at rest, braked: the mean ground load over [1.5, 2] s
+    // at rest, braked: the mean ground load over the drop's last 0.5 s
     const int t = csv.column("t"), y = csv.column("y"), gear = csv.column("gear");
     std::vector<int> fz;
-    for (std::size_t c = 0; c < csv.names.size(); ++c)
-      if (csv.names[c].rfind("Fz_", 0) == 0) fz.push_back(static_cast<int>(c));
+    for (std::size_t c = 0; c < rest.names.size(); ++c)
+      if (rest.names[c].rfind("Fz_", 0) == 0) fz.push_back(static_cast<int>(c));
     double load = 0;
     int n = 0;
-    for (const auto& row : csv.rows)
-      if (row[t] >= 1.5 && row[t] <= 2.0 + 1e-6) {
+    const int rest_t = rest.column("t");
+    for (const auto& row : rest.rows)
+      if (row[rest_t] >= 9.5 - 1e-6) {
         for (int c : fz) load += row[c];
         ++n;
       }
