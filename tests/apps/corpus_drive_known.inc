@@ -71,6 +71,6 @@
     {"truck/json/truck_Vehicle.json", "line",
      "bump steer of the file's linkage (the MAN 5t's bell crank axle): the front axle sits 3.9 mm above design at rest and 4-5 mm below while accelerating, steering both wheels +0.53 then -0.6 to -0.8 mrad; hand = Motive; the heading turns -0.008 rad by 12 s, 0.36 m off the line"},
     {"citybus/vehicle/CityBus_Vehicle.json", "gear",
-     "6 downshifts at half throttle (dual wheels landed the same session; not examined; 3 with Chrono's shift rule, without Motive's skip)"},
+     "6 downshifts in 0.13 s from 10.11 s: the ACV's shift points and ratios (CityBus_AutomaticTransmissionSimpleMap: 800-1500 rpm, 0.29 then 0.54): the 1500 rpm upshift in first lands at 806 rpm in second, 0.7 % above the downshift point, and the wheels' speed, relaxing after the torque step, takes the locked engine below it (792 rpm at 10.11 s); Chrono's ChAutomaticTransmissionSimpleMap (no latency) hunts alike (3 downshifts without Motive's skip rule).  The file's shift points"},
     {"citybus/vehicle/CityBus_Vehicle.json", "line",
-     "drifts 0.48 m (the dual-wheel test sees 3 cm over its first 2.5 m; not examined)"},
+     "bump steer of the file's linkage: the front springs (free length 0.462 m, 0.3 m at design: 91.6 kN of preload each) hold the axle 111 mm below design at rest, and the longitudinal draglink (1.545 m, arm end [1.6, 0.516, 0.1], knuckle end [0.058, 0.516, 0.2]) steers both wheels -11.5 mrad; hand = Motive (0.005 mrad); the heading turns -0.029 rad by 12 s at up to 5.3 m/s (bicycle -0.031), 0.48 m off the line"},
