@@ -106,6 +106,58 @@ TEST_F(SemiTrailingArmCorpus, CamberAndToeFollowThePivotAxis) {
   }
 }
 
+// Chrono's generic file folds under a car's corner load (issue 16,
+// docs/corpus_drive.md): its spring (free length 0.356 m, 0.4 m at design,
+// so in tension there: unloaded, the wheel rises 0.13 m) acts at about 0.35
+// of the wheel's lever, and by hand (the spring's tension times the motion
+// ratio along the arm's turn) the upward wheel load that holds the arm rises
+// with travel to a peak of 3.79 kN (0.34 m up) and then falls: a corner carrying
+// more, as Vehicle_SemiTrailingArm's rear (4.9 kN of its chassis alone) does,
+// has no equilibrium near design.  The rig's post load (positive pushing the
+// wheel up, as the ground does) follows the hand curve through and past the
+// peak.
+TEST_F(SemiTrailingArmCorpus, TheGenericArmCarriesAtMost3790NThenFolds) {
+  const LoadedConfig config(test::corpus_dir(), "generic/suspension/SemiTrailingArm.json");
+  const PivotAxis ref = PivotAxis::read(config.value());
+  const ConfigValue& spring = *config.value().find("Spring");
+  const auto hand = [&](double travel) {
+    return test::spring_tension(spring, ref.spring_length(travel)) * ref.motion_ratio(travel);
+  };
+  // the peak by hand, on a fine grid of upward travel
+  double peak = 0, at = 0;
+  for (double z = 0; z <= 0.4; z += 1e-4)
+    if (hand(z) > peak) peak = hand(z), at = z;
+  EXPECT_NEAR(peak, 3790, 10);
+  EXPECT_NEAR(hand(0), -4824, 5);  // 15.4 kN of tension through the lever: the post holds the wheel down
+  EXPECT_GT(at, 0.2);
+  // holds at rising travel up to and past the peak (the shock is still at
+  // each hold's end)
+  const std::vector<double> levels = {0.1, 0.2, at, at + 0.04, at + 0.08};
+  std::vector<std::pair<double, double>> pts = {{0, 0}};
+  double t = 0;
+  for (double z : levels) pts.push_back({t += 0.3, z}), pts.push_back({t += 0.3, z});
+  test::Rig rig;
+  rig.build(config, TimeFunction::table(Table1D(pts)));
+  if (HasFatalFailure()) return;
+  std::vector<double> load;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    while (rig.system.time() < 0.6 * (k + 1) - 1e-9) rig.system.step(test::kRigStep);
+    const double travel = rig.spindle(Side::Left).p_W.z() - ref.wheel_centre.z();
+    EXPECT_NEAR(travel, levels[k], 1e-9);
+    const double measured = rig.system.reaction(rig.plane[0]).force_W.z(), expected = hand(travel);
+    EXPECT_NEAR(measured, expected, 1e-3 * std::abs(expected) + 1.0) << "travel " << travel;
+    load.push_back(measured);
+    std::printf("generic semi-trailing arm, wheel %.3f m up: post load %.0f N (by hand %.0f N)\n", travel, measured,
+                expected);
+  }
+  // rising to the peak, falling past it
+  EXPECT_LT(load[0], load[1]);
+  EXPECT_LT(load[1], load[2]);
+  EXPECT_LT(load[4], load[3]);
+  EXPECT_LT(load[3], load[2]);
+  EXPECT_NEAR(load[2], peak, 1e-3 * peak);
+}
+
 // The microbus's pivot axis n lies in the ground plane (both pivots at
 // z = 0), so a turn phi about it lifts the wheel centre by d sin(phi), d =
 // (n x (c - inner))_z, and tilts the spin axis y to
