@@ -212,6 +212,41 @@ TEST(AutomaticTransmissionSimpleMap, UpshiftsInOrderAtTheMapSpeedsWithoutHunting
   EXPECT_DOUBLE_EQ(b->transmission().current_ratio(), ratios.elements[5].number);
 }
 
+// Chrono's shift rule (ChAutomaticTransmissionSimpleMap, release 9/10): up
+// past the gear's upshift speed, down below its downshift speed, nothing
+// else.  A map whose first upshift (2000 rpm) lands below second gear's
+// downshift speed (2000 x 0.2 / 0.8 = 500 < 1000 rpm) therefore shifts up at
+// the first step past 2000 rpm and down at the next: the hunting the rule
+// gives.  Motive's opt-in "Skip Hunting Shifts" keeps first gear instead.
+TEST(AutomaticTransmissionSimpleMap, ShiftsAsChronosRuleSaysAndSkipsHuntingOnlyWhenAsked) {
+  const std::string map = R"json({
+    "Name": "ATSM", "Type": "Transmission", "Template": "AutomaticTransmissionSimpleMap",
+    "Gear Box": { "Reverse Gear Ratio": -0.1, "Forward Gear Ratios": [0.2, 0.8],
+                  "Shift Points Map RPM": [ [1000, 2000], [1000, 3000] ] SKIP }
+  })json";
+  for (const bool skip : {false, true}) {
+    SCOPED_TRACE(skip ? "Skip Hunting Shifts" : "Chrono's rule");
+    auto b = build(with(map, "SKIP", skip ? ", \"Skip Hunting Shifts\": true" : ""), 0.5, 4.0, false);
+    ASSERT_TRUE(b);
+    // 300 N m into 0.5 + 4 x 0.2^2 kg m^2: past 2000 rpm in about 0.4 s
+    const std::vector<Shift> shifts = run_up(*b, 300, 0.8, b->crank, b->load);
+    if (skip) {
+      EXPECT_TRUE(shifts.empty());
+      EXPECT_EQ(b->transmission().current_gear(), 1);
+      EXPECT_GT(b->rig.system.shaft(b->crank).speed, 2000 * kRpm);
+    } else {
+      ASSERT_GE(shifts.size(), 2u);
+      EXPECT_EQ(shifts[0].from, 1);
+      EXPECT_EQ(shifts[0].to, 2);
+      EXPECT_GT(shifts[0].input_speed, 2000 * kRpm);
+      EXPECT_EQ(shifts[1].from, 2);
+      EXPECT_EQ(shifts[1].to, 1);
+      EXPECT_NEAR(shifts[1].time - shifts[0].time, 1e-3, 1e-9);  // at the next step
+      EXPECT_LT(shifts[1].input_speed, 1000 * kRpm);
+    }
+  }
+}
+
 TEST(AutomaticTransmissionShafts, UpshiftsInOrderAfterTheLatencyWithoutHunting) {
   auto b = build(shafts(), 1.1, 10.0, false);
   ASSERT_TRUE(b);

@@ -28,6 +28,10 @@ constexpr motive_param kGearBox[] = {
            "inertia phase); 0: at once, as Chrono")
         .at_least(0)
         .optional("0"),
+    boolean("Skip Hunting Shifts",
+            "Motive: skip a shift whose new turbine speed would at once cross the new gear's opposite threshold; "
+            "false: every shift the thresholds call for, as Chrono")
+        .optional("false"),
 };
 
 constexpr motive_param kParams[] = {
@@ -78,6 +82,7 @@ AutomaticTransmissionShafts::AutomaticTransmissionShafts(const ConfigValue& conf
   up_.assign(params_.ratios.forward.size(), params_.upshift);
   if (box.find("Shift Latency")) params_.latency = read_bounded(box, "Shift Latency", 0, true, "s");
   if (box.find("Shift Duration")) params_.shift_duration = read_bounded(box, "Shift Duration", 0, true, "s");
+  params_.skip_hunting = read_bool(box, "Skip Hunting Shifts", false);
 }
 
 Status AutomaticTransmissionShafts::initialize(const BuildContext& ctx) noexcept {
@@ -199,7 +204,7 @@ Status AutomaticTransmissionShafts::synchronize(double time, const DriverInputs&
 
     // a new gear is held for the latency
     if (time - last_shift_ >= params_.latency) {
-      const int g = powertrain::automatic_shift(params_.ratios, down_, up_, gear_, w_turbine);
+      const int g = powertrain::automatic_shift(params_.ratios, down_, up_, gear_, w_turbine, params_.skip_hunting);
       if (g != gear_) {
         ratio_from_ = gearbox_->ratio();  // where the coupling is now, even mid-shift
         gear_ = g;

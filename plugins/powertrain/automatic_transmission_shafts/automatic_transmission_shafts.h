@@ -40,8 +40,9 @@
 // reaction), ratio "Forward Gear Ratios"[g - 1] in gear g (output / input
 // speed), "Reverse Gear Ratio" in reverse.  Shifting, each synchronize():
 // up when the turbine speed exceeds "Upshift RPM", down below "Downshift
-// RPM" (which must be lower: the band is the hysteresis), skipping a shift
-// that would land beyond the opposite threshold.  "Shift Latency" (s,
+// RPM" (which must be lower: the band is the hysteresis); with the opt-in
+// "Skip Hunting Shifts" it skips a shift that would land beyond the
+// opposite threshold (powertrain::automatic_shift).  "Shift Latency" (s,
 // Chrono's meaning): after a shift the new gear is held that long before
 // another is considered, so shifts cannot come in bursts while the
 // converter settles.  "Shift Duration" (s, a Motive key, 0 by default as in
@@ -79,6 +80,7 @@ class AutomaticTransmissionShafts final : public TransmissionSubsystem {
     double upshift = 0, downshift = 0;  // rad/s of the turbine
     double latency = 0.5;               // s
     double shift_duration = 0;          // s, 0: instantaneous (Chrono)
+    bool skip_hunting = false;          // "Skip Hunting Shifts" (Motive; Chrono has no such rule)
   };
 
   // What the converter did in the last synchronize().

@@ -15,6 +15,10 @@ constexpr motive_param kGearBox[] = {
     numbers("Forward Gear Ratios", "-", "output / input speed of each forward gear, first gear first").greater_than(0),
     number("Reverse Gear Ratio", "-", "output / input speed in reverse").less_than(0),
     any("Shift Points Map RPM", "one [downshift rpm, upshift rpm] pair per forward gear"),
+    boolean("Skip Hunting Shifts",
+            "Motive: skip a shift whose new engine speed would at once cross the new gear's opposite threshold; "
+            "false: every shift the map calls for, as Chrono")
+        .optional("false"),
 };
 
 constexpr motive_param kParams[] = {
@@ -44,6 +48,7 @@ AutomaticTransmissionSimpleMap::AutomaticTransmissionSimpleMap(const ConfigValue
     params_.downshift.push_back(down * kRpmToRadPerS);
     params_.upshift.push_back(up * kRpmToRadPerS);
   }
+  params_.skip_hunting = read_bool(box, "Skip Hunting Shifts", false);
 }
 
 Status AutomaticTransmissionSimpleMap::initialize(const BuildContext& ctx) noexcept {
@@ -82,7 +87,7 @@ Status AutomaticTransmissionSimpleMap::synchronize(double, const DriverInputs&) 
   return guarded([&] {
     if (!system_) throw std::logic_error(name_ + ": synchronize before initialize");
     const double w = system_->shaft(input_).speed;
-    const int g = powertrain::automatic_shift(params_.ratios, params_.downshift, params_.upshift, gear_, w);
+    const int g = powertrain::automatic_shift(params_.ratios, params_.downshift, params_.upshift, gear_, w, params_.skip_hunting);
     if (g != gear_) {
       gear_ = g;
       apply_ratio();

@@ -13,9 +13,9 @@
 // [downshift rpm, upshift rpm] row per forward gear.  Each synchronize(),
 // in gear g, it upshifts when the crankshaft speed exceeds g's upshift
 // speed and downshifts below g's downshift speed (Chrono's
-// ChAutomaticTransmissionSimpleMap), at once and without latency; a shift
-// whose new engine speed would cross the new gear's opposite threshold is
-// skipped (powertrain::automatic_shift), so the map's bands cannot hunt.
+// ChAutomaticTransmissionSimpleMap), at once and without latency; with the
+// opt-in "Skip Hunting Shifts" a shift whose new engine speed would cross
+// the new gear's opposite threshold is skipped (powertrain::automatic_shift).
 // It starts in first gear.  The current gear is its state (num_states 1).
 #pragma once
 
@@ -35,6 +35,7 @@ class AutomaticTransmissionSimpleMap final : public TransmissionSubsystem {
   struct Params {
     powertrain::GearRatios ratios;
     std::vector<double> downshift, upshift;  // rad/s of the crankshaft, per forward gear
+    bool skip_hunting = false;               // "Skip Hunting Shifts" (Motive; Chrono has none)
   };
 
   AutomaticTransmissionSimpleMap(const ConfigValue& config, const CreateContext& context);

@@ -87,15 +87,15 @@ GearRatios read_gear_ratios(const ConfigValue& gear_box) {
 }
 
 int automatic_shift(const GearRatios& ratios, std::span<const double> down, std::span<const double> up, int gear,
-                    double w) {
+                    double w, bool skip_hunting) {
   if (gear < 1 || gear > ratios.num_forward()) return gear;  // neutral and reverse stay
   const auto i = static_cast<std::size_t>(gear - 1);
   if (w > up[i] && gear < ratios.num_forward()) {
     const double w_new = w * ratios.forward[i] / ratios.forward[i + 1];
-    if (w_new >= down[i + 1]) return gear + 1;
+    if (!skip_hunting || w_new >= down[i + 1]) return gear + 1;
   } else if (w < down[i] && gear > 1) {
     const double w_new = w * ratios.forward[i] / ratios.forward[i - 1];
-    if (w_new <= up[i - 1]) return gear - 1;
+    if (!skip_hunting || w_new <= up[i - 1]) return gear - 1;
   }
   return gear;
 }

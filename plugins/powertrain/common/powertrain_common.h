@@ -97,15 +97,19 @@ GearRatios read_gear_ratios(const ConfigValue& gear_box);
 
 // The automatic shift rule, one decision per call.  In gear g (1..n) with
 // input speed w (rad/s): upshift when w > up[g] and g < n, downshift when
-// w < down[g] and g > 1 (the band between down and up is the hysteresis).
-// A shift is skipped when the input speed it would produce, at the same
-// output speed (w ratio(g) / ratio(g')), would at once cross the new gear's
-// opposite threshold: that is the hunting the map's bands are meant to
-// prevent, and with ratios or bands like some of Chrono's files (duro's
-// first gear is longer than its second) it would otherwise happen.
-// Returns the new gear (g when no shift).
+// w < down[g] and g > 1 (the band between down and up is the hysteresis):
+// Chrono's rule (ChAutomaticTransmissionSimpleMap / Shafts, release 9/10).
+// With `skip_hunting` (a Motive opt-in, "Skip Hunting Shifts"), a shift is
+// skipped when the input speed it would produce at the same output speed
+// (w ratio(g) / ratio(g')) would at once cross the new gear's opposite
+// threshold: the hunting the bands are meant to prevent, which files whose
+// bands do not fit their ratios (duro's first gear is longer than its
+// second) would otherwise show; it also keeps a gear whose upshift lands
+// just below the next downshift point (the MTV's 2540 rpm x 0.084 / 0.182
+// = 1172 rpm < 1200) in that gear for good.  Returns the new gear (g when
+// no shift).
 int automatic_shift(const GearRatios& ratios, std::span<const double> down, std::span<const double> up, int gear,
-                    double w);
+                    double w, bool skip_hunting);
 
 // The chassis axis a block or gearbox reacts about: x of the reference
 // frame (Chrono's longitudinal engine, dir_motor_block = (1, 0, 0)), world
