@@ -86,13 +86,20 @@ struct SoilGrid::Work {
   std::vector<double> contact_z;        // per slot: the body's underside where in contact, +inf elsewhere
   std::vector<double> halo_z;           // as contact_z, for the tasks' halo rows
   std::vector<SoilNode*> stored;        // per slot in contact: the stored node, nullptr when new
-  std::vector<std::vector<ContactRef>> lists;     // per body: its nodes in contact, being gathered
-  std::vector<std::vector<ContactRef>> deferred;  // per body: nodes that left it, inside another's box
+  // a list of nodes on a cache line of its own: the tasks of two bodies on
+  // two threads push into their lists at once (a shared line would move
+  // between the cores at every push)
+  struct alignas(64) RefList {
+    std::vector<ContactRef> v;
+  };
+  std::vector<RefList> lists;     // per body: its nodes in contact, being gathered
+  std::vector<RefList> deferred;  // per body: nodes that left it, inside another's box
   std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
   std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
   std::vector<double> task_seconds;     // per task: its wall time (timings on)
   std::vector<double> task_cpu;         // per task: its thread's CPU time in it (timings on)
   std::vector<char> task_on_caller;     // per task: whether the calling thread ran it (timings on)
+  std::vector<std::thread::id> task_thread;  // per task: the thread that ran it (timings on)
   SoilLoad* loads = nullptr;            // the update's loads, one per body
   std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
@@ -123,35 +130,25 @@ struct SoilGrid::Work {
   std::vector<std::size_t> own_slots;             // per body: its rows' slots
   double tan_phi = 0;                   // of the friction angle, once
 
-  // f(t) for t in [0, n) on the team, dealt to the threads back and forth
-  // (2 threads: t = 0, 3, 4, 7, ... on the caller, 1, 2, 5, 6, ... on the
-  // helper), the same way every step while all threads run (ThreadTeam
-  // keeps part p on thread p mod size), so that a body's nodes stay in one
-  // core's cache.  Back and forth because bodies come in axle order, left
-  // then right: each thread gets one front and one rear wheel of opposite
-  // sides.  (On hmmwv_scm_1cm the four wheels' tasks cost within 4 % of
-  // each other over the run, and the three pairings gave the same busier
-  // half, 54 % of a step's task time: what is left is step-to-step jitter.)
+  // f(t) for t in [0, n) on the team, task t on thread t mod size (the
+  // caller is thread 0), the same way every step while all threads run
+  // (ThreadTeam keeps part p on thread p mod size), so that a body's nodes
+  // stay in one core's cache.  Bodies come in axle order, left then right,
+  // so on two threads one takes the left wheels and the other the right:
+  // a rear wheel runs in its front wheel's rut, whose nodes that thread
+  // wrote when the front wheel passed.  (On hmmwv_scm_1cm, thread clocks
+  // over updates in which both threads ran their own tasks: the two
+  // threads' tasks took 5.0 % more CPU than one thread's; dealt back and
+  // forth, one front and one rear wheel of opposite sides each, 7.8 %; the
+  // busier half 53 to 54 % of the tasks' CPU either way.)
   // The thread deal() means task t for (with at most 1024 parts).
-  std::size_t thread_of(std::size_t t) const {
-    const std::size_t size = static_cast<std::size_t>(threads), round = t / size, q = t % size;
-    return round % 2 ? size - 1 - q : q;
-  }
+  std::size_t thread_of(std::size_t t) const { return t % static_cast<std::size_t>(threads); }
   template <class F>
   void deal(std::size_t n, F&& f) {
-    const std::size_t size = static_cast<std::size_t>(threads);
     constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
-    const std::size_t parts = (n + size - 1) / size * size;
-    if (parts > kParts) {
-      team->run(static_cast<int>(kParts), [&](int p) {
-        for (std::size_t t = static_cast<std::size_t>(p); t < n; t += kParts) f(t);
-      });
-      return;
-    }
+    const std::size_t parts = std::min(n, kParts);
     team->run(static_cast<int>(parts), [&](int p) {
-      const std::size_t round = static_cast<std::size_t>(p) / size, q = static_cast<std::size_t>(p) % size;
-      const std::size_t t = round * size + (round % 2 ? size - 1 - q : q);
-      if (t < n) f(t);
+      for (std::size_t t = static_cast<std::size_t>(p); t < n; t += kParts) f(t);
     });
   }
 
@@ -497,7 +494,7 @@ void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std:
   // the thread that has them in cache (a piece may not: the next piece's
   // halo reads its edge row), and lets go of the nodes that left it
   if (w.in_task[task.body]) {
-    w.lists[task.body].clear();
+    w.lists[task.body].v.clear();
     write_back(t);
     release(task.body);
   }
@@ -532,7 +529,7 @@ void SoilGrid::sum_load(std::size_t t) {
 void SoilGrid::write_back(std::size_t t) {
   Work& w = *work_;
   const Task& task = w.tasks[t];
-  std::vector<ContactRef>& list = w.lists[task.body];
+  std::vector<ContactRef>& list = w.lists[task.body].v;
   std::size_t made = 0;
   for (std::size_t r = task.begin; r < task.end; ++r) {
     const Row& row = w.rows[r];
@@ -554,7 +551,7 @@ void SoilGrid::write_back(std::size_t t) {
 // them).  Runs in k's task, after its write-back.
 void SoilGrid::release(std::size_t k) {
   Work& w = *work_;
-  std::vector<ContactRef>& later = w.deferred[k];
+  std::vector<ContactRef>& later = w.deferred[k].v;
   later.clear();
   if (k >= contacts_.size() || !contacts_disjoint_) return;  // all at the end
   const double z0 = params_.center_W.z();
@@ -643,6 +640,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   ++update_count_;
   const bool timed = timings_ != nullptr;
   const Clock::time_point started = timed ? Clock::now() : Clock::time_point{};
+  const double cpu_started = timed ? thread_cpu_seconds() : 0.0;
   find_rows(bodies);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
@@ -686,11 +684,14 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     w.deal(num_tasks, per_task);
   };
   Clock::time_point tasks_start{};
+  double cpu_tasks_start = 0;
   if (timed) {
     tasks_start = Clock::now();
+    cpu_tasks_start = thread_cpu_seconds();
     w.task_seconds.assign(num_tasks, 0.0);
     w.task_cpu.assign(num_tasks, 0.0);
     w.task_on_caller.assign(num_tasks, 1);
+    w.task_thread.assign(num_tasks, std::thread::id{});
   }
   const std::thread::id caller = std::this_thread::get_id();
   each_task([&](std::size_t t) {
@@ -701,17 +702,19 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     w.task_seconds[t] += seconds_since(t0);
     w.task_cpu[t] = thread_cpu_seconds() - cpu0;
     w.task_on_caller[t] = std::this_thread::get_id() == caller;
+    w.task_thread[t] = std::this_thread::get_id();
   });
   patch_sizes();
   if (second_pass) each_task(pieces_forces);
   Clock::time_point tasks_end{};
-  if (timed) tasks_end = Clock::now();
+  double cpu_tasks_end = 0;
+  if (timed) tasks_end = Clock::now(), cpu_tasks_end = thread_cpu_seconds();
 
   // in order: loads per body, then the node states the tasks did not write
   // back (pieces of a body, and bodies whose rows' boxes meet; where
   // footprints overlap, the later body's state wins)
   for (std::size_t k = 0; k < nb; ++k)
-    if (!w.in_task[k]) w.lists[k].clear();
+    if (!w.in_task[k]) w.lists[k].v.clear();
   std::size_t made = 0;
   for (std::size_t t = 0; t < num_tasks; ++t) made += w.task_new[t];
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
@@ -733,7 +736,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
       SoilNode* n = w.stored[at];
       made += !n->stored;
       *n = w.next[at];
-      w.lists[k].push_back({n, i, row.j});
+      w.lists[k].v.push_back({n, i, row.j});
     }
   }
   store_.add_stored(made);
@@ -753,11 +756,11 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   for (std::size_t k = 0; k < contacts_.size(); ++k)
     if (!(k < nb && w.in_task[k] && contacts_disjoint_)) let_go(contacts_[k]);
   for (std::size_t k = 0; k < nb; ++k)
-    if (w.in_task[k]) let_go(w.deferred[k]);
+    if (w.in_task[k]) let_go(w.deferred[k].v);
   // this update's lists are the next one's
   contacts_.resize(std::max(contacts_.size(), nb));
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    if (k < nb) contacts_[k].swap(w.lists[k]);
+    if (k < nb) contacts_[k].swap(w.lists[k].v);
     else contacts_[k].clear();
   }
   contacts_disjoint_ = w.disjoint;
@@ -778,7 +781,33 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     // as the deal means them to run (every thread running): the busiest thread's share
     std::array<double, 256> dealt{};
     for (std::size_t t = 0; t < w.task_cpu.size(); ++t) dealt[w.thread_of(t)] += w.task_cpu[t];
-    u.task_cpu_dealt += *std::max_element(dealt.begin(), dealt.begin() + w.threads);
+    const double busiest = *std::max_element(dealt.begin(), dealt.begin() + w.threads);
+    u.task_cpu_dealt += busiest;
+    u.prepare_cpu += cpu_tasks_start - cpu_started;
+    u.finish_cpu += thread_cpu_seconds() - cpu_tasks_end;
+    // clean: each dealt thread's tasks ran on one thread of their own
+    bool clean = parallel;
+    std::array<std::thread::id, 256> ran{};
+    for (std::size_t t = 0; t < num_tasks && clean; ++t) {
+      std::thread::id& id = ran[w.thread_of(t)];
+      if (id == std::thread::id{}) id = w.task_thread[t];
+      clean = id == w.task_thread[t];
+    }
+    for (int p = 0; p < w.threads && clean; ++p)
+      for (int q = p + 1; q < w.threads && clean; ++q)
+        clean = ran[static_cast<std::size_t>(p)] == std::thread::id{} || ran[static_cast<std::size_t>(p)] != ran[static_cast<std::size_t>(q)];
+    if (u.record) {
+      u.per_update.insert(u.per_update.end(), {cpu_tasks_start - cpu_started, thread_cpu_seconds() - cpu_tasks_end,
+                                               clean ? 1.0 : 0.0, static_cast<double>(num_tasks)});
+      for (std::size_t t = 0; t < num_tasks; ++t)
+        u.per_update.insert(u.per_update.end(), {w.task_cpu[t], static_cast<double>(w.tasks[t].body),
+                                                 static_cast<double>(w.thread_of(t))});
+    }
+    if (clean) {
+      ++u.clean_updates;
+      u.clean_task_cpu_busiest += busiest;
+      for (double c : w.task_cpu) u.clean_task_cpu += c;
+    }
   }
   if (params_.bulldozing) {
     std::vector<double> displaced(nb, 0);

@@ -102,6 +102,21 @@ struct UpdateTimings {
   // the same for the threads the tasks are dealt to (what the busiest of
   // them would do with every thread running, whoever ran them here)
   double task_cpu_dealt = 0;
+  // the caller's CPU time in the serial parts, s (prepare, finish)
+  double prepare_cpu = 0, finish_cpu = 0;
+  // parallel updates in which every task ran on the thread it was dealt to
+  // (on a loaded machine a preempted helper's tasks go to the caller), and
+  // over those alone: the tasks' CPU summed over threads, and the busiest
+  // thread's, s.  With the serial parts' CPU this is the critical path of a
+  // two-thread update whatever else runs on the machine.
+  long clean_updates = 0;
+  double clean_task_cpu = 0, clean_task_cpu_busiest = 0;
+  // when `record` is set, per update: the caller's CPU in prepare and in
+  // finish (s), 1 if clean else 0, the number of tasks, then per task its
+  // CPU (s), its body and the thread it is dealt to (bench/scm_cpu.sh
+  // compares runs update by update)
+  bool record = false;
+  std::vector<double> per_update;
 };
 
 class SoilGrid {

@@ -37,6 +37,11 @@ SCMTerrain::SCMTerrain(const scm::Params& params) : TerrainSubsystem(params.name
   // MOTIVE_SCM_PROFILE=1: where the soil's time went, on stderr at the end
   if (const char* env = std::getenv("MOTIVE_SCM_PROFILE"); env && std::atoi(env) > 0) {
     timings_ = std::make_unique<scm::UpdateTimings>();
+    // MOTIVE_SCM_PROFILE_FILE=path: each update's CPU times too (bench/scm_cpu.sh)
+    if (const char* file = std::getenv("MOTIVE_SCM_PROFILE_FILE"); file && *file) {
+      profile_file_ = file;
+      timings_->record = true;
+    }
     soil_.set_timings(timings_.get());
   }
 }
@@ -52,6 +57,40 @@ void SCMTerrain::print_timings() const {
                name_.c_str(), t.updates, soil_.threads(), t.parallel_updates, static_cast<double>(t.visited) / n,
                t.prepare * us, t.rows * us, t.tasks * us, t.task_work * us, t.finish * us, (t.prepare + t.tasks + t.finish) * us,
                t.task_cpu_caller * us, t.task_cpu_helpers * us, t.task_cpu_busier * us, t.task_cpu_dealt * us);
+  // CPU times (thread clocks), which a loaded machine inflates far less than
+  // wall times: the serial parts, and the tasks over the updates in which
+  // every thread ran its own tasks; their sum is the critical path
+  const double serial_cpu = (t.prepare_cpu + t.finish_cpu) * us;
+  std::fprintf(stderr, "SCMTerrain '%s': CPU us an update: prepare %.2f, finish %.2f, tasks %.2f",
+               name_.c_str(), t.prepare_cpu * us, t.finish_cpu * us, (t.task_cpu_caller + t.task_cpu_helpers) * us);
+  if (t.clean_updates > 0) {
+    const double c = 1e6 / static_cast<double>(t.clean_updates);
+    std::fprintf(stderr, "; %ld updates with every thread on its own tasks: tasks %.2f in all, the busiest thread %.2f; "
+                 "critical path (serial + busiest) %.2f",
+                 t.clean_updates, t.clean_task_cpu * c, t.clean_task_cpu_busiest * c, serial_cpu + t.clean_task_cpu_busiest * c);
+  } else {
+    std::fprintf(stderr, "; critical path (serial + tasks) %.2f", serial_cpu + (t.task_cpu_caller + t.task_cpu_helpers) * us);
+  }
+  std::fprintf(stderr, "\n");
+  if (!profile_file_.empty()) {
+    // one line an update: prepare and finish CPU (us), clean (1/0), tasks,
+    // then per task its CPU (us), body and dealt thread
+    std::FILE* f = std::fopen(profile_file_.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "SCMTerrain '%s': cannot write %s\n", name_.c_str(), profile_file_.c_str());
+      return;
+    }
+    const std::vector<double>& v = t.per_update;
+    for (std::size_t k = 0; k + 4 <= v.size();) {
+      const std::size_t tasks = static_cast<std::size_t>(v[k + 3]);
+      std::fprintf(f, "%.3f %.3f %.0f %zu", 1e6 * v[k], 1e6 * v[k + 1], v[k + 2], tasks);
+      for (std::size_t c = 0; c < tasks; ++c)
+        std::fprintf(f, " %.3f %.0f %.0f", 1e6 * v[k + 4 + 3 * c], v[k + 5 + 3 * c], v[k + 6 + 3 * c]);
+      std::fprintf(f, "\n");
+      k += 4 + 3 * tasks;
+    }
+    std::fclose(f);
+  }
 }
 
 // The sinkage files are written once, at the end of a run (not when the

@@ -85,6 +85,7 @@ class SCMTerrain : public TerrainSubsystem {
   // the soil element of each body with shapes (owned by the System)
   std::vector<std::pair<BodyId, scm::SoilElement*>> elements_;
   std::unique_ptr<scm::UpdateTimings> timings_;  // MOTIVE_SCM_PROFILE set
+  std::string profile_file_;                      // MOTIVE_SCM_PROFILE_FILE, with it
 };
 
 }  // namespace motive::plugins
