@@ -125,9 +125,6 @@ struct SoilGrid::Work {
     int ti, tj;
   };
   std::vector<std::vector<MissingTile>> missing;  // per body: tiles under its rows not made yet
-  std::vector<std::vector<char>> seen;            // per body: its table's entries looked up this step
-  std::vector<std::vector<Row>> own_rows;         // per body: its rows, slots counted from 0
-  std::vector<std::size_t> own_slots;             // per body: its rows' slots
   double tan_phi = 0;                   // of the friction angle, once
 
   // f(t) for t in [0, n) on the team, task t on thread t mod size (the
@@ -224,29 +221,20 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   const std::size_t nb = bodies.size();
   if (w.meshes.size() < nb) {
     w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
-    w.own_rows.resize(nb), w.own_slots.resize(nb), w.missing.resize(nb), w.seen.resize(nb);
+    w.missing.resize(nb);
     w.tiles.resize(nb), w.old_tiles.resize(nb);
   }
   w.body_rows.resize(nb);
   w.box.resize(nb);
   const Clock::time_point started = timings_ ? Clock::now() : Clock::time_point{};
-  for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
-  if (timings_) timings_->rows += seconds_since(started);
   // the bodies' rows in body order, their slots one after the other
   w.rows.clear();
   std::size_t slots = 0;
-  for (std::size_t k = 0; k < nb; ++k) {
-    BodyRows& br = w.body_rows[k];
-    br.first = w.rows.size();
-    for (Row row : w.own_rows[k]) {
-      row.offset += slots;
-      w.rows.push_back(row);
-    }
-    br.last = w.rows.size();
-    slots += w.own_slots[k];
-    // tiles no body had made yet
+  for (std::size_t k = 0; k < nb; ++k) slots = find_body_rows(bodies, k, slots);
+  if (timings_) timings_->rows += seconds_since(started);
+  // tiles no body had made yet, in body order
+  for (std::size_t k = 0; k < nb; ++k)
     for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
-  }
   // footprints' bounding boxes pairwise: whether a task may write its
   // body's nodes back without meeting another body's
   w.disjoint = true;
@@ -263,24 +251,26 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   plan_tasks();
 }
 
-// Body k's rows (slots counted from 0), the bounding box of their nodes, and
-// the tiles under them that exist; the others go to Work::missing.
-void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size_t k) {
+// Body k's rows, appended to Work::rows with their slots from `slots` on,
+// the bounding box of their nodes, and the tiles under them that exist (the
+// others go to Work::missing); returns the slots used so far.
+std::size_t SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size_t k, std::size_t slots) {
   Work& w = *work_;
   const double dx = params_.spacing;
-  std::vector<Row>& rows = w.own_rows[k];
-  rows.clear();
   w.missing[k].clear();
-  w.own_slots[k] = 0;
   BodyRows& br = w.body_rows[k];
   br = BodyRows{};
+  br.first = br.last = w.rows.size();
   std::array<int, 4>& box = w.box[k];
   box = {0, -1, 0, -1};
   // grid indices clamped as doubles first: a body far off the patch must not overflow an int
   auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
   constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
   const SoilContactBody& b = bodies[k];
-  const auto no_rows = [&] { map_tiles(k); };
+  const auto no_rows = [&] {
+    map_tiles(k);
+    return slots;
+  };
   if (!ray_castable(b.shape->kind)) return no_rows();
   const Vec3 c = b.X_WS.translation();
   if (c.z() - world_half_extents(*b.shape, b.X_WS.linear()).z() > top_) return no_rows();
@@ -296,7 +286,6 @@ void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size
   }
   br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
   br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
-  std::size_t slots = 0;
   for (int j = br.j0; j <= br.j1; ++j) {
     Row row;
     row.body = static_cast<int>(k), row.j = j, row.offset = slots;
@@ -312,10 +301,11 @@ void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size
       box = {std::min(box[0], row.i0), std::max(box[1], row.i1), std::min(box[2], j), std::max(box[3], j)};
     }
     slots += static_cast<std::size_t>(std::max(0, row.size()));
-    rows.push_back(row);
+    w.rows.push_back(row);
   }
-  w.own_slots[k] = slots;
+  br.last = w.rows.size();
   map_tiles(k);
+  return slots;
 }
 
 // The tiles under body k's rows, most of them found in the body's table of
@@ -336,20 +326,29 @@ void SoilGrid::map_tiles(std::size_t k) {
   t.ti0 = NodeStore::tile_of(b[0]), t.tj0 = NodeStore::tile_of(b[2]);
   t.ni = NodeStore::tile_of(b[1]) - t.ti0 + 1, t.nj = NodeStore::tile_of(b[3]) - t.tj0 + 1;
   t.at.assign(static_cast<std::size_t>(t.ni * t.nj), nullptr);
-  std::vector<char>& seen = w.seen[k];
-  seen.assign(t.at.size(), 0);
-  for (const Row& row : w.own_rows[k]) {
-    if (row.size() <= 0) continue;
-    const int tj = NodeStore::tile_of(row.j);
-    for (int ti = NodeStore::tile_of(row.i0); ti <= NodeStore::tile_of(row.i1); ++ti) {
+  // a band of rows of one tile row at a time (rows come in j order): each
+  // tile under one of them looked up once, rather than once a row
+  const std::vector<Row>& rows = w.rows;
+  const std::size_t last = w.body_rows[k].last;
+  for (std::size_t first = w.body_rows[k].first; first < last;) {
+    const int tj = NodeStore::tile_of(rows[first].j);
+    std::size_t end = first;
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    for (; end < last && NodeStore::tile_of(rows[end].j) == tj; ++end)
+      if (rows[end].size() > 0) lo = std::min(lo, NodeStore::tile_of(rows[end].i0)), hi = std::max(hi, NodeStore::tile_of(rows[end].i1));
+    for (int ti = lo; ti <= hi; ++ti) {
+      // (a row's tiles are contiguous, but the band's rows need not cover every tile between lo and hi)
+      bool under = false;
+      for (std::size_t r = first; r < end && !under; ++r)
+        under = rows[r].size() > 0 && NodeStore::tile_of(rows[r].i0) <= ti && ti <= NodeStore::tile_of(rows[r].i1);
+      if (!under) continue;
       const std::size_t at = static_cast<std::size_t>((tj - t.tj0) * t.ni + (ti - t.ti0));
-      if (seen[at]) continue;
-      seen[at] = 1;
       NodeStore::Tile* e = old.find(ti, tj);
       if (!e) e = store_.find_tile(ti, tj);
       if (e) t.at[at] = e;
       else w.missing[k].push_back({at, ti, tj});
     }
+    first = end;
   }
 }
 

@@ -394,6 +394,9 @@ void Footprint::take_hull() {
     hull_[k++] = points_[i];
   }
   hull_size_ = std::max(1, k - 1);  // the last point repeats the first
+  // each edge's y interval, once (x_range is called for every row)
+  for (int e = 0, prev = hull_size_ - 1; e < hull_size_; prev = e++)
+    edge_y_[static_cast<std::size_t>(e)] = {std::min(hull_[prev].y(), hull_[e].y()), std::max(hull_[prev].y(), hull_[e].y())};
   y_lo_ = kInf, y_hi_ = -kInf;
   for (int i = 0; i < num_points_; ++i) y_lo_ = std::min(y_lo_, points_[i].y()), y_hi_ = std::max(y_hi_, points_[i].y());
 }
@@ -402,9 +405,10 @@ bool Footprint::x_range(double y, double& x_lo, double& x_hi) const {
   if (y < y_lo_ || y > y_hi_) return false;
   x_lo = kInf, x_hi = -kInf;
   for (int e = 0, prev = hull_size_ - 1; e < hull_size_; prev = e++) {
+    const auto& [ylo, yhi] = edge_y_[static_cast<std::size_t>(e)];
+    if (y < ylo || y > yhi) continue;
     const Eigen::Vector2d& a = hull_[prev];
     const Eigen::Vector2d& b = hull_[e];
-    if (y < std::min(a.y(), b.y()) || y > std::max(a.y(), b.y())) continue;
     if (a.y() == b.y()) {
       x_lo = std::min({x_lo, a.x(), b.x()}), x_hi = std::max({x_hi, a.x(), b.x()});
       continue;

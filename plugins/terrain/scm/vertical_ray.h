@@ -16,6 +16,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace motive::plugins::scm {
@@ -94,6 +95,7 @@ class Footprint {
   int num_points_ = 0;
   std::array<Eigen::Vector2d, 17> hull_{};  // counter-clockwise
   int hull_size_ = 0;
+  std::array<std::pair<double, double>, 17> edge_y_{};  // edge e (hull_[e - 1] to hull_[e]): its y range
   double y_lo_ = 0, y_hi_ = -1;
 };
 
