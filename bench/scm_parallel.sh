@@ -3,10 +3,13 @@
 # configs/scenarios/hmmwv_scm_1cm.yaml (or the scenario given) N times on one
 # thread and N times on two (`motive run --threads 1 / 2`), alternating, and
 # prints the median real-time factor of each, their ratio, and the step
-# breakdown (`--profile`, and the soil's own phases, MOTIVE_SCM_PROFILE=1) of
-# the median runs.  Fails if a two-thread run's CSV differs from the
-# one-thread run's (results must be bitwise identical).  Needs an otherwise
-# idle machine: two threads need two free cores, or the ratio means nothing.
+# breakdown (`--profile`) of the median runs; then one run of each with the
+# soil's own phases (MOTIVE_SCM_PROFILE=1, which reads the thread clocks, a
+# system call each, several times an update: kept out of the timed runs).
+# Fails if a two-thread run's CSV differs from the one-thread run's
+# (results must be bitwise identical).  Needs an otherwise idle machine: two
+# threads need two free cores, or the ratio means nothing (bench/scm_cpu.sh
+# estimates it from thread clocks on a loaded one).
 #   bench/scm_parallel.sh [N] [SCENARIO]      (after scripts/build.sh; N = 7)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,10 +19,11 @@ scenario=$(realpath "${2:-configs/scenarios/hmmwv_scm_1cm.yaml}")
 cli=$root/build/release/bin/motive
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-run() {  # threads, run index
+run() {  # threads, run index (0: the soil's profile on, not timed)
   # in the temporary folder: the soil's field files go there too
-  (cd "$out" && MOTIVE_SCM_PROFILE=1 "$cli" run "$scenario" --data-root "$root/configs" \
+  (cd "$out" && MOTIVE_SCM_PROFILE=$(( $2 == 0 )) "$cli" run "$scenario" --data-root "$root/configs" \
      --output "$out/t$1.csv" --threads "$1" --profile > "$out/t$1.$2.txt" 2> "$out/t$1.$2.err")
+  (( $2 == 0 )) && return
   sed -n 's/.*real-time factor \([0-9.]*\),.*/\1/p' "$out/t$1.$2.txt" | head -1 | sed "s/$/ $2/" >> "$out/rtf$1"
 }
 for i in $(seq "$runs"); do
@@ -38,5 +42,9 @@ for t in 1 2; do
   at=$([ "$t" = 1 ] && echo "$at1" || echo "$at2")
   echo "median run on $t thread(s):"
   grep -E "^  (terrain|kernel step|tires|output|rest of the loop) " "$out/t$t.$at.txt" || true
-  grep -E "^SCMTerrain" "$out/t$t.$at.err" | sed 's/^/  /' || true
+done
+for t in 1 2; do
+  run "$t" 0
+  echo "the soil's phases, a run on $t thread(s) with MOTIVE_SCM_PROFILE=1:"
+  grep -E "^SCMTerrain" "$out/t$t.0.err" | sed 's/^/  /' || true
 done
