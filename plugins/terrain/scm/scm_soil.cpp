@@ -44,7 +44,11 @@ struct Row {
 struct BodyRows {
   std::size_t first = 0, last = 0;
   int j0 = 0, j1 = -1;
-  bool whole = true;  // one task for all its rows
+  bool whole = true;          // one task for all its rows
+  bool rows_in_task = false;  // its rows and tiles found in its task (else before the tasks)
+  std::size_t slots0 = 0;     // its rows' first slot
+  std::size_t bound = 0;      // slots set aside for it: rows x its box's width
+  std::size_t visited = 0;    // nodes under its rows
 };
 
 // A parallel task: rows [begin, end) of one body, a whole body or a piece
@@ -94,6 +98,18 @@ struct SoilGrid::Work {
   };
   std::vector<RefList> lists;     // per body: its nodes in contact, being gathered
   std::vector<RefList> deferred;  // per body: nodes that left it, inside another's box
+  // nodes in contact in tiles not made yet when the body's task ran (its
+  // rows found in the task: tiles are made on one thread, after the tasks)
+  struct Late {
+    std::size_t at;
+    int i, j;
+  };
+  struct alignas(64) LateList {
+    std::vector<Late> v;
+  };
+  std::vector<LateList> late;
+  SoilNode zero;           // what a node of a tile not made yet reads as (never written)
+  std::size_t bound_total = 0;  // slots set aside, all bodies (the size of an update)
   std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
   std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
   std::vector<double> task_seconds;     // per task: its wall time (timings on)
@@ -108,10 +124,10 @@ struct SoilGrid::Work {
   std::vector<PreparedMesh> meshes;     // per body, for mesh shapes
   std::vector<RowRayCaster> casters;    // per body, for the other shapes
   std::vector<Footprint> footprints;
-  std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max of its rows
+  std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max bounding its rows (its footprint's box)
   // per body: the tiles under its rows, tile (ti, tj) at (tj - tj0) * ni + ti - ti0
   // (nullptr where no row is); last step's kept, to find most of them again
-  struct Tiles {
+  struct alignas(64) Tiles {  // (a line of its own: a task swaps and fills its body's)
     int ti0 = 0, tj0 = 0, ni = 0, nj = 0;
     std::vector<NodeStore::Tile*> at;
     NodeStore::Tile* find(int ti, int tj) const {
@@ -209,32 +225,51 @@ double SoilGrid::height(double x, double y) const noexcept {
          fu * fv * level(i + 1, j + 1);
 }
 
-// The rows of nodes under each shape's footprint (the part of the shape
-// below the soil's highest level), their buffer slots, their tiles, and the
-// tasks, all on the calling thread: dealt to the team, the bodies' rows
-// cost more than they saved (at 1 cm, 7.6 us an update serial, 20.4 us on
-// two threads, the rows and tiles a helper wrote being read back by the
-// caller; the 1 cm scenario's two-thread speed-up went from 1.38 to 1.49
-// with them serial).
+// Before the tasks, on the calling thread: each shape's footprint (the part
+// of the shape below the soil's highest level), the box of nodes it spans,
+// slots for its rows and whether its task finds its rows itself; the rows
+// of the bodies that are cut into pieces, and their tiles; the tasks.  A
+// body whose task finds its rows and tiles takes that work (about 1.5 us a
+// wheel at 1 cm) off the serial part; dealt to the team before the tasks
+// instead, the bodies' rows cost more than they saved (at 1 cm, 7.6 us an
+// update serial, 20.4 us on two threads, a fork-join more and the rows a
+// helper wrote read back by the caller).
 void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   Work& w = *work_;
   const std::size_t nb = bodies.size();
   if (w.meshes.size() < nb) {
     w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
-    w.missing.resize(nb);
+    w.missing.resize(nb), w.late.resize(nb);
     w.tiles.resize(nb), w.old_tiles.resize(nb);
   }
   w.body_rows.resize(nb);
   w.box.resize(nb);
   const Clock::time_point started = timings_ ? Clock::now() : Clock::time_point{};
   // the bodies' rows in body order, their slots one after the other
-  w.rows.clear();
-  std::size_t slots = 0;
-  for (std::size_t k = 0; k < nb; ++k) slots = find_body_rows(bodies, k, slots);
-  if (timings_) timings_->rows += seconds_since(started);
-  // tiles no body had made yet, in body order
-  for (std::size_t k = 0; k < nb; ++k)
+  std::size_t rows = 0, slots = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    prepare_body(bodies, k, rows, slots);
+    rows += w.body_rows[k].last - w.body_rows[k].first;
+    slots += w.body_rows[k].bound;
+  }
+  w.rows.resize(rows);
+  w.bound_total = slots;
+  // a body finds its rows in its task unless it is to be cut into pieces:
+  // above half the update's slots (a thread's share on two threads, whatever
+  // the threads, so that the order tiles are made in is the same for any),
+  // or pieces asked for (tests)
+  for (std::size_t k = 0; k < nb; ++k) {
+    BodyRows& br = w.body_rows[k];
+    w.late[k].v.clear();
+    if (br.last == br.first) continue;  // (its table of tiles emptied already)
+    br.rows_in_task = piece_nodes_ == 0 && 2 * br.bound <= slots;
+    if (br.rows_in_task) continue;
+    br.visited = body_rows(k);
+    map_tiles(k);
+    // tiles no body had made yet, in body order
     for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
+  }
+  if (timings_) timings_->rows += seconds_since(started);
   // footprints' bounding boxes pairwise: whether a task may write its
   // body's nodes back without meeting another body's
   w.disjoint = true;
@@ -243,7 +278,6 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
       const std::array<int, 4>&p = w.box[a], &q = w.box[c];
       if (p[1] >= p[0] && q[1] >= q[0] && p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3]) w.disjoint = false;
     }
-  last_visited_ = static_cast<long>(slots);
   w.contact_z.resize(slots);
   w.stored.resize(slots);
   w.next.resize(slots);
@@ -251,26 +285,26 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   plan_tasks();
 }
 
-// Body k's rows, appended to Work::rows with their slots from `slots` on,
-// the bounding box of their nodes, and the tiles under them that exist (the
-// others go to Work::missing); returns the slots used so far.
-std::size_t SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size_t k, std::size_t slots) {
+// Body k's footprint, the box of nodes it spans (with a node to spare on
+// each side in i: the rows' x ranges are the hull's within round-off), its
+// rows' place in Work::rows from `rows` on and its slots from `slots` on.
+void SoilGrid::prepare_body(std::span<const SoilContactBody> bodies, std::size_t k, std::size_t rows,
+                            std::size_t slots) {
   Work& w = *work_;
   const double dx = params_.spacing;
   w.missing[k].clear();
   BodyRows& br = w.body_rows[k];
   br = BodyRows{};
-  br.first = br.last = w.rows.size();
+  br.first = br.last = rows;
+  br.slots0 = slots;
   std::array<int, 4>& box = w.box[k];
   box = {0, -1, 0, -1};
   // grid indices clamped as doubles first: a body far off the patch must not overflow an int
   auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
   constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
   const SoilContactBody& b = bodies[k];
-  const auto no_rows = [&] {
-    map_tiles(k);
-    return slots;
-  };
+  // (no rows: the body's table of tiles emptied)
+  const auto no_rows = [&] { map_tiles(k); };
   if (!ray_castable(b.shape->kind)) return no_rows();
   const Vec3 c = b.X_WS.translation();
   if (c.z() - world_half_extents(*b.shape, b.X_WS.linear()).z() > top_) return no_rows();
@@ -286,26 +320,39 @@ std::size_t SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, st
   }
   br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
   br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
+  const int i0 = std::max(0, index(std::ceil((fp.x_min() - kMargin - x_min_) / dx), nx_) - 1);
+  const int i1 = std::min(nx_, index(std::floor((fp.x_max() + kMargin - x_min_) / dx), nx_) + 1);
+  if (br.j1 < br.j0 || i1 < i0) return no_rows();
+  br.last = br.first + static_cast<std::size_t>(br.j1 - br.j0 + 1);
+  box = {i0, i1, br.j0, br.j1};
+  br.bound = (br.last - br.first) * static_cast<std::size_t>(i1 - i0 + 1);
+}
+
+// Body k's rows into its place in Work::rows, their slots from its first
+// on; returns the nodes under them.
+std::size_t SoilGrid::body_rows(std::size_t k) {
+  Work& w = *work_;
+  const double dx = params_.spacing;
+  const BodyRows& br = w.body_rows[k];
+  const std::array<int, 4>& box = w.box[k];
+  auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
+  constexpr double kMargin = 1e-9;  // m, as in prepare_body
+  const Footprint& fp = w.footprints[k];
+  std::size_t slots = br.slots0;
   for (int j = br.j0; j <= br.j1; ++j) {
-    Row row;
+    Row& row = w.rows[br.first + static_cast<std::size_t>(j - br.j0)];
+    row = Row{};
     row.body = static_cast<int>(k), row.j = j, row.offset = slots;
     double lo = 0, hi = 0;
     if (fp.x_range(std::clamp(y_of(j), fp.y_min(), fp.y_max()), lo, hi)) {
-      row.i0 = std::max(0, index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
-      row.i1 = std::min(nx_, index(std::floor((hi + kMargin - x_min_) / dx), nx_));
+      // (within the box but by round-off: clamped, so that the slots set aside hold the rows)
+      row.i0 = std::max(box[0], index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
+      row.i1 = std::min(box[1], index(std::floor((hi + kMargin - x_min_) / dx), nx_));
     }
-    if (row.i1 < row.i0) {
-      row.i0 = 0, row.i1 = -1;
-    } else {
-      if (box[1] < box[0]) box = {row.i0, row.i1, j, j};
-      box = {std::min(box[0], row.i0), std::max(box[1], row.i1), std::min(box[2], j), std::max(box[3], j)};
-    }
+    if (row.i1 < row.i0) row.i0 = 0, row.i1 = -1;
     slots += static_cast<std::size_t>(std::max(0, row.size()));
-    w.rows.push_back(row);
   }
-  br.last = w.rows.size();
-  map_tiles(k);
-  return slots;
+  return slots - br.slots0;
 }
 
 // The tiles under body k's rows, most of them found in the body's table of
@@ -357,7 +404,7 @@ void SoilGrid::map_tiles(std::size_t k) {
 // alone and rows are combined in order, so the cut changes no result.
 void SoilGrid::plan_tasks() {
   Work& w = *work_;
-  const std::size_t nb = w.body_rows.size(), slots = static_cast<std::size_t>(last_visited_);
+  const std::size_t nb = w.body_rows.size(), slots = w.bound_total;
   w.tasks.clear();
   w.split = false;
   const std::size_t share = (slots + static_cast<std::size_t>(w.threads) - 1) / static_cast<std::size_t>(w.threads);
@@ -367,6 +414,15 @@ void SoilGrid::plan_tasks() {
   for (std::size_t k = 0; k < nb; ++k) {
     const BodyRows& br = w.body_rows[k];
     if (br.last == br.first) continue;
+    if (br.rows_in_task) {
+      // one task (its rows are not known yet)
+      Task t;
+      t.body = k, t.begin = br.first, t.end = br.last, t.whole_body = true, t.halo = halo;
+      w.tasks.push_back(t);
+      w.body_rows[k].whole = true;
+      w.in_task[k] = w.disjoint;
+      continue;
+    }
     std::size_t nodes = 0, widest = 0;
     for (std::size_t r = br.first; r < br.last; ++r) {
       nodes += static_cast<std::size_t>(std::max(0, w.rows[r].size()));
@@ -419,11 +475,15 @@ void SoilGrid::cast_rays(std::span<const SoilContactBody> bodies, std::size_t r,
       continue;
     }
     const int i = row.i0 + a;
-    SoilNode* node = &NodeStore::in_tile(*tiles.find(NodeStore::tile_of(i), tj), i, row.j);
-    if (!(z[a] < z0 - node->plastic_sinkage))
+    // a tile not made yet (a body whose task found its rows) holds untouched nodes
+    NodeStore::Tile* tile = tiles.find(NodeStore::tile_of(i), tj);
+    SoilNode* node = tile ? &NodeStore::in_tile(*tile, i, row.j) : &w.zero;
+    if (!(z[a] < z0 - node->plastic_sinkage)) {
       z[a] = kInf;
-    else if (stored_out)
+    } else if (stored_out) {
       stored_out[a] = node;
+      if (!tile) w.late[k].v.push_back({row.offset + static_cast<std::size_t>(a), i, row.j});
+    }
   }
 }
 
@@ -460,7 +520,11 @@ double SoilGrid::bekker_b(long nodes, long edges) const noexcept {
 void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std::size_t t) {
   Work& w = *work_;
   const Task& task = w.tasks[t];
-  const BodyRows& br = w.body_rows[task.body];
+  BodyRows& br = w.body_rows[task.body];
+  if (br.rows_in_task) {
+    br.visited = body_rows(task.body);
+    map_tiles(task.body);
+  }
   for (std::size_t r = task.begin; r < task.end; ++r)
     cast_rays(bodies, r, w.contact_z.data() + w.rows[r].offset, w.stored.data() + w.rows[r].offset);
   double* halo_before = nullptr;
@@ -536,6 +600,7 @@ void SoilGrid::write_back(std::size_t t) {
       const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
       if (!(w.contact_z[at] < kInf)) continue;
       SoilNode* n = w.stored[at];
+      if (n == &w.zero) continue;  // its tile is made after the tasks
       made += !n->stored;
       *n = w.next[at];
       list.push_back({n, i, row.j});
@@ -673,7 +738,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, w.b_of[task.body], r);
   };
   const std::size_t num_tasks = w.tasks.size();
-  const bool parallel = w.team && last_visited_ >= parallel_min_nodes_ && num_tasks > 1;
+  const bool parallel = w.team && static_cast<long>(w.bound_total) >= parallel_min_nodes_ && num_tasks > 1;
   // (Work::deal: a task on the same thread from step to step)
   const auto each_task = [&](auto&& per_task) {
     if (!parallel) {
@@ -703,6 +768,25 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     w.task_on_caller[t] = std::this_thread::get_id() == caller;
     w.task_thread[t] = std::this_thread::get_id();
   });
+  // the tiles the tasks found missing, made in body order, and the nodes in
+  // contact in them: written back here for the bodies whose tasks write
+  // theirs, by the loop below for the others
+  std::size_t made = 0;
+  last_visited_ = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BodyRows& br = w.body_rows[k];
+    last_visited_ += static_cast<long>(br.visited);
+    if (!br.rows_in_task) continue;
+    for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
+    for (const Work::Late& late : w.late[k].v) {
+      SoilNode* n = &NodeStore::in_tile(*w.tiles[k].find(NodeStore::tile_of(late.i), NodeStore::tile_of(late.j)), late.i, late.j);
+      w.stored[late.at] = n;
+      if (!w.in_task[k]) continue;
+      made += !n->stored;
+      *n = w.next[late.at];
+      w.lists[k].v.push_back({n, late.i, late.j});
+    }
+  }
   patch_sizes();
   if (second_pass) each_task(pieces_forces);
   Clock::time_point tasks_end{};
@@ -714,7 +798,6 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   // footprints overlap, the later body's state wins)
   for (std::size_t k = 0; k < nb; ++k)
     if (!w.in_task[k]) w.lists[k].v.clear();
-  std::size_t made = 0;
   for (std::size_t t = 0; t < num_tasks; ++t) made += w.task_new[t];
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
     const Row& row = w.rows[r];

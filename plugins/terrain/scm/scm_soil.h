@@ -188,7 +188,8 @@ class SoilGrid {
  private:
   struct Work;
   void find_rows(std::span<const SoilContactBody> bodies);
-  std::size_t find_body_rows(std::span<const SoilContactBody> bodies, std::size_t body, std::size_t slots);
+  void prepare_body(std::span<const SoilContactBody> bodies, std::size_t body, std::size_t rows, std::size_t slots);
+  std::size_t body_rows(std::size_t body);
   void plan_tasks();
   void cast_rays(std::span<const SoilContactBody> bodies, std::size_t row, double* z, SoilNode** stored);
   void count_patch(std::size_t row, const double* z_before, const double* z, const double* z_after);

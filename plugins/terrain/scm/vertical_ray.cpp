@@ -397,8 +397,11 @@ void Footprint::take_hull() {
   // each edge's y interval, once (x_range is called for every row)
   for (int e = 0, prev = hull_size_ - 1; e < hull_size_; prev = e++)
     edge_y_[static_cast<std::size_t>(e)] = {std::min(hull_[prev].y(), hull_[e].y()), std::max(hull_[prev].y(), hull_[e].y())};
-  y_lo_ = kInf, y_hi_ = -kInf;
-  for (int i = 0; i < num_points_; ++i) y_lo_ = std::min(y_lo_, points_[i].y()), y_hi_ = std::max(y_hi_, points_[i].y());
+  y_lo_ = kInf, y_hi_ = -kInf, x_lo_ = kInf, x_hi_ = -kInf;
+  for (int i = 0; i < num_points_; ++i) {
+    y_lo_ = std::min(y_lo_, points_[i].y()), y_hi_ = std::max(y_hi_, points_[i].y());
+    x_lo_ = std::min(x_lo_, points_[i].x()), x_hi_ = std::max(x_hi_, points_[i].x());
+  }
 }
 
 bool Footprint::x_range(double y, double& x_lo, double& x_hi) const {

@@ -85,6 +85,9 @@ class Footprint {
   void set_box(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper);
   double y_min() const { return y_lo_; }
   double y_max() const { return y_hi_; }
+  // The hull's x extent (x_range gives no x outside it but by round-off).
+  double x_min() const { return x_lo_; }
+  double x_max() const { return x_hi_; }
   // The hull's x interval on the line y = y_W; false when the line misses it.
   bool x_range(double y_W, double& x_lo, double& x_hi) const;
 
@@ -96,7 +99,7 @@ class Footprint {
   std::array<Eigen::Vector2d, 17> hull_{};  // counter-clockwise
   int hull_size_ = 0;
   std::array<std::pair<double, double>, 17> edge_y_{};  // edge e (hull_[e - 1] to hull_[e]): its y range
-  double y_lo_ = 0, y_hi_ = -1;
+  double y_lo_ = 0, y_hi_ = -1, x_lo_ = 0, x_hi_ = -1;
 };
 
 // Radius of a sphere about the shape origin that holds the whole shape, m;
