@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -488,8 +490,10 @@ TEST(ScmGrid, StoresOnlyTheTouchedNodes) {
 }
 
 // A deterministic scene: three wheels and a sphere moving over the soil.
+// With `nodes`, every stored node's state at the end too, sorted by (i, j),
+// and the tile count last.
 std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double bekker_kc = 2e4,
-                              std::size_t piece_nodes = 0) {
+                              std::size_t piece_nodes = 0, std::vector<double>* nodes = nullptr) {
   Params s = soil_params();
   s.spacing = 0.02;
   s.bekker_kc = bekker_kc;
@@ -526,6 +530,18 @@ std::vector<double> run_scene(int threads, long parallel_min_nodes = 0, double b
   }
   for (int i = 0; i <= soil.nx(); i += 7)
     for (int j = 0; j <= soil.ny(); j += 3) out.push_back(soil.height(soil.x_of(i) + 0.003, soil.y_of(j) + 0.007));
+  if (nodes) {
+    std::vector<std::array<double, 11>> all;
+    soil.for_each_node([&](int i, int j, const SoilNode& n) {
+      all.push_back({double(i), double(j), n.plastic_sinkage, n.level, n.shear_displacement, n.pressure, n.shear,
+                     n.peak_pressure, double(n.update), double(n.in_contact), double(n.stored)});
+    });
+    std::sort(all.begin(), all.end());
+    nodes->clear();
+    for (const auto& a : all) nodes->insert(nodes->end(), a.begin(), a.end());
+    nodes->push_back(static_cast<double>(soil.num_stored_nodes()));
+    nodes->push_back(static_cast<double>(soil.num_tiles()));
+  }
   return out;
 }
 
@@ -622,6 +638,30 @@ TEST(ScmGrid, CuttingBodiesIntoPiecesChangesNoBit) {
         EXPECT_EQ(std::memcmp(cut.data(), whole.data(), whole.size() * sizeof(double)), 0)
             << "k_c " << kc << ", pieces of " << piece << " nodes, " << threads << " threads";
       }
+  }
+}
+
+// A body not cut into pieces finds its rows and tiles in its own task, and
+// the nodes it meets in tiles not made yet are written back after the
+// tasks, once the tiles are made; pieces (or any piece size asked for)
+// find their rows before the tasks.  Both ways, on 1 and 2 threads, the
+// soil ends with the same nodes in the same states and the same tiles (the
+// wheels and the ball cross tile boundaries every few steps, so tiles are
+// made after the tasks all along).
+TEST(ScmGrid, RowsFoundInTheTasksLeaveTheSameSoilAsRowsFoundBefore) {
+  std::vector<double> in_task_1, in_task_2, before_whole, before_pieces;
+  const std::vector<double> a = run_scene(1, 0, 2e4, 0, &in_task_1);
+  const std::vector<double> b = run_scene(2, 0, 2e4, 0, &in_task_2);
+  const std::vector<double> c = run_scene(1, 0, 2e4, 1000000, &before_whole);  // one piece each, rows before
+  const std::vector<double> d = run_scene(2, 0, 2e4, 7, &before_pieces);
+  ASSERT_GT(in_task_1.size(), 11u * 1000);  // a thousand nodes and more touched
+  for (const std::vector<double>* other : {&in_task_2, &before_whole, &before_pieces}) {
+    ASSERT_EQ(other->size(), in_task_1.size());
+    EXPECT_EQ(std::memcmp(other->data(), in_task_1.data(), in_task_1.size() * sizeof(double)), 0);
+  }
+  for (const std::vector<double>* other : {&b, &c, &d}) {
+    ASSERT_EQ(other->size(), a.size());
+    EXPECT_EQ(std::memcmp(other->data(), a.data(), a.size() * sizeof(double)), 0);
   }
 }
 
