@@ -64,7 +64,9 @@ struct Task {
 };
 
 // One row's share of a body's load, summed in the row's node order.
-struct RowSum {
+// (on a cache line or two of its own: the rows at the ends of two bodies' runs
+// are summed node by node on two threads)
+struct alignas(64) RowSum {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
   Vec3 pressure_moment = Vec3::Zero();  // sum of f_z times the node's point (centre of pressure)

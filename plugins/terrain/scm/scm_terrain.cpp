@@ -34,6 +34,13 @@ SCMTerrain::SCMTerrain(const ConfigValue& config, const CreateContext&) : SCMTer
 
 SCMTerrain::SCMTerrain(const scm::Params& params) : TerrainSubsystem(params.name), soil_(params) {
   soil_.set_threads(thread_count(params.threads));
+  // MOTIVE_SCM_PARALLEL_MIN_NODES=N: the parallel tasks' threshold (SoilGrid::
+  // set_parallel_min_nodes; 0: every update), to measure where threads pay
+  if (const char* env = std::getenv("MOTIVE_SCM_PARALLEL_MIN_NODES"); env && *env) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (end && *end == '\0' && n >= 0) soil_.set_parallel_min_nodes(n);
+  }
   // MOTIVE_SCM_PROFILE=1: where the soil's time went, on stderr at the end
   if (const char* env = std::getenv("MOTIVE_SCM_PROFILE"); env && std::atoi(env) > 0) {
     timings_ = std::make_unique<scm::UpdateTimings>();
