@@ -853,6 +853,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     ++u.updates;
     u.parallel_updates += parallel;
     u.visited += last_visited_;
+    u.slots += static_cast<long>(w.bound_total);
     u.prepare += std::chrono::duration<double>(tasks_start - started).count();
     u.tasks += std::chrono::duration<double>(tasks_end - tasks_start).count();
     u.finish += seconds_since(tasks_end);

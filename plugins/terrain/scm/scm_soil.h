@@ -29,18 +29,23 @@
 // by a hash map keyed by tile index (node_store.h), so memory follows the
 // touched area.  Work: only the nodes under each shape's footprint (its
 // active domain: the rows of nodes under the part of the shape below the
-// soil's highest level, vertical_ray.h Footprint) are visited; the tiles
-// under a footprint are made before the parallel work and each body keeps
-// its tiles from the last step, so the tasks look nothing up in the map.
+// soil's highest level, vertical_ray.h Footprint) are visited; each body
+// keeps its table of tiles from the last step, so the tasks rarely look a
+// tile up in the map, and never make one.
 // Threads: one task per body (large bodies cut into pieces of rows) on a
 // spinning thread team (motive/kernel/thread_team.h), which keeps task t on
-// the same thread from step to step, so a body's nodes stay in one core's
-// cache: a body whose footprint meets no other's does its rays, patch
-// counts, forces, the write-back of its nodes and the release of the nodes
-// that left it in its task, and only the per-row sums cross cores.  Every
-// row is summed in node order and rows are combined in row order after the
-// tasks, so results are bitwise identical for any number of threads and
-// any cut.
+// thread t mod threads from step to step, so a body's nodes stay in one
+// core's cache (on two threads the left wheels on one, the right on the
+// other: a rear wheel runs in the rut its own thread wrote).  Before the
+// tasks, one thread prepares each footprint and sets aside slots for its
+// rows; a body not cut into pieces then finds its rows and tiles, casts its
+// rays, counts its patch, computes its forces, writes its nodes back and
+// releases the nodes that left it in its own task (nodes in tiles not made
+// yet read as untouched and are written back after the tasks, once one
+// thread has made the tiles in body order); only the body's load and a few
+// lines cross cores.  Every row is summed in node order and rows are
+// combined in row order after the tasks, so results are bitwise identical
+// for any number of threads and any cut.
 //
 // Frames: W world (the soil surface is horizontal, at height center_W.z).
 #pragma once
@@ -90,6 +95,7 @@ struct SoilLoad {
 struct UpdateTimings {
   long updates = 0, parallel_updates = 0;
   long visited = 0;      // nodes visited, summed
+  long slots = 0;        // slots set aside for them (rows x footprint box width), summed
   double prepare = 0;    // s, footprints, rows, tiles, tasks (includes `rows`)
   double rows = 0;       // s, each body's footprint, rows and tiles (parallel when the last update was large)
   double tasks = 0;      // s, wall time of the tasks (rays, patch, forces, write-back; parallel or not)
@@ -160,9 +166,10 @@ class SoilGrid {
   // --threads N`, a tbb::global_control).
   void set_threads(int threads);
   int threads() const noexcept;
-  // The tasks run in parallel when the active domains hold at least this
-  // many nodes and there is more than one task; the result is the same
-  // either way.  Below it a fork-join costs more than it saves: on the
+  // The tasks run in parallel when the slots set aside for the active
+  // domains (each body's rows times its footprint box's width: at 1 cm about
+  // twice the nodes visited) number at least this many and there is more
+  // than one task; the result is the same either way.  Below it a fork-join costs more than it saves: on the
   // 2-core VM this was tuned on a cache line moves between the cores in
   // ~0.25 us and a fork-join on a spinning team costs ~1 us, and the HMMWV
   // on 5 cm soil visits about 220 nodes a step, some 6 us of work.

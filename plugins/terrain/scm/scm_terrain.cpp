@@ -58,10 +58,11 @@ void SCMTerrain::print_timings() const {
   if (t.updates == 0) return;
   const double n = static_cast<double>(t.updates), us = 1e6 / n;
   std::fprintf(stderr,
-               "SCMTerrain '%s': %ld updates on %d thread(s) (%ld parallel), %.0f nodes visited an update; "
+               "SCMTerrain '%s': %ld updates on %d thread(s) (%ld parallel), %.0f nodes visited an update (%.0f slots); "
                "us an update: prepare %.2f (bodies' rows %.2f), tasks %.2f (their work %.2f), finish %.2f, total %.2f; "
                "tasks' CPU on the caller %.2f, on helpers %.2f, the busier thread's %.2f, the busiest as dealt %.2f\n",
                name_.c_str(), t.updates, soil_.threads(), t.parallel_updates, static_cast<double>(t.visited) / n,
+               static_cast<double>(t.slots) / n,
                t.prepare * us, t.rows * us, t.tasks * us, t.task_work * us, t.finish * us, (t.prepare + t.tasks + t.finish) * us,
                t.task_cpu_caller * us, t.task_cpu_helpers * us, t.task_cpu_busier * us, t.task_cpu_dealt * us);
   // CPU times (thread clocks), which a loaded machine inflates far less than
