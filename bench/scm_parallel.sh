@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 root=$PWD
 runs=${1:-7}
 scenario=$(realpath "${2:-configs/scenarios/hmmwv_scm_1cm.yaml}")
-cli=$root/build/release/bin/motive
+cli=${MOTIVE_CLI:-$root/build/release/bin/motive}  # MOTIVE_CLI: another build (A/B comparisons)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 run() {  # threads, run index (0: the soil's profile on, not timed)
