@@ -17,6 +17,8 @@
 # (microseconds a step, e.g. REST_US=37, the idle machine's figure).  The
 # fork-join itself (~1-6 us an update on an idle machine) is not in it.
 # Fails if a two-thread run's CSV differs from the one-thread run's.
+# NICE="nice -n -10" runs the runs so (more updates in which both threads
+# run on a loaded machine); MOTIVE_CLI=path another build's motive.
 #   bench/scm_cpu.sh [N] [SCENARIO]      (after scripts/build.sh; N = 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
