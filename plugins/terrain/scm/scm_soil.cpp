@@ -44,7 +44,11 @@ struct Row {
 struct BodyRows {
   std::size_t first = 0, last = 0;
   int j0 = 0, j1 = -1;
-  bool whole = true;  // one task for all its rows
+  bool whole = true;          // one task for all its rows
+  bool rows_in_task = false;  // its rows and tiles found in its task (else before the tasks)
+  std::size_t slots0 = 0;     // its rows' first slot
+  std::size_t bound = 0;      // slots set aside for it: rows x its box's width
+  std::size_t visited = 0;    // nodes under its rows
 };
 
 // A parallel task: rows [begin, end) of one body, a whole body or a piece
@@ -60,7 +64,9 @@ struct Task {
 };
 
 // One row's share of a body's load, summed in the row's node order.
-struct RowSum {
+// (on a cache line or two of its own: the rows at the ends of two bodies' runs
+// are summed node by node on two threads)
+struct alignas(64) RowSum {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
   Vec3 pressure_moment = Vec3::Zero();  // sum of f_z times the node's point (centre of pressure)
@@ -86,13 +92,32 @@ struct SoilGrid::Work {
   std::vector<double> contact_z;        // per slot: the body's underside where in contact, +inf elsewhere
   std::vector<double> halo_z;           // as contact_z, for the tasks' halo rows
   std::vector<SoilNode*> stored;        // per slot in contact: the stored node, nullptr when new
-  std::vector<std::vector<ContactRef>> lists;     // per body: its nodes in contact, being gathered
-  std::vector<std::vector<ContactRef>> deferred;  // per body: nodes that left it, inside another's box
+  // a list of nodes on a cache line of its own: the tasks of two bodies on
+  // two threads push into their lists at once (a shared line would move
+  // between the cores at every push)
+  struct alignas(64) RefList {
+    std::vector<ContactRef> v;
+  };
+  std::vector<RefList> lists;     // per body: its nodes in contact, being gathered
+  std::vector<RefList> deferred;  // per body: nodes that left it, inside another's box
+  // nodes in contact in tiles not made yet when the body's task ran (its
+  // rows found in the task: tiles are made on one thread, after the tasks)
+  struct Late {
+    std::size_t at;
+    int i, j;
+  };
+  struct alignas(64) LateList {
+    std::vector<Late> v;
+  };
+  std::vector<LateList> late;
+  SoilNode zero;           // what a node of a tile not made yet reads as (never written)
+  std::size_t bound_total = 0;  // slots set aside, all bodies (the size of an update)
   std::vector<char> in_task;            // per body: one task, alone on its nodes: it writes them back itself
   std::vector<std::size_t> task_new;    // per task: nodes it stored for the first time
   std::vector<double> task_seconds;     // per task: its wall time (timings on)
   std::vector<double> task_cpu;         // per task: its thread's CPU time in it (timings on)
   std::vector<char> task_on_caller;     // per task: whether the calling thread ran it (timings on)
+  std::vector<std::thread::id> task_thread;  // per task: the thread that ran it (timings on)
   SoilLoad* loads = nullptr;            // the update's loads, one per body
   std::vector<SoilNode> next;           // per slot in contact: its new state
   std::vector<RowSum> sums;
@@ -101,10 +126,10 @@ struct SoilGrid::Work {
   std::vector<PreparedMesh> meshes;     // per body, for mesh shapes
   std::vector<RowRayCaster> casters;    // per body, for the other shapes
   std::vector<Footprint> footprints;
-  std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max of its rows
+  std::vector<std::array<int, 4>> box;  // per body: i_min, i_max, j_min, j_max bounding its rows (its footprint's box)
   // per body: the tiles under its rows, tile (ti, tj) at (tj - tj0) * ni + ti - ti0
   // (nullptr where no row is); last step's kept, to find most of them again
-  struct Tiles {
+  struct alignas(64) Tiles {  // (a line of its own: a task swaps and fills its body's)
     int ti0 = 0, tj0 = 0, ni = 0, nj = 0;
     std::vector<NodeStore::Tile*> at;
     NodeStore::Tile* find(int ti, int tj) const {
@@ -118,40 +143,27 @@ struct SoilGrid::Work {
     int ti, tj;
   };
   std::vector<std::vector<MissingTile>> missing;  // per body: tiles under its rows not made yet
-  std::vector<std::vector<char>> seen;            // per body: its table's entries looked up this step
-  std::vector<std::vector<Row>> own_rows;         // per body: its rows, slots counted from 0
-  std::vector<std::size_t> own_slots;             // per body: its rows' slots
   double tan_phi = 0;                   // of the friction angle, once
 
-  // f(t) for t in [0, n) on the team, dealt to the threads back and forth
-  // (2 threads: t = 0, 3, 4, 7, ... on the caller, 1, 2, 5, 6, ... on the
-  // helper), the same way every step while all threads run (ThreadTeam
-  // keeps part p on thread p mod size), so that a body's nodes stay in one
-  // core's cache.  Back and forth because bodies come in axle order, left
-  // then right: each thread gets one front and one rear wheel of opposite
-  // sides.  (On hmmwv_scm_1cm the four wheels' tasks cost within 4 % of
-  // each other over the run, and the three pairings gave the same busier
-  // half, 54 % of a step's task time: what is left is step-to-step jitter.)
+  // f(t) for t in [0, n) on the team, task t on thread t mod size (the
+  // caller is thread 0), the same way every step while all threads run
+  // (ThreadTeam keeps part p on thread p mod size), so that a body's nodes
+  // stay in one core's cache.  Bodies come in axle order, left then right,
+  // so on two threads one takes the left wheels and the other the right:
+  // a rear wheel runs in its front wheel's rut, whose nodes that thread
+  // wrote when the front wheel passed.  (On hmmwv_scm_1cm, thread clocks
+  // over updates in which both threads ran their own tasks: the two
+  // threads' tasks took 5.0 % more CPU than one thread's; dealt back and
+  // forth, one front and one rear wheel of opposite sides each, 7.8 %; the
+  // busier half 53 to 54 % of the tasks' CPU either way.)
   // The thread deal() means task t for (with at most 1024 parts).
-  std::size_t thread_of(std::size_t t) const {
-    const std::size_t size = static_cast<std::size_t>(threads), round = t / size, q = t % size;
-    return round % 2 ? size - 1 - q : q;
-  }
+  std::size_t thread_of(std::size_t t) const { return t % static_cast<std::size_t>(threads); }
   template <class F>
   void deal(std::size_t n, F&& f) {
-    const std::size_t size = static_cast<std::size_t>(threads);
     constexpr std::size_t kParts = 1024;  // ThreadTeam's limit
-    const std::size_t parts = (n + size - 1) / size * size;
-    if (parts > kParts) {
-      team->run(static_cast<int>(kParts), [&](int p) {
-        for (std::size_t t = static_cast<std::size_t>(p); t < n; t += kParts) f(t);
-      });
-      return;
-    }
+    const std::size_t parts = std::min(n, kParts);
     team->run(static_cast<int>(parts), [&](int p) {
-      const std::size_t round = static_cast<std::size_t>(p) / size, q = static_cast<std::size_t>(p) % size;
-      const std::size_t t = round * size + (round % 2 ? size - 1 - q : q);
-      if (t < n) f(t);
+      for (std::size_t t = static_cast<std::size_t>(p); t < n; t += kParts) f(t);
     });
   }
 
@@ -215,41 +227,51 @@ double SoilGrid::height(double x, double y) const noexcept {
          fu * fv * level(i + 1, j + 1);
 }
 
-// The rows of nodes under each shape's footprint (the part of the shape
-// below the soil's highest level), their buffer slots, their tiles, and the
-// tasks, all on the calling thread: dealt to the team, the bodies' rows
-// cost more than they saved (at 1 cm, 7.6 us an update serial, 20.4 us on
-// two threads, the rows and tiles a helper wrote being read back by the
-// caller; the 1 cm scenario's two-thread speed-up went from 1.38 to 1.49
-// with them serial).
+// Before the tasks, on the calling thread: each shape's footprint (the part
+// of the shape below the soil's highest level), the box of nodes it spans,
+// slots for its rows and whether its task finds its rows itself; the rows
+// of the bodies that are cut into pieces, and their tiles; the tasks.  A
+// body whose task finds its rows and tiles takes that work (about 1.5 us a
+// wheel at 1 cm) off the serial part; dealt to the team before the tasks
+// instead, the bodies' rows cost more than they saved (at 1 cm, 7.6 us an
+// update serial, 20.4 us on two threads, a fork-join more and the rows a
+// helper wrote read back by the caller).
 void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   Work& w = *work_;
   const std::size_t nb = bodies.size();
   if (w.meshes.size() < nb) {
     w.meshes.resize(nb), w.casters.resize(nb), w.footprints.resize(nb);
-    w.own_rows.resize(nb), w.own_slots.resize(nb), w.missing.resize(nb), w.seen.resize(nb);
+    w.missing.resize(nb), w.late.resize(nb);
     w.tiles.resize(nb), w.old_tiles.resize(nb);
   }
   w.body_rows.resize(nb);
   w.box.resize(nb);
   const Clock::time_point started = timings_ ? Clock::now() : Clock::time_point{};
-  for (std::size_t k = 0; k < nb; ++k) find_body_rows(bodies, k);
-  if (timings_) timings_->rows += seconds_since(started);
   // the bodies' rows in body order, their slots one after the other
-  w.rows.clear();
-  std::size_t slots = 0;
+  std::size_t rows = 0, slots = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    prepare_body(bodies, k, rows, slots);
+    rows += w.body_rows[k].last - w.body_rows[k].first;
+    slots += w.body_rows[k].bound;
+  }
+  w.rows.resize(rows);
+  w.bound_total = slots;
+  // a body finds its rows in its task unless it is to be cut into pieces:
+  // above half the update's slots (a thread's share on two threads, whatever
+  // the threads, so that the order tiles are made in is the same for any),
+  // or pieces asked for (tests)
   for (std::size_t k = 0; k < nb; ++k) {
     BodyRows& br = w.body_rows[k];
-    br.first = w.rows.size();
-    for (Row row : w.own_rows[k]) {
-      row.offset += slots;
-      w.rows.push_back(row);
-    }
-    br.last = w.rows.size();
-    slots += w.own_slots[k];
-    // tiles no body had made yet
+    w.late[k].v.clear();
+    if (br.last == br.first) continue;  // (its table of tiles emptied already)
+    br.rows_in_task = piece_nodes_ == 0 && 2 * br.bound <= slots;
+    if (br.rows_in_task) continue;
+    br.visited = body_rows(k);
+    map_tiles(k);
+    // tiles no body had made yet, in body order
     for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
   }
+  if (timings_) timings_->rows += seconds_since(started);
   // footprints' bounding boxes pairwise: whether a task may write its
   // body's nodes back without meeting another body's
   w.disjoint = true;
@@ -258,7 +280,6 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
       const std::array<int, 4>&p = w.box[a], &q = w.box[c];
       if (p[1] >= p[0] && q[1] >= q[0] && p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3]) w.disjoint = false;
     }
-  last_visited_ = static_cast<long>(slots);
   w.contact_z.resize(slots);
   w.stored.resize(slots);
   w.next.resize(slots);
@@ -266,23 +287,25 @@ void SoilGrid::find_rows(std::span<const SoilContactBody> bodies) {
   plan_tasks();
 }
 
-// Body k's rows (slots counted from 0), the bounding box of their nodes, and
-// the tiles under them that exist; the others go to Work::missing.
-void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size_t k) {
+// Body k's footprint, the box of nodes it spans (with a node to spare on
+// each side in i: the rows' x ranges are the hull's within round-off), its
+// rows' place in Work::rows from `rows` on and its slots from `slots` on.
+void SoilGrid::prepare_body(std::span<const SoilContactBody> bodies, std::size_t k, std::size_t rows,
+                            std::size_t slots) {
   Work& w = *work_;
   const double dx = params_.spacing;
-  std::vector<Row>& rows = w.own_rows[k];
-  rows.clear();
   w.missing[k].clear();
-  w.own_slots[k] = 0;
   BodyRows& br = w.body_rows[k];
   br = BodyRows{};
+  br.first = br.last = rows;
+  br.slots0 = slots;
   std::array<int, 4>& box = w.box[k];
   box = {0, -1, 0, -1};
   // grid indices clamped as doubles first: a body far off the patch must not overflow an int
   auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
   constexpr double kMargin = 1e-9;  // m, so that round-off in the footprint drops no node on its edge
   const SoilContactBody& b = bodies[k];
+  // (no rows: the body's table of tiles emptied)
   const auto no_rows = [&] { map_tiles(k); };
   if (!ray_castable(b.shape->kind)) return no_rows();
   const Vec3 c = b.X_WS.translation();
@@ -299,26 +322,39 @@ void SoilGrid::find_body_rows(std::span<const SoilContactBody> bodies, std::size
   }
   br.j0 = std::max(0, index(std::ceil((fp.y_min() - kMargin - y_min_) / dx), ny_));
   br.j1 = std::min(ny_, index(std::floor((fp.y_max() + kMargin - y_min_) / dx), ny_));
-  std::size_t slots = 0;
+  const int i0 = std::max(0, index(std::ceil((fp.x_min() - kMargin - x_min_) / dx), nx_) - 1);
+  const int i1 = std::min(nx_, index(std::floor((fp.x_max() + kMargin - x_min_) / dx), nx_) + 1);
+  if (br.j1 < br.j0 || i1 < i0) return no_rows();
+  br.last = br.first + static_cast<std::size_t>(br.j1 - br.j0 + 1);
+  box = {i0, i1, br.j0, br.j1};
+  br.bound = (br.last - br.first) * static_cast<std::size_t>(i1 - i0 + 1);
+}
+
+// Body k's rows into its place in Work::rows, their slots from its first
+// on; returns the nodes under them.
+std::size_t SoilGrid::body_rows(std::size_t k) {
+  Work& w = *work_;
+  const double dx = params_.spacing;
+  const BodyRows& br = w.body_rows[k];
+  const std::array<int, 4>& box = w.box[k];
+  auto index = [](double u, int n) { return static_cast<int>(std::clamp(u, -1.0, n + 1.0)); };
+  constexpr double kMargin = 1e-9;  // m, as in prepare_body
+  const Footprint& fp = w.footprints[k];
+  std::size_t slots = br.slots0;
   for (int j = br.j0; j <= br.j1; ++j) {
-    Row row;
+    Row& row = w.rows[br.first + static_cast<std::size_t>(j - br.j0)];
+    row = Row{};
     row.body = static_cast<int>(k), row.j = j, row.offset = slots;
     double lo = 0, hi = 0;
     if (fp.x_range(std::clamp(y_of(j), fp.y_min(), fp.y_max()), lo, hi)) {
-      row.i0 = std::max(0, index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
-      row.i1 = std::min(nx_, index(std::floor((hi + kMargin - x_min_) / dx), nx_));
+      // (within the box but by round-off: clamped, so that the slots set aside hold the rows)
+      row.i0 = std::max(box[0], index(std::ceil((lo - kMargin - x_min_) / dx), nx_));
+      row.i1 = std::min(box[1], index(std::floor((hi + kMargin - x_min_) / dx), nx_));
     }
-    if (row.i1 < row.i0) {
-      row.i0 = 0, row.i1 = -1;
-    } else {
-      if (box[1] < box[0]) box = {row.i0, row.i1, j, j};
-      box = {std::min(box[0], row.i0), std::max(box[1], row.i1), std::min(box[2], j), std::max(box[3], j)};
-    }
+    if (row.i1 < row.i0) row.i0 = 0, row.i1 = -1;
     slots += static_cast<std::size_t>(std::max(0, row.size()));
-    rows.push_back(row);
   }
-  w.own_slots[k] = slots;
-  map_tiles(k);
+  return slots - br.slots0;
 }
 
 // The tiles under body k's rows, most of them found in the body's table of
@@ -339,20 +375,29 @@ void SoilGrid::map_tiles(std::size_t k) {
   t.ti0 = NodeStore::tile_of(b[0]), t.tj0 = NodeStore::tile_of(b[2]);
   t.ni = NodeStore::tile_of(b[1]) - t.ti0 + 1, t.nj = NodeStore::tile_of(b[3]) - t.tj0 + 1;
   t.at.assign(static_cast<std::size_t>(t.ni * t.nj), nullptr);
-  std::vector<char>& seen = w.seen[k];
-  seen.assign(t.at.size(), 0);
-  for (const Row& row : w.own_rows[k]) {
-    if (row.size() <= 0) continue;
-    const int tj = NodeStore::tile_of(row.j);
-    for (int ti = NodeStore::tile_of(row.i0); ti <= NodeStore::tile_of(row.i1); ++ti) {
+  // a band of rows of one tile row at a time (rows come in j order): each
+  // tile under one of them looked up once, rather than once a row
+  const std::vector<Row>& rows = w.rows;
+  const std::size_t last = w.body_rows[k].last;
+  for (std::size_t first = w.body_rows[k].first; first < last;) {
+    const int tj = NodeStore::tile_of(rows[first].j);
+    std::size_t end = first;
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    for (; end < last && NodeStore::tile_of(rows[end].j) == tj; ++end)
+      if (rows[end].size() > 0) lo = std::min(lo, NodeStore::tile_of(rows[end].i0)), hi = std::max(hi, NodeStore::tile_of(rows[end].i1));
+    for (int ti = lo; ti <= hi; ++ti) {
+      // (a row's tiles are contiguous, but the band's rows need not cover every tile between lo and hi)
+      bool under = false;
+      for (std::size_t r = first; r < end && !under; ++r)
+        under = rows[r].size() > 0 && NodeStore::tile_of(rows[r].i0) <= ti && ti <= NodeStore::tile_of(rows[r].i1);
+      if (!under) continue;
       const std::size_t at = static_cast<std::size_t>((tj - t.tj0) * t.ni + (ti - t.ti0));
-      if (seen[at]) continue;
-      seen[at] = 1;
       NodeStore::Tile* e = old.find(ti, tj);
       if (!e) e = store_.find_tile(ti, tj);
       if (e) t.at[at] = e;
       else w.missing[k].push_back({at, ti, tj});
     }
+    first = end;
   }
 }
 
@@ -361,7 +406,7 @@ void SoilGrid::map_tiles(std::size_t k) {
 // alone and rows are combined in order, so the cut changes no result.
 void SoilGrid::plan_tasks() {
   Work& w = *work_;
-  const std::size_t nb = w.body_rows.size(), slots = static_cast<std::size_t>(last_visited_);
+  const std::size_t nb = w.body_rows.size(), slots = w.bound_total;
   w.tasks.clear();
   w.split = false;
   const std::size_t share = (slots + static_cast<std::size_t>(w.threads) - 1) / static_cast<std::size_t>(w.threads);
@@ -371,6 +416,15 @@ void SoilGrid::plan_tasks() {
   for (std::size_t k = 0; k < nb; ++k) {
     const BodyRows& br = w.body_rows[k];
     if (br.last == br.first) continue;
+    if (br.rows_in_task) {
+      // one task (its rows are not known yet)
+      Task t;
+      t.body = k, t.begin = br.first, t.end = br.last, t.whole_body = true, t.halo = halo;
+      w.tasks.push_back(t);
+      w.body_rows[k].whole = true;
+      w.in_task[k] = w.disjoint;
+      continue;
+    }
     std::size_t nodes = 0, widest = 0;
     for (std::size_t r = br.first; r < br.last; ++r) {
       nodes += static_cast<std::size_t>(std::max(0, w.rows[r].size()));
@@ -423,11 +477,15 @@ void SoilGrid::cast_rays(std::span<const SoilContactBody> bodies, std::size_t r,
       continue;
     }
     const int i = row.i0 + a;
-    SoilNode* node = &NodeStore::in_tile(*tiles.find(NodeStore::tile_of(i), tj), i, row.j);
-    if (!(z[a] < z0 - node->plastic_sinkage))
+    // a tile not made yet (a body whose task found its rows) holds untouched nodes
+    NodeStore::Tile* tile = tiles.find(NodeStore::tile_of(i), tj);
+    SoilNode* node = tile ? &NodeStore::in_tile(*tile, i, row.j) : &w.zero;
+    if (!(z[a] < z0 - node->plastic_sinkage)) {
       z[a] = kInf;
-    else if (stored_out)
+    } else if (stored_out) {
       stored_out[a] = node;
+      if (!tile) w.late[k].v.push_back({row.offset + static_cast<std::size_t>(a), i, row.j});
+    }
   }
 }
 
@@ -464,7 +522,11 @@ double SoilGrid::bekker_b(long nodes, long edges) const noexcept {
 void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std::size_t t) {
   Work& w = *work_;
   const Task& task = w.tasks[t];
-  const BodyRows& br = w.body_rows[task.body];
+  BodyRows& br = w.body_rows[task.body];
+  if (br.rows_in_task) {
+    br.visited = body_rows(task.body);
+    map_tiles(task.body);
+  }
   for (std::size_t r = task.begin; r < task.end; ++r)
     cast_rays(bodies, r, w.contact_z.data() + w.rows[r].offset, w.stored.data() + w.rows[r].offset);
   double* halo_before = nullptr;
@@ -497,7 +559,7 @@ void SoilGrid::run_task(std::span<const SoilContactBody> bodies, double dt, std:
   // the thread that has them in cache (a piece may not: the next piece's
   // halo reads its edge row), and lets go of the nodes that left it
   if (w.in_task[task.body]) {
-    w.lists[task.body].clear();
+    w.lists[task.body].v.clear();
     write_back(t);
     release(task.body);
   }
@@ -532,7 +594,7 @@ void SoilGrid::sum_load(std::size_t t) {
 void SoilGrid::write_back(std::size_t t) {
   Work& w = *work_;
   const Task& task = w.tasks[t];
-  std::vector<ContactRef>& list = w.lists[task.body];
+  std::vector<ContactRef>& list = w.lists[task.body].v;
   std::size_t made = 0;
   for (std::size_t r = task.begin; r < task.end; ++r) {
     const Row& row = w.rows[r];
@@ -540,6 +602,7 @@ void SoilGrid::write_back(std::size_t t) {
       const std::size_t at = row.offset + static_cast<std::size_t>(i - row.i0);
       if (!(w.contact_z[at] < kInf)) continue;
       SoilNode* n = w.stored[at];
+      if (n == &w.zero) continue;  // its tile is made after the tasks
       made += !n->stored;
       *n = w.next[at];
       list.push_back({n, i, row.j});
@@ -554,7 +617,7 @@ void SoilGrid::write_back(std::size_t t) {
 // them).  Runs in k's task, after its write-back.
 void SoilGrid::release(std::size_t k) {
   Work& w = *work_;
-  std::vector<ContactRef>& later = w.deferred[k];
+  std::vector<ContactRef>& later = w.deferred[k].v;
   later.clear();
   if (k >= contacts_.size() || !contacts_disjoint_) return;  // all at the end
   const double z0 = params_.center_W.z();
@@ -643,6 +706,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   ++update_count_;
   const bool timed = timings_ != nullptr;
   const Clock::time_point started = timed ? Clock::now() : Clock::time_point{};
+  const double cpu_started = timed ? thread_cpu_seconds() : 0.0;
   find_rows(bodies);
   loads.assign(nb, SoilLoad{});
   for (std::size_t k = 0; k < nb; ++k) loads[k].body = bodies[k].body;
@@ -676,7 +740,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     for (std::size_t r = task.begin; r < task.end; ++r) contact_forces(bodies, dt, w.b_of[task.body], r);
   };
   const std::size_t num_tasks = w.tasks.size();
-  const bool parallel = w.team && last_visited_ >= parallel_min_nodes_ && num_tasks > 1;
+  const bool parallel = w.team && static_cast<long>(w.bound_total) >= parallel_min_nodes_ && num_tasks > 1;
   // (Work::deal: a task on the same thread from step to step)
   const auto each_task = [&](auto&& per_task) {
     if (!parallel) {
@@ -686,11 +750,14 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     w.deal(num_tasks, per_task);
   };
   Clock::time_point tasks_start{};
+  double cpu_tasks_start = 0;
   if (timed) {
     tasks_start = Clock::now();
+    cpu_tasks_start = thread_cpu_seconds();
     w.task_seconds.assign(num_tasks, 0.0);
     w.task_cpu.assign(num_tasks, 0.0);
     w.task_on_caller.assign(num_tasks, 1);
+    w.task_thread.assign(num_tasks, std::thread::id{});
   }
   const std::thread::id caller = std::this_thread::get_id();
   each_task([&](std::size_t t) {
@@ -701,18 +768,38 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     w.task_seconds[t] += seconds_since(t0);
     w.task_cpu[t] = thread_cpu_seconds() - cpu0;
     w.task_on_caller[t] = std::this_thread::get_id() == caller;
+    w.task_thread[t] = std::this_thread::get_id();
   });
+  // the tiles the tasks found missing, made in body order, and the nodes in
+  // contact in them: written back here for the bodies whose tasks write
+  // theirs, by the loop below for the others
+  std::size_t made = 0;
+  last_visited_ = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BodyRows& br = w.body_rows[k];
+    last_visited_ += static_cast<long>(br.visited);
+    if (!br.rows_in_task) continue;
+    for (const auto& [at, ti, tj] : w.missing[k]) w.tiles[k].at[at] = &store_.tile(ti, tj);
+    for (const Work::Late& late : w.late[k].v) {
+      SoilNode* n = &NodeStore::in_tile(*w.tiles[k].find(NodeStore::tile_of(late.i), NodeStore::tile_of(late.j)), late.i, late.j);
+      w.stored[late.at] = n;
+      if (!w.in_task[k]) continue;
+      made += !n->stored;
+      *n = w.next[late.at];
+      w.lists[k].v.push_back({n, late.i, late.j});
+    }
+  }
   patch_sizes();
   if (second_pass) each_task(pieces_forces);
   Clock::time_point tasks_end{};
-  if (timed) tasks_end = Clock::now();
+  double cpu_tasks_end = 0;
+  if (timed) tasks_end = Clock::now(), cpu_tasks_end = thread_cpu_seconds();
 
   // in order: loads per body, then the node states the tasks did not write
   // back (pieces of a body, and bodies whose rows' boxes meet; where
   // footprints overlap, the later body's state wins)
   for (std::size_t k = 0; k < nb; ++k)
-    if (!w.in_task[k]) w.lists[k].clear();
-  std::size_t made = 0;
+    if (!w.in_task[k]) w.lists[k].v.clear();
   for (std::size_t t = 0; t < num_tasks; ++t) made += w.task_new[t];
   for (std::size_t r = 0; r < w.rows.size(); ++r) {
     const Row& row = w.rows[r];
@@ -733,7 +820,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
       SoilNode* n = w.stored[at];
       made += !n->stored;
       *n = w.next[at];
-      w.lists[k].push_back({n, i, row.j});
+      w.lists[k].v.push_back({n, i, row.j});
     }
   }
   store_.add_stored(made);
@@ -753,11 +840,11 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
   for (std::size_t k = 0; k < contacts_.size(); ++k)
     if (!(k < nb && w.in_task[k] && contacts_disjoint_)) let_go(contacts_[k]);
   for (std::size_t k = 0; k < nb; ++k)
-    if (w.in_task[k]) let_go(w.deferred[k]);
+    if (w.in_task[k]) let_go(w.deferred[k].v);
   // this update's lists are the next one's
   contacts_.resize(std::max(contacts_.size(), nb));
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
-    if (k < nb) contacts_[k].swap(w.lists[k]);
+    if (k < nb) contacts_[k].swap(w.lists[k].v);
     else contacts_[k].clear();
   }
   contacts_disjoint_ = w.disjoint;
@@ -766,6 +853,7 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     ++u.updates;
     u.parallel_updates += parallel;
     u.visited += last_visited_;
+    u.slots += static_cast<long>(w.bound_total);
     u.prepare += std::chrono::duration<double>(tasks_start - started).count();
     u.tasks += std::chrono::duration<double>(tasks_end - tasks_start).count();
     u.finish += seconds_since(tasks_end);
@@ -778,7 +866,33 @@ void SoilGrid::update(std::span<const SoilContactBody> bodies, double dt, std::v
     // as the deal means them to run (every thread running): the busiest thread's share
     std::array<double, 256> dealt{};
     for (std::size_t t = 0; t < w.task_cpu.size(); ++t) dealt[w.thread_of(t)] += w.task_cpu[t];
-    u.task_cpu_dealt += *std::max_element(dealt.begin(), dealt.begin() + w.threads);
+    const double busiest = *std::max_element(dealt.begin(), dealt.begin() + w.threads);
+    u.task_cpu_dealt += busiest;
+    u.prepare_cpu += cpu_tasks_start - cpu_started;
+    u.finish_cpu += thread_cpu_seconds() - cpu_tasks_end;
+    // clean: each dealt thread's tasks ran on one thread of their own
+    bool clean = parallel;
+    std::array<std::thread::id, 256> ran{};
+    for (std::size_t t = 0; t < num_tasks && clean; ++t) {
+      std::thread::id& id = ran[w.thread_of(t)];
+      if (id == std::thread::id{}) id = w.task_thread[t];
+      clean = id == w.task_thread[t];
+    }
+    for (int p = 0; p < w.threads && clean; ++p)
+      for (int q = p + 1; q < w.threads && clean; ++q)
+        clean = ran[static_cast<std::size_t>(p)] == std::thread::id{} || ran[static_cast<std::size_t>(p)] != ran[static_cast<std::size_t>(q)];
+    if (u.record) {
+      u.per_update.insert(u.per_update.end(), {cpu_tasks_start - cpu_started, thread_cpu_seconds() - cpu_tasks_end,
+                                               clean ? 1.0 : 0.0, static_cast<double>(num_tasks)});
+      for (std::size_t t = 0; t < num_tasks; ++t)
+        u.per_update.insert(u.per_update.end(), {w.task_cpu[t], static_cast<double>(w.tasks[t].body),
+                                                 static_cast<double>(w.thread_of(t))});
+    }
+    if (clean) {
+      ++u.clean_updates;
+      u.clean_task_cpu_busiest += busiest;
+      for (double c : w.task_cpu) u.clean_task_cpu += c;
+    }
   }
   if (params_.bulldozing) {
     std::vector<double> displaced(nb, 0);
