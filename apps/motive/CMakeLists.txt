@@ -19,6 +19,12 @@ target_compile_definitions(motive PRIVATE MOTIVE_VERSION="${PROJECT_VERSION}")
 # TBB: --threads caps its workers (tbb::global_control)
 find_package(TBB REQUIRED)
 target_link_libraries(motive PRIVATE motive_registry motive_kernel TBB::tbb)
+# --live: the live view's server, Boost.Beast (header-only, Debian's
+# libboost-dev) on a thread of its own; its message checks use nlohmann's JSON
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+target_sources(motive PRIVATE live_protocol.cpp live_server.cpp live_session.cpp live_page.cpp live_run.cpp)
+target_link_libraries(motive PRIVATE Threads::Threads nlohmann_json::nlohmann_json)
 set_target_properties(motive PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -38,7 +38,12 @@ struct Args {
   bool trust_config_plugins = false;     // --trust-config-plugins
   std::vector<std::pair<std::string, std::string>> sets;  // --set KEY=VALUE (repeatable)
   bool help = false;                     // --help / -h
+  int live_port = -1;                    // --live [PORT] (motive run: the live view), -1: not given
+  std::string listen;                    // --listen ADDR (motive run --live), empty: 127.0.0.1
 };
+
+// The live view's port when --live names none.
+inline constexpr int kDefaultLivePort = 8765;
 
 // Parses options; on an unknown option prints to stderr and returns false.
 bool parse_args(const std::vector<std::string>& argv, const std::string& command, Args& out);

@@ -4,6 +4,7 @@
 // request, an HTML report and where the time went.
 #include "channel_table.h"
 #include "cli.h"
+#include "live_run.h"
 #include "report_html.h"
 #include "run_assembly.h"
 #include "run_output.h"
@@ -27,7 +28,7 @@ namespace motive::cli {
 const char* const kRunHelp = R"(usage: motive run SCENARIO [--data-root DIR]... [--plugin-dir DIR]... [--output FILE]
                           [--report FILE] [--profile] [--threads N] [--state-hash]
                           [--set KEY=VALUE]... [--trust-config-plugins] [--csv FILE]
-                          [--replay FILE.html] [--povray DIR]
+                          [--replay FILE.html] [--povray DIR] [--live [PORT]] [--listen ADDR]
 
 Runs a scenario (YAML or JSON): the vehicle, its tires, engine and
 transmission, the terrain and the driver it names, for its duration, and
@@ -47,6 +48,14 @@ docs/cli.md), and a CSV only when --csv FILE asks for one.
                   a timeline, cameras and the channel plots
   --povray DIR    also write POV-Ray scenes, one per output row, for
                   scripts/render-povray.sh DIR
+  --live [PORT]   run in real time and serve a live view on
+                  http://127.0.0.1:PORT (default 8765, 0: any free port; the
+                  URL with its token is printed at the start): the 3-D view,
+                  scrolling plots, pause, resume, reset, stop, and the
+                  keyboard or a gamepad driving an InteractiveDriver
+                  (--set "Driver Input File=drivers/InteractiveDriver.json")
+  --listen ADDR   with --live, serve on ADDR instead of 127.0.0.1 (the token
+                  is still required)
   --profile       print where the wall time went (driver, tires, powertrain,
                   vehicle subsystems, the kernel's step and inside it force
                   elements, constraints, assembly, factorization, solves)
@@ -281,6 +290,10 @@ int run_run(const Args& args) {
     }
   }
   const ChannelTable& channels = output.table();
+  if (!args.listen.empty() && args.live_port < 0) {
+    std::cerr << "motive run: --listen goes with --live\n";
+    return kUsage;
+  }
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   SceneOutput scene_output(args.replay, args.povray);
   if (std::string error; !scene_output.open(a, driver->path_W(), error)) {
@@ -295,6 +308,18 @@ int run_run(const Args& args) {
   // a deformable terrain (SCMTerrain) adds its loads on the bodies over it
   loop.push_back(a.terrain.get());
   auto* terrain = static_cast<TerrainSubsystem*>(a.terrain.get());
+  // the live view (--live): the driver's command port and reset's state
+  LiveRun live(args.live_port, args.listen.empty() ? "127.0.0.1" : args.listen);
+  {
+    std::vector<Subsystem*> stateful = loop;
+    for (int k = 0; k < a.vehicle_sub->num_children(); ++k) stateful.push_back(a.vehicle_sub->child(k));
+    stateful.push_back(driver);
+    if (std::string error; !live.open(a, stateful, driver->path_W(), channels.names(),
+                                      read_string(scenario, "Name", args.positional[0]), settings.duration, error)) {
+      std::cerr << "motive run: --live: " << error << "\n";
+      return kIo;
+    }
+  }
   const Vec3 com_R = a.chassis_sub ? a.chassis_sub->com_R() : Vec3::Zero();
   const Eigen::Isometry3d X_VD = a.chassis_sub ? a.chassis_sub->driver_position_R() : Eigen::Isometry3d::Identity();
   const double h = settings.step;
@@ -318,7 +343,7 @@ int run_run(const Args& args) {
       {
         PhaseTimer t(timing, Profile::Driver);
         driver->observe(state);
-        check(driver->synchronize(state.time, {}), "driver");
+        check(driver->synchronize(state.time, live.command()), "driver");
         in = driver->inputs();
         // the first step takes the driver's inputs as they are
         if (i > 0) in = limit_rates(in, applied, settings.input_rate_limits, h);
@@ -328,6 +353,15 @@ int run_run(const Args& args) {
         PhaseTimer t(timing, Profile::Output);
         output.add_row(a, channel_row(a, state, in, com_R));
         scene_output.add_frame(a);
+      }
+      if (live.due(state.time)) {
+        const LiveRun::Action act = live.frame(a, channel_row(a, state, in, com_R));
+        if (act == LiveRun::Action::Stop) break;
+        if (act == LiveRun::Action::Reset) {
+          live.reset(a);
+          i = -1;  // the loop starts again at step 0
+          continue;
+        }
       }
       if (i == steps) break;
       System& system = a.system;
@@ -368,6 +402,7 @@ int run_run(const Args& args) {
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const double simulated = std::max(a.system.time(), 1e-12);
   std::cerr << "\n";
+  live.finish(outcome, a.system.time());
   // a failed run's run-away rows are garbage: cut them before the report
   RunOutput::Cut cut;
   if (outcome != "completed") {

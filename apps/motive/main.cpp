@@ -89,6 +89,20 @@ bool parse_args(const std::vector<std::string>& argv, const std::string& command
         return false;
       }
       out.threads = static_cast<int>(t);
+    } else if (a == "--live") {
+      // --live [PORT]: the port is optional, a number when given (0: any free one)
+      out.live_port = kDefaultLivePort;
+      if (i + 1 < argv.size() && !argv[i + 1].empty() &&
+          argv[i + 1].find_first_not_of("0123456789") == std::string::npos) {
+        const std::string& port = argv[++i];
+        if (port.size() > 5 || std::stol(port) > 65535) {
+          std::cerr << "motive " << command << ": --live needs a port from 0 to 65535, got " << port << "\n";
+          return false;
+        }
+        out.live_port = static_cast<int>(std::stol(port));
+      }
+    } else if (a == "--listen") {
+      if (!value(i, out.listen)) return false;
     } else if (a.size() > 1 && a[0] == '-') {
       std::cerr << "motive " << command << ": unknown option " << a << " (see motive " << command << " --help)\n";
       return false;

@@ -23,6 +23,9 @@ MOTIVE_INCBIN(uplot, MOTIVE_UPLOT_JS)
 MOTIVE_INCBIN(uplot_css, MOTIVE_UPLOT_CSS)
 MOTIVE_INCBIN(viewer, MOTIVE_VIEWER_JS)
 MOTIVE_INCBIN(viewer_css, MOTIVE_VIEWER_CSS)
+MOTIVE_INCBIN(scene, MOTIVE_SCENE_JS)
+MOTIVE_INCBIN(live, MOTIVE_LIVE_JS)
+MOTIVE_INCBIN(live_css, MOTIVE_LIVE_CSS)
 
 namespace motive::cli {
 
@@ -32,7 +35,10 @@ ReplayAssets replay_assets() {
           view(motive_asset_uplot_begin, motive_asset_uplot_end),
           view(motive_asset_uplot_css_begin, motive_asset_uplot_css_end),
           view(motive_asset_viewer_begin, motive_asset_viewer_end),
-          view(motive_asset_viewer_css_begin, motive_asset_viewer_css_end)};
+          view(motive_asset_viewer_css_begin, motive_asset_viewer_css_end),
+          view(motive_asset_scene_begin, motive_asset_scene_end),
+          view(motive_asset_live_begin, motive_asset_live_end),
+          view(motive_asset_live_css_begin, motive_asset_live_css_end)};
 }
 
 }  // namespace motive::cli

@@ -113,15 +113,11 @@ std::string b64(const std::vector<T>& v) {
   return base64(v.data(), v.size() * sizeof(T));
 }
 
-void scene_json(std::ostream& o, const Scene& scene, const SceneRecording& rec, const ChannelTable& channels,
-                const ReplayInfo& info) {
-  o << "{\"title\":";
-  string(o, info.title);
-  o << ",\"scenario\":";
-  string(o, info.scenario);
-  o << ",\"outcome\":";
-  string(o, info.outcome);
-  o << ",\"bodies\":[";
+}  // namespace
+
+// the scene's members, "bodies", "ground", "terrain" and "path"
+void scene_description_json(std::ostream& o, const Scene& scene) {
+  o << "\"bodies\":[";
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const SceneBody& b = scene.bodies[i];
     o << (i ? "," : "") << "{\"name\":";
@@ -140,6 +136,22 @@ void scene_json(std::ostream& o, const Scene& scene, const SceneRecording& rec, 
   std::vector<float> path;
   for (const Vec3& p : scene.path_W) path.push_back(float(p.x())), path.push_back(float(p.y())), path.push_back(float(p.z()));
   o << ",\"path\":\"" << b64(path) << '"';
+}
+
+void json_string(std::ostream& o, const std::string& s) { string(o, s); }
+
+namespace {
+
+void scene_json(std::ostream& o, const Scene& scene, const SceneRecording& rec, const ChannelTable& channels,
+                const ReplayInfo& info) {
+  o << "{\"title\":";
+  string(o, info.title);
+  o << ",\"scenario\":";
+  string(o, info.scenario);
+  o << ",\"outcome\":";
+  string(o, info.outcome);
+  o << ',';
+  scene_description_json(o, scene);
   o << ",\"frames\":" << rec.times.size() << ",\"times\":\"" << b64(rec.times) << "\",\"poses\":\"" << b64(rec.poses)
     << "\",\"num_tires\":" << rec.num_tires << ",\"forces\":\"" << b64(rec.forces) << '"';
   // terrain changes: frame numbers, node counts, then all nodes and heights
@@ -181,7 +193,8 @@ bool write_replay_html(std::ostream& o, const Scene& scene, const SceneRecording
   o << "<script>" << assets.uplot_js << "</script>\n";
   o << "<script type=\"application/json\" id=\"motive-data\">";
   scene_json(o, scene, rec, channels, info);
-  o << "</script>\n<script>" << assets.viewer_js << "</script>\n</body></html>\n";
+  o << "</script>\n<script>" << assets.scene_js << "</script>\n<script>" << assets.viewer_js
+    << "</script>\n</body></html>\n";
   o.flush();
   return static_cast<bool>(o);
 }

@@ -23,6 +23,14 @@ struct ReplayInfo {
 bool write_replay_html(std::ostream& out, const Scene& scene, const SceneRecording& rec,
                        const ChannelTable& channels, const ReplayInfo& info);
 
+// The scene's description as members of a JSON object (no braces):
+// "bodies" (each with its shapes), "ground", "terrain" and "path", as the
+// replay page and the live page (live_run.h) read them.
+void scene_description_json(std::ostream& out, const Scene& scene);
+
+// A JSON string, escaped so that it cannot close a <script> element.
+void json_string(std::ostream& out, const std::string& s);
+
 // The standard base64 encoding (RFC 4648, section 4) of n bytes.
 std::string base64(const void* data, std::size_t n);
 

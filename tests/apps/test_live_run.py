@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""End-to-end check of `motive run --live` (issue 15), with Debian's
+python3-websocket as the page's stand-in:
+
+1. the HMMWV DLC scenario with the InteractiveDriver and --live 0: the URL
+   (ephemeral port, token) is printed at the start; the page and the
+   WebSocket are refused without the token (and with a wrong one); with it,
+   the scene comes first, then binary frames of the documented size; the
+   operator's throttle and steering reach the CSV through the driver's rate
+   limits (the ramp's slope is the file's "Steering Rate [1/s]"); a second
+   connection sending an out-of-range value is closed (1008, with the reason,
+   logged) while the run goes on; a "stop" message ends the run, exit 0;
+2. the same scenario, 1 s, nobody connected: it ends at its duration, exit 0,
+   the driver holding zero throttle and full brake all along.
+
+usage: test_live_run.py MOTIVE SOURCE_DIR WORK_DIR.  Exit 77 (skipped) without
+the websocket module."""
+import csv
+import json
+import os
+import re
+import struct
+import subprocess
+import sys
+import threading
+import time
+import urllib.error
+import urllib.request
+
+try:
+    import websocket  # python3-websocket (websocket-client)
+except ImportError:
+    print("skipped: no websocket module (Debian's python3-websocket)")
+    sys.exit(77)
+
+MOTIVE, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(WORK, exist_ok=True)
+SCENARIO = os.path.join(SOURCE, "configs", "scenarios", "hmmwv_dlc.yaml")
+CONFIGS = os.path.join(SOURCE, "configs")
+STEERING_RATE = 1.5  # configs/drivers/InteractiveDriver.json
+THROTTLE_RATE = 2.0
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def start(duration, csv_path):
+    cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % duration,
+           "--set", "Driver Input File=drivers/InteractiveDriver.json", "--output", csv_path, "--live", "0"]
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = {"err": ""}
+
+    def drain():
+        for chunk in iter(lambda: p.stderr.read(1), ""):
+            log["err"] += chunk
+    threading.Thread(target=drain, daemon=True).start()
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        m = re.search(r"live view: (http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]+))", log["err"])
+        if m:
+            return p, log, m.group(1), int(m.group(2)), m.group(3)
+        if p.poll() is not None:
+            break
+        time.sleep(0.05)
+    p.kill()
+    print(log["err"])
+    sys.exit("motive run --live printed no URL")
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: float(v) for k, v in r.items()} for r in rows]
+
+
+def refused(url):
+    try:
+        websocket.create_connection(url, timeout=5).close()
+        return None
+    except websocket.WebSocketBadStatusException as e:
+        return e.status_code
+
+
+def http_status(url):
+    try:
+        with urllib.request.urlopen(url, timeout=5) as r:
+            return r.status, r.read().decode()
+    except urllib.error.HTTPError as e:
+        return e.code, ""
+
+
+# ---- 1. an operator drives, then stops the run --------------------------------
+csv1 = os.path.join(WORK, "live_drive.csv")
+proc, log, url, port, token = start(60, csv1)
+try:
+    base = "127.0.0.1:%d" % port
+    check(http_status("http://%s/" % base)[0] == 403, "the page without the token: 403")
+    status, page = http_status(url)
+    check(status == 200 and "Motive live" in page and "motiveScene" in page, "the page with the token: 200")
+    check(refused("ws://%s/ws" % base) == 403, "a WebSocket without the token is refused (403)")
+    check(refused("ws://%s/ws?token=%s" % (base, "0" * len(token))) == 403, "a WebSocket with a wrong token is refused")
+
+    ws = websocket.create_connection("ws://%s/ws?token=%s" % (base, token), timeout=10)
+    scene = json.loads(ws.recv())
+    check(scene["type"] == "scene" and "steering" in scene["channels"] and len(scene["bodies"]) > 5,
+          "the scene comes first (%d bodies, %d channels)" % (len(scene["bodies"]), len(scene["channels"])))
+    header, nb, nc = scene["header"], len(scene["bodies"]), len(scene["channels"])
+
+    def frame():
+        while True:
+            op, data = ws.recv_data()
+            if op == websocket.ABNF.OPCODE_BINARY:
+                return struct.unpack("<%df" % (len(data) // 4), data)
+
+    f = frame()
+    check(len(f) == header + 7 * nb + nc, "a frame holds the header, 7 floats a body and the channels")
+    # drive: full left, 80 % throttle, no brake, for 1.5 s of simulated time
+    t_start = f[0]
+    command = json.dumps({"type": "input", "steering": 1.0, "throttle": 0.8, "braking": 0.0})
+    last = t_start
+    while last < t_start + 1.5:
+        ws.send(command)
+        last = frame()[0]
+    # a hostile second client: out of range; it is closed, the run goes on
+    bad = websocket.create_connection("ws://%s/ws?token=%s" % (base, token), timeout=10)
+    bad.send(json.dumps({"type": "input", "steering": 5, "throttle": 0, "braking": 0}))
+    code, reason = None, ""
+    for _ in range(1000):
+        op, data = bad.recv_data(control_frame=True)
+        if op == websocket.ABNF.OPCODE_CLOSE:
+            code = struct.unpack(">H", data[:2])[0] if len(data) >= 2 else None
+            reason = data[2:].decode(errors="replace")
+            break
+    check(code == 1008 and "steering" in reason, "a bad message closes its connection: %s %r" % (code, reason))
+    bad.close()
+    t_before = frame()[0]
+    ws.send(command)
+    time.sleep(0.5)
+    t_after = frame()[0]
+    check(t_after > t_before, "the run goes on after the bad client (t %.2f -> %.2f s)" % (t_before, t_after))
+    check(proc.poll() is None, "motive still runs")
+    ws.send(json.dumps({"type": "stop"}))
+    try:
+        rc = proc.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        rc = None
+    check(rc == 0, "a stop message ends the run cleanly (exit %s)" % rc)
+    ws.close()
+finally:
+    if proc.poll() is None:
+        proc.kill()
+time.sleep(0.2)
+err = log["err"]
+check("closing the connection of" in err and "\"steering\" must be in [-1, 1], got 5" in err,
+      "the reason is logged")
+check("WebSocket refused" in err and "token" in err, "the refused WebSocket is logged")
+
+rows = read_csv(csv1)
+check(rows[-1]["t"] < 59, "the CSV ends where the run stopped (t = %.2f s)" % rows[-1]["t"])
+check(max(r["steering"] for r in rows) > 0.999, "the CSV records the full left lock asked for")
+check(abs(max(r["throttle"] for r in rows) - 0.8) < 1e-9, "the CSV records the 80 % throttle asked for")
+check(min(r["braking"] for r in rows) == 0.0, "the CSV records the brake released")
+# the ramps: no faster than the driver's rates (output rows 0.02 s apart)
+slopes = [(b["steering"] - a["steering"]) / (b["t"] - a["t"]) for a, b in zip(rows, rows[1:])]
+check(max(slopes) <= STEERING_RATE * (1 + 1e-6) and max(slopes) > 0.9 * STEERING_RATE,
+      "the steering ramps at the file's rate, %.4f of %.1f 1/s" % (max(slopes), STEERING_RATE))
+tslopes = [(b["throttle"] - a["throttle"]) / (b["t"] - a["t"]) for a, b in zip(rows, rows[1:])]
+check(max(tslopes) <= THROTTLE_RATE * (1 + 1e-6), "the throttle ramps at most at %.1f 1/s" % THROTTLE_RATE)
+check(rows[-1]["forward_speed"] > 0.5, "the vehicle moved (%.2f m/s at the end)" % rows[-1]["forward_speed"])
+
+# ---- 2. nobody connected: full brake, the run ends at its duration ------------
+csv2 = os.path.join(WORK, "live_alone.csv")
+proc, log, url, port, token = start(1, csv2)
+try:
+    rc = proc.wait(timeout=60)
+except subprocess.TimeoutExpired:
+    proc.kill()
+    rc = None
+check(rc == 0, "a run nobody joins ends at its duration (exit %s)" % rc)
+rows = read_csv(csv2)
+check(abs(rows[-1]["t"] - 1.0) < 1e-6, "... at t = 1 s")
+check(all(r["braking"] == 1.0 and r["throttle"] == 0.0 for r in rows), "... holding full brake, zero throttle")
+
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)
