@@ -31,6 +31,12 @@ if(MOTIVE_PYTHON3)
                      ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_BINARY_DIR}/output_hdf5_h5py)
   endif()
 endif()
+# --live's message checks (apps/motive/live_protocol.cpp), a pure function
+find_package(nlohmann_json 3.11 REQUIRED)
+motive_add_test(test_live_protocol apps/test_live_protocol.cpp ${PROJECT_SOURCE_DIR}/apps/motive/live_protocol.cpp)
+target_include_directories(test_live_protocol PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
+target_link_libraries(test_live_protocol PRIVATE motive_plugin_api nlohmann_json::nlohmann_json)
+
 # --replay and --povray (apps/motive/scene*, replay_*, povray_*): the scene's
 # shapes against hand calculations, base64 against RFC 4648's vectors, the
 # 20 s DLC replay's size and its frames against the CSV's rows, bad paths.
@@ -54,6 +60,12 @@ if(MOTIVE_SYSTEM_PYTHON3)
   add_test(NAME povray_frame COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_povray.py
            $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/povray_frame)
   set_tests_properties(replay_browser povray_frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "replay")
+  # --live end to end (apps/motive/live_*): a WebSocket client (Debian's
+  # python3-websocket) drives the DLC's HMMWV in real time; label "live", out
+  # of the sanitizer job's `-L fast`
+  add_test(NAME live_run COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_live_run.py
+           $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_run)
+  set_tests_properties(live_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "live")
 endif()
 # Issue 16: vehicle bundles, the validate listing, and every corpus vehicle
 # through configs/scenarios/straight_line.yaml (tests/support/chrono_data.h)

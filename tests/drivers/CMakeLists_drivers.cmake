@@ -26,3 +26,12 @@ target_compile_definitions(test_driver_plugins PRIVATE
   MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
 add_dependencies(test_driver_plugins motive_path_follower motive_data_driver)
+
+# InteractiveDriver (the operator's driver of `motive run --live`) through the
+# registry: its ramps against their hand integration
+motive_add_test(test_interactive_driver drivers/test_interactive_driver.cpp)
+target_link_libraries(test_interactive_driver PRIVATE motive_registry)
+target_compile_definitions(test_interactive_driver PRIVATE
+  MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
+add_dependencies(test_interactive_driver motive_interactive_driver)

@@ -70,7 +70,6 @@ window.motiveScene = (function () {
     for (const s of data.ground) scene.add(shapeMesh(s));
     const chassisIndex = Math.max(0, data.bodies.findIndex((b) => b.shapes.some((s) => s.role === 'chassis')));
 
-    mark.bodies = performance.now();
     // ---- terrain: a height field coloured by its sinkage -------------------
     const T = data.terrain;
     const h0 = f32(T.heights);
