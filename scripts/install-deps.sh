@@ -7,6 +7,7 @@ packages=(g++ cmake ninja-build ccache libeigen3-dev libboost-dev libboost-files
           python3-minimal
           libhdf5-dev python3-h5py  # motive run --output run.h5
           chromium chromium-driver python3-selenium povray)
+packages+=(python3-websocket)  # motive run --live: the end-to-end test's WebSocket client (Boost.Beast: libboost-dev)
 packages+=(clang libclang-rt-14-dev)  # the fuzz preset (scripts/fuzz.sh): clang's libFuzzer and sanitizers
 missing=()
 for p in "${packages[@]}"; do

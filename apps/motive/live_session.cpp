@@ -210,6 +210,8 @@ class Request : public std::enable_shared_from_this<Request> {
       return;
     }
     if (req.method() != http::verb::get) return deny(http::status::method_not_allowed, "");
+    // no icon: said so without a console error
+    if (path == "/favicon.ico") return respond(http::status::no_content, "image/x-icon", "");
     if (path != "/") return deny(http::status::not_found, "");
     if (!authorised) return deny(http::status::forbidden, "page refused to " + who_ + ": missing or wrong token");
     {

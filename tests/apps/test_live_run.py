@@ -9,7 +9,9 @@ python3-websocket as the page's stand-in:
    operator's throttle and steering reach the CSV through the driver's rate
    limits (the ramp's slope is the file's "Steering Rate [1/s]"); a second
    connection sending an out-of-range value is closed (1008, with the reason,
-   logged) while the run goes on; a "stop" message ends the run, exit 0;
+   logged) while the run goes on; pause holds the time, resume goes on, reset
+   puts the chassis back where it started; a "stop" message ends the run,
+   exit 0;
 2. the same scenario, 1 s, nobody connected: it ends at its duration, exit 0,
    the driver holding zero throttle and full brake all along.
 
@@ -19,6 +21,7 @@ import csv
 import json
 import os
 import re
+import select
 import struct
 import subprocess
 import sys
@@ -38,6 +41,7 @@ os.makedirs(WORK, exist_ok=True)
 SCENARIO = os.path.join(SOURCE, "configs", "scenarios", "hmmwv_dlc.yaml")
 CONFIGS = os.path.join(SOURCE, "configs")
 STEERING_RATE = 1.5  # configs/drivers/InteractiveDriver.json
+CENTRING_RATE = 3.0
 THROTTLE_RATE = 2.0
 failures = []
 
@@ -116,15 +120,28 @@ try:
             if op == websocket.ABNF.OPCODE_BINARY:
                 return struct.unpack("<%df" % (len(data) // 4), data)
 
+    def latest():
+        # the newest frame: those already buffered (the socket readable
+        # at once) are read and dropped
+        f = frame()
+        while select.select([ws.sock], [], [], 0)[0]:
+            f = frame()
+        return f
+
     f = frame()
+    first_x = f[header]  # the first body's x (m): the chassis, first in system order
     check(len(f) == header + 7 * nb + nc, "a frame holds the header, 7 floats a body and the channels")
-    # drive: full left, 80 % throttle, no brake, for 1.5 s of simulated time
+    # drive: 60 % left, 80 % throttle, no brake, for 1 s of simulated time;
+    # then straight on, coasting with a touch of brake (the DLC's ground is
+    # 20 m wide)
     t_start = f[0]
-    command = json.dumps({"type": "input", "steering": 1.0, "throttle": 0.8, "braking": 0.0})
+    command = json.dumps({"type": "input", "steering": 0.6, "throttle": 0.8, "braking": 0.0})
     last = t_start
-    while last < t_start + 1.5:
+    while last < t_start + 1.0:
         ws.send(command)
         last = frame()[0]
+    command = json.dumps({"type": "input", "steering": 0.0, "throttle": 0.0, "braking": 0.2})
+    ws.send(command)
     # a hostile second client: out of range; it is closed, the run goes on
     bad = websocket.create_connection("ws://%s/ws?token=%s" % (base, token), timeout=10)
     bad.send(json.dumps({"type": "input", "steering": 5, "throttle": 0, "braking": 0}))
@@ -140,9 +157,31 @@ try:
     t_before = frame()[0]
     ws.send(command)
     time.sleep(0.5)
-    t_after = frame()[0]
+    t_after = latest()[0]
     check(t_after > t_before, "the run goes on after the bad client (t %.2f -> %.2f s)" % (t_before, t_after))
     check(proc.poll() is None, "motive still runs")
+    # pause: the time holds (frames still come, flagged paused); resume: it goes on
+    ws.send(json.dumps({"type": "pause"}))
+    time.sleep(0.3)
+    f1 = latest()
+    time.sleep(0.6)
+    f2 = latest()
+    check(f1[2] == 1.0 and f2[2] == 1.0 and f2[0] == f1[0], "paused: the time holds at %.3f s" % f2[0])
+    ws.send(json.dumps({"type": "resume"}))
+    time.sleep(0.5)
+    f3 = latest()
+    check(f3[2] == 0.0 and f3[0] > f2[0] + 0.2, "resumed: the time goes on (%.3f s)" % f3[0])
+    # reset: back to the state at the start (the chassis where it started)
+    x0 = latest()[header + 0]
+    ws.send(json.dumps({"type": "reset"}))
+    f4 = None
+    for _ in range(200):
+        f4 = frame()
+        if f4[0] < 0.2:
+            break
+    check(f4 is not None and f4[0] < 0.2, "reset: the time starts again (%.3f s)" % f4[0])
+    check(abs(f4[header] - first_x) < 0.05 and abs(x0 - first_x) > 1,
+          "reset: the chassis is back at x = %.3f m (from %.3f m)" % (f4[header], x0))
     ws.send(json.dumps({"type": "stop"}))
     try:
         rc = proc.wait(timeout=30)
@@ -151,6 +190,9 @@ try:
         rc = None
     check(rc == 0, "a stop message ends the run cleanly (exit %s)" % rc)
     ws.close()
+except Exception:
+    print(log["err"][-3000:])
+    raise
 finally:
     if proc.poll() is None:
         proc.kill()
@@ -161,17 +203,21 @@ check("closing the connection of" in err and "\"steering\" must be in [-1, 1], g
 check("WebSocket refused" in err and "token" in err, "the refused WebSocket is logged")
 
 rows = read_csv(csv1)
-check(rows[-1]["t"] < 59, "the CSV ends where the run stopped (t = %.2f s)" % rows[-1]["t"])
-check(max(r["steering"] for r in rows) > 0.999, "the CSV records the full left lock asked for")
+check(rows[-1]["t"] < 1, "the CSV ends where the run stopped, after the reset (t = %.2f s)" % rows[-1]["t"])
+check(any(b["t"] < a["t"] for a, b in zip(rows, rows[1:])), "the CSV's time starts again at the reset")
+check(abs(max(r["steering"] for r in rows) - 0.6) < 1e-9, "the CSV records the 60 % left asked for")
 check(abs(max(r["throttle"] for r in rows) - 0.8) < 1e-9, "the CSV records the 80 % throttle asked for")
 check(min(r["braking"] for r in rows) == 0.0, "the CSV records the brake released")
+check(any(abs(r["braking"] - 0.2) < 1e-9 for r in rows), "the CSV records the 20 % brake asked for")
 # the ramps: no faster than the driver's rates (output rows 0.02 s apart)
 slopes = [(b["steering"] - a["steering"]) / (b["t"] - a["t"]) for a, b in zip(rows, rows[1:])]
-check(max(slopes) <= STEERING_RATE * (1 + 1e-6) and max(slopes) > 0.9 * STEERING_RATE,
+check(max(slopes) <= STEERING_RATE * (1 + 1e-6) and max(slopes) > 0.99 * STEERING_RATE,
       "the steering ramps at the file's rate, %.4f of %.1f 1/s" % (max(slopes), STEERING_RATE))
+check(min(slopes) >= -CENTRING_RATE * (1 + 1e-6) and min(slopes) < -0.9 * CENTRING_RATE,
+      "the released steering centres at the file's rate, %.4f of %.1f 1/s" % (-min(slopes), CENTRING_RATE))
 tslopes = [(b["throttle"] - a["throttle"]) / (b["t"] - a["t"]) for a, b in zip(rows, rows[1:])]
 check(max(tslopes) <= THROTTLE_RATE * (1 + 1e-6), "the throttle ramps at most at %.1f 1/s" % THROTTLE_RATE)
-check(rows[-1]["forward_speed"] > 0.5, "the vehicle moved (%.2f m/s at the end)" % rows[-1]["forward_speed"])
+check(max(r["forward_speed"] for r in rows) > 0.5, "the vehicle moved (%.2f m/s at most)" % max(r["forward_speed"] for r in rows))
 
 # ---- 2. nobody connected: full brake, the run ends at its duration ------------
 csv2 = os.path.join(WORK, "live_alone.csv")
