@@ -62,10 +62,13 @@ if(MOTIVE_SYSTEM_PYTHON3)
   set_tests_properties(replay_browser povray_frame PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "replay")
   # --live end to end (apps/motive/live_*): a WebSocket client (Debian's
   # python3-websocket) drives the DLC's HMMWV in real time; label "live", out
-  # of the sanitizer job's `-L fast`
+  # of the sanitizer job's `-L fast`; live_browser drives the page itself
+  # with the keyboard in headless Chromium (Selenium), as replay_browser does
   add_test(NAME live_run COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_live_run.py
            $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_run)
-  set_tests_properties(live_run PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "live")
+  add_test(NAME live_browser COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_live_browser.py
+           $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_browser)
+  set_tests_properties(live_run live_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "live")
 endif()
 # Issue 16: vehicle bundles, the validate listing, and every corpus vehicle
 # through configs/scenarios/straight_line.yaml (tests/support/chrono_data.h)

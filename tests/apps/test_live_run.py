@@ -54,7 +54,8 @@ def check(cond, what):
 
 def start(duration, csv_path):
     cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % duration,
-           "--set", "Driver Input File=drivers/InteractiveDriver.json", "--output", csv_path, "--live", "0"]
+           "--set", "Driver Input File=drivers/InteractiveDriver.json",
+           "--set", "Terrain Input File=terrain/flat_1km.yaml", "--output", csv_path, "--live", "0"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     log = {"err": ""}
 
@@ -132,8 +133,7 @@ try:
     first_x = f[header]  # the first body's x (m): the chassis, first in system order
     check(len(f) == header + 7 * nb + nc, "a frame holds the header, 7 floats a body and the channels")
     # drive: 60 % left, 80 % throttle, no brake, for 1 s of simulated time;
-    # then straight on, coasting with a touch of brake (the DLC's ground is
-    # 20 m wide)
+    # then straight on, coasting with a touch of brake
     t_start = f[0]
     command = json.dumps({"type": "input", "steering": 0.6, "throttle": 0.8, "braking": 0.0})
     last = t_start

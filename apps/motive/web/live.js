@@ -27,7 +27,7 @@
     '<div id="title"></div><div id="plots"></div>';
   const $ = (id) => document.getElementById(id);
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   $('view').appendChild(renderer.domElement);
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 5000);
@@ -36,6 +36,7 @@
   const live = { ready: false, frames: 0, time: 0, rtf: 0, paused: false, notes: [], closed: null };
   window.motiveLive = live;
   let built = null, desc = null, latest = null;
+  let needsRender = true;  // drawn only when a frame came or the view moved
   let channelIndex = {};
   const history = { t: [], series: {} };
   const kHistory = 20;  // s of channels the plots keep
@@ -68,6 +69,7 @@
     camera.updateProjectionMatrix();
     const pw = Math.max(280, Math.floor((w - 70) / Math.min(2, Math.max(1, plots.length))));
     for (const p of plots) p.u.setSize({ width: pw, height: 160 });
+    needsRender = true;
   }
   window.addEventListener('resize', layout);
 
@@ -100,11 +102,14 @@
     orbit.azimuth -= 0.008 * (e.clientX - drag.x);
     orbit.elevation = Math.max(-0.1, Math.min(1.5, orbit.elevation + 0.008 * (e.clientY - drag.y)));
     drag = { x: e.clientX, y: e.clientY };
+    needsRender = true;
   });
   function cycleCamera() {
     const s = $('camera');
     s.selectedIndex = (s.selectedIndex + 1) % s.options.length;
+    needsRender = true;
   }
+  $('camera').onchange = () => { needsRender = true; };
 
   // ---- the connection ------------------------------------------------------------
   const ws = new WebSocket((location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host + '/ws?token=' +
@@ -140,6 +145,7 @@
     if (!desc) return;
     latest = f;
     live.frames++;
+    needsRender = true;
     const h = desc.header, nb = desc.bodies.length, c0 = h + 7 * nb;
     const t = f[0];
     if (t < live.time - 1e-6) {  // a reset: the plots start again
@@ -222,9 +228,13 @@
   $('stop').onclick = () => send({ type: 'stop' });
 
   // ---- drawing ------------------------------------------------------------------------
-  let lastPlot = 0;
+  // a slow renderer (software WebGL) draws less often rather than taking
+  // the whole page's thread: at most half of the time goes to drawing
+  let lastPlot = 0, lastDraw = 0, drawCost = 0;
   function tick(now) {
-    if (built && latest) {
+    if (built && latest && needsRender && now - lastDraw >= drawCost) {
+      needsRender = false;
+      lastDraw = now;
       const h = desc.header;
       for (let b = 0; b < built.groups.length; ++b) {
         const o = h + 7 * b;
@@ -233,7 +243,9 @@
       }
       placeCamera();
       renderer.render(built.scene, camera);
-      if (now - lastPlot > 100) {
+      drawCost = 2 * (performance.now() - now);
+      live.drawMs = drawCost / 2;
+      if (now - lastPlot > 200) {
         lastPlot = now;
         for (const p of plots) p.u.setData([history.t.slice()].concat(p.names.map((n) => history.series[n].slice())));
       }
