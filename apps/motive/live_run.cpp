@@ -128,6 +128,7 @@ LiveRun::Action LiveRun::frame(const RunAssembly& a, const std::vector<double>& 
   Action action = Action::Continue;
   apply_messages(action);
   publish(a, channel_row);
+  ++frames_;
   // paused: the loop waits here, the page still served and heard
   bool was_paused = false;
   while (paused_ && action == Action::Continue) {
@@ -166,6 +167,10 @@ void LiveRun::reset(RunAssembly& a) {
 void LiveRun::finish(const std::string& outcome, double t) {
   if (!active()) return;
   note("the run " + outcome + " at t = " + std::to_string(t) + " s");
+  // what the run's own work cost, the pacing's sleeps and pauses left out
+  // (bench/live_overhead.sh compares it with the same run without --live)
+  std::fprintf(stderr, "live view: %ld frames; computing %.3f s for %.3f s simulated (real-time factor %.4f without "
+               "the pacing's sleeps)\n", frames_, computing_total_, t, t > 0 ? computing_total_ / t : 0.0);
   // time for the note to go out before the connections close
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   server_.stop();

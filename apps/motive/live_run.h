@@ -77,6 +77,7 @@ class LiveRun {
   std::deque<std::array<double, 3>> recent_;
   double computing_total_ = 0;
   std::vector<float> frame_;
+  long frames_ = 0;
 };
 
 }  // namespace motive::cli

@@ -13,7 +13,9 @@ python3-websocket as the page's stand-in:
    puts the chassis back where it started; a "stop" message ends the run,
    exit 0;
 2. the same scenario, 1 s, nobody connected: it ends at its duration, exit 0,
-   the driver holding zero throttle and full brake all along.
+   the driver holding zero throttle and full brake all along;
+3. the scenario with its own PathFollower, 1 s: the state hash over every
+   step is the same with --live as without (watching changes nothing).
 
 usage: test_live_run.py MOTIVE SOURCE_DIR WORK_DIR.  Exit 77 (skipped) without
 the websocket module."""
@@ -154,6 +156,20 @@ try:
             break
     check(code == 1008 and "steering" in reason, "a bad message closes its connection: %s %r" % (code, reason))
     bad.close()
+    # an oversized one (2 kB): closed by the WebSocket layer, 1009 (too big)
+    big = websocket.create_connection("ws://%s/ws?token=%s" % (base, token), timeout=10)
+    big.send(json.dumps({"type": "pause", "pad": "x" * 2000}))
+    code = None
+    try:
+        for _ in range(1000):
+            op, data = big.recv_data(control_frame=True)
+            if op == websocket.ABNF.OPCODE_CLOSE:
+                code = struct.unpack(">H", data[:2])[0] if len(data) >= 2 else None
+                break
+    except websocket.WebSocketConnectionClosedException:
+        code = "closed"
+    check(code in (1009, "closed"), "an oversized message closes its connection (%s)" % code)
+    big.close()
     t_before = frame()[0]
     ws.send(command)
     time.sleep(0.5)
@@ -201,6 +217,7 @@ err = log["err"]
 check("closing the connection of" in err and "\"steering\" must be in [-1, 1], got 5" in err,
       "the reason is logged")
 check("WebSocket refused" in err and "token" in err, "the refused WebSocket is logged")
+check("message longer than 512 bytes" in err, "the oversized message is logged")
 
 rows = read_csv(csv1)
 check(rows[-1]["t"] < 1, "the CSV ends where the run stopped, after the reset (t = %.2f s)" % rows[-1]["t"])
@@ -231,6 +248,18 @@ check(rc == 0, "a run nobody joins ends at its duration (exit %s)" % rc)
 rows = read_csv(csv2)
 check(abs(rows[-1]["t"] - 1.0) < 1e-6, "... at t = 1 s")
 check(all(r["braking"] == 1.0 and r["throttle"] == 0.0 for r in rows), "... holding full brake, zero throttle")
+
+# ---- 3. watching changes nothing: the DLC's own driver, with and without --live
+def state_hash(extra):
+    r = subprocess.run([MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=1", "--state-hash",
+                        "--output", os.path.join(WORK, "hash.csv")] + extra, capture_output=True, text=True, timeout=120)
+    m = re.search(r"state hash: ([0-9a-f]+)", r.stdout)
+    return r.returncode, m.group(1) if m else None
+
+
+plain, watched = state_hash([]), state_hash(["--live", "0"])
+check(plain[0] == 0 and watched[0] == 0 and plain[1] is not None and plain[1] == watched[1],
+      "the PathFollower's run is bitwise the same watched live (state hash %s, %s)" % (plain[1], watched[1]))
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
