@@ -18,6 +18,9 @@ namespace motive::cli {
 namespace {
 constexpr double kFramePeriod = 1.0 / 60;  // s of simulated time between frames
 constexpr double kMaxLag = 0.25;           // s behind the wall clock before pacing starts afresh
+// s of wall time an operator's command holds: the page sends 30 a second, so
+// a page that stops (closed, frozen, cut off) leaves the vehicle braking
+constexpr double kCommandLifetime = 0.5;
 }  // namespace
 
 LiveRun::LiveRun(int port, std::string address)
@@ -82,7 +85,11 @@ void LiveRun::apply_messages(Action& action) {
   }
   for (const live::ClientMessage& m : inbox) {
     switch (m.kind) {
-      case live::MessageKind::Input: command_ = m.command; break;
+      case live::MessageKind::Input:
+        command_ = m.command;
+        last_command_ = Clock::now();
+        has_command_ = true;
+        break;
       case live::MessageKind::Pause: paused_ = true; break;
       case live::MessageKind::Resume: paused_ = false; break;
       case live::MessageKind::Reset: if (action != Action::Stop) action = Action::Reset; break;
@@ -90,7 +97,11 @@ void LiveRun::apply_messages(Action& action) {
     }
   }
   // nobody at the wheel: stand still
-  if (operators_ == 0) command_ = driver_command::no_operator();
+  if (has_command_ && (operators_ == 0 ||
+                       std::chrono::duration<double>(Clock::now() - last_command_).count() > kCommandLifetime)) {
+    command_ = driver_command::no_operator();
+    has_command_ = false;
+  }
 }
 
 void LiveRun::publish(const RunAssembly& a, const std::vector<double>& channel_row) {

@@ -3,8 +3,9 @@
 // (live_server.h) on 127.0.0.1 (or --listen ADDR), prints the page's URL
 // with its token, and saves the state at the start.  In the loop:
 //   - command() is the operator's command for the driver's command port
-//     (driver_command.h): the latest one the page sent while an operator is
-//     connected, else no operator's (zero throttle, full brake);
+//     (driver_command.h): the latest one the page sent, for 0.5 s of wall
+//     time (the page sends 30 a second) and while a client is connected,
+//     else no operator's (zero throttle, full brake);
 //   - when due(t), frame() publishes the bodies' poses and the channels
 //     (60 frames a simulated second), applies the page's messages, sleeps
 //     to the wall clock (the run paces itself to real time; a run slower
@@ -64,6 +65,8 @@ class LiveRun {
   std::vector<double> start_kernel_;
   std::vector<std::vector<double>> start_subsystems_;
   DriverInputs command_;
+  Clock::time_point last_command_;  // when the page's last command came
+  bool has_command_ = false;
   bool paused_ = false;
   int operators_ = 0;
   double next_frame_ = 0;

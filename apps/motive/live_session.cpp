@@ -70,12 +70,15 @@ class Operator : public std::enable_shared_from_this<Operator> {
   }
 
   void on_read(beast::error_code ec) {
-    if (ec == websocket::error::closed) return log("operator " + who_ + " left");
     if (ec == websocket::error::message_too_big) {
       // Beast has closed the connection itself (1009, message too big)
       return refuse("message longer than " + std::to_string(kMaxMessageBytes) + " bytes");
     }
-    if (ec) return log("connection to " + who_ + " lost: " + ec.message());
+    if (ec) {
+      log(ec == websocket::error::closed ? "operator " + who_ + " left"
+                                         : "connection to " + who_ + " lost: " + ec.message());
+      return release();
+    }
     const std::string payload = beast::buffers_to_string(in_.data());
     in_.consume(in_.size());
     const Parsed p = parse_client_message(payload, !ws_.got_text());
@@ -100,6 +103,13 @@ class Operator : public std::enable_shared_from_this<Operator> {
     close_reason_ = reason.substr(0, 120);  // a close frame's reason: at most 123 bytes
     timer_.cancel();
     if (!writing_) close();
+  }
+
+  // no more writes: the timer lets go, and the session ends (the operator
+  // count with it) once the handlers still pending have run
+  void release() {
+    closing_ = true;
+    timer_.cancel();
   }
 
   void close() {
@@ -150,12 +160,8 @@ class Operator : public std::enable_shared_from_this<Operator> {
 
   void on_write(beast::error_code ec) {
     writing_ = false;
-    if (ec) {
-      closing_ = true;
-      timer_.cancel();
-      return;
-    }
-    if (closing_) close();
+    if (ec) return release();
+    if (closing_ && !close_reason_.empty()) close();
   }
 
   std::string who_;

@@ -144,6 +144,14 @@ try:
         last = frame()[0]
     command = json.dumps({"type": "input", "steering": 0.0, "throttle": 0.0, "braking": 0.2})
     ws.send(command)
+    # the command holds 0.5 s of wall time: a client that stops sending
+    # leaves the vehicle braking (the frames' braking channel)
+    braking = header + 7 * nb + scene["channels"].index("braking")
+    time.sleep(1.0)
+    check(latest()[braking] == 1.0, "no command for 1 s: full brake (%.3f)" % latest()[braking])
+    ws.send(command)
+    time.sleep(0.3)
+    check(abs(latest()[braking] - 0.2) < 1e-6, "commands again: the brake at 20 %% again (%.3f)" % latest()[braking])
     # a hostile second client: out of range; it is closed, the run goes on
     bad = websocket.create_connection("ws://%s/ws?token=%s" % (base, token), timeout=10)
     bad.send(json.dumps({"type": "input", "steering": 5, "throttle": 0, "braking": 0}))
