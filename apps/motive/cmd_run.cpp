@@ -238,6 +238,10 @@ void print_profile(const Profile& p, const KernelTimings& k, const SolverStatist
 
 int run_run(const Args& args) {
   int status = kOk;
+  if (!args.listen.empty() && args.live_port < 0) {
+    std::cerr << "motive run: --listen goes with --live\n";
+    return kUsage;
+  }
   const std::unique_ptr<Session> session = open_session(args, "run", "SCENARIO", status);
   if (!session) return status;
   const ConfigTree& tree = session->tree;
@@ -290,10 +294,6 @@ int run_run(const Args& args) {
     }
   }
   const ChannelTable& channels = output.table();
-  if (!args.listen.empty() && args.live_port < 0) {
-    std::cerr << "motive run: --listen goes with --live\n";
-    return kUsage;
-  }
   auto* driver = static_cast<DriverSubsystem*>(a.driver.get());
   SceneOutput scene_output(args.replay, args.povray);
   if (std::string error; !scene_output.open(a, driver->path_W(), error)) {

@@ -15,7 +15,9 @@ python3-websocket as the page's stand-in:
 2. the same scenario, 1 s, nobody connected: it ends at its duration, exit 0,
    the driver holding zero throttle and full brake all along;
 3. the scenario with its own PathFollower, 1 s: the state hash over every
-   step is the same with --live as without (watching changes nothing).
+   step is the same with --live as without (watching changes nothing);
+4. with Chrono's data, Audi's manual gearbox: the gear the page asks for
+   (2, after 1 s in first) is the CSV's gear.
 
 usage: test_live_run.py MOTIVE SOURCE_DIR WORK_DIR.  Exit 77 (skipped) without
 the websocket module."""
@@ -268,6 +270,44 @@ def state_hash(extra):
 plain, watched = state_hash([]), state_hash(["--live", "0"])
 check(plain[0] == 0 and watched[0] == 0 and plain[1] is not None and plain[1] == watched[1],
       "the PathFollower's run is bitwise the same watched live (state hash %s, %s)" % (plain[1], watched[1]))
+
+# ---- 4. a manual gearbox: the gear the page asks for reaches the CSV --------
+chrono = os.path.join(SOURCE, "..", "shared", "chrono-vehicle-data")
+manual = os.path.join(chrono, "audi", "json", "audi_ManualTransmissionShafts.json")
+if os.path.exists(manual):
+    csv4 = os.path.join(WORK, "live_gear.csv")
+    cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--data-root", chrono, "--set", "Duration [s]=30",
+           "--set", "Driver Input File=drivers/InteractiveDriver.json",
+           "--set", "Transmission Input File=audi/json/audi_ManualTransmissionShafts.json",
+           "--set", "Terrain Input File=terrain/flat_1km.yaml", "--output", csv4, "--live", "0"]
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line, m = "", None
+    while not m:
+        line = p.stderr.readline()
+        if not line:
+            break
+        m = re.search(r"live view: http://([^/]+)/\?token=(\w+)", line)
+    threading.Thread(target=lambda: p.stderr.read(), daemon=True).start()
+    if m:
+        g = websocket.create_connection("ws://%s/ws?token=%s" % (m.group(1), m.group(2)), timeout=10)
+        g.recv()
+        start_wall = time.time()
+        while time.time() - start_wall < 2.5:  # first gear 1 s, then second (the clutch let in)
+            gear = {"gear": 2} if time.time() - start_wall > 1 else {}
+            g.send(json.dumps(dict({"type": "input", "steering": 0, "throttle": 0.5, "braking": 0}, **gear)))
+            time.sleep(0.03)
+        g.send(json.dumps({"type": "stop"}))
+        g.close()
+    try:
+        rc = p.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        rc = None
+    rows = read_csv(csv4) if rc == 0 else []
+    gears = sorted(set(r["gear"] for r in rows))
+    check(rc == 0 and gears == [1.0, 2.0], "a manual gearbox: first, then the second gear asked for (%s)" % gears)
+else:
+    print("skip the manual gearbox: no Chrono data at", chrono)
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
