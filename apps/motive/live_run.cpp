@@ -177,7 +177,8 @@ void LiveRun::reset(RunAssembly& a) {
 
 void LiveRun::finish(const std::string& outcome, double t) {
   if (!active()) return;
-  note("the run " + outcome + " at t = " + std::to_string(t) + " s");
+  // a failure's message says when already
+  note("the run " + outcome + (outcome == "completed" ? " at t = " + std::to_string(t) + " s" : ""));
   // what the run's own work cost, the pacing's sleeps and pauses left out
   // (bench/live_overhead.sh compares it with the same run without --live)
   std::fprintf(stderr, "live view: %ld frames; computing %.3f s for %.3f s simulated (real-time factor %.4f without "
