@@ -11,4 +11,6 @@ set(MOTIVE_FAST_TESTS
   # tire models and the .tir reader
   test_tir_file test_pac02_model test_pac89_model test_fiala test_tmsimple test_tmeasy_model test_lugre_model
   # driver data and path files, and every input that ever crashed a loader
-  test_bezier_path test_driver_data test_fuzz_regressions)
+  test_bezier_path test_driver_data test_fuzz_regressions
+  # the live view's checks of hostile messages (motive run --live)
+  test_live_protocol)

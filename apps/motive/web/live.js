@@ -171,7 +171,7 @@
     const ch = (n) => (n in channelIndex ? f[c0 + channelIndex[n]] : 0);
     const gauge = (id, v, centred) => {
       const s = $(id).firstChild;
-      if (centred) { s.style.left = (50 + Math.min(0, -v) * 50) + '%'; s.style.width = Math.abs(v) * 50 + '%'; }
+      if (centred) { s.style.left = (50 + Math.min(0, v) * 50) + '%'; s.style.width = Math.abs(v) * 50 + '%'; }
       else { s.style.left = '0'; s.style.width = Math.max(0, Math.min(1, v)) * 100 + '%'; }
     };
     gauge('g-steer', -ch('steering'), true);  // drawn as seen: left on the left
