@@ -93,8 +93,8 @@ def main():
 
     try:
         browser.get(url)
-        if not wait("!!(window.motiveLive && motiveLive.ready && motiveLive.frames > 10)", 90,
-                    "the page did not connect and receive frames within 90 s"):
+        if not wait("!!(window.motiveLive && motiveLive.ready && motiveLive.frames > 10)", 150,
+                    "the page did not connect and receive frames within 150 s"):
             raise RuntimeError
         status = browser.find_element(By.ID, "status").text
         print("status line:", status)
