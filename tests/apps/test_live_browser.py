@@ -45,7 +45,7 @@ def main():
     out = os.path.join(work, "live_browser.csv")
     proc = subprocess.Popen([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_dlc.yaml"),
                              "--data-root", os.path.join(source, "configs"), "--output", out,
-                             "--set", "Duration [s]=120", "--set", "Driver Input File=drivers/InteractiveDriver.json",
+                             "--set", "Duration [s]=300", "--set", "Driver Input File=drivers/InteractiveDriver.json",
                              "--set", "Terrain Input File=terrain/flat_1km.yaml",
                              "--live", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     err = {"text": ""}
