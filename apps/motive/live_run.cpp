@@ -134,12 +134,15 @@ void LiveRun::publish(const RunAssembly& a, const std::vector<double>& channel_r
 
 LiveRun::Action LiveRun::frame(const RunAssembly& a, const std::vector<double>& channel_row) {
   const double t = a.system.time();
-  computing_total_ += std::chrono::duration<double>(Clock::now() - computing_since_).count();
+  const Clock::time_point work = Clock::now();
+  computing_total_ += std::chrono::duration<double>(work - computing_since_).count();
   next_frame_ = t + kFramePeriod;
   Action action = Action::Continue;
   apply_messages(action);
   publish(a, channel_row);
   ++frames_;
+  // the frame's own work counts as computing; the pause and the sleep below do not
+  computing_total_ += std::chrono::duration<double>(Clock::now() - work).count();
   // paused: the loop waits here, the page still served and heard
   bool was_paused = false;
   while (paused_ && action == Action::Continue) {
