@@ -379,8 +379,41 @@ bool bounds_overlap(const PlacedShape& a, double radius_a, const PlacedShape& c,
   return (a.p_WS - c.p_WS).squaredNorm() < (radius_a + radius_c) * (radius_a + radius_c);
 }
 
+namespace {
+// Whether an axis separates a cylinder and a box: the separating-axis test
+// (Ericson, "Real-Time Collision Detection", 2005, sec. 5.2.1) on the box's
+// three face normals, the cylinder's axis and the direction from the axis to
+// the box's centre, with each shape's support (half width) along the axis:
+// the box's sum_i h_i |d.u_i|, the cylinder's h |d.a| + r sqrt(1 - (d.a)^2).
+// Only ever true for shapes apart, so it may skip the narrow phase (and its
+// FCL fallback) without changing a contact: a wheel's bounding sphere meets
+// many track shoes it does not touch.
+bool cylinder_box_apart(const PlacedShape& cyl, const PlacedShape& box) {
+  const double r = cyl.shape->radius, hl = cyl.shape->half_length;
+  const Vec3& h = box.shape->half_extents;
+  const Vec3 a = cyl.R_WS.col(2);
+  const Vec3 d = box.p_WS - cyl.p_WS;
+  auto apart_along = [&](const Vec3& u) {  // u unit
+    const double ua = std::abs(u.dot(a));
+    const double cyl_half = hl * ua + r * std::sqrt(std::max(0.0, 1 - ua * ua));
+    const double box_half = h.x() * std::abs(u.dot(box.R_WS.col(0))) + h.y() * std::abs(u.dot(box.R_WS.col(1))) +
+                            h.z() * std::abs(u.dot(box.R_WS.col(2)));
+    return std::abs(u.dot(d)) > cyl_half + box_half;
+  };
+  if (apart_along(a)) return true;
+  for (int i = 0; i < 3; ++i)
+    if (apart_along(box.R_WS.col(i))) return true;
+  const Vec3 radial = d - d.dot(a) * a;
+  const double n = radial.norm();
+  return n > 1e-12 && apart_along(radial / n);
+}
+}  // namespace
+
 void collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out) {
   const ShapeKind ka = a.shape->kind, kc = c.shape->kind;
+  if ((ka == ShapeKind::Cylinder && kc == ShapeKind::Box && cylinder_box_apart(a, c)) ||
+      (ka == ShapeKind::Box && kc == ShapeKind::Cylinder && cylinder_box_apart(c, a)))
+    return;
   if (!fast_path_pair(ka, kc)) {
     if (a.fcl && c.fcl) fcl_collide(a, c, out);
     return;

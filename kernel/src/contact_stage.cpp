@@ -191,9 +191,25 @@ void ContactStage::build(SystemImpl& system) {
     system.add(std::make_unique<ContactProxy>(name, std::move(nodes), this, static_cast<int>(k)));
   }
   dirty_blocks_.clear();
+  std::vector<char> used(shapes.size(), 0);
+  for (const ContactPair& p : pairs_) used[p.shape_A] = used[p.shape_C] = 1;
+  placed_shapes_.clear();
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    if (used[i]) placed_shapes_.push_back(static_cast<int>(i));
+  placed_.assign(shapes.size(), {});
+  candidates_.clear();
+  candidates_.reserve(pairs_.size());
   results_.assign(pairs_.size(), {});
   scratch_.assign(pairs_.size(), {});
   resultants_.assign(system.body_models.size(), {});
+}
+
+void ContactStage::place_shapes(const KinematicsView& kin) {
+  for (int i : placed_shapes_) {
+    const ContactShapeRecord& s = shapes[i];
+    const BodyKinematics& b = kin.bodies[s.spec.body.index];
+    placed_[i] = PlacedShape{&s.spec.shape, b.p_W + b.R_WB * s.spec.shape.p_BS, b.R_WB * s.spec.shape.R_BS, s.fcl.get()};
+  }
 }
 
 void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
@@ -207,12 +223,9 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
   const ContactShapeRecord& sc = shapes[p.shape_C];
   const BodyKinematics& ba = kin.bodies[sa.spec.body.index];
   const BodyKinematics& bc = kin.bodies[sc.spec.body.index];
-  const PlacedShape pa{&sa.spec.shape, ba.p_W + ba.R_WB * sa.spec.shape.p_BS, ba.R_WB * sa.spec.shape.R_BS,
-                       sa.fcl.get()};
-  const PlacedShape pc{&sc.spec.shape, bc.p_W + bc.R_WB * sc.spec.shape.p_BS, bc.R_WB * sc.spec.shape.R_BS,
-                       sc.fcl.get()};
-  if (!bounds_overlap(pa, sa.bound, pc, sc.bound)) return;
-  collide(pa, pc, raw);
+  // the broad phase (update) has placed both shapes and found their bounds
+  // overlapping
+  collide(placed_[p.shape_A], placed_[p.shape_C], raw);
   if (raw.empty()) return;
   r.touching = true;
   r.force.setZero();
@@ -268,14 +281,24 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
 void ContactStage::update(const KinematicsView& kin) { update(kin, settings.parallel); }
 
 void ContactStage::update(const KinematicsView& kin, bool parallel) {
-  const int count = num_pairs();
-  if (count == 0) return;  // static shapes only (terrain without contact users): no cost
+  if (num_pairs() == 0) return;  // static shapes only (terrain without contact users): no cost
+  // broad phase: each shape placed once, then the pairs whose bounds overlap
+  place_shapes(kin);
+  candidates_.clear();
+  for (int i = 0; i < num_pairs(); ++i) {
+    const ContactPair& p = pairs_[i];
+    if (bounds_overlap(placed_[p.shape_A], shapes[p.shape_A].bound, placed_[p.shape_C], shapes[p.shape_C].bound))
+      candidates_.push_back(i);
+  }
+  // narrow phase and forces over the candidates (the TBB threshold counts
+  // them: a loop of a few cheap pairs is not worth the threads)
+  const int count = static_cast<int>(candidates_.size());
   if (parallel && count >= settings.parallel_min_pairs) {
     tbb::parallel_for(tbb::blocked_range<int>(0, count), [&](const tbb::blocked_range<int>& range) {
-      for (int i = range.begin(); i != range.end(); ++i) evaluate_pair(kin, i);
+      for (int i = range.begin(); i != range.end(); ++i) evaluate_pair(kin, candidates_[i]);
     });
   } else {
-    for (int i = 0; i < count; ++i) evaluate_pair(kin, i);
+    for (int i = 0; i < count; ++i) evaluate_pair(kin, candidates_[i]);
   }
   // serial reduction in pair order; only the blocks the last update wrote
   // need zeroing (a tracked vehicle has thousands of pairs, few touching)
@@ -308,7 +331,7 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
       }
     }
   };
-  for (int i = 0; i < count; ++i) {
+  for (int i : candidates_) {
     const PairResult& r = results_[i];
     if (!r.touching) continue;
     const ContactPair& p = pairs_[i];

@@ -15,9 +15,16 @@
 // Each Newton iteration, evaluate_forces() calls update() once, which fills
 // every proxy's blocks; the proxies then only copy them out.
 //
-// Determinism: the pair list is fixed at finalize (shape order); each pair
-// writes only its own result slot, serially or on TBB; the reduction into
-// the proxies and the body resultants runs serially in pair order.  So the
+// The broad phase of update(): every shape of a pair is placed in the world
+// once (not once per pair), then a serial pass keeps the pairs whose bounds
+// overlap (bounds_overlap) as this update's candidates, in pair order; only
+// they reach the narrow phase and the reduction.  A tracked vehicle lists
+// thousands of shoe-wheel pairs of which a few hundred are near.
+//
+// Determinism: the pair list is fixed at finalize (shape order); the
+// candidates keep that order; each pair writes only its own result slot,
+// serially or on TBB; the reduction into the proxies and the body resultants
+// runs serially in pair order.  So the
 // serial and parallel loops give bitwise-identical forces.
 #pragma once
 
@@ -95,6 +102,7 @@ class ContactStage {
   int num_pairs() const { return static_cast<int>(pairs_.size()); }
 
  private:
+  void place_shapes(const KinematicsView& kin);
   void evaluate_pair(const KinematicsView& kin, int index);
 
   std::vector<ContactPair> pairs_;
@@ -105,6 +113,9 @@ class ContactStage {
   std::vector<std::vector<RawContact>> scratch_;  // per pair
   std::vector<double> weight_sums_;               // per body
   std::vector<int> dirty_blocks_;  // blocks written by the last update, zeroed by the next
+  std::vector<int> placed_shapes_;    // the shapes of some pair, in shape order
+  std::vector<PlacedShape> placed_;   // per shape, as of the last update (those of placed_shapes_)
+  std::vector<int> candidates_;       // pairs whose bounds overlap at the last update, in pair order
 };
 
 }  // namespace detail
