@@ -17,12 +17,16 @@ trap 'rm -rf "$out"' EXIT
 pin=()
 command -v taskset >/dev/null && pin=(taskset -c 0)
 for h in "$step" "$quarter"; do
+  timer=()
+  [ -x /usr/bin/time ] && timer=(/usr/bin/time -f 'user %U' -o "$out/$h.time")
   sed "s/^Vehicle Step \[s\]: .*/Vehicle Step [s]: $h/" configs/scenarios/m113_accel.yaml > "$out/scenario_$h.yaml"
   start=$(date +%s.%N)
-  "${pin[@]}" "$cli" run "$out/scenario_$h.yaml" --data-root configs --output "$out/$h.csv" > "$out/$h.log" 2>&1 || {
+  "${timer[@]}" "${pin[@]}" "$cli" run "$out/scenario_$h.yaml" --data-root configs --output "$out/$h.csv" > "$out/$h.log" 2>&1 || {
     cat "$out/$h.log"; exit 1; }
   end=$(date +%s.%N)
-  python3 -c "w = $end - $start; print(f'step {float(\"$h\"):.3g} s: wall {w:.1f} s for 11 s, RTF {w / 11:.3f}')"
+  # user CPU time: the figure that depends least on what the other core runs
+  user=$(sed -n 's/^user //p' "$out/$h.time" 2>/dev/null || true)
+  python3 -c "w = $end - $start; u = '$user'; print(f'step {float(\"$h\"):.3g} s: wall {w:.1f} s for 11 s, RTF {w / 11:.3f}' + (f'; user CPU {float(u):.1f} s, RTF {float(u) / 11:.3f}' if u else ''))"
 done
 python3 - "$out/$step.csv" "$out/$quarter.csv" <<'PY'
 import csv, sys
