@@ -197,6 +197,16 @@ void ContactStage::build(SystemImpl& system) {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (used[i]) placed_shapes_.push_back(static_cast<int>(i));
   placed_.assign(shapes.size(), {});
+  centres_.assign(shapes.size(), Vec3::Zero());
+  pair_bounds_.clear();
+  for (const ContactPair& p : pairs_) {
+    auto is_surface = [&](int i) {
+      const ShapeKind k = shapes[i].spec.shape.kind;
+      return k == ShapeKind::Plane || k == ShapeKind::HeightField;
+    };
+    const double ra = shapes[p.shape_A].bound, rc = shapes[p.shape_C].bound;
+    pair_bounds_.push_back({p.shape_A, p.shape_C, (ra + rc) * (ra + rc), is_surface(p.shape_A) || is_surface(p.shape_C)});
+  }
   candidates_.clear();
   candidates_.reserve(pairs_.size());
   results_.assign(pairs_.size(), {});
@@ -209,6 +219,7 @@ void ContactStage::place_shapes(const KinematicsView& kin) {
     const ContactShapeRecord& s = shapes[i];
     const BodyKinematics& b = kin.bodies[s.spec.body.index];
     placed_[i] = PlacedShape{&s.spec.shape, b.p_W + b.R_WB * s.spec.shape.p_BS, b.R_WB * s.spec.shape.R_BS, s.fcl.get()};
+    centres_[i] = placed_[i].p_WS;
   }
 }
 
@@ -286,9 +297,12 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   place_shapes(kin);
   candidates_.clear();
   for (int i = 0; i < num_pairs(); ++i) {
-    const ContactPair& p = pairs_[i];
-    if (bounds_overlap(placed_[p.shape_A], shapes[p.shape_A].bound, placed_[p.shape_C], shapes[p.shape_C].bound))
-      candidates_.push_back(i);
+    const PairBound& b = pair_bounds_[i];
+    // the bounding spheres' test of bounds_overlap, inline
+    const bool near = b.surface ? bounds_overlap(placed_[b.shape_A], shapes[b.shape_A].bound, placed_[b.shape_C],
+                                                 shapes[b.shape_C].bound)
+                                : (centres_[b.shape_A] - centres_[b.shape_C]).squaredNorm() < b.reach_squared;
+    if (near) candidates_.push_back(i);
   }
   // narrow phase and forces over the candidates (the TBB threshold counts
   // them: a loop of a few cheap pairs is not worth the threads)

@@ -116,6 +116,16 @@ class ContactStage {
   std::vector<int> placed_shapes_;    // the shapes of some pair, in shape order
   std::vector<PlacedShape> placed_;   // per shape, as of the last update (those of placed_shapes_)
   std::vector<int> candidates_;       // pairs whose bounds overlap at the last update, in pair order
+  // the broad phase's compact view of each pair: its shapes, and for two
+  // bounded shapes the square of their summed bounding radii (a pair with a
+  // plane or height field is tested by bounds_overlap instead)
+  struct PairBound {
+    int shape_A, shape_C;
+    double reach_squared;
+    bool surface;
+  };
+  std::vector<PairBound> pair_bounds_;
+  std::vector<Vec3> centres_;  // per shape, its placed origin (of placed_shapes_)
 };
 
 }  // namespace detail
