@@ -270,7 +270,17 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
     // non-symmetric and left to the residual: its symmetric part in the
     // iteration matrix made rigid mesh tires on a vehicle diverge)
     const Mat3 D = nf.damping * (n * n.transpose()) + ff.damping;
-    if (p.body_body) {
+    if (p.proxy_C >= 0) {
+      // decoupled (BodyBlocks): the reduction takes only each body's own
+      // 6 x 6 diagonal blocks, so the cross blocks are not computed
+      r.force.noalias() += J.transpose() * F;
+      const Eigen::Matrix<double, 12, 1> Jn = J.transpose() * n;
+      const Eigen::Matrix<double, 3, 6> JA = J.leftCols<6>(), JC = J.rightCols<6>();
+      r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn.head<6>() * Jn.head<6>().transpose();
+      r.stiffness.bottomRightCorner<6, 6>().noalias() += nf.stiffness * Jn.tail<6>() * Jn.tail<6>().transpose();
+      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
+      r.damping.bottomRightCorner<6, 6>().noalias() += JC.transpose() * (D * JC);
+    } else if (p.body_body) {
       r.force.noalias() += J.transpose() * F;
       const Eigen::Matrix<double, 12, 1> Jn = J.transpose() * n;
       r.stiffness.noalias() += nf.stiffness * Jn * Jn.transpose();
