@@ -1,6 +1,7 @@
 // motive: inspect plugins, describe templates, validate configs, start a
 // new plugin.  See docs/cli.md.
 #include "cli.h"
+#include "track_rig_command.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,7 @@ Commands:
   run SCENARIO          run a scenario and write its channels as CSV
   tire-rig CONFIG       sweep a tire on a test rig: force curves as CSV and HTML
   suspension-rig CONFIG put a vehicle's axles on a K&C rig: kinematics and compliance as CSV and HTML
+  track-rig CONFIG      put a track assembly on posts: wheel travel, arms, springs, tension as CSV and HTML
 
 Run 'motive <command> --help' for a command's options.
 
@@ -127,7 +129,8 @@ int main(int argc, char** argv) {
                               {"new-plugin", run_new_plugin, kNewPluginHelp},
                               {"run", run_run, kRunHelp},
                               {"tire-rig", run_tire_rig, kTireRigHelp},
-                              {"suspension-rig", run_suspension_rig, kSuspensionRigHelp}};
+                              {"suspension-rig", run_suspension_rig, kSuspensionRigHelp},
+                              {"track-rig", run_track_rig, kTrackRigHelp}};
   for (const Command& c : commands) {
     if (command != c.name) continue;
     Args args;

@@ -62,3 +62,7 @@ foreach(t test_vehicle_bundle test_corpus_drive)
   target_compile_definitions(${t} PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>" MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${t} motive)
 endforeach()
+motive_add_test(test_track_rig apps/test_track_rig.cpp)
+target_compile_definitions(test_track_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
+                                                MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_track_rig motive)
