@@ -181,9 +181,11 @@ TrackRig::TrackRig(const TrackRigConfig& config, SubsystemPtr track) : config_(c
   }
   // the sprocket: turned at the prescribed speed (ramped in over the
   // settling), else held by the brake
+  axle_ = assembly_->sprocket_axle();
+  if ((!std::isnan(config.sprocket_speed) || !std::isnan(config.sprocket_torque)) && axle_.index < 0)
+    throw std::runtime_error("the track assembly gives no sprocket axle to drive");
   if (!std::isnan(config.sprocket_speed)) {
-    const ShaftId axle = assembly_->sprocket_axle();
-    if (axle.index < 0) throw std::runtime_error("the track assembly gives no sprocket axle to drive");
+    const ShaftId axle = axle_;
     sprocket_ = {0, 0, 0, 1};
     sys.add_shaft_speed_motor("rig_sprocket_drive", axle, std::nullopt, sprocket_.function());
   }
@@ -195,8 +197,14 @@ void TrackRig::step() {
   const double t = sys.time();
   sys.clear_external_loads();
   DriverInputs in;
-  in.braking = std::isnan(config_.sprocket_speed) ? 1.0 : 0.0;
+  const bool driven = !std::isnan(config_.sprocket_speed) || !std::isnan(config_.sprocket_torque);
+  in.braking = driven ? 0.0 : 1.0;
   check(track_->synchronize(t, in), track_->name());
+  // the axle turns with the gear about -y (subsystem.h): a forward drive is
+  // a negative axle torque (Chrono's rig applies -max torque * throttle);
+  // ramped in over the first move, as the speed is
+  if (!std::isnan(config_.sprocket_torque))
+    sys.add_shaft_torque(axle_, -config_.sprocket_torque * std::min(1.0, t / config_.move_time));
   sys.step(config_.step);
   check(track_->advance(config_.step), track_->name());
   ++steps_;

@@ -8,8 +8,9 @@
 // displacement.  The post's box collides with the shoes' ground-contact
 // shapes only (subsystem.h's contact filters), so the track rests on the
 // posts as on the ground.  The sprocket is held by the assembly's brake
-// (full braking) or turned at a prescribed speed on its axle shaft (the
-// driveline's port, TrackAssemblySubsystem::sprocket_axle).
+// (full braking), or turned at a prescribed speed or driven by a torque on
+// its axle shaft (the driveline's port, TrackAssemblySubsystem::
+// sprocket_axle).
 //
 // What the rig reads of the assembly it did not build itself it finds by
 // the kernel names the segmented track assemblies give their parts
@@ -106,6 +107,7 @@ class TrackRig {
   SubsystemPtr track_;
   TrackAssemblySubsystem* assembly_ = nullptr;
   BodyId chassis_{-1}, carrier_{-1};
+  ShaftId axle_{-1};
   ConstraintId lock_{-1};
   std::optional<ForceId> tensioner_;
   Vec3 carrier0_W = Vec3::Zero();

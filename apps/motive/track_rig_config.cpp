@@ -115,11 +115,15 @@ void read_sweeps(const ConfigValue& root, TrackRigConfig& r) {
     r.single = read_bool(*s, "Single Posts", r.single);
     r.parallel = read_bool(*s, "Parallel Travel", r.parallel);
   }
-  if (root.find("Sprocket Speed [rad/s]")) {
-    r.sprocket_speed = read_number(root, "Sprocket Speed [rad/s]");
-    if (!std::isfinite(r.sprocket_speed))
-      throw ConfigError(require(root, "Sprocket Speed [rad/s]").where, "expected a finite number" + std::string(kTag));
-  }
+  for (const char* key : {"Sprocket Speed [rad/s]", "Sprocket Torque [N m]"})
+    if (root.find(key)) {
+      (key[9] == 'S' ? r.sprocket_speed : r.sprocket_torque) = read_number(root, key);
+      if (!std::isfinite(read_number(root, key)))
+        throw ConfigError(require(root, key).where, "expected a finite number" + std::string(kTag));
+    }
+  if (!std::isnan(r.sprocket_speed) && !std::isnan(r.sprocket_torque))
+    throw ConfigError(require(root, "Sprocket Torque [N m]").where,
+                      "expected \"Sprocket Speed [rad/s]\" or \"Sprocket Torque [N m]\", got both" + std::string(kTag));
   r.chassis_mass = positive(root, "Chassis Mass [kg]", r.chassis_mass, "kg");
   r.gravity = read_number(root, "Gravity [m/s2]", r.gravity);
   if (!std::isfinite(r.gravity))
@@ -136,16 +140,29 @@ TrackRigConfig read_track_rig_config(const ConfigTree& tree, const std::string& 
   try {
     r.name = read_string(root, "Name", r.name);
     const std::string type = read_string(root, "Type", "TrackTestRig");
-    if (type != "TrackTestRig")
-      throw ConfigError(require(root, "Type").where, "expected \"Type\": \"TrackTestRig\", got \"" + type + "\"");
-    const ConfigValue& tf = require(root, "Track Assembly Input File");
-    r.track = node_referred_by(tree, &tf);
-    if (!r.track)
-      throw ConfigError(tf.where, "\"Track Assembly Input File\" names no readable track assembly file" +
-                                      std::string(kTag));
-    if (r.track->type != "TrackAssembly")
-      throw ConfigError(tf.where, "\"Track Assembly Input File\": expected a TrackAssembly file, got a " +
-                                      r.track->label() + kTag);
+    const ConfigValue* where = &root;
+    if (type == "TrackAssembly") {
+      // a track assembly file itself, as Chrono's ChTrackTestRig(filename)
+      // takes one: the default sweeps
+      for (const ConfigNode& n : tree.nodes())
+        if (n.file == tree.files()[0].get() && !n.reference_name) r.track = &n;
+      if (!r.track) throw ConfigError(root.where, "the track assembly file describes no subsystem" + std::string(kTag));
+      r.name = "track rig: " + r.name;
+    } else {
+      if (type != "TrackTestRig")
+        throw ConfigError(require(root, "Type").where, "expected \"Type\": \"TrackTestRig\" (a rig config) or "
+                                                       "\"TrackAssembly\" (a track assembly file), got \"" + type + "\"");
+      const ConfigValue& tf = require(root, "Track Assembly Input File");
+      where = &tf;
+      r.track = node_referred_by(tree, &tf);
+      if (!r.track)
+        throw ConfigError(tf.where, "\"Track Assembly Input File\" names no readable track assembly file" +
+                                        std::string(kTag));
+      if (r.track->type != "TrackAssembly")
+        throw ConfigError(tf.where, "\"Track Assembly Input File\": expected a TrackAssembly file, got a " +
+                                        r.track->label() + kTag);
+    }
+    const ConfigValue& tf = *where;
     const ConfigValue* travel = root.find("Post Travel [m]");
     if (travel) r.travel = positive(root, "Post Travel [m]", 0, "m");
     read_sweeps(root, r);

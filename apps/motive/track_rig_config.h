@@ -1,10 +1,11 @@
 // `motive track-rig CONFIG`: what the track test rig reads.  CONFIG is a
 // Motive rig config (YAML or JSON; docs/cli.md, "motive track-rig") that
-// names one track assembly file, as Chrono::Vehicle's ChTrackTestRig takes
-// one track assembly (release 9/10: the assembly on a fixed chassis, a post
+// names one track assembly file, or that track assembly file itself (the
+// default sweeps), as Chrono::Vehicle's ChTrackTestRig takes a track
+// assembly file (release 9/10: the assembly on a fixed chassis, a post
 // under each road wheel, the driver's inputs the posts' displacements and
-// the throttle).  Chrono's data has no TrackTestRig file (its rig demos
-// build the rig in code), so there is no Chrono rig schema to read.
+// the throttle).  Chrono's data has no rig file beyond that (its rig demos
+// set the rest in code), so there is no Chrono rig schema to read.
 #pragma once
 
 #include "motive/registry/plugin_registry.h"
@@ -39,7 +40,10 @@ struct TrackRigConfig {
   double settle_time = 2.0;               // s, posts at zero before the first sample
   double sample_window = 0.1;             // s, each sample the mean over this long after the hold
   bool single = true, parallel = true;    // which sweeps
-  double sprocket_speed = kNaN;           // rad/s, "Sprocket Speed [rad/s]"; NaN: held by the brake
+  double sprocket_speed = kNaN;           // rad/s, "Sprocket Speed [rad/s]", positive driving forward
+  double sprocket_torque = kNaN;          // N m, "Sprocket Torque [N m]" on the axle, positive driving
+                                          // forward (Chrono's rig: its maximum torque times the throttle);
+                                          // both NaN: the sprocket held by the brake
   double chassis_mass = 1000;             // kg, "Chassis Mass [kg]" (the chassis is locked)
   double gravity = 9.81;                  // m/s^2, along -z
   double step = 5e-4;                     // s

@@ -12,6 +12,7 @@
 // road wheel gives by several centimetres (3.4 cm at 26 kN, measured), which
 // would hide the geometry the checks test; the balance and the spring laws
 // hold with either.
+#include "support/chrono_data.h"
 #include "support/temp_dir.h"
 #include "vehicles/cli_run.h"
 
@@ -171,6 +172,38 @@ TEST(TrackRig, M113OnPosts) {
     const double hand = kTensionerPreload - kTensionerK * (length - kTensionerFree);
     EXPECT_NEAR(at(c, row, "idler_tension [N]"), hand, 0.01 * std::abs(hand)) << "idler, sweep " << row[0];
   }
+}
+
+// Chrono's own M113 track assembly file, as ChTrackTestRig takes it: it
+// loads through the registry with the parts the files give (the same
+// masses as Motive's copy), and the rig turns its sprocket at the speed it
+// is given, forward (the axle shaft's sign, subsystem.h, against the
+// gear's spin about +y relative to the chassis).
+TEST(TrackRig, ChronoTrackAssemblyFileLoads) {
+  const fs::path corpus = motive_test::chrono_data_dir();
+  if (!fs::exists(corpus / "M113" / "track_assembly")) GTEST_SKIP() << "no Chrono vehicle data at " << corpus;
+  RigRun r;
+  r.dir = fs::path(test_support::process_temp_dir()) / "track_rig_corpus";
+  fs::create_directories(r.dir);
+  std::ofstream(r.dir / "rig.yaml") << R"(Name: Chrono's M113 left track
+Track Assembly Input File: M113/track_assembly/M113_TrackAssemblySinglePin_Left.json
+Post Travel [m]: 0.03
+Step [s]: 1.0e-3
+Sprocket Speed [rad/s]: 1.0
+Sweeps:
+  Points: 2
+  Settle Time [s]: 0.3
+  Move Time [s]: 0.1
+  Hold Time [s]: 0.1
+  Single Posts: false
+)";
+  r.code = test::run_command("track-rig", r.dir / "rig.yaml", r.dir, "rig.csv", "--data-root " + corpus.string());
+  r.log = test::slurp(r.dir / "rig.csv.log");
+  ASSERT_EQ(r.code, 0) << r.log;
+  EXPECT_NE(r.log.find("moving mass on the chassis [kg]: 1752.80"), std::string::npos) << r.log;
+  r.csv = test::read_csv(r.dir / "rig.csv");
+  ASSERT_EQ(r.csv.rows.size(), 3u);
+  for (const auto& row : r.csv.rows) EXPECT_NEAR(at(r.csv, row, "sprocket_speed [rad/s]"), 1.0, 1e-6);
 }
 
 // ---- refused input ----------------------------------------------------------
