@@ -113,7 +113,7 @@ int run_track_rig(const Args& args) {
   std::string outcome = "completed";
   std::vector<std::pair<std::string, std::string>> summary;
   const auto start = std::chrono::steady_clock::now();
-  long steps = 0;
+  long steps = 0, iterations = 0;
   int bodies = 0, points = 0;
   try {
     TrackRig rig(config, track);
@@ -138,6 +138,7 @@ int run_track_rig(const Args& args) {
       ++points;
     }
     steps = rig.steps();
+    iterations = rig.iterations();
   } catch (const std::exception& e) {
     outcome = std::string("failed: ") + e.what();
     std::cerr << "motive track-rig: " << outcome << "\n";
@@ -151,9 +152,11 @@ int run_track_rig(const Args& args) {
   }
   if (status != kOk) return status;
   for (const auto& [k, v] : summary) std::printf("%s: %s\n", k.c_str(), v.c_str());
-  std::printf("%d points, %zu rows in %s%s%s; %d bodies, %ld steps in %.2f s wall (%.1f us/step)\n", points,
-              table.num_rows(), config.output.c_str(), config.report.empty() ? "" : ", plots in ",
-              config.report.c_str(), bodies, steps, wall, steps > 0 ? 1e6 * wall / steps : 0.0);
+  std::printf("%d points, %zu rows in %s%s%s; %d bodies, %ld steps in %.2f s wall (%.1f us/step, %.2f Newton "
+              "iterations a step)\n",
+              points, table.num_rows(), config.output.c_str(), config.report.empty() ? "" : ", plots in ",
+              config.report.c_str(), bodies, steps, wall, steps > 0 ? 1e6 * wall / steps : 0.0,
+              steps > 0 ? static_cast<double>(iterations) / steps : 0.0);
   return kOk;
 }
 

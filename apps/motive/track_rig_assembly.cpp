@@ -77,11 +77,7 @@ TrackRig::TrackRig(const TrackRigConfig& config, SubsystemPtr track) : config_(c
   assembly_ = static_cast<TrackAssemblySubsystem*>(track_.get());
   System& sys = system_;
   sys.set_gravity(Vec3(0, 0, -config.gravity));
-  IntegratorSettings in;
-  in.rho_infinity = 0.7;
-  in.max_iterations = 8;
-  in.tolerance = 1e-9;
-  sys.set_integrator(in);
+  sys.set_integrator(config.integrator);
 
   // the chassis, locked where it is built (V = W)
   BodySpec chassis;
@@ -206,6 +202,7 @@ void TrackRig::step() {
   if (!std::isnan(config_.sprocket_torque))
     sys.add_shaft_torque(axle_, -config_.sprocket_torque * std::min(1.0, t / config_.move_time));
   sys.step(config_.step);
+  iterations_ += sys.last_iterations();
   check(track_->advance(config_.step), track_->name());
   ++steps_;
 }

@@ -87,6 +87,7 @@ class TrackRig {
   int num_stations() const { return static_cast<int>(stations_.size()); }
   double time() const { return system_.time(); }
   long steps() const { return steps_; }
+  long iterations() const { return iterations_; }  // Newton iterations of all steps
   int num_bodies() const { return system_.num_bodies(); }
   double moving_mass() const { return moving_mass_; }  // kg, the kernel's bodies but the chassis and posts
   double post_top_z() const { return post_top_z_; }    // m, the posts' top face at zero displacement (in W = V)
@@ -115,7 +116,7 @@ class TrackRig {
   std::vector<int> shape_shoe_;  // per contact shape: the shoe index of its body, else -1
   Move sprocket_;
   double moving_mass_ = 0, post_top_z_ = 0;
-  long steps_ = 0;
+  long steps_ = 0, iterations_ = 0;
 
   void step();
 };

@@ -129,6 +129,24 @@ void read_sweeps(const ConfigValue& root, TrackRigConfig& r) {
   if (!std::isfinite(r.gravity))
     throw ConfigError(require(root, "Gravity [m/s2]").where, "expected a finite number" + std::string(kTag));
   r.step = positive(root, "Step [s]", r.step, "s");
+  if (const ConfigValue* c = root.find("Integrator")) {
+    const std::string mode = read_string(*c, "Mode", "newton");
+    if (mode != "newton" && mode != "fast")
+      throw ConfigError(require(*c, "Mode").where, "\"Mode\": expected \"newton\" or \"fast\", got \"" + mode + "\"" + kTag);
+    IntegratorSettings& in = r.integrator;
+    in.fast_mode = mode == "fast";
+    in.rho_infinity = read_number(*c, "Rho Infinity", in.rho_infinity);
+    if (!(in.rho_infinity >= 0 && in.rho_infinity <= 1))
+      throw ConfigError(require(*c, "Rho Infinity").where, "\"Rho Infinity\": expected a number from 0 to 1, got " +
+                                                             require(*c, "Rho Infinity").describe() + kTag);
+    if (const ConfigValue* n = c->find("Maximum Iterations")) {
+      if (!n->is_number() || !n->integral || n->number < 1 || n->number > 100)
+        throw ConfigError(n->where, "\"Maximum Iterations\": expected a whole number from 1 to 100, got " +
+                                        n->describe() + kTag);
+      in.max_iterations = static_cast<int>(n->number);
+    }
+    in.tolerance = positive(*c, "Tolerance [m]", in.tolerance, "m");
+  }
 }
 
 }  // namespace

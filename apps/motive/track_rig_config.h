@@ -47,6 +47,17 @@ struct TrackRigConfig {
   double chassis_mass = 1000;             // kg, "Chassis Mass [kg]" (the chassis is locked)
   double gravity = 9.81;                  // m/s^2, along -z
   double step = 5e-4;                     // s
+  // "Integrator" as in a scenario (docs/cli.md): Mode newton/fast, Rho
+  // Infinity, Maximum Iterations, Tolerance [m].  Stricter than `motive
+  // run`'s 4 and 1e-8 (the suspension rig's): with those the M113's steps
+  // stop short of convergence and the rig's static balance is off by 2-3 %
+  IntegratorSettings integrator = [] {
+    IntegratorSettings in;
+    in.rho_infinity = 0.7;
+    in.max_iterations = 8;
+    in.tolerance = 1e-9;
+    return in;
+  }();
   std::string output = "track_rig.csv", report;
 };
 

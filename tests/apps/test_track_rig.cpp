@@ -112,6 +112,11 @@ TEST(TrackRig, M113OnPosts) {
   ASSERT_EQ(r.csv.rows.size(), 7u);
   EXPECT_TRUE(fs::exists(r.dir / "rig.html"));
   EXPECT_NE(r.log.find("moving mass on the chassis [kg]: 1752.80"), std::string::npos) << r.log;
+  // the posts' top under the bottom run: the stations' Location z -0.215 m
+  // (M113_TrackAssemblySinglePin_Left), the road wheel's Radius 0.305 m, a
+  // shoe's Height 0.06 m (its pins half of it out from the wheel, its pad's
+  // face the other half)
+  EXPECT_NE(r.log.find("chassis frame above the posts' top [m]: 0.5800"), std::string::npos) << r.log;
   const test::Csv& c = r.csv;
 
   // Newton's second law over the chassis and the assembly: the posts'
