@@ -232,7 +232,7 @@ RigSample TrackRig::sample_mean(double window) {
     for (std::size_t k = 0; k < m.stations.size(); ++k) {
       StationSample& a = m.stations[k];
       const StationSample& b = s.stations[k];
-      for (auto [x, y] : {std::pair{&a.post_displacement, b.post_displacement}, {&a.post_force, b.post_force},
+      for (auto [x, y] : {std::pair{&a.post_displacement, b.post_displacement}, {&a.post_force, b.post_force}, {&a.post_drag, b.post_drag},
                           {&a.wheel_travel, b.wheel_travel}, {&a.wheel_x, b.wheel_x}, {&a.arm_angle, b.arm_angle},
                           {&a.spring_torque, b.spring_torque}, {&a.damper_force, b.damper_force}})
         mix(*x, y);
@@ -273,7 +273,9 @@ RigSample TrackRig::sample() const {
     const Station& st = stations_[k];
     StationSample s;
     s.post_displacement = st.move->value(r.time);
-    s.post_force = -sys.contact_resultant(st.post).force_W.z();
+    const ContactResultant resultant = sys.contact_resultant(st.post);
+    s.post_force = -resultant.force_W.z();
+    s.post_drag = resultant.force_W.x();
     s.shoes_on_post = static_cast<int>(on_post[k].size());
     const Vec3 d = sys.body(st.wheel).p_W - st.wheel0_W;
     s.wheel_travel = d.z();

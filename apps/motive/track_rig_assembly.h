@@ -44,6 +44,7 @@ struct Move {
 struct StationSample {
   double post_displacement = 0;  // m, the post's prescribed displacement, positive up
   double post_force = 0;         // N, the shoes' push down on the post (the post's push up)
+  double post_drag = 0;          // N, the shoes' force on the post along +x (friction of a moving track)
   int shoes_on_post = 0;         // shoes touching the post
   double wheel_travel = 0;       // m, the road wheel centre's height change from assembly (chassis fixed)
   double wheel_x = 0;            // m, its longitudinal change from assembly

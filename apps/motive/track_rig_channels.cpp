@@ -7,7 +7,7 @@ namespace motive::cli::track_rig {
 
 namespace {
 
-constexpr const char* kStationChannels[] = {"post_displacement_%d [m]", "post_force_%d [N]", "shoes_on_post_%d",
+constexpr const char* kStationChannels[] = {"post_displacement_%d [m]", "post_force_%d [N]", "post_drag_%d [N]", "shoes_on_post_%d",
                                             "wheel_travel_%d [m]",      "wheel_x_%d [m]",    "arm_angle_%d [deg]",
                                             "spring_torque_%d [N m]",   "damper_force_%d [N]"};
 
@@ -36,6 +36,7 @@ std::vector<double> channel_row(const Point& p) {
   for (const StationSample& st : s.stations) {
     r.push_back(st.post_displacement);
     r.push_back(st.post_force);
+    r.push_back(st.post_drag);
     r.push_back(st.shoes_on_post);
     r.push_back(st.wheel_travel);
     r.push_back(st.wheel_x);
