@@ -84,3 +84,7 @@ target_include_directories(test_checkpoint_restart PRIVATE ${PROJECT_SOURCE_DIR}
 target_compile_definitions(test_checkpoint_restart PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
                                                          MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_checkpoint_restart motive)
+motive_add_test(test_track_rig apps/test_track_rig.cpp)
+target_compile_definitions(test_track_rig PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>"
+                                                MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_track_rig motive)
