@@ -35,6 +35,7 @@ bool LiveRun::open(const RunAssembly& a, std::vector<Subsystem*> stateful, const
     return false;
   }
   scene_ = extract_scene(a, path_W);
+  for (const std::string& w : scene_.warnings) std::cerr << "warning: " << w << "\n";
   stateful_ = std::move(stateful);
   start_kernel_ = a.system.save_state();
   for (const Subsystem* s : stateful_) {

@@ -2,6 +2,8 @@
 // contact shapes, the tires' sizes and the bodies' inertia.
 #include "scene.h"
 
+#include "scene_meshes.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -133,6 +135,8 @@ Scene extract_scene(const RunAssembly& a, const std::vector<Vec3>& path_W, const
   std::map<int, const TireSubsystem*> tire_on;
   for (std::size_t k = 0; k < a.tires.size() && k < a.spindles.size(); ++k)
     tire_on[a.spindles[k].index] = static_cast<const TireSubsystem*>(a.tires[k].get());
+  // the templates' visualization meshes (VisualShapesPort), by body
+  std::map<int, std::vector<VisualShape>> meshes = visual_meshes_of(a, scene.warnings);
 
   for (int b = 0; b < sys.num_bodies(); ++b) {
     const BodyId id{b};
@@ -165,11 +169,15 @@ Scene extract_scene(const RunAssembly& a, const std::vector<Vec3>& path_W, const
       v.radius = t->second->unloaded_radius(), v.half_length = 0.5 * t->second->width();
       v.R_BS << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // columns x_S = x_B, y_S = -z_B, z_S = y_B
       body.shapes.push_back(v);
-    } else {
+    } else if (meshes.count(b) == 0) {
       VisualShape v = inertia_shape(sys.body_mass(id), sys.body_inertia(id));
       if (is_chassis) v.role = VisualRole::Chassis;
       body.shapes.push_back(std::move(v));
     }
+    // a template's meshes: beside its contact shapes and tire, in place of
+    // the inertia-equivalent solid
+    if (const auto m = meshes.find(b); m != meshes.end())
+      for (VisualShape& v : m->second) body.shapes.push_back(std::move(v));
     scene.bodies.push_back(std::move(body));
   }
 

@@ -6,6 +6,9 @@
 //    hulls and meshes) as they are;
 //  - a spindle carrying a tire: a cylinder of the tire's unloaded radius and
 //    width about the spindle's y axis (TireSubsystem);
+//  - a template's visualization meshes (VisualShapesPort: a chassis's,
+//    a wheel's "Visualization" mesh) whose files exist (scene_meshes.h),
+//    beside the body's contact shapes and tire;
 //  - any other free body: its inertia-equivalent box, the box of the body's
 //    mass with the same principal moments (a slender link becomes a thin
 //    bar along its axis, a chassis a box of its size);
@@ -60,6 +63,7 @@ struct Scene {
   std::vector<VisualShape> ground_shapes; // static shapes on fixed bodies, in W
   HeightGrid terrain;                     // sampled at the start
   std::vector<Vec3> path_W;               // the driver's path, if any
+  std::vector<std::string> warnings;      // meshes skipped (missing files) or decimated
 };
 
 // Options of the extraction: the terrain grid's spacing (m) and the margin

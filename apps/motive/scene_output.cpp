@@ -4,6 +4,8 @@
 #include "povray_writer.h"
 #include "replay_assets.h"
 
+#include <iostream>
+
 namespace motive::cli {
 
 SceneOutput::SceneOutput(std::string replay_path, std::string povray_dir)
@@ -30,6 +32,7 @@ bool SceneOutput::open(const RunAssembly& a, const std::vector<Vec3>& path_W, st
     }
   }
   scene_ = extract_scene(a, path_W);
+  for (const std::string& w : scene_.warnings) std::cerr << "warning: " << w << "\n";
   recorder_ = std::make_unique<SceneRecorder>(scene_);
   return true;
 }

@@ -40,13 +40,15 @@ target_link_libraries(test_live_protocol PRIVATE motive_plugin_api nlohmann_json
 # --replay and --povray (apps/motive/scene*, replay_*, povray_*): the scene's
 # shapes against hand calculations, base64 against RFC 4648's vectors, the
 # 20 s DLC replay's size and its frames against the CSV's rows, bad paths.
-motive_add_test(test_replay apps/test_replay.cpp ${PROJECT_SOURCE_DIR}/apps/motive/scene.cpp
+motive_add_test(test_replay apps/test_replay.cpp apps/test_replay_meshes.cpp ${PROJECT_SOURCE_DIR}/apps/motive/scene.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/scene_meshes.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/scene_recorder.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/replay_html.cpp ${PROJECT_SOURCE_DIR}/apps/motive/replay_assets.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
 target_include_directories(test_replay PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_replay PRIVATE motive_registry motive_plugin_api)
-target_compile_definitions(test_replay PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>" MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_replay PRIVATE MOTIVE_CLI="$<TARGET_FILE:motive>" MOTIVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTIVE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/motive/plugins")
 add_dependencies(test_replay motive)
 # The browser and POV-Ray checks, in Python: Debian's python3 (/usr/bin),
 # whose python3-selenium the install script adds, before any other on PATH.

@@ -8,13 +8,14 @@
 // axes of R.
 #pragma once
 
+#include "../common/chassis_visual.h"
 #include "../common/mass_components.h"
 
 #include <span>
 
 namespace motive::plugins {
 
-class RigidChassis final : public ChassisSubsystem {
+class RigidChassis final : public ChassisSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "RigidChassis";
   static constexpr const char* kMeaning = "the chassis as one rigid body built from mass components";
@@ -24,6 +25,7 @@ class RigidChassis final : public ChassisSubsystem {
     std::vector<MassComponent> components;
     Eigen::Isometry3d X_RD = Eigen::Isometry3d::Identity();  // driver's eye frame
     Vec3 p_RRc_R = Vec3::Zero();                             // rear connector location, m
+    std::vector<VisualMesh> meshes;                          // "Visualization" "Mesh", pose not yet set
   };
 
   RigidChassis(const ConfigValue& config, const CreateContext& context);
@@ -38,6 +40,7 @@ class RigidChassis final : public ChassisSubsystem {
   Vec3 com_R() const noexcept override { return props_.com_R; }
   Eigen::Isometry3d driver_position_R() const noexcept override { return params_.X_RD; }
   Vec3 rear_connector_R() const noexcept override { return params_.p_RRc_R; }
+  std::vector<VisualMesh> visual_meshes() const override;
 
  private:
   Params params_;

@@ -4,6 +4,7 @@
 //
 // Frames: R the rear chassis' reference frame, B its body frame (origin at
 // the composite centre of mass, axes of R).
+#include "../common/chassis_visual.h"
 #include "../common/mass_components.h"
 
 namespace motive::plugins {
@@ -17,21 +18,23 @@ constexpr motive_param kParams[] = {
     vector3("Front Connector Location", "m", "where it connects to the unit in front, in the reference frame"),
     vector3("Rear Connector Location", "m", "where a further unit connects, in the reference frame")
         .optional("[0, 0, 0]"),
-    any("Visualization", "meshes and primitives for display; not used by the simulation").optional(),
+    object("Visualization", kChassisVisualParams, "a mesh and primitives for display; not used by the simulation")
+        .optional(),
     any("Contact", "collision shapes and materials; not used yet").optional(),
 };
 
-class RigidChassisRear final : public ChassisRearSubsystem {
+class RigidChassisRear final : public ChassisRearSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "RigidChassisRear";
   static constexpr const char* kMeaning = "a rear chassis (articulated unit, trailer) as one rigid body";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  RigidChassisRear(const ConfigValue& config, const CreateContext&)
+  RigidChassisRear(const ConfigValue& config, const CreateContext& context)
       : ChassisRearSubsystem(read_string(config, "Name", "rear chassis")) {
     components_ = read_mass_components(config);
     p_RFc_R_ = read_vec3(config, "Front Connector Location");
     p_RRc_R_ = read_vec3(config, "Rear Connector Location", Vec3::Zero());
+    meshes_ = read_chassis_mesh(config, context.data_path);
     props_ = combine(components_);
     check_rigid_body(props_, require(config, "Components").where);
   }
@@ -50,11 +53,13 @@ class RigidChassisRear final : public ChassisRearSubsystem {
   Vec3 com_R() const noexcept override { return props_.com_R; }
   Vec3 front_connector_R() const noexcept override { return p_RFc_R_; }
   Vec3 rear_connector_R() const noexcept override { return p_RRc_R_; }
+  std::vector<VisualMesh> visual_meshes() const override { return chassis_mesh_on(meshes_, body_, props_.com_R); }
 
  private:
   std::vector<MassComponent> components_;
   Vec3 p_RFc_R_ = Vec3::Zero();  // m
   Vec3 p_RRc_R_ = Vec3::Zero();  // m
+  std::vector<VisualMesh> meshes_;  // "Visualization" "Mesh", pose not yet set
   MassProperties props_;
   BodyId body_;
 };

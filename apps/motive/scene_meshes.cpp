@@ -1,0 +1,115 @@
+// Visualization meshes into the scene (scene_meshes.h).
+#include "scene_meshes.h"
+
+#include "motive/plugin_api/visual_ports.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <unordered_map>
+
+namespace motive::cli {
+
+namespace {
+
+// the subsystems a run holds, composites walked depth first, each once
+void collect(const Subsystem* s, std::vector<const Subsystem*>& out, std::set<const Subsystem*>& seen) {
+  if (!s || !seen.insert(s).second) return;
+  out.push_back(s);
+  if (const auto* v = dynamic_cast<const VehicleSubsystem*>(s))
+    for (int i = 0; i < v->num_children(); ++i) collect(v->child(i), out, seen);
+}
+
+std::string key_of(const VisualMesh& m) {
+  const std::string where = m.key.to_string();
+  return where.empty() ? "\"" + m.name + "\"" : where + " \"" + m.name + "\"";
+}
+
+}  // namespace
+
+void decimate_mesh(VisualShape& mesh, int max_triangles) {
+  if (static_cast<int>(mesh.triangles.size()) <= max_triangles || mesh.vertices_S.empty()) return;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const Vec3& p : mesh.vertices_S) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double size = std::max((hi - lo).maxCoeff(), 1e-9);
+  // start with cells that leave some max_triangles / 2 vertices on a surface
+  // (a surface of side n cells has ~6 n^2 of them), then coarsen by 1.25
+  double cell = size / std::max(2.0, std::sqrt(max_triangles / 12.0));
+  const std::vector<Vec3> vertices = mesh.vertices_S;
+  const std::vector<std::array<int, 3>> triangles = mesh.triangles;
+  for (int pass = 0; pass < 60; ++pass, cell *= 1.25) {
+    std::unordered_map<long long, int> index_of;
+    std::vector<Vec3> sum;
+    std::vector<int> count, remap(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const Vec3 c = ((vertices[i] - lo) / cell).array().floor();
+      const long long key = (static_cast<long long>(c.x()) * 2097152 + static_cast<long long>(c.y())) * 2097152 +
+                            static_cast<long long>(c.z());
+      auto [it, fresh] = index_of.emplace(key, static_cast<int>(sum.size()));
+      if (fresh) sum.push_back(Vec3::Zero()), count.push_back(0);
+      sum[static_cast<std::size_t>(it->second)] += vertices[i];
+      ++count[static_cast<std::size_t>(it->second)];
+      remap[i] = it->second;
+    }
+    std::vector<std::array<int, 3>> kept;
+    for (const auto& t : triangles) {
+      const std::array<int, 3> r{remap[static_cast<std::size_t>(t[0])], remap[static_cast<std::size_t>(t[1])],
+                                 remap[static_cast<std::size_t>(t[2])]};
+      if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) kept.push_back(r);
+    }
+    if (static_cast<int>(kept.size()) > max_triangles) continue;
+    // each cell's vertex at the mean of the vertices it merged
+    mesh.vertices_S.resize(sum.size());
+    for (std::size_t k = 0; k < sum.size(); ++k) mesh.vertices_S[k] = sum[k] / count[k];
+    mesh.triangles = std::move(kept);
+    return;
+  }
+}
+
+std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, std::vector<std::string>& warnings,
+                                                         int max_triangles) {
+  std::vector<const Subsystem*> all;
+  std::set<const Subsystem*> seen;
+  for (const SubsystemPtr& s : {a.vehicle, a.trailer, a.terrain}) collect(s.get(), all, seen);
+  for (const SubsystemPtr& t : a.tires) collect(t.get(), all, seen);
+
+  std::map<int, std::vector<VisualShape>> on_body;
+  for (const Subsystem* s : all) {
+    const auto* port = dynamic_cast<const VisualShapesPort*>(s);
+    if (!port) continue;
+    for (const VisualMesh& m : port->visual_meshes()) {
+      if (m.body.index < 0 || m.body.index >= a.system.num_bodies()) continue;
+      if (m.path.empty() || !std::filesystem::is_regular_file(m.path)) {
+        warnings.push_back("the visualization mesh " + key_of(m) + " of " + s->name() +
+                           " is not on the data path: not drawn");
+        continue;
+      }
+      VisualShape v;
+      try {
+        const ContactShape obj = read_obj_mesh(m.path);
+        v.kind = VisualKind::Mesh;
+        v.vertices_S.reserve(obj.vertices_S.size());
+        for (const Vec3& p : obj.vertices_S) v.vertices_S.push_back(m.scale.cwiseProduct(p));
+        v.triangles = obj.triangles;
+      } catch (const std::exception& e) {
+        warnings.push_back("the visualization mesh " + key_of(m) + " of " + s->name() + ": " + e.what() +
+                           ": not drawn");
+        continue;
+      }
+      v.role = m.body.index == a.chassis.index || m.body.index == a.trailer_chassis.index ? VisualRole::Chassis
+                                                                                            : VisualRole::Part;
+      v.p_BS = m.p_BM;
+      v.R_BS = m.R_BM;
+      const std::size_t before = v.triangles.size();
+      decimate_mesh(v, max_triangles);
+      if (v.triangles.size() < before)
+        warnings.push_back("the visualization mesh " + m.path + " decimated from " + std::to_string(before) +
+                           " to " + std::to_string(v.triangles.size()) + " triangles for the page");
+      on_body[m.body.index].push_back(std::move(v));
+    }
+  }
+  return on_body;
+}
+
+}  // namespace motive::cli
