@@ -33,9 +33,10 @@ void decimate_mesh(VisualShape& mesh, int max_triangles) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (const Vec3& p : mesh.vertices_S) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const double size = std::max((hi - lo).maxCoeff(), 1e-9);
-  // start with cells that leave some max_triangles / 2 vertices on a surface
-  // (a surface of side n cells has ~6 n^2 of them), then coarsen by 1.25
-  double cell = size / std::max(2.0, std::sqrt(max_triangles / 12.0));
+  // start with the cells of a flat square of side `size` that keeps the cap
+  // (n^2 cells, 2 n^2 triangles), finer than any closed surface needs, then
+  // coarsen by 1.25 until the cap holds
+  double cell = size / std::max(2.0, std::sqrt(max_triangles / 2.0));
   const std::vector<Vec3> vertices = mesh.vertices_S;
   const std::vector<std::array<int, 3>> triangles = mesh.triangles;
   for (int pass = 0; pass < 60; ++pass, cell *= 1.25) {
@@ -75,37 +76,46 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
   for (const SubsystemPtr& t : a.tires) collect(t.get(), all, seen);
 
   std::map<int, std::vector<VisualShape>> on_body;
+  std::map<std::string, VisualShape> loaded;  // by path
+  std::set<std::string> warned;  // one line per file and key (four wheels share one file)
+  auto warn = [&](const VisualMesh& m, const std::string& text) {
+    if (warned.insert(key_of(m)).second) warnings.push_back(text);
+  };
   for (const Subsystem* s : all) {
     const auto* port = dynamic_cast<const VisualShapesPort*>(s);
     if (!port) continue;
     for (const VisualMesh& m : port->visual_meshes()) {
       if (m.body.index < 0 || m.body.index >= a.system.num_bodies()) continue;
       if (m.path.empty() || !std::filesystem::is_regular_file(m.path)) {
-        warnings.push_back("the visualization mesh " + key_of(m) + " of " + s->name() +
-                           " is not on the data path: not drawn");
+        warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + " is not on the data path: not drawn");
         continue;
       }
-      VisualShape v;
-      try {
-        const ContactShape obj = read_obj_mesh(m.path);
-        v.kind = VisualKind::Mesh;
-        v.vertices_S.reserve(obj.vertices_S.size());
-        for (const Vec3& p : obj.vertices_S) v.vertices_S.push_back(m.scale.cwiseProduct(p));
-        v.triangles = obj.triangles;
-      } catch (const std::exception& e) {
-        warnings.push_back("the visualization mesh " + key_of(m) + " of " + s->name() + ": " + e.what() +
-                           ": not drawn");
-        continue;
+      // each file read and decimated once (four wheels share one rim)
+      auto cached = loaded.find(m.path);
+      if (cached == loaded.end()) {
+        VisualShape v;
+        try {
+          ContactShape obj = read_obj_mesh(m.path);
+          v.kind = VisualKind::Mesh;
+          v.vertices_S = std::move(obj.vertices_S);
+          v.triangles = std::move(obj.triangles);
+        } catch (const std::exception& e) {
+          warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + ": " + e.what() + ": not drawn");
+          continue;
+        }
+        const std::size_t before = v.triangles.size();
+        decimate_mesh(v, max_triangles);
+        if (v.triangles.size() < before)
+          warn(m, "the visualization mesh " + m.path + " decimated from " + std::to_string(before) + " to " +
+                      std::to_string(v.triangles.size()) + " triangles for the page");
+        cached = loaded.emplace(m.path, std::move(v)).first;
       }
+      VisualShape v = cached->second;
+      for (Vec3& p : v.vertices_S) p = m.scale.cwiseProduct(p);
       v.role = m.body.index == a.chassis.index || m.body.index == a.trailer_chassis.index ? VisualRole::Chassis
                                                                                             : VisualRole::Part;
       v.p_BS = m.p_BM;
       v.R_BS = m.R_BM;
-      const std::size_t before = v.triangles.size();
-      decimate_mesh(v, max_triangles);
-      if (v.triangles.size() < before)
-        warnings.push_back("the visualization mesh " + m.path + " decimated from " + std::to_string(before) +
-                           " to " + std::to_string(v.triangles.size()) + " triangles for the page");
       on_body[m.body.index].push_back(std::move(v));
     }
   }
