@@ -81,43 +81,47 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
   auto warn = [&](const VisualMesh& m, const std::string& text) {
     if (warned.insert(key_of(m)).second) warnings.push_back(text);
   };
-  for (const Subsystem* s : all) {
-    const auto* port = dynamic_cast<const VisualShapesPort*>(s);
-    if (!port) continue;
-    for (const VisualMesh& m : port->visual_meshes()) {
-      if (m.body.index < 0 || m.body.index >= a.system.num_bodies()) continue;
-      if (m.path.empty() || !std::filesystem::is_regular_file(m.path)) {
-        warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + " is not on the data path: not drawn");
+  std::vector<std::pair<const Subsystem*, VisualMesh>> uses;
+  for (const Subsystem* s : all)
+    if (const auto* port = dynamic_cast<const VisualShapesPort*>(s))
+      for (VisualMesh& m : port->visual_meshes())
+        if (m.body.index >= 0 && m.body.index < a.system.num_bodies()) uses.emplace_back(s, std::move(m));
+  // the page holds each use's copy: the budget shared among them
+  int drawn = 0;
+  for (const auto& [s, m] : uses) drawn += !m.path.empty() && std::filesystem::is_regular_file(m.path);
+  const int cap = std::min(max_triangles, std::max(kMinMeshTriangles, kMaxSceneMeshTriangles / std::max(drawn, 1)));
+  for (const auto& [s, m] : uses) {
+    if (m.path.empty() || !std::filesystem::is_regular_file(m.path)) {
+      warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + " is not on the data path: not drawn");
+      continue;
+    }
+    // each file read and decimated once (four wheels share one rim)
+    auto cached = loaded.find(m.path);
+    if (cached == loaded.end()) {
+      VisualShape v;
+      try {
+        ContactShape obj = read_obj_mesh(m.path);
+        v.kind = VisualKind::Mesh;
+        v.vertices_S = std::move(obj.vertices_S);
+        v.triangles = std::move(obj.triangles);
+      } catch (const std::exception& e) {
+        warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + ": " + e.what() + ": not drawn");
         continue;
       }
-      // each file read and decimated once (four wheels share one rim)
-      auto cached = loaded.find(m.path);
-      if (cached == loaded.end()) {
-        VisualShape v;
-        try {
-          ContactShape obj = read_obj_mesh(m.path);
-          v.kind = VisualKind::Mesh;
-          v.vertices_S = std::move(obj.vertices_S);
-          v.triangles = std::move(obj.triangles);
-        } catch (const std::exception& e) {
-          warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + ": " + e.what() + ": not drawn");
-          continue;
-        }
-        const std::size_t before = v.triangles.size();
-        decimate_mesh(v, max_triangles);
-        if (v.triangles.size() < before)
-          warn(m, "the visualization mesh " + m.path + " decimated from " + std::to_string(before) + " to " +
-                      std::to_string(v.triangles.size()) + " triangles for the page");
-        cached = loaded.emplace(m.path, std::move(v)).first;
-      }
-      VisualShape v = cached->second;
-      for (Vec3& p : v.vertices_S) p = m.scale.cwiseProduct(p);
-      v.role = m.body.index == a.chassis.index || m.body.index == a.trailer_chassis.index ? VisualRole::Chassis
-                                                                                            : VisualRole::Part;
-      v.p_BS = m.p_BM;
-      v.R_BS = m.R_BM;
-      on_body[m.body.index].push_back(std::move(v));
+      const std::size_t before = v.triangles.size();
+      decimate_mesh(v, cap);
+      if (v.triangles.size() < before)
+        warn(m, "the visualization mesh " + m.path + " decimated from " + std::to_string(before) + " to " +
+                    std::to_string(v.triangles.size()) + " triangles for the page");
+      cached = loaded.emplace(m.path, std::move(v)).first;
     }
+    VisualShape v = cached->second;
+    for (Vec3& p : v.vertices_S) p = m.scale.cwiseProduct(p);
+    v.role = m.body.index == a.chassis.index || m.body.index == a.trailer_chassis.index ? VisualRole::Chassis
+                                                                                          : VisualRole::Part;
+    v.p_BS = m.p_BM;
+    v.R_BS = m.R_BM;
+    on_body[m.body.index].push_back(std::move(v));
   }
   return on_body;
 }

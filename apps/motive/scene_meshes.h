@@ -16,11 +16,17 @@
 namespace motive::cli {
 
 // Above this many triangles a mesh is decimated: 16 bytes a triangle and
-// about as many a vertex in the page's base64, some 3 MB for the largest.
+// about as many a vertex in the page's base64, some 2.5 MB for the largest.
+// The page holds a copy per use (four wheels, four rims), so the scene's
+// uses share kMaxSceneMeshTriangles (some 5 MB), each keeping at least
+// kMinMeshTriangles.
 inline constexpr int kMaxMeshTriangles = 100000;
+inline constexpr int kMaxSceneMeshTriangles = 200000;
+inline constexpr int kMinMeshTriangles = 2000;
 
 // Every mesh of the subsystems of `a` (the vehicle and its children, the
 // trailer's, the tires, the terrain), by body index; warnings appended.
+// Each use is capped at max_triangles and its share of the scene's budget.
 std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, std::vector<std::string>& warnings,
                                                          int max_triangles = kMaxMeshTriangles);
 
