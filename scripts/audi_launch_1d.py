@@ -29,7 +29,7 @@ eqs. 4.E9-4.E18; no alpha on a straight line):
           friction-ellipsis combination is left out: with the slip angle of
           a straight line, the shifts S_Hy + S_Vy / K_y of 0.6 mrad, it
           scales Fx by less than 0.1 % at the driven wheels' slip);
-  motive  Motive's Pac02Tire (plugins/tires/pac02/pac02_tire.cpp): first-
+  motive  Motive's Pac02Tire (plugins/tires/pac02/pac02_tire.h): first-
           order relaxation of kappa over sigma_kappa (PTX1..3, at least
           120 m/s x step), the 10 ms tread damper, same r_e.
 The driving torque reaches the ground over the loaded radius R0 - d.
@@ -163,7 +163,7 @@ class ChronoPac02:
 
 
 class MotivePac02:
-    tread_time = 10e-3  # s, pac02_tire.cpp
+    tread_time = 10e-3  # s, magic_formula_tire.h
 
     def __init__(self, f, mu_road):
         self.f, self.mu_scale = f, mu_road / f.mu0

@@ -1,7 +1,7 @@
 // The contact-patch slip states kappa' and tan(alpha') of the first-order
 // relaxation-length model (Pacejka, "Tire and Vehicle Dynamics", 2nd ed.
 // 2006, ch. 7; the PAC2002 manual's transient mode, USE_MODE 1x), shared by
-// Pac02Tire and Pac89Tire:
+// the Magic Formula tires (magic_formula_tire.h) and Pac89Tire:
 //   sigma_kappa dkappa'/dt + |vx| kappa' = -vsx     (vsx = vx - r_e omega)
 //   sigma_alpha dtan(alpha')/dt + |vx| tan(alpha') = vy
 // whose steady state is the practical slip.  The model sets the relaxation
@@ -28,6 +28,14 @@ struct TransientSlips {
     vsx = k.vx - r_e * k.omega;
     vy = k.vy;
     vx_abs = std::fabs(k.vx);
+  }
+  // The same at the effective rolling radius of a tire of unloaded radius
+  // r0 on the patch k; returns the practical slips there (what the tire
+  // reports, against the states' lag).
+  Slips set_patch(const Patch& k, double r0) {
+    const double r_e = effective_rolling_radius(r0, k.deflection);
+    set_inputs(k, r_e);
+    return practical_slips(k.vx, k.vy, k.omega, r_e);
   }
   // d kappa' / dt and d tan(alpha') / dt at the current states
   double kappa_rate() const { return (-vsx - vx_abs * kappa) / sigma_kappa; }

@@ -3,24 +3,35 @@
 // TNO property files (mf_params.h), at the inflation pressure the file (or
 // Motive's "Inflation Pressure [Pa]") gives.
 //
-// Transient behaviour as Pac02Tire (pac02_tire.h): two contact-patch slip
-// states kappa', tan(alpha') with first-order relaxation, here of the MF 6.1
-// lengths sigma = K / C (the slip stiffness over the carcass stiffness of
-// [STRUCTURAL], Pacejka 2012 sec. 7.2), the same tread damper, bounds and
-// numerical floor on sigma_kappa; mounting side by the wheel centre's y in
-// the vehicle frame against TYRESIDE.
+// Transient behaviour as Pac02Tire (pac02_tire.h), in the same shell
+// (magic_formula_tire.h): two contact-patch slip states kappa', tan(alpha')
+// with first-order relaxation, here of the MF 6.1 lengths sigma = K / C (the
+// slip stiffness over the carcass stiffness of [STRUCTURAL], Pacejka 2012
+// sec. 7.2; mf_tire::Formula), the same tread damper, bounds and numerical
+// floor on sigma_kappa; mounting side by the wheel centre's y in the vehicle
+// frame against TYRESIDE.
 #pragma once
 
-#include "force_element_tire.h"
+#include "magic_formula_tire.h"
 #include "mf_model.h"
 #include "mf_params.h"
-#include "transient_slips.h"
 
 #include <span>
 
 namespace motive::plugins {
 
-class MFTire final : public ForceElementTire {
+namespace mf_tire {
+// MF 6.1 (mf_model.h) at load Fz and the slip states kappa, alpha (rad) on
+// the patch k, at the parameters' inflation pressure, with MF 6.1's
+// relaxation lengths (relaxation_lengths, mf_params.h).
+struct Formula {
+  using Params = mf_tire::Params;
+  static SlipStateForces evaluate(const Params& p, const tire_common::Patch& k, double Fz, double kappa, double alpha,
+                                  bool mirrored);
+};
+}  // namespace mf_tire
+
+class MFTire final : public MagicFormulaTire<mf_tire::Formula> {
  public:
   static constexpr const char* kTemplate = "MFTire";
   static constexpr const char* kMeaning =
@@ -28,24 +39,7 @@ class MFTire final : public ForceElementTire {
       "Chrono's inline property sections";
   static std::span<const motive_param> parameters() { return mf_tire::parameter_description(); }
 
-  using Params = mf_tire::Params;
-
   MFTire(const ConfigValue& config, const CreateContext& context);
-
-  int num_model_states() const noexcept override { return 2; }
-  void save_model_state(double* out) const noexcept override { out[0] = slips_.kappa, out[1] = slips_.tan_alpha; }
-  void restore_model_state(const double* in) noexcept override { slips_.kappa = in[0], slips_.tan_alpha = in[1]; }
-
-  const Params& params() const noexcept { return params_; }
-  Status initialize(const BuildContext& ctx) noexcept override;
-
- private:
-  Output evaluate(const tire_common::Patch& patch, double time) override;
-  void integrate(const tire_common::Patch& patch, double h) override;
-
-  Params params_;
-  tire_common::TransientSlips slips_;
-  bool mirrored_ = false;
 };
 
 }  // namespace motive::plugins

@@ -8,11 +8,11 @@ namespace motive::plugins {
 
 namespace {
 
-// Damper on the slip states' rate (pac02_tire.h explains it).
+// Damper on the slip states' rate (magic_formula_tire.h explains it).
 constexpr double kTreadTimeConstant = 10e-3;  // s
 constexpr double kVxLow = 1.0;                // m/s, below which the states are bounded by sliding
 constexpr double kDeg = 180 / M_PI;
-constexpr double kMinRelaxationPerStep = 120;  // m/s (pac02_tire.cpp explains it)
+constexpr double kMinRelaxationPerStep = 120;  // m/s (magic_formula_tire.h explains it)
 
 }  // namespace
 
@@ -25,11 +25,8 @@ Pac89Tire::Pac89Tire(const ConfigValue& config, const CreateContext&)
 ForceElementTire::Output Pac89Tire::evaluate(const tire_common::Patch& k, double) {
   Output out;
   const double r0 = params_.unloaded_radius;
-  const double r_e = tire_common::effective_rolling_radius(r0, k.deflection);
-  const tire_common::Slips s = tire_common::practical_slips(k.vx, k.vy, k.omega, r_e);
-  out.kappa = s.kappa;
-  out.alpha = s.alpha;
-  slips_.set_inputs(k, r_e);
+  const tire_common::Slips s = slips_.set_patch(k, r0);
+  out.kappa = s.kappa, out.alpha = s.alpha;
   const double Fz = params_.vertical.force(k.deflection, k.deflection_rate);
   if (Fz <= 0) return out;
 
@@ -39,7 +36,7 @@ ForceElementTire::Output Pac89Tire::evaluate(const tire_common::Patch& k, double
   const pac89::Curve y = pac89::lateral(params_.coefficients, Fz_kN, gamma_deg);
   const double C_kappa = std::fabs(x.B * x.C * x.D) * 100;
   const double C_alpha = std::fabs(y.B * y.C * y.D) * kDeg;
-  // and at least kMinRelaxationPerStep h (pac02_tire.cpp explains why)
+  // and at least kMinRelaxationPerStep h (magic_formula_tire.h explains why)
   slips_.sigma_kappa = std::max(0.5 * r0, kMinRelaxationPerStep * vehicle_step_);
   slips_.sigma_alpha =
       params_.lateral_stiffness > 0 ? std::clamp(C_alpha / params_.lateral_stiffness, 0.02, 2 * r0) : r0;
@@ -53,7 +50,7 @@ ForceElementTire::Output Pac89Tire::evaluate(const tire_common::Patch& k, double
   in.chrono_limits = params_.chrono_limits;
   const pac89::Forces f = pac89::evaluate(params_.coefficients, in);
 
-  // the damper of Pac02Tire (pac02_tire.h), always on; Fx rises with
+  // the damper of Pac02Tire (magic_formula_tire.h), always on; Fx rises with
   // kappa, Fy falls with Motive's alpha
   // kappa_rate grows without bound at stand-still (omega r over sigma) while
   // the state is held at its sliding bound, so the damper alone could ask
