@@ -1,6 +1,7 @@
 #include "mf_params.h"
 
 #include "tir_file.h"
+#include "tir_params.h"
 
 #include "motive/plugin_api/params.h"
 
@@ -20,6 +21,9 @@ using namespace motive::param;
 using tire_common::Dimension;
 using tire_common::TirError;
 using tire_common::TirFile;
+using tire_common::tire_side_named;
+using tire_common::turn_slip_key;
+using Problems = tire_common::TirProblems;
 namespace dim = tire_common::dim;
 
 // the property file's sections, as the corpus's JSON form inlines them
@@ -126,26 +130,6 @@ std::string section_of(const std::string& key) {
   return "LATERAL_COEFFICIENTS";
 }
 
-struct Problems {
-  std::vector<std::string> lines;
-  void add(std::string s) { lines.push_back(std::move(s)); }
-  void throw_if_any(const SourceLocation* where) const {
-    if (lines.empty()) return;
-    std::ostringstream out;
-    for (std::size_t i = 0; i < lines.size(); ++i) out << (i ? "\n" : "") << lines[i];
-    if (!where) throw TirError(out.str());
-    throw ConfigError(*where, out.str());
-  }
-};
-
-std::optional<TireSide> side_named(std::string text) {
-  for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  if (text == "LEFT") return TireSide::Left;
-  if (text == "RIGHT") return TireSide::Right;
-  if (text == "UNKNOWN") return TireSide::Unknown;
-  return std::nullopt;
-}
-
 // `where(key)`: "file:line:col" of a key for messages (the inline form's
 // JSON location, or the property file's line).
 using Where = std::function<std::string(const std::string&)>;
@@ -221,12 +205,6 @@ void read_vertical(const TirFile& f, const Where& where, Params& out, Problems& 
     curve.emplace_back(x * c.R0, c.Fz0 * (1 + pfz1 * dpi) * (q1 * x + q2 * x * x));
   }
   out.vertical = tire_common::VerticalLoad(curve, damping);
-}
-
-// Turn-slip coefficients (PDXP1, PKYP1, PHYP1, PECP1, QDTP1, QCRP1, ...).
-bool turn_slip_key(const std::string& k) {
-  return k.size() >= 5 && (k[0] == 'P' || k[0] == 'Q') && std::isupper(static_cast<unsigned char>(k[1])) &&
-         std::isupper(static_cast<unsigned char>(k[2])) && k[3] == 'P' && std::isdigit(static_cast<unsigned char>(k[4]));
 }
 
 // Warnings for what the file gives and the MF 6.1 steady state does not
@@ -306,7 +284,7 @@ Params from_tir(const TirFile& f, const Where& where, const SourceLocation* loc,
     read_ranges(f, where, out, p);
     if (const auto mode = f.number_or("USE_MODE", dim::none)) out.combined = std::abs(static_cast<int>(*mode)) % 10 != 3;
     if (const tire_common::TirEntry* e = f.find("TYRESIDE")) {
-      const std::optional<TireSide> side = e->is_text ? side_named(e->text) : std::nullopt;
+      const std::optional<TireSide> side = e->is_text ? tire_side_named(e->text) : std::nullopt;
       if (side) out.measured_side = *side;
       else
         p.add(where("TYRESIDE") + ": TYRESIDE: expected 'LEFT', 'RIGHT' or 'UNKNOWN'");

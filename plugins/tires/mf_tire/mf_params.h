@@ -10,6 +10,7 @@
 #pragma once
 
 #include "mf_model.h"
+#include "tir_params.h"
 #include "tire_contact.h"
 
 #include "motive/plugin_api/config.h"
@@ -21,7 +22,7 @@
 
 namespace motive::plugins::mf_tire {
 
-enum class TireSide { Unknown, Left, Right };
+using TireSide = tire_common::TireSide;  // TYRESIDE (tir_params.h)
 
 struct Params {
   double mass = 0;              // kg

@@ -1,6 +1,7 @@
 #include "pac02_params.h"
 
 #include "tir_file.h"
+#include "tir_params.h"
 
 #include "motive/plugin_api/params.h"
 
@@ -21,6 +22,9 @@ using namespace motive::param;
 using tire_common::Dimension;
 using tire_common::TirError;
 using tire_common::TirFile;
+using tire_common::tire_side_named;
+using tire_common::turn_slip_key;
+using Problems = tire_common::TirProblems;
 namespace dim = tire_common::dim;
 
 // (the registry adds " [Tire Pac02Tire]" to every message)
@@ -109,20 +113,6 @@ struct Source {
   std::function<std::string(const std::string&)> where;    // "file:line" of a present key
 };
 
-// Every problem of a file, reported together.
-struct Problems {
-  std::vector<std::string> lines;
-  void add(std::string s) { lines.push_back(std::move(s)); }
-  // ConfigError at `where`, or (no config node) a TirError of the lines alone
-  void throw_if_any(const SourceLocation* where) const {
-    if (lines.empty()) return;
-    std::ostringstream out;
-    for (std::size_t i = 0; i < lines.size(); ++i) out << (i ? "\n" : "") << lines[i];
-    if (!where) throw TirError(out.str());
-    throw ConfigError(*where, out.str());
-  }
-};
-
 // The validity ranges ([LONG_SLIP_RANGE] ... [VERTICAL_FORCE_RANGE]) into
 // the coefficients, which limit the inputs to them (pac02_model.h).  Absent:
 // no limit.  A slip or camber range that does not reach past 0 on both sides
@@ -154,15 +144,6 @@ void read_ranges(const Source& s, Params& out, Problems& p) {
   if (!(c.FZMIN >= 0) || !(c.FZMAX > c.FZMIN))
     p.add(s.where("FZMAX") + ": FZMIN, FZMAX: expected 0 <= FZMIN < FZMAX, got " + std::to_string(c.FZMIN) + ", " +
           std::to_string(c.FZMAX));
-}
-
-// "LEFT", "RIGHT" or "UNKNOWN", in any case; nullopt otherwise.
-std::optional<TireSide> side_named(std::string text) {
-  for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  if (text == "LEFT") return TireSide::Left;
-  if (text == "RIGHT") return TireSide::Right;
-  if (text == "UNKNOWN") return TireSide::Unknown;
-  return std::nullopt;
 }
 
 void read_from(const Source& s, Params& out, Problems& p) {
@@ -308,13 +289,6 @@ bool known_but_not_modelled(const std::string& key) {
   return false;
 }
 
-// Turn-slip coefficients of MF-Tyre (PDXP1, PKYP1, PHYP1, PECP1, QDTP1,
-// QCRP1, QBRP1, QDRP1, ...): two letters after P or Q, then P and a digit.
-bool turn_slip_key(const std::string& k) {
-  return k.size() >= 5 && (k[0] == 'P' || k[0] == 'Q') && std::isupper(static_cast<unsigned char>(k[1])) &&
-         std::isupper(static_cast<unsigned char>(k[2])) && k[3] == 'P' && std::isdigit(static_cast<unsigned char>(k[4]));
-}
-
 // Warnings for what the property file gives and neither Pac02Tire nor the
 // format knows: kept, listed per section with their lines (turn slip apart).
 void collect_unused(const TirFile& f, Params& out) {
@@ -350,7 +324,7 @@ Params from_tir(const TirFile& f, const SourceLocation* where) {
   try {
     read_from(tir_source(f), out, p);
     if (const tire_common::TirEntry* e = f.find("TYRESIDE")) {
-      const std::optional<TireSide> side = e->is_text ? side_named(e->text) : std::nullopt;
+      const std::optional<TireSide> side = e->is_text ? tire_side_named(e->text) : std::nullopt;
       if (side) out.measured_side = *side;
       else
         p.add(f.where(*e) + ": [" + e->section + "] TYRESIDE: expected 'LEFT', 'RIGHT' or 'UNKNOWN', got " +
@@ -413,7 +387,7 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
     out.source = "inline coefficients";
   }
   if (const ConfigValue* side = node.find("TYRESIDE")) {
-    const std::optional<TireSide> named = side->is_string() ? side_named(side->string) : std::nullopt;
+    const std::optional<TireSide> named = side->is_string() ? tire_side_named(side->string) : std::nullopt;
     if (!named) throw ConfigError(side->where, "expected \"LEFT\", \"RIGHT\" or \"UNKNOWN\", got " + side->describe());
     out.measured_side = *named;
   }

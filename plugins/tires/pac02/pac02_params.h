@@ -9,6 +9,7 @@
 #pragma once
 
 #include "pac02_model.h"
+#include "tir_params.h"
 #include "tire_contact.h"
 
 #include "motive/plugin_api/config.h"
@@ -21,7 +22,7 @@
 namespace motive::plugins::pac02_tire {
 
 // The side of the vehicle a tire was measured on (TYRESIDE) or is mounted on.
-enum class TireSide { Unknown, Left, Right };
+using TireSide = tire_common::TireSide;
 
 struct Params {
   double mass = 0;              // kg
