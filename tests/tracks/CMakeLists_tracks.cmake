@@ -31,7 +31,7 @@ set(_motive_m113_plugins motive_tracked_vehicle motive_track_assembly_single_pin
   motive_rigid_chassis motive_track_brake_simple motive_translational_idler motive_double_track_wheel
   motive_translational_damper_suspension motive_simple_track_driveline motive_rigid_terrain motive_data_driver
   motive_engine_simple motive_automatic_transmission_simple_map motive_sprocket_single_pin)
-# one executable per file (tests/tracks/test_tracked_vehicle*.cpp, sharing m113_fixture.h)
+# one executable per file (tests/tracks/test_tracked_vehicle*.cpp, sharing tracked_run_util.h)
 find_package(TBB REQUIRED)
 function(motive_add_tracked_vehicle_test t)
   motive_add_test(test_tracks_${t} tracks/test_${t}.cpp

@@ -20,7 +20,7 @@
 
 #include <tbb/global_control.h>
 
-#include "m113_fixture.h"
+#include "tracks/tracked_run_util.h"
 
 namespace motive {
 namespace {

@@ -23,7 +23,7 @@
 
 #include <cstdio>
 
-#include "m113_fixture.h"
+#include "tracks/tracked_run_util.h"
 
 namespace motive {
 namespace {

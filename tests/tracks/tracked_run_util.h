@@ -1,10 +1,12 @@
 // A tracked vehicle built as `motive run` builds it, from a scenario written
 // to a temporary folder: the vehicle file (corpus or configs/), Motive's M113
 // engine and transmission, a terrain file; files resolve against Chrono's
-// corpus (../shared/chrono-vehicle-data) and configs/.  Stepped as the run
-// loop steps it, with the driver's inputs given directly.  For the track
-// variant tests (test_tracked_variants.cpp) and the M113 on SCM soil
-// (test_tracked_scm.cpp).
+// corpus (../shared/chrono-vehicle-data) and configs/, or configs/ alone.
+// Stepped as the run loop steps it, with the driver's inputs given directly;
+// the ground's support on the shoes.  The one fixture of the tracked-vehicle
+// tests: the track variants (test_tracked_variants.cpp), the M113 on SCM
+// soil (test_tracked_scm.cpp), and Motive's M113 on flat rigid ground
+// (m113::M113: test_tracked_vehicle*.cpp).
 #pragma once
 
 #include "support/chrono_data.h"
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +44,7 @@ struct TrackedRun {
   cli::RunAssembly a;
   std::vector<Subsystem*> loop;
   std::vector<char> shoe_body;  // per body: part of a track shoe (tread, web, connector, shoe)
+  std::set<int> shoes[2];       // the shoe bodies of each track (TrackAssemblySubsystem::shoe_body)
   double wall = 0;              // s spent in step()
 
   struct Scenario {
@@ -50,6 +54,7 @@ struct TrackedRun {
     std::string terrain = "terrain/flat_300x20.yaml";
     double x = 0, z = 0.6;  // chassis frame origin, m
     double step = 5e-4;     // s
+    bool corpus = true;     // resolve against the corpus too; false: configs/ alone
   };
 
   bool load(const std::string& name, const Scenario& s) {
@@ -63,7 +68,8 @@ struct TrackedRun {
                                          << "Driver Input File: drivers/DataDriver_Brake.json\n"
                                          << "Initial Location [m]: [" << s.x << ", 0, " << s.z << "]\n"
                                          << "Vehicle Step [s]: " << s.step << "\n";
-    data = DataPath::standard({kTrackCorpus, kTrackConfigs}, false);
+    data = s.corpus ? DataPath::standard({kTrackCorpus, kTrackConfigs}, false)
+                    : DataPath::standard({kTrackConfigs}, false);
     tree = ConfigTree::load((dir / "scenario.yaml").string(), data, d);
     registry.discover(d);
     settings = cli::read_run_settings(tree.files()[0]->root, "", d);
@@ -75,6 +81,9 @@ struct TrackedRun {
     shoe_body.assign(a.system.num_bodies(), 0);
     for (int b = 0; b < a.system.num_bodies(); ++b)
       shoe_body[b] = a.system.body_name(BodyId{b}).find(" shoe ") != std::string::npos;
+    for (int side = 0; side < 2; ++side)
+      if (const TrackAssemblySubsystem* t = track(side))
+        for (int k = 0; k < t->num_shoes(); ++k) shoes[side].insert(t->shoe_body(k).index);
   }
   ~TrackedRun() {
     std::error_code ec;
@@ -112,6 +121,20 @@ struct TrackedRun {
     for (int b = 1; b < sys.num_bodies(); ++b) {
       ContactResultant r;
       if (terrain->load_on(BodyId{b}, r)) f[shoe_body[b] ? 0 : 1] += r.force_W.z();
+    }
+    return f;
+  }
+  // The ground's vertical force on each side's shoes (shoes[side]), N: the
+  // kernel's contacts with the fixed ground body.
+  std::array<double, 2> ground_normal_forces() const {
+    const System& sys = a.system;
+    std::array<double, 2> f{0, 0};
+    for (const ContactPoint& c : sys.contacts()) {
+      const int ba = sys.contact_shape(c.shape_A).body.index, bc = sys.contact_shape(c.shape_C).body.index;
+      for (int side = 0; side < 2; ++side) {
+        if (shoes[side].count(ba) && bc == kGround.index) f[side] += c.force_W.z();
+        if (shoes[side].count(bc) && ba == kGround.index) f[side] -= c.force_W.z();
+      }
     }
     return f;
   }
@@ -208,3 +231,23 @@ inline Drive drive(TrackedRun& r, double braked, double end, double throttle) {
 }
 
 }  // namespace motive::test
+
+namespace motive::m113 {
+
+inline const std::filesystem::path kConfigs = test::kTrackConfigs;
+
+// Motive's M113 (configs/vehicles/m113) in the scenario of m113_accel.yaml,
+// with a chosen vehicle file (relative to configs/) and step; files resolve
+// against configs/ alone.
+struct M113 : test::TrackedRun {
+  bool load(const std::string& name, const std::string& vehicle = "vehicles/m113/M113_Vehicle_SinglePin.yaml",
+            double step = 5e-4) {
+    Scenario s;
+    s.vehicle = vehicle;
+    s.step = step;
+    s.corpus = false;
+    return TrackedRun::load("m113-" + name, s);
+  }
+};
+
+}  // namespace motive::m113
