@@ -14,6 +14,7 @@
 // must lie ahead of every axle, as on a drawbar; a hitch behind or over an
 // axle is off the trailer's chassis and the trailer could not stand.
 #include "../common/axle_wheels.h"
+#include "../common/child_subsystems.h"
 #include "motive/plugin_api/plugin_api.h"
 
 #include <cstdio>
@@ -169,40 +170,13 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   }
 
   Status synchronize(double time, const DriverInputs& inputs) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->synchronize(time, inputs); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
+    return vehicle_common::synchronize_all(order_, time, inputs);
   }
-  Status advance(double step) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->advance(step); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  BuildSummary built() const noexcept override {
-    BuildSummary total;
-    for (const Subsystem* s : order_) {
-      const BuildSummary b = s->built();
-      total.bodies += b.bodies, total.shafts += b.shafts, total.joints += b.joints, total.forces += b.forces;
-    }
-    return total;
-  }
-  int num_states() const noexcept override {
-    int n = 0;
-    for (const Subsystem* s : order_) n += s->num_states();
-    return n;
-  }
-  void save_state(double* out) const noexcept override {
-    for (const Subsystem* s : order_) {
-      s->save_state(out);
-      out += s->num_states();
-    }
-  }
-  void restore_state(const double* in) noexcept override {
-    for (Subsystem* s : order_) {
-      s->restore_state(in);
-      in += s->num_states();
-    }
-  }
+  Status advance(double step) noexcept override { return vehicle_common::advance_all(order_, step); }
+  BuildSummary built() const noexcept override { return vehicle_common::total_built(order_); }
+  int num_states() const noexcept override { return vehicle_common::total_states(order_); }
+  void save_state(double* out) const noexcept override { vehicle_common::save_states(order_, out); }
+  void restore_state(const double* in) noexcept override { vehicle_common::restore_states(order_, in); }
   int num_children() const noexcept override { return static_cast<int>(order_.size()); }
   Subsystem* child(int index) const noexcept override {
     return index >= 0 && index < num_children() ? order_[index] : nullptr;
