@@ -76,7 +76,7 @@ Eigen::Isometry3d placement(const Vec3& p) {
   return X;
 }
 
-class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
+class WheeledTrailer final : public vehicle_common::SubsystemGroup<TrailerSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledTrailer";
   static constexpr const char* kMeaning = "towed unit: a rear chassis, a hitch, axles with suspensions, wheels, brakes";
@@ -90,7 +90,7 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   };
 
   WheeledTrailer(const ConfigValue& config, const CreateContext& context)
-      : TrailerSubsystem(read_string(config, "Name", "trailer")) {
+      : SubsystemGroup(read_string(config, "Name", "trailer")) {
     if (!context.factory)
       throw std::runtime_error("WheeledTrailer must be built from a config tree (no subsystem factory)");
     SubsystemFactory& make = *context.factory;
@@ -169,18 +169,6 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
     });
   }
 
-  Status synchronize(double time, const DriverInputs& inputs) noexcept override {
-    return vehicle_common::synchronize_all(order_, time, inputs);
-  }
-  Status advance(double step) noexcept override { return vehicle_common::advance_all(order_, step); }
-  BuildSummary built() const noexcept override { return vehicle_common::total_built(order_); }
-  int num_states() const noexcept override { return vehicle_common::total_states(order_); }
-  void save_state(double* out) const noexcept override { vehicle_common::save_states(order_, out); }
-  void restore_state(const double* in) noexcept override { vehicle_common::restore_states(order_, in); }
-  int num_children() const noexcept override { return static_cast<int>(order_.size()); }
-  Subsystem* child(int index) const noexcept override {
-    return index >= 0 && index < num_children() ? order_[index] : nullptr;
-  }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
   std::vector<WheelMount> wheel_mounts() const override {
     std::vector<WheelMount> mounts;
@@ -223,7 +211,7 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   std::shared_ptr<ChassisRearSubsystem> chassis_;
   std::shared_ptr<ChassisConnectorSubsystem> connector_;
   std::vector<Axle> axles_;
-  std::vector<Subsystem*> order_;  // chassis, connector, per axle suspension, wheels, brakes
+  // order_ (SubsystemGroup): chassis, connector, per axle suspension, wheels, brakes
   const System* system_ = nullptr;
   BodyId towing_chassis_{-1};
   std::vector<ConstraintId> hitch_joints_;

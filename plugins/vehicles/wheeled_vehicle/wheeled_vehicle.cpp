@@ -111,7 +111,7 @@ Eigen::Isometry3d placement(const Vec3& p, const Quat& q = Quat::Identity()) {
   return X;
 }
 
-class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
+class WheeledVehicle final : public vehicle_common::SubsystemGroup<VehicleSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledVehicle";
   static constexpr const char* kMeaning = "chassis, axles with suspensions, wheels and brakes, steerings, a driveline";
@@ -148,7 +148,7 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
   };
 
   WheeledVehicle(const ConfigValue& config, const CreateContext& context)
-      : VehicleSubsystem(read_string(config, "Name", "vehicle")) {
+      : SubsystemGroup(read_string(config, "Name", "vehicle")) {
     if (!context.factory) throw std::runtime_error("WheeledVehicle must be built from a config tree (no subsystem factory)");
     SubsystemFactory& make = *context.factory;
     if (const ConfigValue* v = config.find("Vehicle"))
@@ -360,19 +360,6 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
     });
   }
 
-  Status synchronize(double time, const DriverInputs& inputs) noexcept override {
-    return vehicle_common::synchronize_all(order_, time, inputs);
-  }
-  Status advance(double step) noexcept override { return vehicle_common::advance_all(order_, step); }
-  BuildSummary built() const noexcept override { return vehicle_common::total_built(order_); }
-  int num_states() const noexcept override { return vehicle_common::total_states(order_); }
-  void save_state(double* out) const noexcept override { vehicle_common::save_states(order_, out); }
-  void restore_state(const double* in) noexcept override { vehicle_common::restore_states(order_, in); }
-
-  int num_children() const noexcept override { return static_cast<int>(order_.size()); }
-  Subsystem* child(int index) const noexcept override {
-    return index >= 0 && index < num_children() ? order_[index] : nullptr;
-  }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
   std::vector<WheelMount> wheel_mounts() const override {
     std::vector<WheelMount> mounts;
@@ -389,8 +376,9 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
   std::vector<Axle> axles_;
   std::shared_ptr<DrivelineSubsystem> driveline_;
   std::vector<int> driven_;
-  std::vector<Subsystem*> order_;  // build order: chassis, rear units and connectors, subchassis, steerings, per
-                                   // axle suspension, wheels, brakes; driveline
+  // order_ (SubsystemGroup), the build order: chassis, rear units and
+  // connectors, subchassis, steerings, per axle suspension, wheels, brakes;
+  // driveline
 };
 
 }  // namespace
