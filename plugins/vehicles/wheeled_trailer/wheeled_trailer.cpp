@@ -14,6 +14,7 @@
 // must lie ahead of every axle, as on a drawbar; a hitch behind or over an
 // axle is off the trailer's chassis and the trailer could not stand.
 #include "../common/axle_wheels.h"
+#include "../common/child_subsystems.h"
 #include "motive/plugin_api/plugin_api.h"
 
 #include <cstdio>
@@ -75,7 +76,7 @@ Eigen::Isometry3d placement(const Vec3& p) {
   return X;
 }
 
-class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
+class WheeledTrailer final : public vehicle_common::SubsystemGroup<TrailerSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledTrailer";
   static constexpr const char* kMeaning = "towed unit: a rear chassis, a hitch, axles with suspensions, wheels, brakes";
@@ -89,7 +90,7 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   };
 
   WheeledTrailer(const ConfigValue& config, const CreateContext& context)
-      : TrailerSubsystem(read_string(config, "Name", "trailer")) {
+      : SubsystemGroup(read_string(config, "Name", "trailer")) {
     if (!context.factory)
       throw std::runtime_error("WheeledTrailer must be built from a config tree (no subsystem factory)");
     SubsystemFactory& make = *context.factory;
@@ -168,45 +169,6 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
     });
   }
 
-  Status synchronize(double time, const DriverInputs& inputs) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->synchronize(time, inputs); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  Status advance(double step) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->advance(step); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  BuildSummary built() const noexcept override {
-    BuildSummary total;
-    for (const Subsystem* s : order_) {
-      const BuildSummary b = s->built();
-      total.bodies += b.bodies, total.shafts += b.shafts, total.joints += b.joints, total.forces += b.forces;
-    }
-    return total;
-  }
-  int num_states() const noexcept override {
-    int n = 0;
-    for (const Subsystem* s : order_) n += s->num_states();
-    return n;
-  }
-  void save_state(double* out) const noexcept override {
-    for (const Subsystem* s : order_) {
-      s->save_state(out);
-      out += s->num_states();
-    }
-  }
-  void restore_state(const double* in) noexcept override {
-    for (Subsystem* s : order_) {
-      s->restore_state(in);
-      in += s->num_states();
-    }
-  }
-  int num_children() const noexcept override { return static_cast<int>(order_.size()); }
-  Subsystem* child(int index) const noexcept override {
-    return index >= 0 && index < num_children() ? order_[index] : nullptr;
-  }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
   std::vector<WheelMount> wheel_mounts() const override {
     std::vector<WheelMount> mounts;
@@ -249,7 +211,7 @@ class WheeledTrailer final : public TrailerSubsystem, public WheelPorts {
   std::shared_ptr<ChassisRearSubsystem> chassis_;
   std::shared_ptr<ChassisConnectorSubsystem> connector_;
   std::vector<Axle> axles_;
-  std::vector<Subsystem*> order_;  // chassis, connector, per axle suspension, wheels, brakes
+  // order_ (SubsystemGroup): chassis, connector, per axle suspension, wheels, brakes
   const System* system_ = nullptr;
   BodyId towing_chassis_{-1};
   std::vector<ConstraintId> hitch_joints_;

@@ -18,6 +18,7 @@
 // (BuildContext::subchassis_beams), which chooses what attaches to them
 // (Chrono::Vehicle WheeledVehicle.cpp and ChSuspension::Initialize, release 9/10).
 #include "../common/axle_wheels.h"
+#include "../common/child_subsystems.h"
 #include "motive/plugin_api/plugin_api.h"
 
 #include <stdexcept>
@@ -110,7 +111,7 @@ Eigen::Isometry3d placement(const Vec3& p, const Quat& q = Quat::Identity()) {
   return X;
 }
 
-class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
+class WheeledVehicle final : public vehicle_common::SubsystemGroup<VehicleSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledVehicle";
   static constexpr const char* kMeaning = "chassis, axles with suspensions, wheels and brakes, steerings, a driveline";
@@ -147,7 +148,7 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
   };
 
   WheeledVehicle(const ConfigValue& config, const CreateContext& context)
-      : VehicleSubsystem(read_string(config, "Name", "vehicle")) {
+      : SubsystemGroup(read_string(config, "Name", "vehicle")) {
     if (!context.factory) throw std::runtime_error("WheeledVehicle must be built from a config tree (no subsystem factory)");
     SubsystemFactory& make = *context.factory;
     if (const ConfigValue* v = config.find("Vehicle"))
@@ -359,49 +360,6 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
     });
   }
 
-  Status synchronize(double time, const DriverInputs& inputs) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->synchronize(time, inputs); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  Status advance(double step) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->advance(step); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  BuildSummary built() const noexcept override {
-    BuildSummary total;
-    for (const Subsystem* s : order_) {
-      const BuildSummary b = s->built();
-      total.bodies += b.bodies;
-      total.shafts += b.shafts;
-      total.joints += b.joints;
-      total.forces += b.forces;
-    }
-    return total;
-  }
-  int num_states() const noexcept override {
-    int n = 0;
-    for (const Subsystem* s : order_) n += s->num_states();
-    return n;
-  }
-  void save_state(double* out) const noexcept override {
-    for (const Subsystem* s : order_) {
-      s->save_state(out);
-      out += s->num_states();
-    }
-  }
-  void restore_state(const double* in) noexcept override {
-    for (Subsystem* s : order_) {
-      s->restore_state(in);
-      in += s->num_states();
-    }
-  }
-
-  int num_children() const noexcept override { return static_cast<int>(order_.size()); }
-  Subsystem* child(int index) const noexcept override {
-    return index >= 0 && index < num_children() ? order_[index] : nullptr;
-  }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
   std::vector<WheelMount> wheel_mounts() const override {
     std::vector<WheelMount> mounts;
@@ -418,8 +376,9 @@ class WheeledVehicle final : public VehicleSubsystem, public WheelPorts {
   std::vector<Axle> axles_;
   std::shared_ptr<DrivelineSubsystem> driveline_;
   std::vector<int> driven_;
-  std::vector<Subsystem*> order_;  // build order: chassis, rear units and connectors, subchassis, steerings, per
-                                   // axle suspension, wheels, brakes; driveline
+  // order_ (SubsystemGroup), the build order: chassis, rear units and
+  // connectors, subchassis, steerings, per axle suspension, wheels, brakes;
+  // driveline
 };
 
 }  // namespace
