@@ -16,7 +16,7 @@ Initial Yaw (deg): 0
 Initial Forward Speed [m/s]: 0
 
 Duration [s]: 11
-Vehicle Step [s]: 5.0e-4
+Vehicle Step [s]: 2.5e-4
 
 Output:
   File: m113_accel.csv

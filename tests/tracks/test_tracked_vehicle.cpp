@@ -6,7 +6,9 @@
 //   - parked and braked: the ground's normal forces on the shoes sum to the
 //     vehicle's weight (sum of the body masses x g) within 0.5 %, and the
 //     right side carries the left's plus its extra shoe within 1 %;
-//   - full throttle: the speed rises, gears only shift up one at a time;
+//   - full throttle: the speed rises, gears only shift up one at a time, the
+//     shoes' torque on each sprocket is the engine's through the gear box
+//     and the even split (hand calculation from the files);
 //   - steering 0.5 yaws it left against the same run unsteered;
 //   - 1 and 2 threads give bitwise the same state after 0.2 s;
 //   - bad input (a chain too short for its wheels) is refused before the
@@ -100,6 +102,7 @@ TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
 // output sample (every 0.1 s).
 struct Drive {
   std::vector<double> t, speed, lateral, gear;
+  std::vector<double> torque_L, torque_R;  // the shoes' torque on each sprocket (the assembly's report), N m
 };
 Drive drive_straight(M113& m, double seconds) {
   Drive out;
@@ -120,6 +123,8 @@ Drive drive_straight(M113& m, double seconds) {
       out.speed.push_back(c.v_W.dot(c.R_WB.col(0)));
       out.lateral.push_back(c.p_W.y() - start.y());
       out.gear.push_back(static_cast<TransmissionSubsystem*>(m.a.transmission.get())->current_gear());
+      out.torque_L.push_back(m.track(0)->report().sprocket_torque);
+      out.torque_R.push_back(m.track(1)->report().sprocket_torque);
     }
   }
   return out;
@@ -128,10 +133,14 @@ Drive drive_straight(M113& m, double seconds) {
 TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // 1 s braked, then 3 s of full throttle (the 10 s run is the
   // scenario configs/scenarios/m113_accel.yaml; a test of that length costs
-  // minutes), one linearized iteration a step of 0.5 ms (at 1 ms it
-  // diverges as the throttle comes in)
+  // minutes), one linearized iteration a step of 0.25 ms: at 0.5 ms that
+  // one iteration leaves the pin-gear contacts far from balance (the
+  // sprocket torque sampled swings by +-12 kN m about the driveline's 1.27
+  // kN m) and the vehicle gains speed 4x too fast (1.8 m/s at 4 s against
+  // 0.46 m/s with Newton's iterations at 0.5 ms or fast mode at 0.25,
+  // 0.125 and 0.0625 ms: bench/m113_rtf.sh, docs/plugins.md)
   M113 m;
-  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 5e-4)) << m.d.to_string();
+  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 2.5e-4)) << m.d.to_string();
   m.settings.integrator.fast_mode = true;
   m.build();
   const Drive d = drive_straight(m, 3);
@@ -143,8 +152,22 @@ TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
     return k;
   };
   // the speed rises under throttle
-  EXPECT_GT(d.speed[at(2.5)], 0.3);
-  EXPECT_GT(d.speed.back(), d.speed[at(2.5)] + 0.2);
+  EXPECT_GT(d.speed[at(2.5)], 0.2);
+  EXPECT_GT(d.speed.back(), d.speed[at(2.5)] + 0.05);
+  // the shoes' torque on each sprocket against the hand calculation from
+  // the files: in first gear far below the engine's power limit (156597 W /
+  // 610.12 N m = 257 rad/s; the engine turns at about 7 rad/s here) the
+  // simple engine gives its 610.12 N m, the simple-map gear box's first
+  // ratio 0.24 multiplies it by 1 / 0.24, the simple driveline splits it
+  // evenly (Max Bias 1): 1271 N m a side, less the gear and axle inertia's
+  // share (1.28 kg m2 x about 1 rad/s2); the mean over 2.5-4 s within 3 %
+  const double expected = 610.12 / 0.24 / 2;
+  for (const auto* torque : {&d.torque_L, &d.torque_R}) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = at(2.5); k < torque->size(); ++k) sum += (*torque)[k], ++n;
+    EXPECT_NEAR(sum / n, expected, 0.03 * expected) << (torque == &d.torque_L ? "left" : "right");
+  }
   // gears only go up, one at a time
   for (std::size_t k = 1; k < d.gear.size(); ++k) {
     EXPECT_GE(d.gear[k], d.gear[k - 1]) << "down-shift at t = " << d.t[k];
