@@ -65,14 +65,19 @@ def main():
         first = browser.execute_script("return window.motiveReplay ? motiveReplay.openedMs : null")
         print(f"page opened, first frame drawn {first / 1000 if first else float('nan'):.2f} s after the navigation "
               f"started ({opened:.2f} s as the test saw it; headless, software WebGL)")
+        marks = browser.execute_script("return window.motiveReplay ? motiveReplay.marks : null") or {}
+        print("  marks, ms after the navigation's start: " +
+              ", ".join(f"{k} {v:.0f}" for k, v in sorted(marks.items(), key=lambda kv: kv[1])))
         if not browser.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
             failures.append("the replay did not become ready within 30 s")
             raise RuntimeError
 
         # the canvas's pixels in a region, as [r, g, b] rows (a 2-D copy of
-        # the WebGL canvas, read by the test, not by the viewer)
+        # the WebGL canvas, read by the test, not by the viewer); drawn again
+        # in the same task, as the viewer does not preserve its drawing buffer
         def pixels(x0, y0, w, h):
             return browser.execute_script("""
+                motiveReplay.render();
                 const c = document.querySelector('#view canvas');
                 const k = document.createElement('canvas');
                 k.width = c.width; k.height = c.height;
@@ -103,6 +108,13 @@ def main():
         print(f"middle of the chase view: {non_sky:.0%} not sky, {dark_or_blue:.0%} tire-dark or chassis-blue")
         if dark_or_blue < 0.05:
             failures.append("the middle of the chase view shows no vehicle (no tire-dark or chassis-blue pixels)")
+
+        # the plots come just after the first frame
+        waited = time.monotonic()
+        while time.monotonic() - waited < 20 and not browser.execute_script("return motiveReplay.plotted"):
+            time.sleep(0.02)
+        if not browser.execute_script("return motiveReplay.plotted"):
+            failures.append("the plots were not built within 20 s of the first frame")
 
         # a camera held still: the vehicle leaves the place it had at t = 0
         browser.execute_script("motiveReplay.setCamera('orbit', true); motiveReplay.seek(0);")

@@ -42,7 +42,10 @@
 
   // ---- renderer, scene, lights -------------------------------------------
   const view = $('view');
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // no preserveDrawingBuffer: it costs a copy of the frame on every draw; a
+  // reader of the pixels (the browser test) draws and reads in one task
+  // (motiveReplay.render, then drawImage / toDataURL)
+  const renderer = new THREE.WebGLRenderer({ antialias: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   view.appendChild(renderer.domElement);
   mark.renderer = performance.now();
@@ -181,31 +184,35 @@
   }, { passive: false });
 
   // ---- plots: uPlot, one cursor line at the replay's time ------------------
-  const channels = data.channels.map((c) => ({ name: c.name, data: f32(c.data) }));
-  const byName = Object.fromEntries(channels.map((c) => [c.name, c]));
-  const wanted = [['forward_speed'], ['steering', 'throttle', 'braking'], ['lateral_acceleration', 'yaw_rate', 'yaw'],
-    ['Fz_0L', 'Fz_0R', 'Fz_1L', 'Fz_1R']];
-  const palette = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e'];
+  // built after the first frame (buildPlots, from a timeout), so the 3-D view
+  // shows first; until then there are none to size or move
   const plots = [];
-  const tColumn = byName.t ? byName.t.data : times;
-  for (const set of wanted) {
-    const present = set.filter((n) => byName[n]);
-    if (!present.length || !window.uPlot) continue;
-    const div = document.createElement('div');
-    div.className = 'plot';
-    $('plots').appendChild(div);
-    const opts = {
-      width: 600, height: 170,
-      scales: { x: { time: false } },
-      series: [{ label: 't [s]' }].concat(present.map((n, i) => ({ label: n, stroke: palette[i % palette.length], width: 1.5 }))),
-      cursor: { drag: { x: false, y: false } },
-      legend: { live: true },
-    };
-    const u = new uPlot(opts, [Array.from(tColumn.subarray(0, data.rows))].concat(present.map((n) => Array.from(byName[n].data))), div);
-    u.over.addEventListener('click', (e) => seek(u.posToVal(e.offsetX, 'x')));
-    plots.push(u);
+  function buildPlots() {
+    const channels = data.channels.map((c) => ({ name: c.name, data: f32(c.data) }));
+    const byName = Object.fromEntries(channels.map((c) => [c.name, c]));
+    const wanted = [['forward_speed'], ['steering', 'throttle', 'braking'], ['lateral_acceleration', 'yaw_rate', 'yaw'],
+      ['Fz_0L', 'Fz_0R', 'Fz_1L', 'Fz_1R']];
+    const palette = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e'];
+    const tColumn = byName.t ? byName.t.data : times;
+    for (const set of wanted) {
+      const present = set.filter((n) => byName[n]);
+      if (!present.length || !window.uPlot) continue;
+      const div = document.createElement('div');
+      div.className = 'plot';
+      $('plots').appendChild(div);
+      const opts = {
+        width: 600, height: 170,
+        scales: { x: { time: false } },
+        series: [{ label: 't [s]' }].concat(present.map((n, i) => ({ label: n, stroke: palette[i % palette.length], width: 1.5 }))),
+        cursor: { drag: { x: false, y: false } },
+        legend: { live: true },
+      };
+      const u = new uPlot(opts, [Array.from(tColumn.subarray(0, data.rows))].concat(present.map((n) => Array.from(byName[n].data))), div);
+      u.over.addEventListener('click', (e) => seek(u.posToVal(e.offsetX, 'x')));
+      plots.push(u);
+    }
+    mark.plots = performance.now();
   }
-  mark.plots = performance.now();
   function layout() {
     const w = Math.max(300, window.innerWidth - 20);
     const h = Math.max(240, Math.round(window.innerHeight * 0.55));
@@ -298,10 +305,18 @@
   renderer.render(scene, camera);
   mark.drawn = performance.now();
   requestAnimationFrame(tick);
+  // the plots once the first frame is on screen
+  setTimeout(() => {
+    buildPlots();
+    layout();
+    moveCursors();
+    window.motiveReplay.plotted = true;
+  }, 0);
 
   // for tests and the console: seek, play, the camera, the frame rate
   window.motiveReplay = {
-    ready: true,
+    ready: true,  // the first frame is drawn
+    plotted: false,  // the plots are built (just after the first frame)
     marks: mark,
     three: { THREE, scene, renderer, camera },  // for the console  // ms since the navigation's start: script start, three.js imported, scene built, first frame
     duration: t1,
@@ -311,6 +326,9 @@
     shown: () => shown,  // the time of the last frame drawn
     openedMs: performance.now(),  // ms from the navigation's start to the first frame
     seek: (t) => { seek(t); pose(current); placeCamera(); renderer.render(scene, camera); moveCursors(); shown = current; },
+    // draws the time shown again: a reader of the canvas calls it in the task
+    // that reads (the drawing buffer is not preserved between frames)
+    render: () => { pose(current); placeCamera(); renderer.render(scene, camera); },
     play: (speed) => { if (speed) $('speed').value = String(speed); if (!playing) $('play').onclick(); },
     pause: () => { if (playing) $('play').onclick(); },
     setCamera: (mode, follow) => { $('camera').value = mode; if (follow !== undefined) orbit.follow = follow; needsRender = true; },

@@ -6,8 +6,11 @@
 // forward, y left, z up).
 window.motiveScene = (function () {
   'use strict';
-  // base64 to typed arrays
+  // base64 to typed arrays: the browser's own decoder where it has one
+  // (Uint8Array.fromBase64, TC39 "Uint8Array to/from base64", Chromium 140+,
+  // Firefox 133+, Safari 18.2+), else atob and a loop
   function bytes(b64) {
+    if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(b64).buffer;
     const s = atob(b64);
     const u = new Uint8Array(s.length);
     for (let i = 0; i < s.length; ++i) u[i] = s.charCodeAt(i);
