@@ -14,6 +14,7 @@
 // track tension, the shoes touching the ground (TrackAssemblySubsystem::
 // Report).
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/subsystem_group.h"
 
 #include <stdexcept>
 #include <string>
@@ -50,14 +51,14 @@ std::shared_ptr<T> as(const std::shared_ptr<Subsystem>& s, const SourceLocation&
   return std::static_pointer_cast<T>(s);
 }
 
-class TrackedVehicle final : public VehicleSubsystem {
+class TrackedVehicle final : public SubsystemGroup<VehicleSubsystem> {
  public:
   static constexpr const char* kTemplate = "TrackedVehicle";
   static constexpr const char* kMeaning = "chassis, left and right track assemblies, a track driveline";
   static std::span<const motive_param> parameters() { return kParams; }
 
   TrackedVehicle(const ConfigValue& config, const CreateContext& context)
-      : VehicleSubsystem(read_string(config, "Name", "tracked_vehicle")) {
+      : SubsystemGroup(read_string(config, "Name", "tracked_vehicle")) {
     if (!context.factory) throw std::runtime_error("TrackedVehicle must be built from a config tree (no subsystem factory)");
     SubsystemFactory& make = *context.factory;
     const ConfigValue& chassis = require(config, "Chassis");
@@ -123,43 +124,6 @@ class TrackedVehicle final : public VehicleSubsystem {
     }
     return sync(*driveline_, inputs);
   }
-  Status advance(double step) noexcept override {
-    for (Subsystem* s : order_)
-      if (Status st = s->advance(step); !st.ok) return Status::error(s->name() + ": " + st.message);
-    return {};
-  }
-  BuildSummary built() const noexcept override {
-    BuildSummary total;
-    for (const Subsystem* s : order_) {
-      const BuildSummary b = s->built();
-      total.bodies += b.bodies;
-      total.shafts += b.shafts;
-      total.joints += b.joints;
-      total.forces += b.forces;
-    }
-    return total;
-  }
-  int num_states() const noexcept override {
-    int n = 0;
-    for (const Subsystem* s : order_) n += s->num_states();
-    return n;
-  }
-  void save_state(double* out) const noexcept override {
-    for (const Subsystem* s : order_) {
-      s->save_state(out);
-      out += s->num_states();
-    }
-  }
-  void restore_state(const double* in) noexcept override {
-    for (Subsystem* s : order_) {
-      s->restore_state(in);
-      in += s->num_states();
-    }
-  }
-  int num_children() const noexcept override { return static_cast<int>(order_.size()); }
-  Subsystem* child(int index) const noexcept override {
-    return index >= 0 && index < num_children() ? order_[index] : nullptr;
-  }
   BodyId chassis_body() const noexcept override { return chassis_->body(); }
 
   std::vector<Channel> channels() const override {
@@ -181,7 +145,6 @@ class TrackedVehicle final : public VehicleSubsystem {
   std::shared_ptr<TrackAssemblySubsystem> tracks_[2];
   double offset_[2] = {0, 0};
   std::shared_ptr<TrackDrivelineSubsystem> driveline_;
-  std::vector<Subsystem*> order_;  // chassis, left assembly, right assembly, driveline
 };
 
 }  // namespace

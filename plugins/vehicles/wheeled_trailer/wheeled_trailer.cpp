@@ -14,8 +14,8 @@
 // must lie ahead of every axle, as on a drawbar; a hitch behind or over an
 // axle is off the trailer's chassis and the trailer could not stand.
 #include "../common/axle_wheels.h"
-#include "../common/child_subsystems.h"
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/subsystem_group.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -76,7 +76,7 @@ Eigen::Isometry3d placement(const Vec3& p) {
   return X;
 }
 
-class WheeledTrailer final : public vehicle_common::SubsystemGroup<TrailerSubsystem>, public WheelPorts {
+class WheeledTrailer final : public SubsystemGroup<TrailerSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledTrailer";
   static constexpr const char* kMeaning = "towed unit: a rear chassis, a hitch, axles with suspensions, wheels, brakes";

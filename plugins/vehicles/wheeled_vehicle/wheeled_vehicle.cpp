@@ -18,8 +18,8 @@
 // (BuildContext::subchassis_beams), which chooses what attaches to them
 // (Chrono::Vehicle WheeledVehicle.cpp and ChSuspension::Initialize, release 9/10).
 #include "../common/axle_wheels.h"
-#include "../common/child_subsystems.h"
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/subsystem_group.h"
 
 #include <stdexcept>
 #include <string>
@@ -111,7 +111,7 @@ Eigen::Isometry3d placement(const Vec3& p, const Quat& q = Quat::Identity()) {
   return X;
 }
 
-class WheeledVehicle final : public vehicle_common::SubsystemGroup<VehicleSubsystem>, public WheelPorts {
+class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public WheelPorts {
  public:
   static constexpr const char* kTemplate = "WheeledVehicle";
   static constexpr const char* kMeaning = "chassis, axles with suspensions, wheels and brakes, steerings, a driveline";

@@ -2,15 +2,17 @@
 // `order_`, each call passed on in that order: synchronize and advance to
 // every child, stopping at the first error (named by the child); the
 // children's build summaries added up; their states laid end to end (the
-// layout of the group's checkpoint); the children listed.  Shared by
-// WheeledVehicle and WheeledTrailer, which fill order_ as they build.
+// layout of the group's checkpoint); the children listed.  For composite
+// templates (WheeledVehicle, WheeledTrailer, TrackedVehicle), which fill
+// order_ as they build; one that synchronizes its children with other inputs
+// (TrackedVehicle's per-side braking) overrides synchronize().
 #pragma once
 
 #include "motive/plugin_api/plugin_api.h"
 
 #include <vector>
 
-namespace motive::plugins::vehicle_common {
+namespace motive {
 
 template <class Interface>
 class SubsystemGroup : public Interface {
@@ -61,4 +63,4 @@ class SubsystemGroup : public Interface {
   std::vector<Subsystem*> order_;  // the children in update (and build) order
 };
 
-}  // namespace motive::plugins::vehicle_common
+}  // namespace motive
