@@ -16,31 +16,25 @@ Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
 import csv
 import os
 import re
-import shutil
 import subprocess
 import sys
 import threading
 import time
+
+import headless_browser
 
 SKIP = 77
 
 
 def main():
     cli, source, work = sys.argv[1:4]
-    try:
-        from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
-        from selenium.webdriver.common.action_chains import ActionChains
-        from selenium.webdriver.common.by import By
-        from selenium.webdriver.common.keys import Keys
-    except ImportError:
-        print("SKIP: python3-selenium is not installed (scripts/install-deps.sh installs it)")
+    found = headless_browser.find()
+    if isinstance(found, str):
+        print("SKIP:", found)
         return SKIP
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver_exe = shutil.which("chromedriver") or "/usr/bin/chromedriver"
-    if not chromium or not os.path.exists(driver_exe):
-        print("SKIP: chromium or chromium-driver is not installed (scripts/install-deps.sh installs them)")
-        return SKIP
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "live_browser.csv")
     proc = subprocess.Popen([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_dlc.yaml"),
@@ -66,14 +60,7 @@ def main():
         print("FAIL: no URL printed")
         return 1
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = chromium
-    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
-              "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-              "--disable-frame-rate-limit", "--disable-gpu-vsync"):
-        options.add_argument(a)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    browser = webdriver.Chrome(service=Service(driver_exe), options=options)
+    browser = headless_browser.start(*found)
     failures = []
     js = browser.execute_script
 

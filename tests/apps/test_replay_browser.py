@@ -12,26 +12,20 @@ Usage: test_replay_browser.py MOTIVE_CLI SOURCE_DIR WORK_DIR
 Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
 """
 import os
-import shutil
 import subprocess
 import sys
 import time
+
+import headless_browser
 
 SKIP = 77
 
 
 def main():
     cli, source, work = sys.argv[1:4]
-    try:
-        from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
-    except ImportError:
-        print("SKIP: python3-selenium is not installed (scripts/install-deps.sh installs it)")
-        return SKIP
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver_exe = shutil.which("chromedriver") or "/usr/bin/chromedriver"
-    if not chromium or not os.path.exists(driver_exe):
-        print("SKIP: chromium or chromium-driver is not installed (scripts/install-deps.sh installs them)")
+    found = headless_browser.find()
+    if isinstance(found, str):
+        print("SKIP:", found)
         return SKIP
 
     os.makedirs(work, exist_ok=True)
@@ -44,15 +38,7 @@ def main():
         print("FAIL: motive run --replay exited with", run.returncode)
         return 1
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = chromium
-    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
-              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files",
-              # headless Chromium paces animation frames at 0.5 Hz without these
-              "--disable-frame-rate-limit", "--disable-gpu-vsync"):
-        options.add_argument(a)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    browser = webdriver.Chrome(service=Service(driver_exe), options=options)
+    browser = headless_browser.start(*found, extra=("--allow-file-access-from-files",))
     failures = []
     try:
         start = time.monotonic()
