@@ -128,19 +128,28 @@ def main():
         if cursor0 is None or cursor10 is None or not cursor10 > cursor0 + 50:
             failures.append(f"the plot cursor did not move right: {cursor0} -> {cursor10}")
 
-        # headless playback at 1x for 2 s, chase camera: frames a second
-        browser.execute_script("motiveReplay.setCamera('chase', true); motiveReplay.seek(1); motiveReplay.play(1);")
+        # headless playback at 1x for 2 s, chase camera: frames a second. The
+        # page stops the playback itself, so a loaded machine that draws slowly
+        # only delays the answer, never leaves the script waiting on a page
+        # that is still busy drawing
+        browser.execute_script("motiveReplay.setCamera('chase', true); motiveReplay.seek(1); "
+                               "motiveReplay.playFor(1, 2000);")
         time.sleep(2.0)
-        fps = browser.execute_script("return motiveReplay.fps()")
-        browser.execute_script("motiveReplay.pause()")
+        waited = time.monotonic()
+        played = browser.execute_script("return motiveReplay.played()")
+        while played["playing"] and time.monotonic() - waited < 60:
+            time.sleep(0.2)
+            played = browser.execute_script("return motiveReplay.played()")
+        fps = played["frames"] / max(played["ms"], 1.0) * 1000.0
         # what one frame costs the page (pose, camera, render, plot cursors),
         # waiting for the GL commands to finish: the rate it could draw at
         cost = browser.execute_script("""
             const R = motiveReplay, gl = R.three.renderer.getContext();
             const t = performance.now();
-            for (let i = 0; i < 20; ++i) { R.seek(2 + 0.37 * i); gl.finish(); }
-            return (performance.now() - t) / 20;""")
-        print(f"headless playback: {fps} frames a second; one frame costs {cost:.1f} ms "
+            for (let i = 0; i < 10; ++i) { R.seek(2 + 0.37 * i); gl.finish(); }
+            return (performance.now() - t) / 10;""")
+        print(f"headless playback: {fps:.1f} frames a second ({played['frames']} in {played['ms']:.0f} ms); "
+              f"one frame costs {cost:.1f} ms "
               f"({1000 / cost:.0f} frames a second at most; software rendering, a GPU browser is faster)")
         if not fps or fps < 1:
             failures.append("the playback drew no frames")

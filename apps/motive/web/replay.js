@@ -276,8 +276,15 @@
 
   // frames drawn a second, over the last second
   const drawn = [];
+  // a playback bounded in wall-clock time (motiveReplay.playFor): it stops by
+  // itself, so a caller never has to reach a page that is busy drawing
+  let stopAt = null, played = { frames: 0, ms: 0 };
   function tick(now) {
+    if (playing && stopAt !== null && now >= stopAt) {
+      playing = false; stopAt = null; $('play').innerHTML = '&#9654;';
+    }
     if (playing && last !== null) {
+      played.ms += now - last;
       current += ((now - last) / 1000) * Number($('speed').value);
       if (current >= t1) { current = t1; playing = false; $('play').innerHTML = '&#9654;'; }
       slider.value = current;
@@ -293,6 +300,7 @@
       needsRender = false;
       shown = current;
       drawn.push(now);
+      if (playing) ++played.frames;
     }
     while (drawn.length && drawn[0] < now - 1000) drawn.shift();
     $('fps').textContent = playing ? drawn.length + ' fps' : '';
@@ -333,6 +341,14 @@
     pause: () => { if (playing) $('play').onclick(); },
     setCamera: (mode, follow) => { $('camera').value = mode; if (follow !== undefined) orbit.follow = follow; needsRender = true; },
     fps: () => drawn.length,
+    // plays at the speed for ms of wall-clock time, then pauses; played()
+    // then gives the frames drawn and the ms they took
+    playFor: (speed, ms) => {
+      played = { frames: 0, ms: 0 };
+      window.motiveReplay.play(speed);
+      stopAt = performance.now() + ms;
+    },
+    played: () => ({ frames: played.frames, ms: played.ms, playing }),
     cursorLeft: (k) => (plots[k] ? plots[k].cursor.left : null),
   };
 })().catch((e) => {
