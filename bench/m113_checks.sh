@@ -2,7 +2,7 @@
 # Issue 12's long M113 checks (minutes of CPU: not in the test suite), run
 # with the CLI and evaluated by bench/m113_checks.py:
 #   - parked: configs/scenarios/m113_parked.yaml (Chrono's M113, full brakes,
-#     12 s, Newton's iterations): the chassis travel over the last 10 s;
+#     22 s, Newton's iterations): the chassis travel over the last 10 s;
 #   - straight: the symmetric variant (M113_Vehicle_SinglePin_Symmetric.yaml)
 #     at full throttle from rest, zero steering, 10 s, fast mode (a braked
 #     start would slip its brakes in fast mode): lateral offset, speed, gears;

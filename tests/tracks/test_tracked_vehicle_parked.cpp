@@ -13,9 +13,18 @@
 //     right track the left one mirrored) parked and braked: the ground's
 //     normal forces on all shoes sum to the weight within 0.5 % and the two
 //     sides carry the same within 1 %; the chassis travel over the measured
-//     0.5 s is printed (see bench/m113_checks.sh for the 10 s check).
+//     0.5 s is printed;
+//   - the M113 parked and braked stays put: once the transient of the
+//     wrapped chain snapping taut has died out, the chassis moves less than
+//     1 mm in 10 s (issue 12).  That transient is a pitch-surge rocking of
+//     ~1.3 s period about a fixed mean (means of 2-s windows within 0.4 mm
+//     from 2 s on) whose range decays with a time constant of ~3.5 s: 9.6 mm
+//     over 2-4 s, 1.0 over 10-12 s, 0.2 over 18-20 s; so the 10 s are taken
+//     from 12 s on (measured 0.74 mm over 12-22 s, largest excursion 1.1 mm;
+//     4.8 mm over 2-12 s).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "tracks/tracked_run_util.h"
@@ -71,6 +80,30 @@ TEST(TrackedVehicleParked, SymmetricVariantLoadsBothTracksEqually) {
   for (int side = 0; side < 2; ++side)
     std::printf("side %d: tensioner %.1f N (file preload 20000 N at its free length)\n", side,
                 m.track(side)->report().idler_tension);
+}
+
+TEST(TrackedVehicleParked, BrakedStaysWithinAMillimetreOverTenSecondsOnceSettled) {
+  M113 m;
+  ASSERT_TRUE(m.load("parked-braked")) << m.d.to_string();
+  m.build();
+  DriverInputs braked;
+  braked.braking = 1;
+  const double settle = 12.0, window = 10.0;
+  Vec3 start = Vec3::Zero();
+  double largest = 0;
+  while (m.a.system.time() < settle + window - 1e-9) {
+    m.step(braked);
+    if (HasFatalFailure()) return;
+    const Vec3 p = m.a.system.body(m.a.chassis).p_W;
+    if (std::abs(m.a.system.time() - settle) < 0.5 * m.settings.step) start = p;
+    if (m.a.system.time() > settle) largest = std::max(largest, (p - start).head<2>().norm());
+  }
+  const double travel = (m.a.system.body(m.a.chassis).p_W - start).head<2>().norm();
+  std::printf("braked, %.0f-%.0f s: chassis travel %.3f mm, largest excursion %.3f mm\n", settle, settle + window,
+              1e3 * travel, 1e3 * largest);
+  // the issue's measure is the travel; the excursion (the rocking's last
+  // millimetre, still decaying) is printed
+  EXPECT_LT(travel, 1e-3);
 }
 
 }  // namespace
