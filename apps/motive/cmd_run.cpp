@@ -333,7 +333,9 @@ int run_run(const Args& args) {
     const Hdf5Metadata metadata{args.positional[0], text.str(), MOTIVE_VERSION, args.command_line};
     std::string error;
     output.set_soil_snapshot_interval(settings.soil_snapshot_interval);
-    if (!output.open(settings.output, args.csv, channel_names(a.tire_labels, a.vehicle_sub, a.trailer_sub), a, metadata, error)) {
+    std::vector<std::string> names = channel_names(a.tire_labels, a.vehicle_sub, a.trailer_sub);
+    if (args.live_port >= 0) names.push_back("segment");  // --live: a reset starts a new segment (docs/cli.md)
+    if (!output.open(settings.output, args.csv, names, a, metadata, error)) {
       std::cerr << "motive run: " << error << "\n";
       return kIo;
     }
@@ -390,14 +392,22 @@ int run_run(const Args& args) {
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
         std::vector<double> row = resuming ? resumed.row : channel_row(a, state, in, com_R);
-        output.add_row(a, row);
+        if (live.active()) {
+          std::vector<double> with_segment = row;  // the checkpoint keeps the row without it
+          with_segment.push_back(live.segment());
+          output.add_row(a, with_segment);
+        } else {
+          output.add_row(a, row);
+        }
         scene_output.add_frame(a);
         if (i == checkpoint_at)
           if (std::string error; !write_run_checkpoint(*session, args, a, loop, *driver, {i, in, row}, error))
             throw std::runtime_error(error);
       }
       if (live.due(state.time)) {
-        const LiveRun::Action act = live.frame(a, channel_row(a, state, in, com_R));
+        std::vector<double> row = channel_row(a, state, in, com_R);
+        row.push_back(live.segment());
+        const LiveRun::Action act = live.frame(a, row);
         if (act == LiveRun::Action::Stop) break;
         if (act == LiveRun::Action::Reset) {
           live.reset(a);
@@ -444,7 +454,7 @@ int run_run(const Args& args) {
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const double simulated = std::max(a.system.time() - start_time, 1e-12);
   std::cerr << "\n";
-  live.finish(outcome, a.system.time());
+  live.finish(a, outcome, a.system.time());
   // a failed run's run-away rows are garbage: cut them before the report
   RunOutput::Cut cut;
   if (outcome != "completed") {

@@ -3,8 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 namespace motive::cli::live {
@@ -111,6 +113,25 @@ bool token_matches(std::string_view target, const std::string& expected) {
   unsigned diff = 0;
   for (std::size_t i = 0; i < got.size(); ++i) diff |= static_cast<unsigned char>(got[i] ^ expected[i]);
   return diff == 0;
+}
+
+std::size_t encode_soil_changes(const std::vector<float>& field, std::vector<float>& known, std::size_t cap,
+                                std::vector<std::uint32_t>& message) {
+  message.clear();
+  if (known.size() != field.size()) known.assign(field.size(), std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::uint32_t> nodes;
+  for (std::size_t n = 0; n < field.size() && nodes.size() < cap; ++n)
+    if (std::bit_cast<std::uint32_t>(field[n]) != std::bit_cast<std::uint32_t>(known[n])) {
+      nodes.push_back(static_cast<std::uint32_t>(n));
+      known[n] = field[n];
+    }
+  if (nodes.empty()) return 0;
+  message.reserve(2 + 2 * nodes.size());
+  message.push_back(kSoilTag);
+  message.push_back(static_cast<std::uint32_t>(nodes.size()));
+  message.insert(message.end(), nodes.begin(), nodes.end());
+  for (std::uint32_t n : nodes) message.push_back(std::bit_cast<std::uint32_t>(field[n]));
+  return nodes.size();
 }
 
 std::string random_token() {

@@ -16,14 +16,18 @@
 //
 // Run -> page: one text message {"type":"scene",...} on connect (the scene
 // description, replay_html.h), then binary frames of little-endian float32
-// (frame_layout below), and text {"type":"status","message":...} notes.
+// (frame_layout below), binary soil messages (a deformable soil's changed
+// heights, encode_soil_changes below) and text
+// {"type":"status","message":...} notes.
 #pragma once
 
 #include "motive/plugin_api/subsystem.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace motive::cli::live {
 
@@ -69,5 +73,23 @@ std::string random_token();
 //   then per scene body p_W (x y z, m) and q_WB (x y z w),
 //   then the run's channels in the scene message's order.
 inline constexpr int kFrameHeader = 5;
+
+// A soil message: little-endian 32-bit words
+//   [0] kSoilTag, [1] n, then n node indices (uint32, into the scene's
+//   terrain grid: iy * nx + ix), then their n heights (float32, m in W).
+// The tag read as a float32 is a NaN, which a frame's first word (the
+// time) never is, so a page tells the two binary kinds apart by it.
+inline constexpr std::uint32_t kSoilTag = 0x7fc05011u;
+// Nodes a soil message carries at most (32 kB): a wide rut goes out over
+// several messages, frames between them, instead of one that holds the socket.
+inline constexpr std::size_t kMaxSoilNodesPerMessage = 4096;
+
+// The grid's heights `field` that differ from what the page has, `known`
+// (bit for bit: a NaN equals a NaN), in node order, at most `cap` of them:
+// writes their message to `message` (cleared first; empty when none
+// differ), copies them into `known` and says how many it took.  Taking
+// fewer than `cap` means the page is then up to date.
+std::size_t encode_soil_changes(const std::vector<float>& field, std::vector<float>& known, std::size_t cap,
+                                std::vector<std::uint32_t>& message);
 
 }  // namespace motive::cli::live

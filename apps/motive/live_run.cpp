@@ -4,7 +4,9 @@
 #include "live_page.h"
 #include "replay_assets.h"
 #include "replay_html.h"
+#include "scene_recorder.h"
 #include "motive/plugin_api/driver_command.h"
+#include "motive/plugin_api/terrain_ports.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +23,9 @@ constexpr double kMaxLag = 0.25;           // s behind the wall clock before pac
 // s of wall time an operator's command holds: the page sends 30 a second, so
 // a page that stops (closed, frozen, cut off) leaves the vehicle braking
 constexpr double kCommandLifetime = 0.5;
+// frames between two samplings of the soil (20 Hz): some 2500 height()
+// look-ups each in the replay's radius at the scene's 0.25 m grid
+constexpr long kSoilEvery = 3;
 }  // namespace
 
 LiveRun::LiveRun(int port, std::string address)
@@ -49,6 +54,8 @@ bool LiveRun::open(const RunAssembly& a, std::vector<Subsystem*> stateful, const
     x.token = live::random_token();
     x.page = live_page_html(title);
     x.scene = live_scene_message(scene_, channels, title, duration);
+    soil_live_ = scene_.terrain.nx > 0 && dynamic_cast<const SoilNodesPort*>(a.terrain.get()) != nullptr;
+    if (soil_live_) x.soil_start = x.soil = soil_ = scene_.terrain.heights;
   }
   if (!server_.start(address_, port_, error)) return false;
   const std::string host = address_.find(':') != std::string::npos ? "[" + address_ + "]" : address_;
@@ -63,6 +70,34 @@ bool LiveRun::open(const RunAssembly& a, std::vector<Subsystem*> stateful, const
 void LiveRun::anchor(double t) {
   anchor_wall_ = Clock::now();
   anchor_t_ = t;
+}
+
+// The grid nodes within the replay's radius of the chassis (where a wheel or
+// a track can have moved the soil since the last sampling), as
+// SceneRecorder samples them; published when one changed.
+void LiveRun::sample_soil(const RunAssembly& a) {
+  if (!soil_live_) return;
+  const HeightGrid& g = scene_.terrain;
+  const auto& terrain = *static_cast<const TerrainSubsystem*>(a.terrain.get());
+  const Vec3 c = a.system.body(a.chassis).p_W;
+  if (!c.allFinite()) return;  // a failed run's last state
+  const double r = RecorderOptions{}.terrain_radius;
+  const int ix0 = std::max(0, static_cast<int>(std::floor((c.x() - r - g.x0) / g.dx)));
+  const int ix1 = std::min(g.nx - 1, static_cast<int>(std::ceil((c.x() + r - g.x0) / g.dx)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((c.y() - r - g.y0) / g.dy)));
+  const int iy1 = std::min(g.ny - 1, static_cast<int>(std::ceil((c.y() + r - g.y0) / g.dy)));
+  bool changed = false;
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const std::size_t n = static_cast<std::size_t>(iy) * g.nx + ix;
+      const float h = static_cast<float>(terrain.height(g.x0 + ix * g.dx, g.y0 + iy * g.dy));
+      if (std::isfinite(h) && h != soil_[n]) soil_[n] = h, changed = true;
+    }
+  if (!changed) return;
+  live::LiveExchange& x = server_.exchange();
+  std::lock_guard lock(x.mutex);
+  x.soil = soil_;
+  ++x.soil_version;
 }
 
 void LiveRun::note(const std::string& message) {
@@ -141,6 +176,7 @@ LiveRun::Action LiveRun::frame(const RunAssembly& a, const std::vector<double>& 
   Action action = Action::Continue;
   apply_messages(action);
   publish(a, channel_row);
+  if (frames_ % kSoilEvery == 0) sample_soil(a);
   ++frames_;
   // the frame's own work counts as computing; the pause and the sleep below do not
   computing_total_ += std::chrono::duration<double>(Clock::now() - work).count();
@@ -177,10 +213,20 @@ void LiveRun::reset(RunAssembly& a) {
   next_frame_ = 0;
   recent_.clear();
   anchor(a.system.time());
+  ++segment_;
+  if (soil_live_) {
+    // the soil as it was at the start: the scene's heights
+    soil_ = scene_.terrain.heights;
+    live::LiveExchange& x = server_.exchange();
+    std::lock_guard lock(x.mutex);
+    x.soil = soil_;
+    ++x.soil_version;
+  }
 }
 
-void LiveRun::finish(const std::string& outcome, double t) {
+void LiveRun::finish(const RunAssembly& a, const std::string& outcome, double t) {
   if (!active()) return;
+  sample_soil(a);
   // a failure's message says when already
   note("the run " + outcome + (outcome == "completed" ? " at t = " + std::to_string(t) + " s" : ""));
   // what the run's own work cost, the pacing's sleeps and pauses left out

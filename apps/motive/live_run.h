@@ -11,7 +11,12 @@
 //     to the wall clock (the run paces itself to real time; a run slower
 //     than that just goes as fast as it can, and the page shows the
 //     real-time factor), holds while paused, and says whether to go on,
-//     start again from the saved state (reset()) or stop.
+//     start again from the saved state (reset()) or stop;
+//   - on a deformable soil (a terrain with SoilNodesPort), every third
+//     frame re-samples the scene's terrain grid near the chassis, as the
+//     replay's recorder does, for the pages (live_protocol.h's soil messages).
+// Each reset starts a new segment of the run: the outputs' "segment" column
+// (docs/cli.md), 0 until the first reset.
 // The server never blocks the loop: it takes the latest frame and leaves
 // checked messages in an inbox (live_server.h).
 #pragma once
@@ -48,7 +53,10 @@ class LiveRun {
   // Restores the state saved by open(), the kernel's and each subsystem's.
   void reset(RunAssembly& a);
   // Tells the page how the run ended and stops the server.
-  void finish(const std::string& outcome, double t);
+  // The soil at the end goes out first.
+  void finish(const RunAssembly& a, const std::string& outcome, double t);
+  // The run's segment: 0 from the start, one more at each reset.
+  int segment() const { return segment_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -56,6 +64,7 @@ class LiveRun {
   void publish(const RunAssembly& a, const std::vector<double>& channel_row);
   void note(const std::string& message);
   void anchor(double t);
+  void sample_soil(const RunAssembly& a);
 
   int port_;
   std::string address_;
@@ -81,6 +90,9 @@ class LiveRun {
   double computing_total_ = 0;
   std::vector<float> frame_;
   long frames_ = 0;
+  int segment_ = 0;
+  bool soil_live_ = false;          // the terrain is a deformable soil
+  std::vector<float> soil_;         // its heights as last sampled, on scene_.terrain's grid
 };
 
 }  // namespace motive::cli

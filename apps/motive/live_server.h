@@ -28,6 +28,12 @@ struct LiveExchange {
   std::string scene;           // the scene message, sent first on each connection
   std::vector<float> frame;    // the latest frame (live_protocol.h's layout)
   std::uint64_t frame_version = 0;
+  // a deformable soil's heights on the scene's terrain grid (m, NaN off the
+  // soil; empty: no soil drawn live): as the scene message has them, and as
+  // last sampled; each connection sends the nodes its page lacks
+  // (live_protocol.h's soil messages)
+  std::vector<float> soil_start, soil;
+  std::uint64_t soil_version = 0;
   std::string status;          // the latest status note (JSON text message)
   std::uint64_t status_version = 0;
   std::deque<ClientMessage> inbox;  // checked messages, oldest first

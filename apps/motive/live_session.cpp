@@ -30,7 +30,9 @@ std::string peer(const tcp::socket& s) {
 
 // A WebSocket connection: the scene, then frames at up to 60 Hz (the
 // newest one each time, frames a slow client has not taken are skipped),
-// and the operator's messages into the inbox.
+// the soil's nodes its page lacks (at most kMaxSoilNodesPerMessage a
+// message, taking turns with the frames), and the operator's messages into
+// the inbox.
 class Operator : public std::enable_shared_from_this<Operator> {
  public:
   Operator(tcp::socket socket, std::shared_ptr<LiveExchange> exchange)
@@ -57,6 +59,7 @@ class Operator : public std::enable_shared_from_this<Operator> {
       std::lock_guard lock(exchange_->mutex);
       ++exchange_->operators;
       text_ = exchange_->scene;
+      soil_known_ = exchange_->soil_start;  // the page starts from the scene's heights
     }
     counted_ = true;
     log("operator connected from " + who_);
@@ -128,26 +131,34 @@ class Operator : public std::enable_shared_from_this<Operator> {
     });
   }
 
-  // the newest status note, else the newest frame, if not sent yet
+  // the newest status note, else the soil's nodes the page lacks and the
+  // newest frame in turns, if not sent yet
   void write_next() {
     {
       std::lock_guard lock(exchange_->mutex);
+      const bool frame_due = exchange_->frame_version != frame_sent_;
+      const bool soil_due = exchange_->soil_version != soil_synced_ && (!frame_due || !soil_last_);
+      soil_.clear();
       if (exchange_->status_version != status_sent_) {
         status_sent_ = exchange_->status_version;
         text_ = exchange_->status;
-      } else if (exchange_->frame_version != frame_sent_) {
+      } else if (soil_due && encode_soil_changes(exchange_->soil, soil_known_, kMaxSoilNodesPerMessage, soil_) <
+                                 kMaxSoilNodesPerMessage) {
+        soil_synced_ = exchange_->soil_version;  // the page is up to date (or will be with this message)
+      }
+      if (text_.empty() && soil_.empty()) {
+        if (!frame_due) return;
         frame_sent_ = exchange_->frame_version;
         frame_ = exchange_->frame;
-        text_.clear();
-      } else {
-        return;
       }
     }
     if (!text_.empty()) return write_text();
     writing_ = true;
     ws_.binary(true);
-    ws_.async_write(net::buffer(frame_.data(), frame_.size() * sizeof(float)),
-                    [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
+    soil_last_ = !soil_.empty();
+    const auto buffer = soil_last_ ? net::buffer(soil_.data(), soil_.size() * sizeof(std::uint32_t))
+                                   : net::buffer(frame_.data(), frame_.size() * sizeof(float));
+    ws_.async_write(buffer, [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
   }
 
   void write_text() {
@@ -160,6 +171,7 @@ class Operator : public std::enable_shared_from_this<Operator> {
 
   void on_write(beast::error_code ec) {
     writing_ = false;
+    text_.clear();
     if (ec) return release();
     if (closing_ && !close_reason_.empty()) close();
   }
@@ -171,7 +183,10 @@ class Operator : public std::enable_shared_from_this<Operator> {
   beast::flat_buffer in_;
   std::string text_;
   std::vector<float> frame_;
-  std::uint64_t frame_sent_ = 0, status_sent_ = 0;
+  std::vector<float> soil_known_;       // the heights the page has
+  std::vector<std::uint32_t> soil_;     // the soil message being written
+  bool soil_last_ = false;              // the last binary message was a soil one
+  std::uint64_t frame_sent_ = 0, status_sent_ = 0, soil_synced_ = 0;
   bool counted_ = false, writing_ = false, closing_ = false, closed_ = false;
   std::string close_reason_;
 };

@@ -399,6 +399,8 @@ Hdf5Channel describe_channel(const std::string& name) {
       {"braking", {"-", "driver's braking input, [0, 1]"}},
       {"engine_speed_rpm", {"rpm", "crankshaft speed"}},
       {"gear", {"-", "transmission's current gear (0 neutral, negative reverse)"}},
+      // --live only (cmd_run.cpp)
+      {"segment", {"-", "live view: the run's segment, 0 from the start, one more at each reset from the page"}},
   };
   if (auto it = fixed.find(name); it != fixed.end()) return {name, it->second.first, it->second.second, name};
   // per wheel: <quantity>_<axle><L|R>

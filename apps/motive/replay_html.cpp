@@ -42,6 +42,14 @@ void number(std::ostream& o, double v) {
   o << buf;
 }
 
+// the terrain grid's origin and spacing: a client places every node by
+// them (x0 + ix dx), so they go out exactly (%.17g), not to 1e-4 m at 25 m
+void exact(std::ostream& o, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", std::isfinite(v) ? v : 0.0);
+  o << buf;
+}
+
 void string(std::ostream& o, const std::string& s) {
   o << '"';
   for (const char c : s) {
@@ -130,8 +138,8 @@ void scene_description_json(std::ostream& o, const Scene& scene) {
   for (std::size_t k = 0; k < scene.ground_shapes.size(); ++k) o << (k ? "," : ""), shape(o, scene.ground_shapes[k]);
   const HeightGrid& g = scene.terrain;
   o << "],\"terrain\":{\"x0\":";
-  number(o, g.x0), o << ",\"y0\":", number(o, g.y0), o << ",\"dx\":", number(o, g.dx), o << ",\"dy\":";
-  number(o, g.dy);
+  exact(o, g.x0), o << ",\"y0\":", exact(o, g.y0), o << ",\"dx\":", exact(o, g.dx), o << ",\"dy\":";
+  exact(o, g.dy);
   o << ",\"nx\":" << g.nx << ",\"ny\":" << g.ny << ",\"heights\":\"" << b64(g.heights) << "\"}";
   std::vector<float> path;
   for (const Vec3& p : scene.path_W) path.push_back(float(p.x())), path.push_back(float(p.y())), path.push_back(float(p.z()));

@@ -70,7 +70,10 @@ if(MOTIVE_SYSTEM_PYTHON3)
            $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_run)
   add_test(NAME live_browser COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_live_browser.py
            $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_browser)
-  set_tests_properties(live_run live_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "live")
+  # the SCM soil live: the pages' heights against the soil's own sinkage file
+  add_test(NAME live_soil COMMAND ${MOTIVE_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_live_soil.py
+           $<TARGET_FILE:motive> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/live_soil)
+  set_tests_properties(live_run live_browser live_soil PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "live")
   # two headless Chromiums with software WebGL at once starve each other on a
   # 2-core machine (the driver then times out waiting for a renderer)
   set_tests_properties(replay_browser live_browser PROPERTIES RESOURCE_LOCK headless_browser)

@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace motive::cli::live {
 namespace {
@@ -133,6 +138,52 @@ TEST(LiveProtocol, RandomTokensAre128BitsOfHex) {
     seen.insert(t);
   }
   EXPECT_EQ(seen.size(), 50u);
+}
+
+// The soil messages: the changed nodes only, in node order, at most the cap
+// a message, NaN (the grid outside the soil) equal to NaN; the references are
+// the hand-made fields' differences.
+TEST(LiveProtocol, SoilMessagesCarryTheChangedNodesOnly) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> known{0.0f, 0.0f, nan, 0.5f, 0.0f, 0.0f};
+  std::vector<float> field = known;
+  std::vector<std::uint32_t> m;
+  EXPECT_EQ(encode_soil_changes(field, known, 10, m), 0u);
+  EXPECT_TRUE(m.empty());
+  field[1] = -0.03f, field[4] = -0.07f, field[5] = 0.01f;
+  ASSERT_EQ(encode_soil_changes(field, known, 2, m), 2u);  // the cap: nodes 1 and 4 now, 5 next
+  ASSERT_EQ(m.size(), 6u);
+  EXPECT_EQ(m[0], kSoilTag);
+  EXPECT_TRUE(std::isnan(std::bit_cast<float>(m[0])));  // never a frame's time
+  EXPECT_EQ(m[1], 2u);
+  EXPECT_EQ(m[2], 1u);
+  EXPECT_EQ(m[3], 4u);
+  EXPECT_EQ(std::bit_cast<float>(m[4]), -0.03f);
+  EXPECT_EQ(std::bit_cast<float>(m[5]), -0.07f);
+  ASSERT_EQ(encode_soil_changes(field, known, 2, m), 1u);
+  EXPECT_EQ(m[1], 1u);
+  EXPECT_EQ(m[2], 5u);
+  EXPECT_EQ(std::bit_cast<float>(m[3]), 0.01f);
+  EXPECT_EQ(encode_soil_changes(field, known, 2, m), 0u);  // up to date
+  for (std::size_t n = 0; n < field.size(); ++n)
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(known[n]), std::bit_cast<std::uint32_t>(field[n])) << n;
+}
+
+TEST(LiveProtocol, ALatePageGetsTheWholeFieldOverSeveralMessages) {
+  // a page that knows nothing yet (an empty `known`) is sent every node
+  std::vector<float> field(10000);
+  for (std::size_t n = 0; n < field.size(); ++n) field[n] = -0.001f * static_cast<float>(n % 97);
+  std::vector<float> known;
+  std::vector<std::uint32_t> m;
+  std::size_t total = 0, messages = 0, taken = 0;
+  while ((taken = encode_soil_changes(field, known, kMaxSoilNodesPerMessage, m)) > 0) {
+    EXPECT_LE(taken, kMaxSoilNodesPerMessage);
+    EXPECT_EQ(m.size(), 2 + 2 * taken);
+    total += taken, ++messages;
+  }
+  EXPECT_EQ(total, field.size());
+  EXPECT_EQ(messages, 3u);  // 4096 + 4096 + 1808
+  EXPECT_EQ(known, field);
 }
 
 }  // namespace

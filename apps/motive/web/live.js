@@ -33,10 +33,12 @@
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 5000);
   camera.up.set(0, 0, 1);
 
-  const live = { ready: false, frames: 0, time: 0, rtf: 0, paused: false, notes: [], closed: null };
+  const live = { ready: false, frames: 0, time: 0, rtf: 0, paused: false, notes: [], closed: null, soilMessages: 0,
+    soilNodes: 0, pad: null };
   window.motiveLive = live;
   let built = null, desc = null, latest = null;
   let needsRender = true;  // drawn only when a frame came or the view moved
+  let soilChanged = false;  // soil messages applied since the last drawing
   let channelIndex = {};
   const history = { t: [], series: {} };
   const kHistory = 20;  // s of channels the plots keep
@@ -117,8 +119,14 @@
   ws.binaryType = 'arraybuffer';
   const send = (m) => { if (ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(m)); };
   live.send = send;
+  // a binary message whose first word is the soil tag (a NaN as a float,
+  // never a frame's time) carries soil heights, any other is a frame
+  const kSoilTag = 0x7fc05011;
   ws.onmessage = (e) => {
-    if (typeof e.data !== 'string') return onFrame(new Float32Array(e.data));
+    if (typeof e.data !== 'string') {
+      if (e.data.byteLength >= 8 && new Uint32Array(e.data, 0, 1)[0] === kSoilTag) return onSoil(e.data);
+      return onFrame(new Float32Array(e.data));
+    }
     const m = JSON.parse(e.data);
     if (m.type === 'scene') onScene(m);
     else if (m.type === 'status') {
@@ -140,6 +148,19 @@
     layout();
     live.ready = true;
   }
+
+  // the soil's changed nodes: [tag, n, n node indices, n float32 heights]
+  function onSoil(buffer) {
+    if (!built) return;
+    const n = new Uint32Array(buffer, 4, 1)[0];
+    if (buffer.byteLength !== 4 * (2 + 2 * n)) throw new Error('a soil message of ' + buffer.byteLength + ' bytes for ' + n + ' nodes');
+    built.setHeights(new Uint32Array(buffer, 8, n), new Float32Array(buffer, 8 + 4 * n, n));
+    live.soilMessages++;
+    live.soilNodes += n;
+    soilChanged = needsRender = true;
+  }
+  // the drawn terrain's height at grid node k (m), for the tests
+  live.terrainHeight = (k) => (built && built.terrainPos ? built.terrainPos[3 * k + 2] : NaN);
 
   function onFrame(f) {
     if (!desc) return;
@@ -184,6 +205,19 @@
   // ---- the operator's inputs ----------------------------------------------------
   const keys = new Set();
   let gearRequest = null, padButtons = [];
+  // a gamepad that was driving and is gone (unplugged, out of range, its
+  // battery flat): full brake and no throttle, as with nobody at the wheel,
+  // until a key is pressed or a gamepad comes back
+  let padLost = false;
+  window.addEventListener('gamepadconnected', (e) => {
+    padLost = false;
+    $('note').textContent = 'gamepad: ' + (e.gamepad ? e.gamepad.id : 'connected');
+  });
+  window.addEventListener('gamepaddisconnected', () => {
+    if (live.pad) padLost = true;
+    live.pad = null;
+    $('note').textContent = 'gamepad disconnected: braking';
+  });
   const gearNow = () => (latest && desc && 'gear' in channelIndex ? latest[desc.header + 7 * desc.bodies.length + channelIndex.gear] : 0);
   window.addEventListener('keydown', (e) => {
     const k = e.key.toLowerCase();
@@ -193,6 +227,7 @@
     if (k === 'q' && !e.repeat) gearRequest = gearNow() - 1;
     if (k.startsWith('arrow')) e.preventDefault();
     keys.add(k);
+    padLost = false;
   });
   window.addEventListener('keyup', (e) => keys.delete(e.key.toLowerCase()));
   window.addEventListener('blur', () => keys.clear());
@@ -201,18 +236,37 @@
     let steering = (held('arrowleft', 'a') ? 1 : 0) - (held('arrowright', 'd') ? 1 : 0);
     let throttle = held('arrowup', 'w') ? 1 : 0, braking = held('arrowdown', 's') ? 1 : 0;
     let clutch = held('shift') ? 1 : 0;
-    const pads = navigator.getGamepads ? Array.from(navigator.getGamepads()).filter((p) => p) : [];
-    if (pads.length) {
-      const p = pads[0], b = (i) => (p.buttons[i] ? p.buttons[i].value : 0);
-      const x = p.axes.length ? p.axes[0] : 0;
-      if (Math.abs(x) > 0.08) steering = -x;  // stick left (negative) turns left (positive)
+    const pads = navigator.getGamepads ? Array.from(navigator.getGamepads()).filter((p) => p && p.connected !== false) : [];
+    // the W3C Gamepad API's "standard" layout (Gamepad, W3C Working Draft,
+    // section "Remapping"): axes[0] the left stick's x (-1 left .. 1 right),
+    // buttons[0] the bottom face button (A), [4] / [5] the left / right
+    // bumpers, [6] / [7] the left / right triggers (value 0 .. 1); a pad
+    // the browser cannot map ("" mapping) is read as if it were standard
+    const p = pads.find((q) => q.mapping === 'standard') || pads[0];
+    if (p) {
+      live.pad = p.id || 'gamepad';
+      padLost = false;
+      const b = (i) => (p.buttons[i] ? Number(p.buttons[i].value) || 0 : 0);
+      const x = p.axes.length ? Number(p.axes[0]) || 0 : 0;
+      // a dead zone about the centre (a stick at rest reads a few %), the
+      // rest of the travel rescaled so full deflection is full lock;
+      // the stick left (negative) turns left (positive steering)
+      const dead = 0.08;
+      if (Math.abs(x) > dead) steering = -Math.sign(x) * Math.min(1, (Math.abs(x) - dead) / (1 - dead));
       throttle = Math.max(throttle, b(7));
       braking = Math.max(braking, b(6));
       clutch = Math.max(clutch, b(0));
-      const pressed = p.buttons.map((q) => q.pressed);
+      const pressed = Array.from(p.buttons, (q) => !!(q && q.pressed));
       if (pressed[5] && !padButtons[5]) gearRequest = gearNow() + 1;
       if (pressed[4] && !padButtons[4]) gearRequest = gearNow() - 1;
       padButtons = pressed;
+    } else if (live.pad) {
+      // gone without an event (some browsers only drop it from the list)
+      padLost = true;
+      live.pad = null;
+    }
+    if (padLost && !keys.size) {
+      steering = 0, throttle = 0, braking = 1;
     }
     const clamp = (v, lo, hi) => Math.max(lo, Math.min(hi, v));
     const m = { type: 'input', steering: clamp(steering, -1, 1), throttle: clamp(throttle, 0, 1),
@@ -235,6 +289,10 @@
     if (built && latest && needsRender && now - lastDraw >= drawCost) {
       needsRender = false;
       lastDraw = now;
+      if (soilChanged) {
+        soilChanged = false;
+        built.terrainChanged();
+      }
       const h = desc.header;
       for (let b = 0; b < built.groups.length; ++b) {
         const o = h + 7 * b;

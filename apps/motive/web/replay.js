@@ -50,7 +50,7 @@
   view.appendChild(renderer.domElement);
   mark.renderer = performance.now();
   const built = window.motiveScene.build(THREE, data);
-  const { scene, groups, chassisIndex, terrainMesh, terrainPos, h0, colourTerrain } = built;
+  const { scene, groups, chassisIndex, terrainMesh } = built;
   const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 5000);
   camera.up.set(0, 0, 1);
 
@@ -67,21 +67,13 @@
     while (target < soilFrames.length && soilFrames[target] <= frame) ++target;
     if (target === soilApplied) return;
     if (target < soilApplied) {
-      for (let k = 0; k < h0.length; ++k) terrainPos[3 * k + 2] = h0[k];
+      built.resetHeights();
       soilApplied = 0;
-      colourTerrain(0, h0.length);
     }
     for (let c = soilApplied; c < target; ++c)
-      for (let i = soilStart[c]; i < soilStart[c + 1]; ++i) {
-        const k = soilNodes[i];
-        terrainPos[3 * k + 2] = soilHeights[i];
-        colourTerrain(k, k + 1);
-      }
+      built.setHeights(soilNodes.subarray(soilStart[c], soilStart[c + 1]), soilHeights.subarray(soilStart[c], soilStart[c + 1]));
     soilApplied = target;
-    const g = terrainMesh.geometry;
-    g.attributes.position.needsUpdate = true;
-    g.attributes.color.needsUpdate = true;
-    g.computeVertexNormals();
+    built.terrainChanged();
   }
 
   mark.terrain = performance.now();

@@ -127,6 +127,30 @@ window.motiveScene = (function () {
       }
     }
 
+    // new heights for some of the grid's nodes (the replay's soil changes,
+    // the live view's soil messages; a NaN puts a node back at its start),
+    // then terrainChanged() once to upload them and re-shade the surface
+    function setHeights(nodes, heights) {
+      if (!terrainMesh) return;
+      for (let i = 0; i < nodes.length; ++i) {
+        const k = nodes[i];
+        terrainPos[3 * k + 2] = Number.isFinite(heights[i]) ? heights[i] : h0[k];
+        colourTerrain(k, k + 1);
+      }
+    }
+    function resetHeights() {
+      if (!terrainMesh) return;
+      for (let k = 0; k < h0.length; ++k) terrainPos[3 * k + 2] = h0[k];
+      colourTerrain(0, h0.length);
+    }
+    function terrainChanged() {
+      if (!terrainMesh) return;
+      const g = terrainMesh.geometry;
+      g.attributes.position.needsUpdate = true;
+      g.attributes.color.needsUpdate = true;
+      g.computeVertexNormals();
+    }
+
     // the driver's path, just above the ground
     const path = f32(data.path);
     if (path.length >= 6) {
@@ -136,7 +160,8 @@ window.motiveScene = (function () {
       g.setAttribute('position', new THREE.BufferAttribute(p, 3));
       scene.add(new THREE.Line(g, new THREE.LineBasicMaterial({ color: 0xc02020 })));
     }
-    return { scene, groups, chassisIndex, terrainMesh, terrainPos, terrainColor, h0, colourTerrain };
+    return { scene, groups, chassisIndex, terrainMesh, terrainPos, terrainColor, h0, colourTerrain, setHeights,
+      resetHeights, terrainChanged };
   }
   return { f32, u32, build };
 })();
