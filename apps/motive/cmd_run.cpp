@@ -372,6 +372,7 @@ int run_run(const Args& args) {
     if (!s.ok) throw std::runtime_error(what + ": " + s.message);
   };
   DriverInputs applied;  // what reached the vehicle last step
+  std::vector<double> start_row;  // --live: the first output row, for a reset's
   StateHash state_hash;
   try {
     for (long i = resumed.step; i <= steps; ++i) {
@@ -391,7 +392,13 @@ int run_run(const Args& args) {
       }
       if (i % output_every == 0) {
         PhaseTimer t(timing, Profile::Output);
-        std::vector<double> row = resuming ? resumed.row : channel_row(a, state, in, com_R);
+        // a live reset's first row is the start's: the state is restored bit
+        // for bit, but the tires report their last step's contact, which is
+        // not state (as a checkpoint keeps its row, run_checkpoint.h)
+        std::vector<double> row = resuming                         ? resumed.row
+                                  : i == 0 && !start_row.empty() ? start_row
+                                                                 : channel_row(a, state, in, com_R);
+        if (i == 0 && live.active() && start_row.empty()) start_row = row;
         if (live.active()) {
           std::vector<double> with_segment = row;  // the checkpoint keeps the row without it
           with_segment.push_back(live.segment());
@@ -411,7 +418,8 @@ int run_run(const Args& args) {
         if (act == LiveRun::Action::Stop) break;
         if (act == LiveRun::Action::Reset) {
           live.reset(a);
-          i = -1;  // the loop starts again at step 0
+          output.restart_time();
+          i = -1;  // the loop starts again at step 0, in the next segment
           continue;
         }
       }

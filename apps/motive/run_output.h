@@ -28,6 +28,9 @@ class RunOutput {
   // SoilNodesPort): one at the first row, then at the first row at or past
   // every `interval` s of simulated time; 0 writes none.  Before open().
   void set_soil_snapshot_interval(double interval) { soil_interval_ = interval; }
+  // The run's time starts again (a reset from the live page): so does the
+  // soil snapshots' schedule.
+  void restart_time() { next_soil_t_ = 0; }
   // One row of channels (in the order of the names) at the system's state.
   void add_row(const RunAssembly& a, const std::vector<double>& row);
 

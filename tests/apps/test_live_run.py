@@ -10,8 +10,9 @@ python3-websocket as the page's stand-in:
    limits (the ramp's slope is the file's "Steering Rate [1/s]"); a second
    connection sending an out-of-range value is closed (1008, with the reason,
    logged) while the run goes on; pause holds the time, resume goes on, reset
-   puts the chassis back where it started; a "stop" message ends the run,
-   exit 0;
+   puts the chassis back where it started and starts segment 1 (the CSV's
+   last column with --live; the time 0 again, rising within each segment);
+   a "stop" message ends the run, exit 0;
 2. the same scenario, 1 s, nobody connected: it ends at its duration, exit 0,
    the driver holding zero throttle and full brake all along;
 3. the scenario with its own PathFollower, 1 s: the state hash over every
@@ -206,6 +207,8 @@ try:
         if f4[0] < 0.2:
             break
     check(f4 is not None and f4[0] < 0.2, "reset: the time starts again (%.3f s)" % f4[0])
+    segment = header + 7 * nb + scene["channels"].index("segment")
+    check(f4[segment] == 1.0, "reset: the frames' segment channel is 1 (%.1f)" % f4[segment])
     check(abs(f4[header] - first_x) < 0.05 and abs(x0 - first_x) > 1,
           "reset: the chassis is back at x = %.3f m (from %.3f m)" % (f4[header], x0))
     ws.send(json.dumps({"type": "stop"}))
@@ -231,7 +234,19 @@ check("message longer than 512 bytes" in err, "the oversized message is logged")
 
 rows = read_csv(csv1)
 check(rows[-1]["t"] < 1, "the CSV ends where the run stopped, after the reset (t = %.2f s)" % rows[-1]["t"])
-check(any(b["t"] < a["t"] for a, b in zip(rows, rows[1:])), "the CSV's time starts again at the reset")
+# the reset starts a new segment: the CSV's last column counts them (0 from
+# the start), the time is the simulation's, starting again at 0 in each
+# segment and rising within it
+with open(csv1) as f:
+    check(f.readline().strip().split(",")[-1] == "segment", "with --live the CSV's last column is the segment")
+segments = [r["segment"] for r in rows]
+back = [k for k in range(1, len(rows)) if rows[k]["t"] < rows[k - 1]["t"]]
+check(len(back) == 1 and segments[:back[0]] == [0.0] * back[0] and set(segments[back[0]:]) == {1.0},
+      "segment 0 up to the reset, 1 after it (the time goes back once, at row %s)" % back)
+check(bool(back) and rows[back[0]]["t"] == 0.0 and rows[back[0] - 1]["t"] > 1,
+      "the new segment starts at t = 0 (the last of segment 0 at t = %.2f s)" % (rows[back[0] - 1]["t"] if back else -1))
+check(all(b["t"] > a["t"] for a, b in zip(rows, rows[1:]) if a["segment"] == b["segment"]),
+      "within a segment the time rises")
 check(abs(max(r["steering"] for r in rows) - 0.6) < 1e-9, "the CSV records the 60 % left asked for")
 check(abs(max(r["throttle"] for r in rows) - 0.8) < 1e-9, "the CSV records the 80 % throttle asked for")
 check(min(r["braking"] for r in rows) == 0.0, "the CSV records the brake released")

@@ -5,15 +5,19 @@ python3-websocket as the page's stand-in: the HMMWV on the 50 m SCM soil at
 
 1. a client connected from the start gets soil messages (the documented
    layout: tag, count, node indices, float32 heights; at most 4096 nodes a
-   message) between the frames; applied to the scene's heights, they give
-   at the end the soil's own sinkage output: the SCM's grid file
-   (Output: Prefix -> out/hmmwv_scm_sinkage.csv, every stored node's
-   sinkage, in double precision), read here and interpolated bilinearly
-   onto the scene's grid as SCMTerrain's height() does (Chrono::Vehicle
-   SCMTerrain's GetHeight: the node levels, the undisturbed ones at the
-   patch's z = 0);
+   message) between the frames; it resets the run at t = 2.5 s and stops it
+   1 s into the new segment; applied to the scene's heights, its soil
+   messages give at the end the soil's own sinkage output: the SCM's grid
+   file (Output: Prefix -> out/hmmwv_scm_sinkage.csv, every stored node's
+   sinkage, in double precision, written when the run ends), read here and
+   interpolated bilinearly onto the scene's grid as SCMTerrain's height()
+   does (Chrono::Vehicle SCMTerrain's GetHeight: the node levels, the
+   undisturbed ones at the patch's z = 0).  The ruts of 1 to 2.5 s, undone
+   by the reset, must have gone back to flat on the page;
 2. a client that connects late (1.5 s in) gets the whole deformed field
-   first, in capped messages, and ends with the same heights.
+   first, and ends with the same heights;
+3. with h5py: the HDF5 output's soil snapshots (every 1 s) start again
+   with the time in the new segment (0, 1, 2, then 0, 1).
 
 usage: test_live_soil.py MOTIVE SOURCE_DIR WORK_DIR.  Exit 77 (skipped)
 without the websocket module."""
@@ -41,7 +45,7 @@ SCENARIO = os.path.join(SOURCE, "configs", "scenarios", "hmmwv_scm.yaml")
 CONFIGS = os.path.join(SOURCE, "configs")
 SOIL_TAG = 0x7FC05011
 MAX_NODES = 4096
-DURATION = 3.0
+DURATION = 5.0
 failures = []
 
 
@@ -54,7 +58,8 @@ def check(cond, what):
 def start():
     # the SCM writes its output files relative to the working folder
     cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % DURATION,
-           "--output", os.path.join(WORK, "live_soil.csv"), "--live", "0"]
+           "--output", os.path.join(WORK, "live_soil.h5"), "--csv", os.path.join(WORK, "live_soil.csv"),
+           "--live", "0"]
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=WORK)
     log = {"err": ""}
 
@@ -89,7 +94,10 @@ class Page:
         self.frames, self.soil_messages, self.soil_nodes, self.largest = 0, 0, 0, 0
         self.first_kinds = []  # the kinds of the first binary messages
         self.bad = []
-        self.last_time = None
+        self.deepest_before_reset = {}
+        self.last_time, self.segment = None, None
+        self.segment_index = self.scene["header"] + 7 * len(self.scene["bodies"]) + \
+            self.scene["channels"].index("segment")
 
     def read_all(self):
         """Every message until the run closes the connection."""
@@ -115,6 +123,8 @@ class Page:
                         self.bad.append("node %d outside the grid" % k)
                         break
                     self.heights[k] = h
+                    if self.segment == 0 and h < self.deepest_before_reset.get(k, 0.0):
+                        self.deepest_before_reset[k] = h
                 self.soil_messages += 1
                 self.soil_nodes += n
                 self.largest = max(self.largest, n)
@@ -122,7 +132,7 @@ class Page:
             else:
                 f = struct.unpack("<%df" % (len(data) // 4), data)
                 self.frames += 1
-                self.last_time = f[0]
+                self.last_time, self.segment = f[0], f[self.segment_index]
                 kind = "frame"
             if len(self.first_kinds) < 8:
                 self.first_kinds.append(kind)
@@ -166,7 +176,7 @@ def compare(page, expected, what):
         if h < -0.01:
             sunk += 1
     # float32 heights of a few cm: 1e-8 m; the sinkage file's 9 digits
-    check(worst < 1e-6 and sunk > 20,
+    check(worst < 1e-6 and sunk > 5,
           "%s: the drawn heights equal the SCM's sinkage output at the end (worst %.2e m at node %s; "
           "%d grid nodes sunk more than 1 cm)" % (what, worst, where, sunk))
 
@@ -185,6 +195,14 @@ try:
     late = Page(base, token)
     late_reader = threading.Thread(target=late.read_all, daemon=True)
     late_reader.start()
+
+    def wait_for(segment, t):
+        while not (early.segment == segment and early.last_time >= t) and proc.poll() is None:
+            time.sleep(0.02)
+    wait_for(0, 2.5)
+    early.ws.send(json.dumps({"type": "reset"}))
+    wait_for(1, 1.0)
+    early.ws.send(json.dumps({"type": "stop"}))
     rc = proc.wait(timeout=300)
     reader.join(timeout=10)
     late_reader.join(timeout=10)
@@ -194,7 +212,7 @@ except Exception:
 finally:
     if proc.poll() is None:
         proc.kill()
-check(rc == 0, "the live run on the SCM soil ends at its duration (exit %s)" % rc)
+check(rc == 0, "the live run on the SCM soil, reset at 2.5 s, stops 1 s into its new segment (exit %s)" % rc)
 print(log["err"][-400:].strip())
 for page, what in ((early, "the page from the start"), (late, "the page joining at t = 1.5 s")):
     check(not page.bad, "%s: every soil message well formed (%s)" % (what, page.bad[:3]))
@@ -211,8 +229,38 @@ if os.path.exists(sinkage):
           (stored, spacing, early.nx, early.ny))
     compare(early, expected, "the page from the start")
     compare(late, expected, "the page joining late")
+    # what the reset undid: nodes deep in the rut on the page before the
+    # reset (between 1 and 2.5 s of driving) and flat in the soil at the end
+    undone = [k for k, h in expected.items() if h == 0.0 and early.deepest_before_reset.get(k, 0.0) < -0.01]
+    check(len(undone) > 5, "the reset put %d grid nodes of the first segment's rut back to flat" % len(undone))
 else:
     check(False, "the SCM wrote its sinkage file %s" % sinkage)
+
+# the reset restored everything: the new segment's rows are the first
+# segment's (the same DataDriver, the same start), bit for bit
+with open(os.path.join(WORK, "live_soil.csv")) as f:
+    rows = list(csv.DictReader(f))
+seg = {0: {}, 1: {}}
+for r in rows:
+    seg[int(float(r["segment"]))][r["t"]] = {k: v for k, v in r.items() if k != "segment"}
+common = sorted(set(seg[0]) & set(seg[1]), key=float)
+same = [t for t in common if seg[0][t] == seg[1][t]]
+check(len(common) > 40 and len(same) == len(common),
+      "after the reset the run repeats itself: %d of the %d rows of both segments equal to the last digit "
+      "(the soil restored too)" % (len(same), len(common)))
+
+try:
+    import h5py
+except ImportError:
+    h5py = None
+if h5py:
+    with h5py.File(os.path.join(WORK, "live_soil.h5"), "r") as f:
+        times = [round(float(t), 3) for t in f["soil/time"][:]]
+        segments = [float(f["channels/segment"][int(r)]) for r in f["soil/row"][:]]
+    check(times == [0.0, 1.0, 2.0, 0.0, 1.0] and segments == [0, 0, 0, 1, 1],
+          "the HDF5 soil snapshots start again with the new segment (times %s, segments %s)" % (times, segments))
+else:
+    print("skip the HDF5 check: no h5py")
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)

@@ -53,5 +53,31 @@ TEST(ScmNodeStore, HoldsExactlyTheStoredNodesAndKeepsTheirAddresses) {
   EXPECT_EQ(moved.find(2999, 2999 + 12)->plastic_sinkage, expected.at({2999, 2999 + 12}));
 }
 
+// clear() (a live reset restores the soil into a store driven on): nothing
+// stored afterwards, and a node stored again starts afresh at the
+// undisturbed level, as in a new store, not with what it held before
+TEST(ScmNodeStore, ClearForgetsEveryNode) {
+  NodeStore store(0.25);
+  for (int i = 0; i < 700; ++i) {  // some 90 tiles, two blocks
+    SoilNode& n = store.store(i, 2 * i);
+    n.plastic_sinkage = 0.01, n.level = 0.2, n.pressure = 1e4, n.in_contact = true;
+  }
+  ASSERT_EQ(store.num_stored(), 700u);
+  store.clear();
+  EXPECT_EQ(store.num_stored(), 0u);
+  EXPECT_EQ(store.num_tiles(), 0u);
+  for (int i = 0; i < 700; ++i) EXPECT_EQ(store.find(i, 2 * i), nullptr) << i;
+  int seen = 0;
+  store.for_each([&](int, int, const SoilNode&) { ++seen; });
+  EXPECT_EQ(seen, 0);
+  SoilNode& again = store.store(350, 700);
+  EXPECT_EQ(again.level, 0.25);
+  EXPECT_EQ(again.plastic_sinkage, 0.0);
+  EXPECT_EQ(again.pressure, 0.0);
+  EXPECT_FALSE(again.in_contact);
+  EXPECT_EQ(store.num_stored(), 1u);
+  EXPECT_EQ(store.find(349, 698), nullptr);  // its tile's other nodes unstored
+}
+
 }  // namespace
 }  // namespace motive::plugins::scm

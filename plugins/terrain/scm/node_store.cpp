@@ -1,5 +1,7 @@
 #include "node_store.h"
 
+#include <cstring>
+
 #include <sys/mman.h>
 
 #include <new>
@@ -51,6 +53,15 @@ NodeStore::Tile& NodeStore::tile(int ti, int tj) {
   }
   ++made_;
   return t;
+}
+
+void NodeStore::clear() noexcept {
+  // made tiles back to the zeros of fresh mapped memory (an unstored node)
+  for (std::size_t k = 0; k < made_; ++k) std::memset(&blocks_[k / kBlockTiles][k % kBlockTiles], 0, sizeof(Tile));
+  index_.clear();
+  coords_.clear();
+  made_ = 0;
+  stored_ = 0;
 }
 
 const SoilNode* NodeStore::find(int i, int j) const noexcept {

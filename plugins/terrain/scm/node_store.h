@@ -81,6 +81,9 @@ class NodeStore {
   // Counts nodes the caller marked stored itself (SoilNode::stored).
   void add_stored(std::size_t n) noexcept { stored_ += n; }
   std::size_t num_stored() const noexcept { return stored_; }
+  // Forgets every node and tile (the memory stays mapped, reused in order):
+  // the store as constructed.  Tile pointers held elsewhere are then stale.
+  void clear() noexcept;
   std::size_t num_tiles() const noexcept { return made_; }
 
   // f(i, j, node) for every stored node, tile by tile in the order made.

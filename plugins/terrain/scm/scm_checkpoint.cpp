@@ -84,9 +84,11 @@ struct SoilGridState {
     return true;
   }
 
-  // Into an untouched grid: the nodes are stored in the order saved, which
-  // makes their tiles in the order the saved run made them.
+  // The grid's nodes forgotten first (a reset restores into a soil driven
+  // on), then stored in the order saved, which makes their tiles in the
+  // order the saved run made them.
   static void restore(SoilGrid& g, const double*& in) {
+    g.forget_nodes();
     g.top_ = *in++;
     g.update_count_ = static_cast<std::uint32_t>(*in++);
     g.contacts_disjoint_ = *in++ != 0;

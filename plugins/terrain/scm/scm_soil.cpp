@@ -208,6 +208,15 @@ void SoilGrid::set_threads(int threads) {
 
 int SoilGrid::threads() const noexcept { return work_->threads; }
 
+void SoilGrid::forget_nodes() noexcept {
+  store_.clear();
+  // the bodies' tile tables point into the store: found again next update
+  for (auto* tables : {&work_->tiles, &work_->old_tiles})
+    for (Work::Tiles& t : *tables) t.ni = t.nj = 0, t.at.clear();
+  for (auto& m : work_->missing) m.clear();
+  for (auto& list : contacts_) list.clear();
+}
+
 bool SoilGrid::on_patch(double x, double y) const noexcept {
   return x >= x_min_ && x <= x_of(nx_) && y >= y_min_ && y <= y_of(ny_);
 }

@@ -185,6 +185,11 @@ class SoilGrid {
   // same either way.
   void set_piece_nodes(std::size_t nodes) noexcept { piece_nodes_ = nodes; }
 
+  // Back to the untouched soil: every node forgotten, the tiles' memory kept
+  // for reuse (a restore_state into a soil already driven on: the live
+  // view's reset, docs/cli.md).
+  void forget_nodes() noexcept;
+
   // Accumulate where the updates' time goes into *t (nullptr: off, the default).
   void set_timings(UpdateTimings* t) noexcept { timings_ = t; }
 

@@ -57,7 +57,8 @@ class SCMTerrain : public TerrainSubsystem, public SoilNodesPort {
   BuildSummary built() const noexcept override { return {}; }
   // The soil (every touched node, the contact lists, the last loads) in the
   // growing form of motive/plugin_api/growing_state.h (scm_checkpoint.cpp);
-  // restore_state into a terrain whose soil is untouched.
+  // restore_state into a terrain of the same file, driven on or not (its
+  // nodes are forgotten first: the live view's reset).
   int num_states() const noexcept override;
   void save_state(double* out) const noexcept override;
   void restore_state(const double* in) noexcept override;
