@@ -9,8 +9,8 @@ DataDriver, D s, default 10), N times each (default 3), interleaved:
           reading every frame and soil message, as a page does.
 
 For the live runs: the computing's RTF (`live view: ... without the pacing's
-sleeps`), the pacing (from the URL's printing to the exit, less the 0.2 s
-the end waits for its note, over the simulated time: 1.00 is real time) and,
+sleeps`), the pacing (the simulated time over the wall time from the URL's
+printing to the end of the loop, `live view: N frames`: 1.00 is real time) and,
 watched, the frames' own pacing (simulated time over wall time between the
 first and last frame the client got) and the soil traffic.  Timings on a
 shared machine are noisy: repeat, and compare medians.
@@ -40,9 +40,15 @@ def run(mode):
     cmd = [CLI, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % D,
            "--output", os.path.join(work, mode + ".csv")] + (["--live", "0"] if mode != "plain" else [])
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=work)
-    err = {"text": ""}
-    threading.Thread(target=lambda: [err.__setitem__("text", err["text"] + c)
-                                     for c in iter(lambda: p.stderr.read(1), "")], daemon=True).start()
+    err = {"text": "", "end": None}
+
+    def drain():
+        # when the loop's end is printed, seen as it comes
+        for c in iter(lambda: p.stderr.read(1), ""):
+            err["text"] += c
+            if err["end"] is None and c == ";" and re.search(r"live view: \d+ frames;$", err["text"]):
+                err["end"] = time.monotonic()
+    threading.Thread(target=drain, daemon=True).start()
     result = {}
     if mode != "plain":
         while not re.search(r"live view: http", err["text"]) and p.poll() is None:
@@ -74,8 +80,11 @@ def run(mode):
                 last = (now, t)
             result["frames pacing"] = (last[1] - first[1]) / (last[0] - first[0])
             result["soil"] = (soil_msgs, soil_nodes, soil_bytes)
+        # the end of the loop: finish() prints its figures before the soil's
+        # own output files (the SCM's images) are written
         p.wait()
-        result["pacing"] = D / (time.monotonic() - started - 0.2)
+        time.sleep(0.1)
+        result["pacing"] = D / (err["end"] - started)
         result["rtf"] = float(re.search(r"real-time factor ([0-9.]+) without", err["text"]).group(1))
     else:
         p.wait()
