@@ -15,7 +15,9 @@ turn), and unplugging it leaves the vehicle braking without throttle (the
 dead man's switch); the stop button ends the run with exit code 0; no
 console errors.  Then the HMMWV on the SCM soil: the page joining late
 gets the deformed field, and after 1.5 s of the up key draws ruts (the
-drawn grid sinks by more than 2 cm), without console errors.
+drawn grid sinks by more than 2 cm, more nodes than at rest); the reset
+button takes them back (as many nodes sunk as at rest), without console
+errors.
 
 Usage: test_live_browser.py MOTIVE_CLI SOURCE_DIR WORK_DIR
 Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
@@ -171,11 +173,24 @@ def soil_in_browser(browser_found, cli, source, work, failures):
         if not joined or joined[0] == 0:
             failures.append("SCM: the page got no soil message")
             return
+        # grid nodes drawn sunk by more than 1 cm
+        sunk = """
+            let count = 0;
+            for (let k = 0; ; ++k) {
+              const z = motiveLive.terrainHeight(k);
+              if (z === undefined || Number.isNaN(z)) break;
+              if (z < -0.01) count++;
+            }
+            return count;"""
+        while time.monotonic() < end and js("return motiveLive.time") < 2.0:
+            time.sleep(0.1)  # the wheels settled in (dropped from the start's 0.7 m)
+        at_rest = js(sunk)
         browser.find_element(By.TAG_NAME, "body").click()
         ActionChains(browser).key_down(Keys.ARROW_UP).perform()
         time.sleep(1.5)
         ActionChains(browser).key_up(Keys.ARROW_UP).perform()
         time.sleep(1.0)
+        driven = js(sunk)
         got = js("""
             const t = motiveLive, n = t.soilNodes;
             let deepest = 0, count = 0;
@@ -189,6 +204,18 @@ def soil_in_browser(browser_found, cli, source, work, failures):
         print("SCM: soil messages %d, nodes %d; the drawn grid %d nodes, deepest %.4f m at t = %.2f s" % tuple(got))
         if got[1] < 20 or got[3] > -0.02:
             failures.append("SCM: the page does not draw the ruts (%d nodes, deepest %.4f m)" % (got[1], got[3]))
+        # reset: the ruts go, the wheels sink in where they started as before
+        browser.find_element(By.ID, "reset").click()
+        wait_until = time.monotonic() + 30
+        while time.monotonic() < wait_until and js("return motiveLive.time") > 1.5:
+            time.sleep(0.1)  # until the reset's frames come (the time back near 0)
+        time.sleep(2.0)  # the wheels settle as they did before the page joined
+        after_reset = js(sunk)
+        print("SCM: grid nodes drawn sunk > 1 cm: %d at rest, %d driven, %d after the reset" %
+              (at_rest, driven, after_reset))
+        if not (driven > at_rest and after_reset < driven and abs(after_reset - at_rest) <= 2):
+            failures.append("SCM: the reset did not take the drawn ruts back to the start (%d, %d, %d)" %
+                            (at_rest, driven, after_reset))
         browser.find_element(By.ID, "stop").click()
         try:
             rc = proc.wait(timeout=60)
