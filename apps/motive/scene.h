@@ -7,8 +7,10 @@
 //  - a spindle carrying a tire: a cylinder of the tire's unloaded radius and
 //    width about the spindle's y axis (TireSubsystem);
 //  - a template's visualization meshes (VisualShapesPort: a chassis's,
-//    a wheel's "Visualization" mesh) whose files exist (scene_meshes.h),
-//    beside the body's contact shapes and tire;
+//    a wheel's, a sprocket's "Visualization" mesh) whose files exist
+//    (scene_meshes.h), the meshes a template builds (a sprocket's gear
+//    plates from its tooth profile) and the cylinders it names (a track
+//    shoe's pins), beside the body's contact shapes and tire;
 //  - any other free body: its inertia-equivalent box, the box of the body's
 //    mass with the same principal moments (a slender link becomes a thin
 //    bar along its axis, a chassis a box of its size);

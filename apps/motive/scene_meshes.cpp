@@ -13,12 +13,16 @@ namespace motive::cli {
 
 namespace {
 
-// the subsystems a run holds, composites walked depth first, each once
+// the subsystems a run holds, composites walked depth first, each once: a
+// vehicle's children and the parts a VisualShapesPort names (a track
+// assembly's sprocket, wheels and shoes)
 void collect(const Subsystem* s, std::vector<const Subsystem*>& out, std::set<const Subsystem*>& seen) {
   if (!s || !seen.insert(s).second) return;
   out.push_back(s);
   if (const auto* v = dynamic_cast<const VehicleSubsystem*>(s))
     for (int i = 0; i < v->num_children(); ++i) collect(v->child(i), out, seen);
+  if (const auto* port = dynamic_cast<const VisualShapesPort*>(s))
+    for (const Subsystem* part : port->visual_parts()) collect(part, out, seen);
 }
 
 std::string key_of(const VisualMesh& m) {
@@ -81,11 +85,42 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
   auto warn = [&](const VisualMesh& m, const std::string& text) {
     if (warned.insert(key_of(m)).second) warnings.push_back(text);
   };
+  const auto role_of = [&](BodyId b) {
+    return b.index == a.chassis.index || b.index == a.trailer_chassis.index ? VisualRole::Chassis : VisualRole::Part;
+  };
   std::vector<std::pair<const Subsystem*, VisualMesh>> uses;
-  for (const Subsystem* s : all)
-    if (const auto* port = dynamic_cast<const VisualShapesPort*>(s))
-      for (VisualMesh& m : port->visual_meshes())
-        if (m.body.index >= 0 && m.body.index < a.system.num_bodies()) uses.emplace_back(s, std::move(m));
+  for (const Subsystem* s : all) {
+    const auto* port = dynamic_cast<const VisualShapesPort*>(s);
+    if (!port) continue;
+    for (VisualMesh& m : port->visual_meshes()) {
+      if (m.body.index < 0 || m.body.index >= a.system.num_bodies()) continue;
+      if (m.vertices_M.empty()) {
+        uses.emplace_back(s, std::move(m));
+        continue;
+      }
+      // a mesh the template built (a sprocket's gear plates): small, as is
+      VisualShape v;
+      v.kind = VisualKind::Mesh;
+      v.role = role_of(m.body);
+      v.vertices_S = std::move(m.vertices_M);
+      for (Vec3& p : v.vertices_S) p = m.scale.cwiseProduct(p);
+      v.triangles = std::move(m.triangles_M);
+      v.p_BS = m.p_BM;
+      v.R_BS = m.R_BM;
+      on_body[m.body.index].push_back(std::move(v));
+    }
+    for (const VisualCylinder& c : port->visual_cylinders()) {
+      if (c.body.index < 0 || c.body.index >= a.system.num_bodies()) continue;
+      VisualShape v;
+      v.kind = VisualKind::Cylinder;
+      v.role = VisualRole::Track;
+      v.p_BS = c.p_BS;
+      v.R_BS = c.R_BS;
+      v.radius = c.radius;
+      v.half_length = c.half_length;
+      on_body[c.body.index].push_back(v);
+    }
+  }
   // the page holds each use's copy: the budget shared among them
   int drawn = 0;
   for (const auto& [s, m] : uses) drawn += !m.path.empty() && std::filesystem::is_regular_file(m.path);
@@ -117,8 +152,7 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
     }
     VisualShape v = cached->second;
     for (Vec3& p : v.vertices_S) p = m.scale.cwiseProduct(p);
-    v.role = m.body.index == a.chassis.index || m.body.index == a.trailer_chassis.index ? VisualRole::Chassis
-                                                                                          : VisualRole::Part;
+    v.role = role_of(m.body);
     v.p_BS = m.p_BM;
     v.R_BS = m.R_BM;
     on_body[m.body.index].push_back(std::move(v));

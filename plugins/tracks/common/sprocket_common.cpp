@@ -1,6 +1,9 @@
 #include "sprocket_common.h"
 
+#include "sprocket_visual.h"
+
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -40,7 +43,8 @@ std::vector<Vec3> tooth_outline(const TrackTooth& t) {
 
 }  // namespace
 
-SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context) {
+SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context,
+                                    const std::vector<std::string>& data_path) {
   SprocketParams p;
   const ConfigValue& teeth = require(config, "Number Teeth");
   const double n = read_number(config, "Number Teeth");
@@ -76,6 +80,7 @@ SprocketParams read_sprocket_params(const ConfigValue& config, const std::string
     throw ConfigError(require(profile, "Assembly Radius").where,
                       "expected a number > 0 m, got " + require(profile, "Assembly Radius").describe() + context);
   p.addendum_radius = read_number(profile, "Addendum Radius");
+  p.has_mesh = read_visual_mesh(config.find("Visualization"), "Mesh", data_path, p.mesh);
   return p;
 }
 
@@ -200,6 +205,31 @@ void SprocketBase::align_profile(const std::vector<SprocketEngagement>& shoes, c
   if (!(std::hypot(sx, sy) > 1e-9)) return;  // none near, or evenly spread: keep the file's phase
   alignment_ = beta / (2 * std::numbers::pi) * std::atan2(sy, sx);
   profile_ = std::make_shared<const GearProfile>(profile_->rotated(alignment_));
+}
+
+std::vector<VisualMesh> SprocketBase::visual_meshes() const {
+  if (gear_.index < 0) return {};
+  // engage() turned the profile by alignment_ counter-clockwise in (x, z),
+  // a turn about -y: the drawing turns with it, so its teeth sit where the
+  // contact's do
+  const Mat3 R_GP = Eigen::AngleAxisd(-alignment_, Vec3::UnitY()).toRotationMatrix();
+  std::vector<VisualMesh> out;
+  if (params_.has_mesh) {
+    VisualMesh m = params_.mesh;
+    m.body = gear_;
+    m.R_BM = R_GP;
+    out.push_back(m);
+    std::error_code ec;
+    if (!m.path.empty() && std::filesystem::is_regular_file(m.path, ec)) return out;
+  }
+  VisualMesh plates;
+  plates.body = gear_;
+  plates.name = "tooth profile";
+  GearPlateMesh g = gear_plate_mesh(*profile_, params_.separation);
+  plates.vertices_M = std::move(g.vertices_G);  // the aligned profile: already in G
+  plates.triangles_M = std::move(g.triangles);
+  out.push_back(std::move(plates));
+  return out;
 }
 
 double SprocketBase::contact_torque() const noexcept {

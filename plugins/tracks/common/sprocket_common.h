@@ -21,6 +21,7 @@
 #include "sprocket_profile.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <memory>
 #include <string>
@@ -45,7 +46,9 @@ namespace motive::plugins::tracks {
       param::boolean("Full Profile Contact", "Motive's opt-in: the pins also touch the tooth tops and corners that " \
                      "Chrono's test leaves out (a pin riding over a tooth is stopped, not passed through)")        \
           .optional("false"),                                                                                       \
-      param::any("Visualization", "meshes for display; not used").optional()
+      param::any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the gear's frame) "    \
+                 "is drawn when the file exists, else the gear plates of the \"Profile\", 0.03 m thick at "     \
+                 "+-Gear Separation/2").optional()
 
 struct SprocketParams {
   int num_teeth = 0;
@@ -59,12 +62,16 @@ struct SprocketParams {
   ContactMaterial material;              // the gear's "Contact Material"
   bool lateral_contact = true;           // Chrono's default (ChSprocket::DisableLateralContact turns it off)
   bool full_profile = false;             // Motive's opt-in: tooth tops and corners too
+  bool has_mesh = false;                 // "Visualization" names a "Mesh"
+  VisualMesh mesh;                       // that mesh (body and pose set once built)
 };
 
-// Reads the common keys of `config` (all but "Profile"); throws ConfigError
-// naming the key, followed by `context` (empty in a template's constructor:
-// the registry adds the template's label itself).
-SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context);
+// Reads the common keys of `config` (all but "Profile"), the mesh resolved
+// on `data_path`; throws ConfigError naming the key, followed by `context`
+// (empty in a template's constructor: the registry adds the template's
+// label itself).
+SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context,
+                                    const std::vector<std::string>& data_path = {});
 
 // Builds the profile with `make`, turning a ProfileError into a ConfigError
 // at the key it names (under "Profile", or "Number Teeth").
@@ -84,7 +91,7 @@ std::shared_ptr<const GearProfile> build_profile(const ConfigValue& config, cons
   }
 }
 
-class SprocketBase : public SprocketSubsystem {
+class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
  public:
   SprocketBase(std::string name, SprocketParams params, std::shared_ptr<const GearProfile> profile,
                std::string context);
@@ -100,6 +107,10 @@ class SprocketBase : public SprocketSubsystem {
   double assembly_radius() const noexcept override { return params_.assembly_radius; }
   Status engage(const std::vector<SprocketEngagement>& shoes, System& system) noexcept override;
   double contact_torque() const noexcept override;
+  // The file's "Visualization" mesh, and the gear plates of the profile
+  // (sprocket_visual.h) unless that mesh's file exists; both turned with
+  // the profile's alignment.  Empty before initialize().
+  std::vector<VisualMesh> visual_meshes() const override;
 
   const GearProfile& profile() const { return *profile_; }
   const SprocketParams& params() const { return params_; }

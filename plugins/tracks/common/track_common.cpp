@@ -154,6 +154,29 @@ SegmentedTrackAssembly::SegmentedTrackAssembly(const ConfigValue& config, const 
   for (const auto& shoe : shoes_) order_.push_back(shoe.get());
 }
 
+std::vector<VisualCylinder> SegmentedTrackAssembly::visual_cylinders() const {
+  std::vector<VisualCylinder> out;
+  for (const auto& shoe : shoes_)
+    for (const TrackPin& pin : shoe->engagement().pins) {
+      if (pin.body.index < 0 || !(pin.radius > 0) || !(pin.half_length > 0)) continue;
+      VisualCylinder c;
+      c.body = pin.body;
+      c.p_BS = pin.center_B;
+      c.R_BS << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // z_S = y_B (x_S = x_B, y_S = -z_B)
+      c.radius = pin.radius;
+      c.half_length = pin.half_length;
+      out.push_back(c);
+    }
+  return out;
+}
+
+std::vector<const Subsystem*> SegmentedTrackAssembly::visual_parts() const {
+  std::vector<const Subsystem*> out;
+  for (const Subsystem* s : order_)
+    if (s) out.push_back(s);
+  return out;
+}
+
 Status SegmentedTrackAssembly::initialize(const BuildContext& ctx) noexcept {
   return guarded([&] { build(ctx); });
 }

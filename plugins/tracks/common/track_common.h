@@ -17,6 +17,7 @@
 #pragma once
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <memory>
 #include <span>
@@ -27,7 +28,7 @@ namespace motive::plugins::tracks {
 
 extern const std::span<const motive_param> kTrackAssemblyParams;
 
-class SegmentedTrackAssembly : public TrackAssemblySubsystem {
+class SegmentedTrackAssembly : public TrackAssemblySubsystem, public VisualShapesPort {
  public:
   // `context`: " [TrackAssembly TrackAssemblySinglePin]", for messages.
   SegmentedTrackAssembly(const ConfigValue& config, const CreateContext& context, std::string message_context);
@@ -51,6 +52,14 @@ class SegmentedTrackAssembly : public TrackAssemblySubsystem {
   // Pins of the wrapped chain in R, (x, z), m, as placed at assembly.
   const std::vector<Eigen::Vector2d>& wrapped_pins() const noexcept { return pins_; }
   double hull_perimeter() const noexcept { return hull_perimeter_; }
+
+  // For the replay (visual_ports.h): the parts (sprocket, suspensions, idler,
+  // rollers, shoes), each drawing its own shapes, and the pins the shoes
+  // offer the sprocket (TrackShoeSubsystem::engagement), which are no
+  // contact shape: cylinders along their body's y of their radius and length.
+  std::vector<VisualMesh> visual_meshes() const override { return {}; }
+  std::vector<VisualCylinder> visual_cylinders() const override;
+  std::vector<const Subsystem*> visual_parts() const override;
 
  private:
   struct Station {

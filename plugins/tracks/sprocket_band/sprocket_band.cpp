@@ -41,8 +41,8 @@ class SprocketBand final : public tracks::SprocketBase {
       "drive sprocket for band tracks: gear on the chassis, axle shaft, notches in the rim against the band's teeth";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  SprocketBand(const ConfigValue& config, const CreateContext&)
-      : SprocketBase(read_string(config, "Name", "sprocket_band"), tracks::read_sprocket_params(config, ""),
+  SprocketBand(const ConfigValue& config, const CreateContext& context)
+      : SprocketBase(read_string(config, "Name", "sprocket_band"), tracks::read_sprocket_params(config, "", context.data_path),
                      make_profile(config), kContext) {}
 
  private:

@@ -43,8 +43,8 @@ class SprocketDoublePin final : public tracks::SprocketBase {
       "the connectors' ends";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  SprocketDoublePin(const ConfigValue& config, const CreateContext&)
-      : SprocketBase(read_string(config, "Name", "sprocket_double_pin"), tracks::read_sprocket_params(config, ""),
+  SprocketDoublePin(const ConfigValue& config, const CreateContext& context)
+      : SprocketBase(read_string(config, "Name", "sprocket_double_pin"), tracks::read_sprocket_params(config, "", context.data_path),
                      make_profile(config), kContext) {}
 
  private:

@@ -40,8 +40,8 @@ class SprocketSinglePin final : public tracks::SprocketBase {
       "shoes' pins";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  SprocketSinglePin(const ConfigValue& config, const CreateContext&)
-      : SprocketBase(read_string(config, "Name", "sprocket_single_pin"), tracks::read_sprocket_params(config, ""),
+  SprocketSinglePin(const ConfigValue& config, const CreateContext& context)
+      : SprocketBase(read_string(config, "Name", "sprocket_single_pin"), tracks::read_sprocket_params(config, "", context.data_path),
                      make_profile(config), kContext) {}
 
  private:

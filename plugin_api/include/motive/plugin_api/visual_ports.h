@@ -8,6 +8,12 @@
 //     with its pose in that body's frame.  The replay draws a mesh whose
 //     file exists in place of the body's inertia-equivalent box and skips
 //     one that does not with a warning naming the file and the key.
+//     A template may also give a mesh it builds itself from its numbers (a
+//     sprocket's tooth profile extruded: vertices_M, triangles_M), drawn
+//     as is; cylinders it knows of that are no contact shape (a track
+//     shoe's pins); and the parts whose shapes belong to it (a track
+//     assembly's sprocket, wheels and shoes, which no vehicle lists as
+//     children), walked like a vehicle's children.
 //
 // Frames: B the body the mesh rides on, M the mesh file's own frame.
 #pragma once
@@ -15,10 +21,13 @@
 #include "motive/plugin_api/config.h"
 #include "motive/kernel/types.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace motive {
+
+class Subsystem;
 
 struct VisualMesh {
   BodyId body{-1};     // the body it rides on; -1 before initialize()
@@ -28,6 +37,20 @@ struct VisualMesh {
   Vec3 p_BM = Vec3::Zero();        // m, the mesh frame's origin in B
   Mat3 R_BM = Mat3::Identity();    // the mesh frame's axes in B
   Vec3 scale = Vec3::Ones();       // per axis of M, applied before the pose
+  // A mesh the template built (name says what it is, path ""): drawn as is,
+  // never looked for on disk.  Triangles counter-clockwise seen from
+  // outside (the replay culls back faces).
+  std::vector<Vec3> vertices_M;
+  std::vector<std::array<int, 3>> triangles_M;
+};
+
+// A solid cylinder about the axis z_S of S, centred at S's origin.
+struct VisualCylinder {
+  BodyId body{-1};
+  Vec3 p_BS = Vec3::Zero();      // m
+  Mat3 R_BS = Mat3::Identity();  // z_S: the axis
+  double radius = 0;             // m
+  double half_length = 0;        // m
 };
 
 class VisualShapesPort {
@@ -35,6 +58,11 @@ class VisualShapesPort {
   virtual ~VisualShapesPort() = default;
   // After initialize(): the meshes, in the order the file names them.
   virtual std::vector<VisualMesh> visual_meshes() const = 0;
+  // After initialize(): cylinders to draw that are no contact shape.
+  virtual std::vector<VisualCylinder> visual_cylinders() const { return {}; }
+  // Subsystems whose visual shapes belong to this one (each walked for its
+  // own VisualShapesPort); they outlive the call.
+  virtual std::vector<const Subsystem*> visual_parts() const { return {}; }
 };
 
 // A mesh a Chrono file names: Chrono resolves a chassis's "Mesh" against its
