@@ -57,7 +57,9 @@ motive_add_test(test_tracks_sprocket_profile tracks/test_sprocket_profile.cpp
 target_include_directories(test_tracks_sprocket_profile PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
 # the sprockets (gear, axle, contact with pins) through the registry
 motive_add_tracks_test(sprocket motive_sprocket_single_pin motive_sprocket_double_pin motive_sprocket_band)
-target_sources(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_contact.cpp
+# and their drawing (VisualShapesPort: the gear plates of the profile) against the files' geometry
+target_sources(test_tracks_sprocket PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tracks/test_sprocket_visual.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_contact.cpp
   ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
 target_include_directories(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
 
@@ -85,3 +87,7 @@ function(motive_add_tracked_run_test t)
 endfunction()
 motive_add_tracked_run_test(tracked_variants)
 motive_add_tracked_run_test(tracked_scm)
+# what the replay draws of a tracked vehicle (apps/motive/scene*), against its files' numbers
+motive_add_tracked_run_test(tracked_scene)
+target_sources(test_tracks_tracked_scene PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive/scene.cpp
+  ${PROJECT_SOURCE_DIR}/apps/motive/scene_meshes.cpp)

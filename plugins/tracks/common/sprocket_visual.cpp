@@ -6,14 +6,17 @@
 
 namespace motive::plugins::tracks {
 
-std::vector<Vec2> gear_outline(const GearProfile& profile, double max_step) {
+std::vector<Vec2> gear_outline(const GearProfile& profile, double max_step, double tolerance) {
   std::vector<Vec2> out;
   for (const ProfileFeature& f : profile.features()) {
     if (f.kind == ProfileFeature::Kind::Segment) {
       out.push_back(f.a);
       continue;
     }
-    const int n = std::max(2, static_cast<int>(std::ceil(std::abs(f.sweep) / max_step)));
+    // a chord of angle phi strays r (1 - cos(phi / 2)) from its arc
+    const double step =
+        std::max(max_step, 2 * std::acos(std::clamp(1 - tolerance / std::max(f.radius, 1e-12), -1.0, 1.0)));
+    const int n = std::max(2, static_cast<int>(std::ceil(std::abs(f.sweep) / step)));
     for (int i = 0; i < n; ++i) {
       const double a = f.start + f.sweep * i / n;
       out.push_back(f.center + f.radius * Vec2(std::cos(a), std::sin(a)));
@@ -29,9 +32,9 @@ std::vector<Vec2> gear_outline(const GearProfile& profile, double max_step) {
 
 GearPlateMesh gear_plate_mesh(const GearProfile& profile, double separation, double plate_width) {
   GearPlateMesh m;
-  // 15 degrees a step: the single-pin gaps' arcs of the corpus (about 110
-  // degrees) in 8 segments, some 10 to 14 points a tooth
-  const std::vector<Vec2> outline = gear_outline(profile, std::numbers::pi / 12);
+  // 15 degrees a step, or more where the chord stays within 1 mm of the
+  // arc: the corpus gears in 7 (band) to 15 (double pin) points a tooth
+  const std::vector<Vec2> outline = gear_outline(profile, std::numbers::pi / 12, 1e-3);
   const int n = static_cast<int>(outline.size());
   if (n < 3) return m;
   double smallest = outline[0].norm();

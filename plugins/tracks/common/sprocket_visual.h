@@ -33,9 +33,10 @@ struct GearPlateMesh {
 };
 
 // The outline of `profile`, counter-clockwise in (u, v): each feature's
-// start point, and an arc's points at most `max_step` rad apart about its
-// centre (two segments at least).
-std::vector<Vec2> gear_outline(const GearProfile& profile, double max_step);
+// start point, and an arc's points `max_step` rad apart about its centre,
+// or further while a chord stays within `tolerance` (m) of the arc (two
+// chords an arc at least).
+std::vector<Vec2> gear_outline(const GearProfile& profile, double max_step, double tolerance);
 
 // The plates of a gear whose profile is `profile`, `separation` apart
 // (their mid-planes at y = +-separation/2), each `plate_width` thick.
