@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "motive/plugin_api/visual_ports.h"
 #include "support/plugin_test_util.h"
 #include "support/subsystem_loader.h"
 
@@ -168,6 +169,24 @@ TEST_F(TrackShoeSinglePinTest, BadShapeIsRefusedNamingTheKey) {
   EXPECT_FALSE(l.subsystem);
   EXPECT_NE(l.messages.find("Material Index"), std::string::npos) << l.messages;
   EXPECT_NE(l.messages.find("shoe.json"), std::string::npos) << l.messages;
+}
+
+// The file's "Visualization" "Mesh" (absent from the corpus) is offered to
+// the replay on the shoe body, unresolved, so the replay names it in a warning.
+TEST_F(TrackShoeSinglePinTest, TheFilesVisualizationMeshIsOfferedOnTheShoe) {
+  test_loader::Loaded holder;
+  TrackShoeSubsystem* shoe = load_shoe(holder);
+  ASSERT_TRUE(shoe);
+  const auto* port = dynamic_cast<const VisualShapesPort*>(shoe);
+  ASSERT_NE(port, nullptr);
+  System sys;
+  BuildContext ctx(sys);
+  ASSERT_TRUE(shoe->initialize(ctx).ok);
+  const std::vector<VisualMesh> meshes = port->visual_meshes();
+  ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].name, "vehicle/M113/meshes/TrackShoeSinglePin.obj");
+  EXPECT_EQ(meshes[0].body.index, shoe->body().index);
+  EXPECT_GT(meshes[0].key.line, 0);
 }
 
 }  // namespace

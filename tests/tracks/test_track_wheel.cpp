@@ -5,11 +5,14 @@
 // pressed on a shoe-sized box carries its weight (the box on the track
 // shoes' contact group), nothing under the guide gap touches it, and a
 // terrain-group box is not seen at all; bad input is refused naming file
-// and key.
+// and key; a "Visualization" "Mesh" whose file exists is offered to the
+// replay on the wheel body (VisualShapesPort).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "motive/plugin_api/visual_ports.h"
 #include "track_gear_test_util.h"
 
 namespace motive {
@@ -200,6 +203,38 @@ TEST(DoubleTrackWheel, ContactMaterialOutOfRangeIsRefused) {
   std::string text = test::replaced(wheel_file(), "\"Coefficient of Restitution\": 0.75", "\"Coefficient of Restitution\": 1.5");
   const std::string m = test::refusal("bad_wheel.json", text);
   EXPECT_NE(m.find("/Contact Material/Coefficient of Restitution"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace motive
+
+namespace motive {
+namespace {
+
+TEST(DoubleTrackWheel, AVisualizationMeshThatExistsRidesOnTheWheel) {
+  test::TempFolder folder;
+  std::filesystem::create_directories(folder.path() / "M113/meshes");
+  folder.write("M113/meshes/Roller_L.obj", "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n");
+  std::string text = wheel_file();
+  text.insert(text.rfind('}'), R"(, "Visualization": { "Mesh": "vehicle/M113/meshes/Roller_L.obj" })");
+  folder.write("wheel.json", text);
+  const test::Loaded l = test::load_tree(folder.path(), "wheel.json");
+  ASSERT_FALSE(l.errors) << l.messages;
+  auto* w = l.as<TrackWheelSubsystem>();
+  ASSERT_NE(w, nullptr);
+  const auto* port = dynamic_cast<const VisualShapesPort*>(l.subsystem.get());
+  ASSERT_NE(port, nullptr);
+  EXPECT_TRUE(port->visual_meshes().empty());  // no body before initialize()
+  System sys;
+  BuildContext ctx(sys);
+  ctx.attach_to = test::add_fixed_chassis(sys);
+  ASSERT_TRUE(w->initialize(ctx).ok);
+  const std::vector<VisualMesh> meshes = port->visual_meshes();
+  ASSERT_EQ(meshes.size(), 1u);
+  EXPECT_EQ(meshes[0].body.index, w->wheel().index);
+  EXPECT_EQ(meshes[0].name, "vehicle/M113/meshes/Roller_L.obj");
+  EXPECT_EQ(std::filesystem::path(meshes[0].path), folder.path() / "M113/meshes/Roller_L.obj");
+  EXPECT_TRUE(meshes[0].R_BM.isIdentity());  // Chrono's DoubleTrackWheel: the mesh in the wheel's frame
 }
 
 }  // namespace

@@ -17,7 +17,8 @@
 //   - Chrono's double-pin M113 (corpus; skipped without it): every
 //     connector its two pin ends per side, cylinders of the "Connector"
 //     radius 0.02 m and width 0.02 m at x = +-Length/2 = +-0.027 m and
-//     y = +-(the shoe's Width)/2 = +-0.13905 m.
+//     y = +-(the shoe's Width)/2 = +-0.13905 m; the road and idler wheels'
+//     "Visualization" meshes (Roller_L.obj, Idler_L.obj...) looked for.
 #include "tracks/tracked_run_util.h"
 
 #include "scene.h"
@@ -170,6 +171,13 @@ TEST(TrackedScene, DoublePinConnectorsShowTheirPinEnds) {
   }
   EXPECT_GT(connectors, 100);
   EXPECT_EQ(gears, 2);
+  // the wheels the suspensions and idlers own are walked for their files'
+  // meshes (absent from the corpus: named in a warning each)
+  for (const char* mesh : {"Roller_L.obj", "Roller_R.obj", "Idler_L.obj", "Idler_R.obj"}) {
+    const bool named = std::any_of(scene.warnings.begin(), scene.warnings.end(),
+                                   [&](const std::string& w) { return w.find(mesh) != std::string::npos; });
+    EXPECT_TRUE(named) << mesh;
+  }
 }
 
 }  // namespace

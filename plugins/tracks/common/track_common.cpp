@@ -174,6 +174,10 @@ std::vector<const Subsystem*> SegmentedTrackAssembly::visual_parts() const {
   std::vector<const Subsystem*> out;
   for (const Subsystem* s : order_)
     if (s) out.push_back(s);
+  // the wheels the suspensions and the idler own (no child list holds them)
+  for (const Station& st : stations_)
+    if (const TrackWheelSubsystem* w = st.suspension ? st.suspension->road_wheel() : nullptr) out.push_back(w);
+  if (const TrackWheelSubsystem* w = idler_ ? idler_->idler_wheel() : nullptr) out.push_back(w);
   return out;
 }
 

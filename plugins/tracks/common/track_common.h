@@ -54,7 +54,8 @@ class SegmentedTrackAssembly : public TrackAssemblySubsystem, public VisualShape
   double hull_perimeter() const noexcept { return hull_perimeter_; }
 
   // For the replay (visual_ports.h): the parts (sprocket, suspensions, idler,
-  // rollers, shoes), each drawing its own shapes, and the pins the shoes
+  // rollers, shoes, and the road and idler wheels the suspensions and the
+  // idler own), each drawing its own shapes, and the pins the shoes
   // offer the sprocket (TrackShoeSubsystem::engagement), which are no
   // contact shape: cylinders along their body's y of their radius and length.
   std::vector<VisualMesh> visual_meshes() const override { return {}; }

@@ -8,6 +8,7 @@
 #include "../common/track_wheel_common.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 namespace motive::plugins {
 
@@ -26,20 +27,23 @@ constexpr motive_param kWheel[] = {
 constexpr motive_param kParams[] = {
     object("Wheel", kWheel, "geometry and mass of the wheel"),
     object("Contact Material", tracks::kContactMaterialParams, "the wheel's contact material against the shoes"),
-    any("Visualization", "mesh for display only").optional(),
+    any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the body's frame) is "
+        "drawn beside the contact cylinders when the file exists").optional(),
 };
 
 constexpr const char* kContext = " [TrackWheel DoubleTrackWheel]";
 
-class DoubleTrackWheel final : public TrackWheelSubsystem {
+class DoubleTrackWheel final : public TrackWheelSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "DoubleTrackWheel";
   static constexpr const char* kMeaning = "a double wheel (two halves and a guide gap) turning on its carrier";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  DoubleTrackWheel(const ConfigValue& config, const CreateContext&)
+  DoubleTrackWheel(const ConfigValue& config, const CreateContext& context)
       : TrackWheelSubsystem(read_string(config, "Name", "double_track_wheel")),
-        p_(tracks::read_track_wheel(config, true, "")) {}
+        p_(tracks::read_track_wheel(config, true, "")) {
+    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
+  }
 
   Status initialize(const BuildContext& ctx) noexcept override {
     return guarded([&] {
@@ -51,12 +55,22 @@ class DoubleTrackWheel final : public TrackWheelSubsystem {
   Status advance(double) noexcept override { return {}; }
   BuildSummary built() const noexcept override { return summary_; }
   BodyId wheel() const noexcept override { return wheel_; }
+  // the file's "Visualization" "Mesh" on the wheel body (Chrono draws it in the
+  // body's frame); the replay skips it with a warning when the file is absent
+  std::vector<VisualMesh> visual_meshes() const override {
+    if (!has_mesh_ || wheel_.index < 0) return {};
+    VisualMesh m = mesh_;
+    m.body = wheel_;
+    return {m};
+  }
   double radius() const noexcept override { return p_.radius; }
   double width() const noexcept override { return p_.width; }
 
  private:
   tracks::TrackWheelParams p_;
   BodyId wheel_{-1};
+  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
+  VisualMesh mesh_;
   BuildSummary summary_;
 };
 

@@ -35,6 +35,7 @@
 #include "../common/shoe_shapes.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -96,7 +97,8 @@ constexpr motive_param kParams[] = {
     object("Guide Pin", kGuide, "the guide box"),
     object("Bushing Data", kBushing, "the bushings between tread and web segments"),
     object("Contact Materials", kMaterials, "contact materials"),
-    any("Visualization", "mesh for display only").optional(),
+    any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the body's frame) is "
+        "drawn when the file exists; \"Primitives\" are not (the contact shapes are)").optional(),
 };
 
 constexpr const char* kContext = " [TrackShoe TrackShoeBandBushing]";
@@ -117,14 +119,15 @@ struct Params {
   ContactMaterial pad, body, guide, tooth;
 };
 
-class TrackShoeBandBushing final : public TrackShoeSubsystem {
+class TrackShoeBandBushing final : public TrackShoeSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "TrackShoeBandBushing";
   static constexpr const char* kMeaning = "a rigid tread and web segments joined by bushings (segmented band track)";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  TrackShoeBandBushing(const ConfigValue& config, const CreateContext&)
+  TrackShoeBandBushing(const ConfigValue& config, const CreateContext& context)
       : TrackShoeSubsystem(read_string(config, "Name", "track_shoe_band_bushing")) {
+    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
     p_.belt_width = read_number(config, "Belt Width");
     p_.height = read_number(config, "Shoe Height");
     const ConfigValue& t = require(config, "Tread");
@@ -259,6 +262,14 @@ class TrackShoeBandBushing final : public TrackShoeSubsystem {
   double pitch() const noexcept override { return p_.tooth_base + p_.web_length; }
   double height() const noexcept override { return p_.height; }
   BodyId body() const noexcept override { return tread_; }
+  // the file's "Visualization" "Mesh" on the tread body (Chrono draws it in the
+  // body's frame); the replay skips it with a warning when the file is absent
+  std::vector<VisualMesh> visual_meshes() const override {
+    if (!has_mesh_ || tread_.index < 0) return {};
+    VisualMesh m = mesh_;
+    m.body = tread_;
+    return {m};
+  }
 
  private:
   // A bushing at x_A along a's x axis (a's front pin), in a's axes, resting
@@ -277,6 +288,8 @@ class TrackShoeBandBushing final : public TrackShoeSubsystem {
 
   Params p_;
   BodyId tread_{-1};
+  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
+  VisualMesh mesh_;
   std::vector<BodyId> web_;
   BuildSummary summary_;
 };

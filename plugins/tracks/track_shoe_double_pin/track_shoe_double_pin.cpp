@@ -34,6 +34,7 @@
 #include "../common/shoe_shapes.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -72,7 +73,8 @@ constexpr motive_param kParams[] = {
     object("Connector", kConnector, "the connector body"),
     vector3("Guide Pin Center", "m", "guide pin contact point (Chrono's detracking control; not used)").optional(),
     object("Contact", kContact, "contact geometry and materials"),
-    any("Visualization", "meshes and primitives for display only").optional(),
+    any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the body's frame) is "
+        "drawn when the file exists; \"Primitives\" are not (the contact shapes are)").optional(),
 };
 
 constexpr const char* kContext = " [TrackShoe TrackShoeDoublePin]";
@@ -88,14 +90,15 @@ struct Params {
   std::vector<tracks::ShoeShape> shapes;
 };
 
-class TrackShoeDoublePin final : public TrackShoeSubsystem {
+class TrackShoeDoublePin final : public TrackShoeSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "TrackShoeDoublePin";
   static constexpr const char* kMeaning = "a rigid shoe and one or two connectors, joined by two pins per pitch";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  TrackShoeDoublePin(const ConfigValue& config, const CreateContext&)
+  TrackShoeDoublePin(const ConfigValue& config, const CreateContext& context)
       : TrackShoeSubsystem(read_string(config, "Name", "track_shoe_double_pin")) {
+    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
     if (const ConfigValue* t = config.find("Topology")) {
       if (t->string == "One Connector")
         p_.two_connectors = false;
@@ -244,6 +247,14 @@ class TrackShoeDoublePin final : public TrackShoeSubsystem {
   double pitch() const noexcept override { return p_.shoe_length + p_.connector_length; }
   double height() const noexcept override { return p_.height; }
   BodyId body() const noexcept override { return shoe_; }
+  // the file's "Visualization" "Mesh" on the shoe body (Chrono draws it in the
+  // body's frame); the replay skips it with a warning when the file is absent
+  std::vector<VisualMesh> visual_meshes() const override {
+    if (!has_mesh_ || shoe_.index < 0) return {};
+    VisualMesh m = mesh_;
+    m.body = shoe_;
+    return {m};
+  }
 
  private:
   // A pin between a (rear) and c (front) at pin_W about a's y axis: an ideal
@@ -289,6 +300,8 @@ class TrackShoeDoublePin final : public TrackShoeSubsystem {
 
   Params p_;
   BodyId shoe_{-1};
+  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
+  VisualMesh mesh_;
   std::vector<BodyId> connectors_;
   BuildSummary summary_;
 };

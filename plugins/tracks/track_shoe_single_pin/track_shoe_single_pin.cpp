@@ -20,6 +20,7 @@
 #include "../common/contact_material.h"
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <algorithm>
 #include <cmath>
@@ -70,7 +71,8 @@ constexpr motive_param kParams[] = {
     vector3("Guide Pin Center", "m", "guide pin point the sprocket's plates stop sideways (lateral backlash)")
         .optional("none"),
     object("Contact", kContact, "contact geometry and materials"),
-    any("Visualization", "meshes and primitives for display only").optional(),
+    any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the body's frame) is "
+        "drawn when the file exists; \"Primitives\" are not (the contact shapes are)").optional(),
 };
 
 constexpr const char* kContext = " [TrackShoe TrackShoeSinglePin]";
@@ -154,14 +156,15 @@ double lateral_half_extent(const std::vector<ShapeParams>& shapes) {
   return h;
 }
 
-class TrackShoeSinglePin final : public TrackShoeSubsystem {
+class TrackShoeSinglePin final : public TrackShoeSubsystem, public VisualShapesPort {
  public:
   static constexpr const char* kTemplate = "TrackShoeSinglePin";
   static constexpr const char* kMeaning = "a rigid shoe joined to the next by one pin";
   static std::span<const motive_param> parameters() { return kParams; }
 
-  TrackShoeSinglePin(const ConfigValue& config, const CreateContext&)
+  TrackShoeSinglePin(const ConfigValue& config, const CreateContext& context)
       : TrackShoeSubsystem(read_string(config, "Name", "track_shoe_single_pin")) {
+    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
     const ConfigValue& shoe = require(config, "Shoe");
     p_.height = read_number(shoe, "Height");
     p_.pitch = read_number(shoe, "Pitch");
@@ -299,10 +302,20 @@ class TrackShoeSinglePin final : public TrackShoeSubsystem {
   double pitch() const noexcept override { return p_.pitch; }
   double height() const noexcept override { return p_.height; }
   BodyId body() const noexcept override { return body_; }
+  // the file's "Visualization" "Mesh" on the shoe body (Chrono draws it in the
+  // body's frame); the replay skips it with a warning when the file is absent
+  std::vector<VisualMesh> visual_meshes() const override {
+    if (!has_mesh_ || body_.index < 0) return {};
+    VisualMesh m = mesh_;
+    m.body = body_;
+    return {m};
+  }
 
  private:
   Params p_;
   BodyId body_{-1};
+  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
+  VisualMesh mesh_;
   BuildSummary summary_;
 };
 
