@@ -6,7 +6,10 @@ Checks: no console errors; the 3-D canvas is not blank and shows something
 other than the sky and the ground where the vehicle is (the middle of the
 chase camera's view); moving the slider to t = 10 s moves the vehicle (with
 the camera held still, the image changes where the vehicle was) and the
-plots' cursor; the frame rate of a headless playback is reported.
+plots' cursor; the frame rate of a headless playback is reported.  Then the
+M113's replay (configs/scenarios/m113_accel.yaml, 1 s): it opens without
+console errors, each sprocket gear draws as its tooth-profile mesh, and a
+camera beside the left gear sees its faces (the part colour, orange).
 
 Usage: test_replay_browser.py MOTIVE_CLI SOURCE_DIR WORK_DIR
 Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
@@ -36,6 +39,15 @@ def main():
     if run.returncode != 0:
         print(run.stdout, run.stderr)
         print("FAIL: motive run --replay exited with", run.returncode)
+        return 1
+
+    m113 = os.path.join(work, "m113_replay.html")
+    run = subprocess.run([cli, "run", os.path.join(source, "configs/scenarios/m113_accel.yaml"), "--data-root",
+                          os.path.join(source, "configs"), "--output", os.path.join(work, "m113_replay.csv"),
+                          "--set", "Duration [s]=1", "--replay", m113], capture_output=True, text=True)
+    if run.returncode != 0:
+        print(run.stdout, run.stderr)
+        print("FAIL: motive run --replay of the M113 exited with", run.returncode)
         return 1
 
     browser = headless_browser.start(*found, extra=("--allow-file-access-from-files",))
@@ -159,6 +171,56 @@ def main():
             print("console error:", e.get("message"))
         if errors:
             failures.append(f"{len(errors)} console error(s)")
+
+        # the M113: its gears as meshes, seen from beside the left one
+        start = time.monotonic()
+        browser.get("file://" + os.path.abspath(m113))
+        while time.monotonic() - start < 30:
+            if browser.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
+                break
+            time.sleep(0.02)
+        if not browser.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
+            failures.append("the M113 replay did not become ready within 30 s")
+            raise RuntimeError
+        gears = browser.execute_script("""
+            const out = [];
+            motiveReplay.three.scene.traverse((o) => {
+              if (o.isGroup && o.name.endsWith('_gear') && o.name.includes('Sprocket'))
+                out.push(o.children.map((m) => m.geometry.index ? m.geometry.index.count / 3 : 0));
+            });
+            return out;""")
+        print(f"M113 gears: {gears} triangles")
+        if len(gears) != 2 or any(len(g) != 1 or g[0] < 500 for g in gears):
+            failures.append(f"the M113's two gears are not drawn as one tooth-profile mesh each: {gears}")
+        # a camera between the tracks looking at the left gear (its body's
+        # pose at t = 0: the gear's centre 1.08 m left of the chassis frame)
+        part = browser.execute_script("""
+            const R = motiveReplay, T = R.three.THREE;
+            let gear = null;
+            R.three.scene.traverse((o) => { if (o.isGroup && o.name.includes('Sprocket Left') && o.name.endsWith('_gear')) gear = o; });
+            R.seek(0);
+            const c = gear.position;
+            R.three.camera.position.set(c.x + 0.4, c.y - 0.8, c.z + 0.1);
+            R.three.camera.lookAt(c);
+            R.three.renderer.render(R.three.scene, R.three.camera);
+            const src = R.three.renderer.domElement;
+            const k = document.createElement('canvas');
+            k.width = src.width; k.height = src.height;
+            const g = k.getContext('2d');
+            g.drawImage(src, 0, 0);
+            const d = g.getImageData(Math.round(0.35 * src.width), Math.round(0.25 * src.height),
+                                     Math.round(0.3 * src.width), Math.round(0.5 * src.height)).data;
+            let n = 0;
+            for (let i = 0; i < d.length; i += 4) n += d[i] > d[i + 2] + 40 && d[i] > 60;
+            return n / (d.length / 4);""")
+        print(f"beside the left gear: {part:.0%} of the middle in the part colour")
+        if part < 0.1:
+            failures.append("a camera beside the M113's left gear does not see its faces")
+        errors = [e for e in browser.get_log("browser") if e.get("level") == "SEVERE"]
+        for e in errors:
+            print("console error (M113):", e.get("message"))
+        if errors:
+            failures.append(f"{len(errors)} console error(s) on the M113's replay")
     except RuntimeError:
         pass
     finally:
