@@ -18,7 +18,12 @@
 //     connector its two pin ends per side, cylinders of the "Connector"
 //     radius 0.02 m and width 0.02 m at x = +-Length/2 = +-0.027 m and
 //     y = +-(the shoe's Width)/2 = +-0.13905 m; the road and idler wheels'
-//     "Visualization" meshes (Roller_L.obj, Idler_L.obj...) looked for.
+//     "Visualization" meshes (Roller_L.obj, Idler_L.obj...) looked for;
+//   - Chrono's band-bushing M113 (corpus): every tread its two teeth
+//     (M113_TrackShoeBandBushing.json's "Tread"), each a prism 0.0508 m
+//     wide at y = +-(Belt Width - Tooth Width)/2 = +-0.13335 m, standing
+//     on the web's mid-thickness (0.019552/2 m) 0.04004 m high, 0.055016 m
+//     long at its base and 0.013104 m at its tip.
 #include "tracks/tracked_run_util.h"
 
 #include "scene.h"
@@ -178,6 +183,43 @@ TEST(TrackedScene, DoublePinConnectorsShowTheirPinEnds) {
                                    [&](const std::string& w) { return w.find(mesh) != std::string::npos; });
     EXPECT_TRUE(named) << mesh;
   }
+}
+
+TEST(TrackedScene, BandTreadsShowTheirTeeth) {
+  if (!test::track_corpus_present()) GTEST_SKIP() << "no corpus at " << test::kTrackCorpus;
+  TrackedRun r;
+  TrackedRun::Scenario s;
+  s.vehicle = "M113/vehicle/M113_Vehicle_BandBushing.json";
+  s.x = -100;
+  ASSERT_TRUE(r.load("scene-band", s)) << r.d.to_string();
+  r.build();
+  const cli::Scene scene = cli::extract_scene(r.a, {});
+  const double base = 0.055016, tip = 0.013104, width = 0.0508, height = 0.04004, z0 = 0.019552 / 2;
+  const double y0 = (0.3175 - 0.0508) / 2;
+  int treads = 0;
+  for (const cli::SceneBody& b : scene.bodies) {
+    if (!ends_with(b.name, "_tread")) continue;
+    SCOPED_TRACE(b.name);
+    std::vector<double> centres;
+    for (const cli::VisualShape& v : b.shapes) {
+      if (v.kind != cli::VisualKind::Mesh) continue;
+      Vec3 lo = Vec3::Constant(1e9), hi = -lo;
+      for (const Vec3& p : v.vertices_S) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      EXPECT_NEAR(hi.x() - lo.x(), base, 1e-12);
+      EXPECT_NEAR(hi.y() - lo.y(), width, 1e-12);
+      EXPECT_NEAR(lo.z(), z0, 1e-12);
+      EXPECT_NEAR(hi.z(), z0 + height, 1e-12);
+      for (const Vec3& p : v.vertices_S)
+        if (p.z() > z0 + height - 1e-12) EXPECT_LE(std::abs(p.x()), tip / 2 + 1e-12);
+      centres.push_back(0.5 * (lo.y() + hi.y()));
+    }
+    std::sort(centres.begin(), centres.end());
+    ASSERT_EQ(centres.size(), 2u);
+    EXPECT_NEAR(centres[0], -y0, 1e-12);
+    EXPECT_NEAR(centres[1], y0, 1e-12);
+    ++treads;
+  }
+  EXPECT_GT(treads, 200);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "sprocket_common.h"
 
 #include "sprocket_visual.h"
+#include "track_tooth.h"
 
 #include <cmath>
 #include <filesystem>
@@ -9,39 +10,6 @@
 #include <stdexcept>
 
 namespace motive::plugins::tracks {
-
-namespace {
-
-// Points along a band tooth's outline (TrackTooth, in its body's frame): the
-// tip's corners and middle, and points along each flank arc from base to
-// tip (the flanks bulge outwards, their centres inside the tooth: Chrono's
-// ChTrackShoeBand tooth).
-std::vector<Vec3> tooth_outline(const TrackTooth& t) {
-  std::vector<Vec3> out;
-  const Vec3& o = t.base_center_B;
-  auto at = [&](double x, double z) { return Vec3(o.x() + x, o.y(), o.z() + z); };
-  constexpr int kFlankPoints = 6;
-  for (double side : {1.0, -1.0}) {
-    const Vec2 base(side * t.base_length / 2, 0), tip(side * t.tip_length / 2, t.height);
-    const Vec2 m = (base + tip) / 2;
-    const double half = (tip - base).norm() / 2;
-    Vec2 perp(-(tip - base).y(), (tip - base).x());
-    perp.normalize();
-    if (perp.x() * side > 0) perp = -perp;  // the centre towards the tooth's inside
-    const bool arc = t.arc_radius > half;
-    const Vec2 c = arc ? Vec2(m + std::sqrt(t.arc_radius * t.arc_radius - half * half) * perp) : m;
-    for (int i = 0; i <= kFlankPoints; ++i) {
-      const double s = static_cast<double>(i) / kFlankPoints;
-      Vec2 p = base + s * (tip - base);
-      if (arc) p = c + t.arc_radius * (p - c).normalized();
-      out.push_back(at(p.x(), p.y()));
-    }
-  }
-  out.push_back(at(0, t.height));
-  return out;
-}
-
-}  // namespace
 
 SprocketParams read_sprocket_params(const ConfigValue& config, const std::string& context,
                                     const std::vector<std::string>& data_path) {
@@ -168,7 +136,7 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
         spec_for(pin.body).pins.push_back(pin);
       }
       for (const TrackTooth& tooth : e.teeth)
-        for (const Vec3& p : tooth_outline(tooth)) spec_for(tooth.body).tooth_points_B.push_back(p);
+        for (const Vec3& p : tooth_outline(tooth, 6)) spec_for(tooth.body).tooth_points_B.push_back(p);
       if (params_.lateral_contact && e.guide_body.index >= 0) {
         SprocketContactSpec& spec = spec_for(e.guide_body);
         spec.lateral = true;

@@ -1,5 +1,6 @@
 #include "track_common.h"
 
+#include "track_tooth.h"
 #include "track_wrap.h"
 
 #include <cmath>
@@ -152,6 +153,49 @@ SegmentedTrackAssembly::SegmentedTrackAssembly(const ConfigValue& config, const 
   order_.push_back(idler_.get());
   for (const Roller& r : rollers_) order_.push_back(r.wheel.get());
   for (const auto& shoe : shoes_) order_.push_back(shoe.get());
+}
+
+namespace {
+
+// A band tooth as the replay draws it: its outline (two chords a flank)
+// extruded over its width, closed and facing out.
+VisualMesh tooth_mesh(const TrackTooth& t) {
+  const std::vector<Vec3> sides = tooth_outline(t, 3);
+  // counter-clockwise in (x, z): the +x flank up, the tip's middle, the -x flank down
+  const std::size_t half = (sides.size() - 1) / 2;
+  std::vector<Vec3> loop(sides.begin(), sides.begin() + half);
+  loop.push_back(sides.back());
+  for (std::size_t i = 2 * half; i-- > half;) loop.push_back(sides[i]);
+  const int n = static_cast<int>(loop.size());
+  VisualMesh m;
+  m.body = t.body;
+  m.name = "band tooth";
+  auto ring = [&](double dy) {
+    const int first = static_cast<int>(m.vertices_M.size());
+    for (const Vec3& p : loop) m.vertices_M.push_back(p + Vec3(0, dy, 0));
+    return first;
+  };
+  auto tri = [&](int a, int b, int c) { m.triangles_M.push_back({a, b, c}); };
+  const double w = t.width / 2;
+  // counter-clockwise in (x, z) is a turn about -y: the -y face in loop order
+  const int lo = ring(-w), hi = ring(w);
+  for (int i = 1; i + 1 < n; ++i) tri(lo, lo + i, lo + i + 1), tri(hi, hi + i + 1, hi + i);
+  const int sl = ring(-w), sh = ring(w);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    tri(sl + i, sh + j, sl + j), tri(sl + i, sh + i, sh + j);
+  }
+  return m;
+}
+
+}  // namespace
+
+std::vector<VisualMesh> SegmentedTrackAssembly::visual_meshes() const {
+  std::vector<VisualMesh> out;
+  for (const auto& shoe : shoes_)
+    for (const TrackTooth& t : shoe->engagement().teeth)
+      if (t.body.index >= 0 && t.width > 0 && t.height > 0) out.push_back(tooth_mesh(t));
+  return out;
 }
 
 std::vector<VisualCylinder> SegmentedTrackAssembly::visual_cylinders() const {

@@ -55,10 +55,11 @@ class SegmentedTrackAssembly : public TrackAssemblySubsystem, public VisualShape
 
   // For the replay (visual_ports.h): the parts (sprocket, suspensions, idler,
   // rollers, shoes, and the road and idler wheels the suspensions and the
-  // idler own), each drawing its own shapes, and the pins the shoes
-  // offer the sprocket (TrackShoeSubsystem::engagement), which are no
-  // contact shape: cylinders along their body's y of their radius and length.
-  std::vector<VisualMesh> visual_meshes() const override { return {}; }
+  // idler own), each drawing its own shapes, and what the shoes offer the
+  // sprocket (TrackShoeSubsystem::engagement), which is no contact shape:
+  // pins, cylinders along their body's y of their radius and length; a
+  // band's teeth, their outline (track_tooth.h) extruded over their width.
+  std::vector<VisualMesh> visual_meshes() const override;
   std::vector<VisualCylinder> visual_cylinders() const override;
   std::vector<const Subsystem*> visual_parts() const override;
 
