@@ -17,12 +17,13 @@ namespace motive::cli {
 
 // Above this many triangles a mesh is decimated: 16 bytes a triangle and
 // about as many a vertex in the page's base64, some 2.5 MB for the largest.
-// The page holds a copy per use (four wheels, four rims), so the scene's
-// uses share kMaxSceneMeshTriangles (some 5 MB), each keeping at least
-// kMinMeshTriangles.
+// The page holds a copy per use (four wheels, four rims; a tracked
+// vehicle's some 250 shoes), so the scene's uses share
+// kMaxSceneMeshTriangles (some 5 MB), each keeping at least
+// kMinMeshTriangles (the floor binds only past 400 uses).
 inline constexpr int kMaxMeshTriangles = 100000;
 inline constexpr int kMaxSceneMeshTriangles = 200000;
-inline constexpr int kMinMeshTriangles = 2000;
+inline constexpr int kMinMeshTriangles = 500;
 
 // Every mesh of the subsystems of `a` (the vehicle and its children, the
 // trailer's, the tires, the terrain), by body index; warnings appended.

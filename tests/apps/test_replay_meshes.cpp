@@ -163,6 +163,45 @@ TEST_F(ReplayMeshes, RightWheelRimIsTurnedHalfATurn) {
   }
 }
 
+// A shoe-like mesh used 260 times (a tracked vehicle's shoes, each a copy
+// in the page): the uses share the scene's budget, 200000 / 260 = 769
+// triangles each at most, so the page stays within some 5 MB
+TEST_F(ReplayMeshes, ManyUsesOfOneMeshShareTheScenesBudget) {
+  std::ostringstream grid;  // 41 x 41 vertices, 3200 triangles
+  for (int j = 0; j <= 40; ++j)
+    for (int i = 0; i <= 40; ++i) grid << "v " << 0.01 * i << " " << 0.01 * j << " " << 0.001 * ((i * j) % 7) << "\n";
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i) {
+      const int v = j * 41 + i + 1;
+      grid << "f " << v << " " << v + 1 << " " << v + 42 << "\nf " << v << " " << v + 42 << " " << v + 41 << "\n";
+    }
+  std::ofstream(dir_ / "meshes/shoe.obj") << grid.str();
+  const SubsystemPtr wheel = make("shoe_like.json", R"({"Name": "w", "Type": "Wheel", "Template": "Wheel",
+    "Mass": 18, "Inertia": [0.2, 0.04, 0.2], "Visualization": {"Mesh Filename": "meshes/shoe.obj"}})");
+  ASSERT_TRUE(wheel);
+  RunAssembly a;
+  const int uses = 260;
+  for (int k = 0; k < uses; ++k) {
+    const BodyId b = a.system.add_body(BodySpec{"b" + std::to_string(k), 18, Mat3::Identity() * 0.1, Vec3(0.2 * k, 1, 0.5)});
+    BuildContext ctx(a.system);
+    ctx.attach_to = b;
+    ASSERT_TRUE(wheel->initialize(ctx).ok);
+    if (k == 0) a.chassis = b;
+  }
+  a.system.finalize();
+  a.vehicle = wheel;
+  const Scene scene = extract_scene(a, {});
+  std::size_t total = 0;
+  for (const SceneBody& b : scene.bodies)
+    for (const VisualShape& v : b.shapes)
+      if (v.kind == VisualKind::Mesh) {
+        EXPECT_LE(v.triangles.size(), static_cast<std::size_t>(kMaxSceneMeshTriangles / uses));
+        total += v.triangles.size();
+      }
+  EXPECT_GT(total, 0u);
+  EXPECT_LE(total, static_cast<std::size_t>(kMaxSceneMeshTriangles));
+}
+
 // A flat 101 x 101 grid (20000 triangles) capped at 2000: at most 2000
 // remain, enough to keep the grid's outline, and every vertex (a mean of
 // merged ones) stays on the plane z = 0.3 within the grid's square
