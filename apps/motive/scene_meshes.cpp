@@ -89,6 +89,7 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
     return b.index == a.chassis.index || b.index == a.trailer_chassis.index ? VisualRole::Chassis : VisualRole::Part;
   };
   std::vector<std::pair<const Subsystem*, VisualMesh>> uses;
+  std::map<std::pair<const Subsystem*, int>, std::string> built;  // what a template built on a body, by name
   for (const Subsystem* s : all) {
     const auto* port = dynamic_cast<const VisualShapesPort*>(s);
     if (!port) continue;
@@ -99,6 +100,7 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
         continue;
       }
       // a mesh the template built (a sprocket's gear plates): small, as is
+      built.emplace(std::make_pair(s, m.body.index), m.name);
       VisualShape v;
       v.kind = VisualKind::Mesh;
       v.role = role_of(m.body);
@@ -127,7 +129,10 @@ std::map<int, std::vector<VisualShape>> visual_meshes_of(const RunAssembly& a, s
   const int cap = std::min(max_triangles, std::max(kMinMeshTriangles, kMaxSceneMeshTriangles / std::max(drawn, 1)));
   for (const auto& [s, m] : uses) {
     if (m.path.empty() || !std::filesystem::is_regular_file(m.path)) {
-      warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + " is not on the data path: not drawn");
+      const auto instead = built.find({s, m.body.index});
+      warn(m, "the visualization mesh " + key_of(m) + " of " + s->name() + " is not on the data path: " +
+                  (instead == built.end() || instead->second.empty() ? std::string("not drawn")
+                                                                     : "its " + instead->second + " drawn instead"));
       continue;
     }
     // each file read and decimated once (four wheels share one rim)

@@ -23,7 +23,8 @@
 //     (M113_TrackShoeBandBushing.json's "Tread"), each a prism 0.0508 m
 //     wide at y = +-(Belt Width - Tooth Width)/2 = +-0.13335 m, standing
 //     on the web's mid-thickness (0.019552/2 m) 0.04004 m high, 0.055016 m
-//     long at its base and 0.013104 m at its tip.
+//     long at its base and 0.013104 m at its tip; the band sprockets'
+//     absent "Visualization" meshes named, the plates drawn instead.
 #include "tracks/tracked_run_util.h"
 
 #include "scene.h"
@@ -220,6 +221,13 @@ TEST(TrackedScene, BandTreadsShowTheirTeeth) {
     ++treads;
   }
   EXPECT_GT(treads, 200);
+  // the band sprockets name meshes the corpus lacks: their plates drawn instead, and said so
+  for (const char* mesh : {"SprocketBand_L.obj", "SprocketBand_R.obj"}) {
+    const auto w = std::find_if(scene.warnings.begin(), scene.warnings.end(),
+                                [&](const std::string& x) { return x.find(mesh) != std::string::npos; });
+    ASSERT_NE(w, scene.warnings.end()) << mesh;
+    EXPECT_NE(w->find("its tooth profile drawn instead"), std::string::npos) << *w;
+  }
 }
 
 }  // namespace
