@@ -17,6 +17,7 @@
 #pragma once
 
 #include "motive/plugin_api/plugin_api.h"
+#include "motive/plugin_api/visual_ports.h"
 
 #include <memory>
 #include <span>
@@ -27,7 +28,7 @@ namespace motive::plugins::tracks {
 
 extern const std::span<const motive_param> kTrackAssemblyParams;
 
-class SegmentedTrackAssembly : public TrackAssemblySubsystem {
+class SegmentedTrackAssembly : public TrackAssemblySubsystem, public VisualShapesPort {
  public:
   // `context`: " [TrackAssembly TrackAssemblySinglePin]", for messages.
   SegmentedTrackAssembly(const ConfigValue& config, const CreateContext& context, std::string message_context);
@@ -51,6 +52,16 @@ class SegmentedTrackAssembly : public TrackAssemblySubsystem {
   // Pins of the wrapped chain in R, (x, z), m, as placed at assembly.
   const std::vector<Eigen::Vector2d>& wrapped_pins() const noexcept { return pins_; }
   double hull_perimeter() const noexcept { return hull_perimeter_; }
+
+  // For the replay (visual_ports.h): the parts (sprocket, suspensions, idler,
+  // rollers, shoes, and the road and idler wheels the suspensions and the
+  // idler own), each drawing its own shapes, and what the shoes offer the
+  // sprocket (TrackShoeSubsystem::engagement), which is no contact shape:
+  // pins, cylinders along their body's y of their radius and length; a
+  // band's teeth, their outline (track_tooth.h) extruded over their width.
+  std::vector<VisualMesh> visual_meshes() const override;
+  std::vector<VisualCylinder> visual_cylinders() const override;
+  std::vector<const Subsystem*> visual_parts() const override;
 
  private:
   struct Station {
