@@ -22,8 +22,7 @@ from selenium.webdriver.chrome.service import Service
 def once(page):
     o = webdriver.ChromeOptions()
     for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
-              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--disable-frame-rate-limit",
-              "--disable-gpu-vsync"):
+              "--use-angle=swiftshader", "--enable-unsafe-swiftshader"):
         o.add_argument(a)
     b = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=o)
     try:
@@ -32,14 +31,19 @@ def once(page):
         while not b.execute_script("return !!(window.motiveReplay && window.motiveReplay.ready)"):
             time.sleep(0.01)
         m = b.execute_script("return motiveReplay.marks")
-        b.execute_script("motiveReplay.seek(1); motiveReplay.play(1)")
+        # a playback that stops itself (a page busy drawing holds every
+        # script call), the frames the compositor presented over its time
+        b.execute_script("motiveReplay.seek(1); motiveReplay.playFor(1, 3000)")
         time.sleep(3)
-        fps = b.execute_script("return motiveReplay.fps()")
-        b.execute_script("motiveReplay.pause()")
+        played = b.execute_script("return motiveReplay.played()")
+        while played["playing"]:
+            time.sleep(0.2)
+            played = b.execute_script("return motiveReplay.played()")
+        fps = round(1000 * played["frames"] / max(played["ms"], 1), 1)
         cost = b.execute_script("""
             const R = motiveReplay, gl = R.three.renderer.getContext(), t = performance.now();
-            for (let i = 0; i < 20; ++i) { R.seek(2 + 0.37 * i); gl.finish(); }
-            return (performance.now() - t) / 20;""")
+            for (let i = 0; i < 10; ++i) { R.seek(2 + 0.37 * i); gl.finish(); }
+            return (performance.now() - t) / 10;""")
         return m, fps, cost
     finally:
         b.quit()

@@ -25,8 +25,7 @@ def main():
     o = webdriver.ChromeOptions()
     o.binary_location = "/usr/bin/chromium"
     for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,900",
-              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files",
-              "--disable-frame-rate-limit", "--disable-gpu-vsync"):
+              "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--allow-file-access-from-files"):
         o.add_argument(a)
     b = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=o)
     marks = {p: [] for p in pages}
