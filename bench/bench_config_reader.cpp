@@ -12,6 +12,12 @@
 // Also prints the number of values and the peak bytes per value: with
 // ~12 file bytes per value in "ordinary" content, the 10x target means
 // ~110 bytes per value for the whole tree.
+//
+// Measured (shared 2-core machine, best of 3, ordinary 20): before issue 17,
+// 21.2 x the file, 258 bytes per value, 0.48 s (a 160-byte value holding its
+// JSON pointer as a string); after, 6.8 x, 83 bytes per value, 0.28 s (a
+// 72-byte value, pointers built on demand from a per-file path table, keys
+// interned).  "curve 20": 33.6 x before, 12.9 x after.
 #include "motive/registry/config_reader.h"
 
 #include <sys/resource.h>
@@ -66,8 +72,8 @@ std::string make_text(const std::string& kind, std::size_t bytes) {
 // values in the tree (every scalar, array and object), for the cost per value
 std::size_t count_values(const motive::ConfigValue& v) {
   std::size_t n = 1;
-  for (const motive::ConfigValue& e : v.elements) n += count_values(e);
-  for (const auto& m : v.members) n += count_values(m.second);
+  for (const motive::ConfigValue& e : v.elements()) n += count_values(e);
+  for (const auto& m : v.members()) n += count_values(m.second);
   return n;
 }
 

@@ -147,7 +147,7 @@ RigSettings read_rig(const ConfigValue& c, const Args& args) {
   RigSettings s;
   if (const ConfigValue* l = c.find("Normal Loads [N]")) {
     s.loads.clear();
-    for (const ConfigValue& v : l->elements) {
+    for (const ConfigValue& v : l->elements()) {
       if (!v.is_number() || !(v.number > 0)) throw ConfigError(v.where, "a normal load must be a number > 0 N");
       s.loads.push_back(v.number);
     }
@@ -164,14 +164,14 @@ RigSettings read_rig(const ConfigValue& c, const Args& args) {
   if (c.find("Slip Ratio Sweep")) s.slip_ratio = read_sweep(c, "Slip Ratio Sweep", 1, s.ramp);
   if (c.find("Slip Angle Sweep (deg)")) s.slip_angle = read_sweep(c, "Slip Angle Sweep (deg)", kDeg, s.ramp);
   if (const ConfigValue* side = c.find("Tire Side")) {
-    const std::string v = side->is_string() ? side->string : "";
+    const std::string v = side->is_string() ? side->string() : "";
     if (v == "left") s.side_offset = -1;
     else if (v == "right") s.side_offset = 1;
     else throw ConfigError(side->where, "\"Tire Side\": expected \"left\" or \"right\", got " + side->describe());
   }
   if (const ConfigValue* a = c.find("Combined Slip Angles (deg)")) {
     if (!s.slip_ratio) throw ConfigError(a->where, "combined sweeps need a \"Slip Ratio Sweep\"");
-    for (const ConfigValue& v : a->elements) s.combined_angles.push_back(v.number * kDeg);
+    for (const ConfigValue& v : a->elements()) s.combined_angles.push_back(v.number * kDeg);
   }
   if (!s.slip_ratio && !s.slip_angle) throw ConfigError(c.where, "no sweep: give \"Slip Ratio Sweep\" or \"Slip Angle Sweep (deg)\"");
   if (const ConfigValue* o = c.find("Output")) {

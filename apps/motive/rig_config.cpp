@@ -24,7 +24,7 @@ std::vector<int> read_indices(const ConfigValue& node, const char* key, bool req
   if (!v->is_array())
     throw ConfigError(v->where, std::string("\"") + key + "\": expected a list of indices, got " + v->describe() +
                                     " [SuspensionTestRig]");
-  for (const ConfigValue& e : v->elements) {
+  for (const ConfigValue& e : v->elements()) {
     if (!e.is_number() || !e.integral || e.number < 0)
       throw ConfigError(e.where, std::string("\"") + key + "\": expected a whole number >= 0, got " + e.describe() +
                                      " [SuspensionTestRig]");
@@ -75,23 +75,23 @@ void read_vehicle(RigConfig& out, const ConfigValue& rig) {
     throw ConfigError(require(rig, "Vehicle Input File").where,
                       "\"Vehicle Input File\" names no wheeled vehicle with \"Axles\" (got a " + r.vehicle->label() +
                           ") [SuspensionTestRig]");
-  for (const ConfigValue& a : axles->elements) {
+  for (const ConfigValue& a : axles->elements()) {
     const ConfigValue* s = a.find("Steering Index");
     out.axle_steering.push_back(s && s->is_number() ? static_cast<int>(s->number) : -1);
   }
   if (std::isnan(out.wheelbase)) out.wheelbase = read_number(v, "Wheelbase", out.wheelbase);
   const ConfigValue* steerings = v.find("Steering Subsystems");
-  const int num_steerings = steerings && steerings->is_array() ? static_cast<int>(steerings->elements.size()) : 0;
+  const int num_steerings = steerings && steerings->is_array() ? static_cast<int>(steerings->elements().size()) : 0;
   const ConfigValue& ia = require(rig, "Test Axle Indices");
   for (std::size_t k = 0; k < out.axles.size(); ++k)
     if (out.axles[k] >= static_cast<int>(out.axle_steering.size()))
-      throw ConfigError(ia.elements[k].where, "\"Test Axle Indices\": axle " + std::to_string(out.axles[k]) +
+      throw ConfigError(ia.elements()[k].where, "\"Test Axle Indices\": axle " + std::to_string(out.axles[k]) +
                                                   " does not exist (" + r.vehicle->file->display + " has " +
                                                   std::to_string(out.axle_steering.size()) +
                                                   " axle(s)) [SuspensionTestRig]");
   for (std::size_t k = 0; k < out.steerings.size(); ++k) {
     const int s = out.steerings[k];
-    const ConfigValue& where = require(rig, "Test Steering Indices").elements[k];
+    const ConfigValue& where = require(rig, "Test Steering Indices").elements()[k];
     if (s >= num_steerings)
       throw ConfigError(where.where, "\"Test Steering Indices\": steering " + std::to_string(s) + " does not exist (" +
                                    r.vehicle->file->display + " has " + std::to_string(num_steerings) +

@@ -57,20 +57,20 @@ bool instantiate_tires(RunAssembly& a, const ConfigTree& tree, PluginRegistry& r
   std::vector<const ConfigNode*> per_axle(static_cast<std::size_t>(axles), nullptr);
   std::vector<const char*> key_of(static_cast<std::size_t>(axles), "Tire Input File");
   if (const ConfigValue* list = scenario.find("Axle Tire Input Files")) {
-    if (!list->is_array() || static_cast<int>(list->elements.size()) != axles) {
+    if (!list->is_array() || static_cast<int>(list->elements().size()) != axles) {
       d.error(list->where, "\"Axle Tire Input Files\" must list one tire file per axle: the vehicle has " +
                                std::to_string(axles) + " axle(s), got " +
-                               (list->is_array() ? std::to_string(list->elements.size()) + " file(s)"
+                               (list->is_array() ? std::to_string(list->elements().size()) + " file(s)"
                                                  : list->describe()));
       return false;
     }
     if (front || rear)
       d.warning(list->where, "\"Axle Tire Input Files\" is given: \"Front/Rear Tire Input File\" are not used");
     for (int i = 0; i < axles; ++i) {
-      per_axle[i] = node_of(tree, list->elements[i]);
+      per_axle[i] = node_of(tree, list->elements()[i]);
       key_of[i] = "Axle Tire Input Files";
       if (!per_axle[i]) {
-        d.error(list->elements[i].where, "\"Axle Tire Input Files\" entry " + std::to_string(i) +
+        d.error(list->elements()[i].where, "\"Axle Tire Input Files\" entry " + std::to_string(i) +
                                              " names no config file with a \"Type\"");
         return false;
       }

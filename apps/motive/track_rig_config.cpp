@@ -36,10 +36,10 @@ double positive(const ConfigValue& node, const char* key, double fallback, const
 void read_stations(const ConfigTree& tree, TrackRigConfig& r, const ConfigValue& where) {
   const ConfigValue& track = r.track->value();
   const ConfigValue* list = track.find("Suspension Subsystems");
-  if (!list || !list->is_array() || list->elements.empty())
+  if (!list || !list->is_array() || list->elements().empty())
     throw ConfigError(where.where, "\"Track Assembly Input File\": expected a track assembly with \"Suspension "
                                    "Subsystems\", got a " + r.track->label() + kTag);
-  for (const ConfigValue& s : list->elements) {
+  for (const ConfigValue& s : list->elements()) {
     StationGeometry g;
     const ConfigNode* n = node_referred_by(tree, s.find("Input File"));
     if (n) {
@@ -47,11 +47,11 @@ void read_stations(const ConfigTree& tree, TrackRigConfig& r, const ConfigValue&
       const ConfigValue* arm = n->value().find("Suspension Arm");
       const ConfigValue* pivot = arm ? arm->find("Location Chassis") : nullptr;
       const ConfigValue* wheel = arm ? arm->find("Location Wheel") : nullptr;
-      if (pivot && wheel && pivot->is_array() && wheel->is_array() && pivot->elements.size() == 3 &&
-          wheel->elements.size() == 3 && pivot->elements[0].is_number() && pivot->elements[2].is_number() &&
-          wheel->elements[0].is_number() && wheel->elements[2].is_number()) {
-        g.pivot_dx = pivot->elements[0].number - wheel->elements[0].number;
-        g.pivot_dz = pivot->elements[2].number - wheel->elements[2].number;
+      if (pivot && wheel && pivot->is_array() && wheel->is_array() && pivot->elements().size() == 3 &&
+          wheel->elements().size() == 3 && pivot->elements()[0].is_number() && pivot->elements()[2].is_number() &&
+          wheel->elements()[0].is_number() && wheel->elements()[2].is_number()) {
+        g.pivot_dx = pivot->elements()[0].number - wheel->elements()[0].number;
+        g.pivot_dz = pivot->elements()[2].number - wheel->elements()[2].number;
         g.arm_length = std::hypot(g.pivot_dx, g.pivot_dz);
         // the wheel centre moves on the circle of the arm's length about
         // the pivot: from its height below the pivot up to the top, down
@@ -73,7 +73,7 @@ void read_posts(const ConfigValue& root, TrackRigConfig& r) {
   }
   if (!v->is_array())
     throw ConfigError(v->where, "\"Posts\": expected a list of road-wheel station indices, got " + v->describe() + kTag);
-  for (const ConfigValue& e : v->elements) {
+  for (const ConfigValue& e : v->elements()) {
     if (!e.is_number() || !e.integral || e.number < 0 || e.number >= n)
       throw ConfigError(e.where, "\"Posts\": expected a station index from 0 to " + std::to_string(n - 1) + " (" +
                                      r.track->file->display + " has " + std::to_string(n) +

@@ -35,7 +35,7 @@ std::string type_of(const fs::path& file, ConfigTree& tree, const DataPath& data
   tree = ConfigTree::load(file.string(), data, ignore, false);
   if (tree.files().empty()) return {};
   const ConfigValue* t = tree.files()[0]->root.find("Type");
-  return t && t->is_string() ? t->string : std::string();
+  return t && t->is_string() ? t->string() : std::string();
 }
 
 bool holds(const fs::path& folder, const std::string& type, const DataPath& data) {

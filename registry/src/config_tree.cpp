@@ -88,15 +88,20 @@ struct ConfigTree::Loader {
       // its locations: the option, and the key's pointer in the top file
       const std::string prefix = "/" + json_pointer_token(o.key);
       std::function<void(ConfigValue&)> relocate = [&](ConfigValue& v) {
-        v.where.pointer = prefix + v.where.pointer;
-        for (ConfigValue& e : v.elements) relocate(e);
-        for (auto& m : v.members) relocate(m.second);
+        std::string pointer = prefix;
+        pointer += v.where.pointer();
+        v.where.set_pointer(std::move(pointer));
+        if (!v.elements().empty())
+          for (ConfigValue& e : v.mutable_elements()) relocate(e);
+        if (!v.members().empty())
+          for (auto& m : v.mutable_members()) relocate(m.second);
       };
       relocate(*value);
-      auto it = std::find_if(root.members.begin(), root.members.end(),
+      auto& members = root.mutable_members();
+      auto it = std::find_if(members.begin(), members.end(),
                              [&](const ConfigValue::Member& m) { return m.first == o.key; });
-      if (it != root.members.end()) it->second = std::move(*value);
-      else root.members.emplace_back(o.key, std::move(*value));
+      if (it != members.end()) it->second = std::move(*value);
+      else members.emplace_back(o.key, std::move(*value));
     }
   }
 
@@ -108,13 +113,13 @@ struct ConfigTree::Loader {
     ConfigNode n;
     n.file = &f;
     if (tmpl) {
-      n.type = type->string;
-      n.template_name = tmpl->string;
+      n.type = type->string();
+      n.template_name = tmpl->string();
     } else {
       // Chrono's co-simulation files name their model by "Type" alone
       // ("Type": "SCM"): a template of that name in any category (the
       // registry's find() with an empty type)
-      n.template_name = type->string;
+      n.template_name = type->string();
     }
     n.name = read_string(f.root, "Name", "");
     n.chain = chain;
@@ -127,14 +132,14 @@ struct ConfigTree::Loader {
 
   void walk(const ConfigValue& v, const fs::path& dir) {
     if (v.is_array()) {
-      for (const ConfigValue& e : v.elements) walk(e, dir);
+      for (const ConfigValue& e : v.elements()) walk(e, dir);
       return;
     }
     if (!v.is_object()) return;
-    for (const auto& [key, child] : v.members) {
+    for (const auto& [key, child] : v.members()) {
       // a list of files ("Axle Tire Input Files": one per axle)
       if (ends_with(key, " Input Files") && child.is_array()) {
-        for (const ConfigValue& e : child.elements) {
+        for (const ConfigValue& e : child.elements()) {
           if (e.is_string()) follow_reference(v, e, dir);
           else diagnostics.error(e.where, "expected a file name (a string), got " + e.describe());
         }
@@ -154,11 +159,11 @@ struct ConfigTree::Loader {
 
   void follow_reference(const ConfigValue& referrer, const ConfigValue& name, const fs::path& dir) {
     std::vector<fs::path> searched;
-    const auto found = data.resolve(name.string, dir, &searched);
+    const auto found = data.resolve(name.string(), dir, &searched);
     if (!found) {
       std::string folders;
       for (const fs::path& s : searched) folders += (folders.empty() ? "" : ", ") + s.generic_string();
-      diagnostics.error(name.where, "cannot find \"" + name.string + "\" (searched " + folders +
+      diagnostics.error(name.where, "cannot find \"" + name.string() + "\" (searched " + folders +
                                         "); referred to by " + join_chain(chain));
       return;
     }

@@ -7,7 +7,7 @@ namespace motive {
 std::string Diagnostic::to_string() const {
   std::string s;
   if (severity == Severity::Warning) s += "warning: ";
-  if (where.file || !where.pointer.empty()) s += where.to_string() + ": ";
+  if (where.has_file() || where.has_pointer()) s += where.to_string() + ": ";
   s += message;
   if (!context.empty()) s += " [" + context + "]";
   return s;

@@ -5,6 +5,7 @@
 #include "motive/registry/config_reader.h"
 
 #include "json_syntax.h"
+#include "motive/plugin_api/source_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -82,9 +83,8 @@ struct LimitPassed {};
 
 class TreeBuilder {
  public:
-  TreeBuilder(const std::string& text, std::shared_ptr<const std::string> file, Diagnostics& d,
-              const ReadLimits& limits)
-      : s_(text), file_(std::move(file)), diagnostics_(d), limits_(limits), cursor_(text) {}
+  TreeBuilder(const std::string& text, const std::string& file, Diagnostics& d, const ReadLimits& limits)
+      : s_(text), file_(new SourceFile(file)), diagnostics_(d), limits_(limits), cursor_(text) {}
 
   std::optional<ConfigValue> run() {
     const char* begin = s_.data();
@@ -114,7 +114,7 @@ class TreeBuilder {
   bool string(json::string_t& text) {
     ConfigValue v;
     v.kind = ConfigValue::Kind::String;
-    v.string = std::move(text);
+    v.mutable_string() = std::move(text);
     return scalar(std::move(v), string_start(read() - 1));
   }
   bool binary(json::binary_t&) { return false; }  // not produced by the JSON format
@@ -125,11 +125,11 @@ class TreeBuilder {
   bool key(json::string_t& k) {
     Frame& f = frames_.back();
     const std::size_t at = string_start(read() - 1);
-    f.key = std::move(k);
-    f.child_pointer = f.value.where.pointer + "/" + json_pointer_token(f.key);
+    f.key = intern(std::move(k));
     f.replaces = find_member(f, f.key);
     if (f.replaces != kNone)
-      diagnostics_.warning(location(at, f.child_pointer), "duplicate key \"" + f.key + "\"; the last one is used");
+      diagnostics_.warning(location(at, f.container, f.key),
+                           "duplicate key \"" + file_->key(f.key) + "\"; the last one is used");
     resume_ = read();
     next_ = Expect::Colon;
     return true;
@@ -138,16 +138,17 @@ class TreeBuilder {
     std::string key;
     if (!frames_.empty() && frames_.back().value.is_object()) {
       const Frame& f = frames_.back();
-      key = next_ == Expect::Colon ? f.key : (f.size ? member_scratch_[f.first + f.size - 1].first : "");
+      key = next_ == Expect::Colon ? file_->key(f.key).str()
+                                   : (f.size ? member_scratch_[f.first + f.size - 1].first.str() : "");
     }
     if (auto p = json_syntax::find_problem(s_, resume_, next_, key)) {
-      diagnostics_.error(location(p->offset, ""), "JSON syntax error: " + p->message);
+      diagnostics_.error(location(p->offset), "JSON syntax error: " + p->message);
     } else {
       // a rule only nlohmann-json states (a control character or invalid
       // UTF-8 in a string): its own words, at the byte it stopped at
       std::string what = e.what();
       if (const std::size_t dash = what.find(" - "); dash != std::string::npos) what = what.substr(dash + 3);
-      diagnostics_.error(location(position ? position - 1 : 0, ""), "JSON syntax error: " + what);
+      diagnostics_.error(location(position ? position - 1 : 0), "JSON syntax error: " + what);
     }
     return false;
   }
@@ -165,17 +166,28 @@ class TreeBuilder {
     ConfigValue value;
     std::size_t first = 0;      // its first child's index in the scratch
     std::size_t size = 0;       // children so far
-    std::string key;            // the member being read (objects)
-    std::string child_pointer;  // its pointer
+    std::uint32_t container = 0;  // its entry in the file's path table
+    std::uint32_t key = 0;        // the member being read (objects): its key's id
     std::size_t replaces = kNone;  // index (from first) of the member of the same key, or kNone
-    std::unique_ptr<std::unordered_map<std::string, std::size_t>> index;
+    std::unique_ptr<std::unordered_map<std::uint32_t, std::size_t>> index;  // by key id
   };
 
   std::size_t read() const { return static_cast<std::size_t>(read_to_ - s_.data()); }
 
-  SourceLocation location(std::size_t offset, std::string pointer) {
+  // The location of the value at `offset` whose parent container is
+  // `parent` (kRoot: the root, or no value) and token `token` there.
+  SourceLocation location(std::size_t offset, std::uint32_t parent = SourceFile::kRoot, std::uint32_t token = 0) {
     const auto [line, column] = cursor_.at(offset);
-    return {file_, line, column, std::move(pointer)};
+    return SourceLocation(file_.get(), line, column, parent, token);
+  }
+
+  // The id of a key: one entry per distinct key in the file's table
+  std::uint32_t intern(std::string&& k) {
+    const auto it = key_ids_.find(k);
+    if (it != key_ids_.end()) return it->second;
+    const std::uint32_t id = file_->add_key(ConfigKey(k));
+    key_ids_.emplace(std::move(k), id);
+    return id;
   }
 
   // The opening quote of the string whose closing quote is at `close`: the
@@ -205,7 +217,7 @@ class TreeBuilder {
     const char* e = s_.data() + end;
     // an underflow to zero or a subnormal is out of range, as before
     if ((x == 0 || !std::isnormal(x)) && !json_syntax::number_in_range(b, e)) {
-      diagnostics_.error(location(start, ""), "JSON syntax error: number out of range");
+      diagnostics_.error(location(start), "JSON syntax error: number out of range");
       throw LimitPassed{};
     }
     ConfigValue v;
@@ -218,21 +230,23 @@ class TreeBuilder {
     return ok;
   }
 
-  // Where the next value goes: its pointer, and the depth check.
-  std::string place(std::size_t at) {
-    if (frames_.empty()) return "";
+  // Where the next value goes: its parent container and token there, and
+  // the depth check.
+  std::pair<std::uint32_t, std::uint32_t> place(std::size_t at) {
+    if (frames_.empty()) return {SourceFile::kRoot, 0};
     if (static_cast<int>(frames_.size()) > limits_.max_depth) {
-      diagnostics_.error(location(at, ""),
+      diagnostics_.error(location(at),
                          "JSON syntax error: nesting deeper than " + std::to_string(limits_.max_depth));
       throw LimitPassed{};
     }
     const Frame& f = frames_.back();
-    if (f.value.is_object()) return f.child_pointer;
-    return f.value.where.pointer + "/" + std::to_string(f.size);
+    if (f.value.is_object()) return {f.container, f.key};
+    return {f.container, static_cast<std::uint32_t>(f.size)};
   }
 
   bool scalar(ConfigValue v, std::size_t at) {
-    v.where = location(at, place(at));
+    const auto [parent, token] = place(at);
+    v.where = location(at, parent, token);
     add(std::move(v));
     resume_ = read();
     return true;
@@ -242,7 +256,9 @@ class TreeBuilder {
     const std::size_t at = read() - 1;
     Frame f;
     f.value.kind = kind;
-    f.value.where = location(at, place(at));
+    const auto [parent, token] = place(at);
+    f.value.where = location(at, parent, token);
+    f.container = file_->add_container(parent, token, kind == ConfigValue::Kind::Array);
     f.first = kind == ConfigValue::Kind::Object ? member_scratch_.size() : scratch_.size();
     frames_.push_back(std::move(f));
     resume_ = read();
@@ -255,11 +271,11 @@ class TreeBuilder {
     ConfigValue v = std::move(f.value);
     if (v.is_array()) {
       const auto first = scratch_.begin() + static_cast<std::ptrdiff_t>(f.first);
-      v.elements.assign(std::make_move_iterator(first), std::make_move_iterator(scratch_.end()));
+      v.mutable_elements().assign(std::make_move_iterator(first), std::make_move_iterator(scratch_.end()));
       scratch_.erase(first, scratch_.end());
     } else {
       const auto first = member_scratch_.begin() + static_cast<std::ptrdiff_t>(f.first);
-      v.members.assign(std::make_move_iterator(first), std::make_move_iterator(member_scratch_.end()));
+      v.mutable_members().assign(std::make_move_iterator(first), std::make_move_iterator(member_scratch_.end()));
       member_scratch_.erase(first, member_scratch_.end());
     }
     frames_.pop_back();
@@ -268,13 +284,14 @@ class TreeBuilder {
     return true;
   }
 
-  std::size_t find_member(const Frame& f, const std::string& key) const {
+  std::size_t find_member(const Frame& f, std::uint32_t key) const {
     if (f.index) {
       const auto it = f.index->find(key);
       return it == f.index->end() ? kNone : it->second;
     }
+    const ConfigKey& k = file_->key(key);  // interned: the same key is the same text object
     for (std::size_t i = 0; i < f.size; ++i)
-      if (member_scratch_[f.first + i].first == key) return i;
+      if (member_scratch_[f.first + i].first.shares_text_with(k)) return i;
     return kNone;
   }
 
@@ -299,20 +316,23 @@ class TreeBuilder {
     if (f.replaces != kNone) {
       member_scratch_[f.first + f.replaces].second = std::move(v);
     } else {
-      member_scratch_.emplace_back(std::move(f.key), std::move(v));
+      member_scratch_.emplace_back(file_->key(f.key), std::move(v));
       ++f.size;
       if (f.index) {
-        f.index->emplace(member_scratch_.back().first, f.size - 1);
+        f.index->emplace(f.key, f.size - 1);
       } else if (f.size > kIndexFrom) {
-        f.index = std::make_unique<std::unordered_map<std::string, std::size_t>>();
-        for (std::size_t i = 0; i < f.size; ++i) f.index->emplace(member_scratch_[f.first + i].first, i);
+        f.index = std::make_unique<std::unordered_map<std::uint32_t, std::size_t>>();
+        for (std::size_t i = 0; i < f.size; ++i) f.index->emplace(key_id(member_scratch_[f.first + i].first), i);
       }
     }
     next_ = Expect::CommaOrObjectEnd;
   }
 
+  std::uint32_t key_id(const ConfigKey& k) const { return key_ids_.at(k.str()); }
+
   const std::string& s_;
-  std::shared_ptr<const std::string> file_;
+  SourceFileRef file_;
+  std::unordered_map<std::string, std::uint32_t> key_ids_;
   Diagnostics& diagnostics_;
   const ReadLimits& limits_;
   LineCursor cursor_;
@@ -331,7 +351,7 @@ class TreeBuilder {
 
 std::optional<ConfigValue> parse_json(const std::string& text, const std::string& file, Diagnostics& diagnostics,
                                       const ReadLimits& limits) {
-  return TreeBuilder(text, std::make_shared<const std::string>(file), diagnostics, limits).run();
+  return TreeBuilder(text, file, diagnostics, limits).run();
 }
 
 }  // namespace motive

@@ -173,15 +173,15 @@ std::vector<fs::path> scenario_plugin_folders(const ConfigFile& scenario, const 
   std::error_code ec;
   std::vector<fs::path> trusted;
   for (const fs::path& t : trust.trusted) trusted.push_back(fs::weakly_canonical(fs::absolute(t, ec), ec));
-  for (const ConfigValue& v : list->elements) {
+  for (const ConfigValue& v : list->elements()) {
     if (!v.is_string()) {
       diagnostics.error(v.where, "expected a folder name (a string), got " + v.describe());
       continue;
     }
-    const fs::path given(v.string);
+    const fs::path given(v.string());
     const fs::path p = given.is_absolute() ? given : (scenario.path.parent_path() / given).lexically_normal();
     if (fs::exists(p, ec) && !fs::is_directory(p, ec)) {
-      diagnostics.error(v.where, "\"" + v.string + "\" is a file: \"Plugin Folders\" lists folders, and no config " +
+      diagnostics.error(v.where, "\"" + v.string() + "\" is a file: \"Plugin Folders\" lists folders, and no config " +
                                      "can name a library");
       continue;
     }
@@ -387,7 +387,7 @@ class TreeFactory final : public SubsystemFactory {
       for (const ConfigNode& n : tree_.nodes())
         if (n.reference_name == name) return registry_.instantiate(n, options_, data_, diagnostics_, &tree_);
       // not in the tree: the file was missing or unreadable (already reported) or names no template
-      diagnostics_.error(name->where, "\"" + name->string + "\" does not describe a subsystem (no Type and Template)");
+      diagnostics_.error(name->where, "\"" + name->string() + "\" does not describe a subsystem (no Type and Template)");
       return nullptr;
     } catch (const std::exception& e) {
       diagnostics_.error(referring_object.where, e.what());

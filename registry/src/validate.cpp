@@ -36,7 +36,7 @@ class Validator {
     // each key known and well-formed
     std::vector<std::string> known;
     for (const motive_param& p : params) known.emplace_back(p.key);
-    for (const auto& [key, child] : v.members) {
+    for (const auto& [key, child] : v.members()) {
       const motive_param* p = find(params, key);
       if (p) {
         value(child, *p);
@@ -77,8 +77,8 @@ class Validator {
 
   // An array of n numbers each within the range.
   bool numbers(const ConfigValue& v, std::size_t n, const motive_param& p, bool check_range) const {
-    if (!v.is_array() || (n && v.elements.size() != n)) return false;
-    for (const ConfigValue& e : v.elements)
+    if (!v.is_array() || (n && v.elements().size() != n)) return false;
+    for (const ConfigValue& e : v.elements())
       if (!e.is_number() || (check_range && !in_range(e.number, p))) return false;
     return true;
   }
@@ -101,7 +101,7 @@ class Validator {
         bool ok = numbers(v, 4, p, false);
         if (ok) {
           double n2 = 0;
-          for (const ConfigValue& e : v.elements) n2 += e.number * e.number;
+          for (const ConfigValue& e : v.elements()) n2 += e.number * e.number;
           ok = n2 > 1e-24 && std::isfinite(n2);
         }
         if (!ok) wrong(v, p);
@@ -116,10 +116,10 @@ class Validator {
           wrong(v, p);
         } else if (options_.data) {
           std::vector<std::filesystem::path> searched;
-          if (!options_.data->resolve(v.string, options_.referring_dir, &searched)) {
+          if (!options_.data->resolve(v.string(), options_.referring_dir, &searched)) {
             std::string folders;
             for (const auto& s : searched) folders += (folders.empty() ? "" : ", ") + s.generic_string();
-            d_.error(v.where, "cannot find the file \"" + v.string + "\" (searched " + folders + ")", context_);
+            d_.error(v.where, "cannot find the file \"" + v.string() + "\" (searched " + folders + ")", context_);
           }
         }
         break;
@@ -128,9 +128,9 @@ class Validator {
         if (!v.is_array()) {
           wrong(v, p);
         } else if (p.num_children) {
-          for (const ConfigValue& e : v.elements) object(e, children_of(p), false);
+          for (const ConfigValue& e : v.elements()) object(e, children_of(p), false);
         } else {
-          for (const ConfigValue& e : v.elements)
+          for (const ConfigValue& e : v.elements())
             if (!e.is_number() || !in_range(e.number, p)) wrong(e, p);
         }
         break;
@@ -140,11 +140,11 @@ class Validator {
   }
 
   void table(const ConfigValue& v, const motive_param& p) {
-    if (!v.is_array() || v.elements.empty()) return wrong(v, p);
+    if (!v.is_array() || v.elements().empty()) return wrong(v, p);
     double last_x = -INFINITY;
-    for (const ConfigValue& row : v.elements) {
+    for (const ConfigValue& row : v.elements()) {
       if (!numbers(row, 2, p, false)) return wrong(row, p);
-      const double x = row.elements[0].number;
+      const double x = row.elements()[0].number;
       if (!(x > last_x)) {
         d_.error(row.where, "expected x strictly increasing in " + describe_expected(p) + ", got " +
                                 row.describe() + " after x = " + format_number(last_x),

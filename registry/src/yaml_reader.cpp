@@ -1,11 +1,14 @@
 // YAML into the same ConfigValue tree as JSON, positions from yaml-cpp's marks.
 #include "motive/registry/config_reader.h"
 
+#include "motive/plugin_api/source_file.h"
+
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
 #include <memory>
+#include <unordered_map>
 
 namespace motive {
 
@@ -33,7 +36,7 @@ void plain_scalar(const std::string& s, ConfigValue& v) {
     return;
   }
   v.kind = ConfigValue::Kind::String;
-  v.string = s;
+  v.mutable_string() = s;
 }
 
 // Thrown when a limit is passed (the message is already in the diagnostics).
@@ -45,13 +48,16 @@ struct LimitPassed {};
 // a budget.
 class Converter {
  public:
-  Converter(std::shared_ptr<const std::string> file, Diagnostics& d, const ReadLimits& limits)
-      : file_(std::move(file)), diagnostics_(d), limits_(limits) {}
+  Converter(const std::string& file, Diagnostics& d, const ReadLimits& limits)
+      : file_(new SourceFile(file)), diagnostics_(d), limits_(limits) {}
 
-  ConfigValue convert(const YAML::Node& node, const std::string& pointer, int depth) {
+  // `node`, whose parent container is `parent` (SourceFile::kRoot for the
+  // root) and token there `token`
+  ConfigValue convert(const YAML::Node& node, std::uint32_t parent, std::uint32_t token, int depth) {
     ConfigValue v;
     const YAML::Mark mark = node.Mark();
-    v.where = {file_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0, pointer};
+    v.where = SourceLocation(file_.get(), mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
+                             parent, token);
     if (++values_ > limits_.max_yaml_values)
       fail(v.where, "the YAML expands to more than " + std::to_string(limits_.max_yaml_values) +
                         " values, each use of an alias counted (the reader's limit)");
@@ -64,28 +70,34 @@ class Converter {
       case YAML::NodeType::Scalar:
         if (node.Tag() == "!") {  // quoted: always a string
           v.kind = ConfigValue::Kind::String;
-          v.string = node.Scalar();
+          v.mutable_string() = node.Scalar();
         } else {
           plain_scalar(node.Scalar(), v);
         }
         break;
-      case YAML::NodeType::Sequence:
+      case YAML::NodeType::Sequence: {
         v.kind = ConfigValue::Kind::Array;
         if (node.size() > limits_.max_array_values)
           fail(v.where, "more than " + std::to_string(limits_.max_array_values) +
                             " values in one array (the reader's limit on table and curve points)");
-        v.elements.reserve(node.size());
+        const std::uint32_t self = file_->add_container(parent, token, true);
+        auto& elements = v.mutable_elements();
+        elements.reserve(node.size());
         for (const YAML::Node& e : node)
-          v.elements.push_back(convert(e, pointer + "/" + std::to_string(v.elements.size()), depth + 1));
+          elements.push_back(convert(e, self, static_cast<std::uint32_t>(elements.size()), depth + 1));
         break;
-      case YAML::NodeType::Map:
+      }
+      case YAML::NodeType::Map: {
         v.kind = ConfigValue::Kind::Object;
-        v.members.reserve(node.size());
+        const std::uint32_t self = file_->add_container(parent, token, false);
+        auto& members = v.mutable_members();
+        members.reserve(node.size());
         for (const auto& kv : node) {
-          const std::string key = kv.first.Scalar();
-          v.members.emplace_back(key, convert(kv.second, pointer + "/" + json_pointer_token(key), depth + 1));
+          const std::uint32_t key = intern(kv.first.Scalar());
+          members.emplace_back(file_->key(key), convert(kv.second, self, key, depth + 1));
         }
         break;
+      }
     }
     return v;
   }
@@ -96,7 +108,17 @@ class Converter {
     throw LimitPassed{};
   }
 
-  std::shared_ptr<const std::string> file_;
+  // one entry per distinct key in the file's table
+  std::uint32_t intern(const std::string& k) {
+    const auto it = key_ids_.find(k);
+    if (it != key_ids_.end()) return it->second;
+    const std::uint32_t id = file_->add_key(ConfigKey(k));
+    key_ids_.emplace(k, id);
+    return id;
+  }
+
+  SourceFileRef file_;
+  std::unordered_map<std::string, std::uint32_t> key_ids_;
   Diagnostics& diagnostics_;
   const ReadLimits& limits_;
   std::size_t values_ = 0;
@@ -109,7 +131,7 @@ std::optional<ConfigValue> parse_yaml(const std::string& text, const std::string
   auto name = std::make_shared<const std::string>(file);
   try {
     const YAML::Node root = YAML::Load(text);
-    return Converter(name, diagnostics, limits).convert(root, "", 0);
+    return Converter(file, diagnostics, limits).convert(root, SourceFile::kRoot, 0, 0);
   } catch (const LimitPassed&) {
     return std::nullopt;
   } catch (const YAML::DeepRecursion& e) {

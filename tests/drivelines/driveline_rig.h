@@ -49,7 +49,7 @@ inline std::vector<std::string> corpus_files(const std::string& template_name, c
     if (config.diagnostics().has_errors() || !config.has_node()) continue;
     const ConfigValue* t = config.value().find("Template");
     const ConfigValue* y = config.value().find("Type");
-    if (!t || t->string != template_name || (!type.empty() && (!y || y->string != type))) continue;
+    if (!t || t->string() != template_name || (!type.empty() && (!y || y->string() != type))) continue;
     out.push_back(rel);
   }
   std::sort(out.begin(), out.end());

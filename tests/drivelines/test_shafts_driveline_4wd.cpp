@@ -110,7 +110,7 @@ TEST(ShaftsDriveline4WDCorpus, HmmwvAxleSpeedsFollowTheReduction) {
   EXPECT_LT((rate - a).norm(), 1e-9 * a.norm()) << rate.transpose() << " vs " << a.transpose();
   EXPECT_LT((w - a * 0.3).norm(), 1e-4 * (a * 0.3).norm());
   // the shafts' relations, by name
-  const std::string name = config.value().find("Name")->string;
+  const std::string name = config.value().find("Name")->string();
   const ShaftId fs = *rig.system.find_shaft(name + "_front_shaft"), rs = *rig.system.find_shaft(name + "_rear_shaft");
   EXPECT_NEAR(0.5 * (w[0] + w[1]), -n(gr, "Front Conical Gear") * rig.speed(fs), 1e-12);
   EXPECT_NEAR(0.5 * (w[2] + w[3]), -n(gr, "Rear Conical Gear") * rig.speed(rs), 1e-12);

@@ -61,7 +61,7 @@ struct InlineConfig {
 // [[x, y], ...] of a config value, as written.
 inline std::vector<std::pair<double, double>> table_of(const ConfigValue& v) {
   std::vector<std::pair<double, double>> t;
-  for (const ConfigValue& row : v.elements) t.emplace_back(row.elements.at(0).number, row.elements.at(1).number);
+  for (const ConfigValue& row : v.elements()) t.emplace_back(row.elements().at(0).number, row.elements().at(1).number);
   return t;
 }
 inline const ConfigValue& at(const ConfigValue& v, const std::string& key) {

@@ -82,7 +82,7 @@ TEST_F(PowertrainCorpus, EveryPowertrainFileValidatesAndBuilds) {
     LoadedConfig config(test::corpus_dir(), rel);
     if (config.diagnostics().has_errors() || !config.has_node()) continue;  // not JSON we read (M113's stray brace)
     const ConfigValue* t = config.value().find("Template");
-    if (!t || !t->is_string() || !templates.count(t->string)) continue;
+    if (!t || !t->is_string() || !templates.count(t->string())) continue;
     SCOPED_TRACE(rel);
     SubsystemPtr s = config.instantiate();
     ASSERT_TRUE(s) << config.diagnostics().to_string();

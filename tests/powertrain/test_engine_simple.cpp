@@ -136,7 +136,7 @@ TEST(EngineSimple, EveryCorpusFileBuildsAndSteps) {
     test::LoadedConfig config(test::corpus_dir(), rel);
     if (config.diagnostics().has_errors() || !config.has_node()) continue;
     const ConfigValue* t = config.value().find("Template");
-    if (!t || !t->is_string() || t->string != "EngineSimple") continue;
+    if (!t || !t->is_string() || t->string() != "EngineSimple") continue;
     SCOPED_TRACE(rel);
     SubsystemPtr s = config.instantiate();
     ASSERT_TRUE(s) << config.diagnostics().to_string();

@@ -212,7 +212,7 @@ TEST(ManualTransmissionShafts, EveryCorpusFileBuildsAndDrivesALoad) {
       test::expect_ok(t->synchronize(rig.system.time(), in));
       rig.system.step(1e-3);
     }
-    const double r2 = test::at(test::at(tc.value(), "Gear Box"), "Forward Gear Ratios").elements.at(1).number;
+    const double r2 = test::at(test::at(tc.value(), "Gear Box"), "Forward Gear Ratios").elements().at(1).number;
     EXPECT_GT(rig.system.shaft(load).speed, 1);
     EXPECT_NEAR(rig.system.shaft(load).speed, r2 * rig.system.shaft(engine.crankshaft()).speed,
                 1e-6 * rig.system.shaft(load).speed);

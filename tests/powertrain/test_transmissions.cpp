@@ -190,7 +190,7 @@ TEST(AutomaticTransmissionSimpleMap, UpshiftsInOrderAtTheMapSpeedsWithoutHunting
   ASSERT_TRUE(b);
   const ConfigValue& box = test::at(b->config->config->value(), "Gear Box");
   const ConfigValue& ratios = test::at(box, "Forward Gear Ratios");
-  const auto points = test::at(box, "Shift Points Map RPM").elements;
+  const auto points = test::at(box, "Shift Points Map RPM").elements();
   EXPECT_EQ(b->transmission().current_gear(), 1);
   const double torque = 400;
   const std::vector<Shift> shifts = run_up(*b, torque, 12.0, b->crank, b->load);
@@ -201,7 +201,7 @@ TEST(AutomaticTransmissionSimpleMap, UpshiftsInOrderAtTheMapSpeedsWithoutHunting
     EXPECT_EQ(shifts[i].to, static_cast<int>(i) + 2);
     // at the first step past gear i's upshift speed: within one step of
     // acceleration of it (the crankshaft gains at most T h / I_crank)
-    const double up = points[i].elements[1].number * kRpm;
+    const double up = points[i].elements()[1].number * kRpm;
     EXPECT_GT(shifts[i].input_speed, up);
     EXPECT_LT(shifts[i].input_speed, up + torque * 1e-3 / 0.5);
     if (i) {
@@ -209,7 +209,7 @@ TEST(AutomaticTransmissionSimpleMap, UpshiftsInOrderAtTheMapSpeedsWithoutHunting
     }
   }
   EXPECT_EQ(b->transmission().current_gear(), 6);
-  EXPECT_DOUBLE_EQ(b->transmission().current_ratio(), ratios.elements[5].number);
+  EXPECT_DOUBLE_EQ(b->transmission().current_ratio(), ratios.elements()[5].number);
 }
 
 // Chrono's shift rule (ChAutomaticTransmissionSimpleMap, release 9/10): up

@@ -25,7 +25,7 @@ set(_reg_defs
   MOTIVE_TEST_COMPOSITE_DIR="${_reg_plugins}/composite"
   MOTIVE_TEST_NONSENSE_DIR="${_reg_plugins}/nonsense")
 
-foreach(t plugin_api config_reader config_tree validate plugin_registry chrono_corpus)
+foreach(t plugin_api config_reader config_memory config_tree validate plugin_registry chrono_corpus)
   motive_add_test(test_registry_${t} registry/test_${t}.cpp)
   target_link_libraries(test_registry_${t} PRIVATE motive_registry)
   target_compile_definitions(test_registry_${t} PRIVATE ${_reg_defs})

@@ -32,13 +32,13 @@ TEST(ConfigReader, JsonWithCommentsKeepsPositionsAndPointers) {
   EXPECT_DOUBLE_EQ(mass->number, -5.8);
   EXPECT_EQ(mass->where.line, 6);
   EXPECT_EQ(mass->where.column, 15);
-  EXPECT_EQ(mass->where.pointer, "/Upper Control Arm/Mass");
+  EXPECT_EQ(mass->where.pointer(), "/Upper Control Arm/Mass");
   EXPECT_EQ(mass->where.to_string(), "Front.json:6:15 /Upper Control Arm/Mass");
-  const ConfigValue& loc = root->find("Axles")->elements[1].members[0].second;
-  EXPECT_EQ(loc.where.pointer, "/Axles/1/Suspension Location");
+  const ConfigValue& loc = root->find("Axles")->elements()[1].members()[0].second;
+  EXPECT_EQ(loc.where.pointer(), "/Axles/1/Suspension Location");
   EXPECT_EQ(loc.where.line, 9);
-  EXPECT_EQ(root->find("a/b~c")->where.pointer, "/a~1b~0c");
-  EXPECT_DOUBLE_EQ(root->find("Upper Control Arm")->find("Location")->elements[2].number, -0.3);
+  EXPECT_EQ(root->find("a/b~c")->where.pointer(), "/a~1b~0c");
+  EXPECT_DOUBLE_EQ(root->find("Upper Control Arm")->find("Location")->elements()[2].number, -0.3);
 }
 
 TEST(ConfigReader, MalformedJsonNamesLineAndColumn) {
@@ -169,7 +169,7 @@ TEST(ConfigReader, JsonValuesAndEscapes) {
                                " \"s\": \"\\ud83d\\ude00 \\u00e9\\t\\\"\"}",
                                "v.json", d);
   ASSERT_TRUE(root) << d.to_string();
-  const auto& v = root->find("v")->elements;
+  const auto& v = root->find("v")->elements();
   ASSERT_EQ(v.size(), 7u);
   EXPECT_TRUE(v[0].is_boolean() && v[0].boolean);
   EXPECT_TRUE(v[1].is_boolean() && !v[1].boolean);
@@ -179,7 +179,7 @@ TEST(ConfigReader, JsonValuesAndEscapes) {
   EXPECT_EQ(v[5].number, 1500);
   EXPECT_EQ(v[6].number, 1.2345678901234567890123e22);
   // U+1F600 from its surrogate pair, U+00E9, a tab, a quote: UTF-8
-  EXPECT_EQ(root->find("s")->string, "\xF0\x9F\x98\x80 \xC3\xA9\t\"");
+  EXPECT_EQ(root->find("s")->string(), "\xF0\x9F\x98\x80 \xC3\xA9\t\"");
   // the byte order mark is no character of the document but takes a column
   // (as before); the string on line 2 starts at column 7
   EXPECT_EQ(root->where.column, 2);
@@ -218,16 +218,16 @@ Nothing: ~
   Diagnostics d;
   const auto root = parse_yaml(text, "chassis.yaml", d);
   ASSERT_TRUE(root) << d.to_string();
-  const ConfigValue& c = root->find("Components")->elements.at(0);
+  const ConfigValue& c = root->find("Components")->elements().at(0);
   EXPECT_TRUE(c.find("Mass")->is_number());
   EXPECT_DOUBLE_EQ(c.find("Mass")->number, 2086.52);
   EXPECT_TRUE(c.find("Void")->is_boolean());
   EXPECT_TRUE(c.find("Label")->is_string());  // quoted stays a string
-  EXPECT_EQ(c.find("Label")->string, "12");
+  EXPECT_EQ(c.find("Label")->string(), "12");
   EXPECT_TRUE(root->find("Nothing")->is_null());
-  EXPECT_EQ(root->find("Name")->string, "HMMWV chassis");
+  EXPECT_EQ(root->find("Name")->string(), "HMMWV chassis");
   const ConfigValue& loc = *c.find("Centroidal Frame")->find("Location");
-  EXPECT_EQ(loc.where.pointer, "/Components/0/Centroidal Frame/Location");
+  EXPECT_EQ(loc.where.pointer(), "/Components/0/Centroidal Frame/Location");
   EXPECT_EQ(loc.where.line, 8);
   EXPECT_EQ(loc.where.column, 17);
 }
@@ -292,12 +292,12 @@ TEST(ConfigReader, MillionPointCurveOnOneLineKeepsColumns) {
   const auto root = parse_json(text, "curve.json", d);
   ASSERT_TRUE(root) << d.to_string();
   const ConfigValue& curve = *root->find("Spring Curve Data");
-  ASSERT_EQ(curve.elements.size(), static_cast<std::size_t>(n));
-  const ConfigValue& point = curve.elements.back();
+  ASSERT_EQ(curve.elements().size(), static_cast<std::size_t>(n));
+  const ConfigValue& point = curve.elements().back();
   EXPECT_EQ(point.where.line, 1);
   EXPECT_EQ(point.where.column, static_cast<int>(last) + 1);
-  EXPECT_EQ(point.where.pointer, "/Spring Curve Data/999999");
-  EXPECT_DOUBLE_EQ(point.elements[1].number, 1000.0 + (n - 1));
+  EXPECT_EQ(point.where.pointer(), "/Spring Curve Data/999999");
+  EXPECT_DOUBLE_EQ(point.elements()[1].number, 1000.0 + (n - 1));
 }
 
 TEST(ConfigReader, LimitsNameTheFileAndPosition) {

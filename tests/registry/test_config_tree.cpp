@@ -39,7 +39,7 @@ TEST(ConfigTree, FollowsEveryReferenceSpelling) {
   EXPECT_FALSE(tree.nodes()[4].first_use);
   EXPECT_EQ(tree.nodes()[5].label(), "Driveline ShaftsDriveline2WD");
   ASSERT_TRUE(tree.nodes()[1].reference);
-  EXPECT_EQ(tree.nodes()[1].reference->where.pointer, "/Chassis");
+  EXPECT_EQ(tree.nodes()[1].reference->where.pointer(), "/Chassis");
 }
 
 TEST(ConfigTree, YamlRefersToJson) {

@@ -104,7 +104,7 @@ TEST_F(DoubleWishboneCorpus, EveryDoubleWishboneFileBuildsAndSteps) {
     const std::string rel = std::filesystem::relative(e.path(), test::corpus_dir()).generic_string();
     const LoadedConfig config(test::corpus_dir(), rel);
     if (config.diagnostics().has_errors() || !config.has_node() || config.value().find("Template") == nullptr ||
-        config.value().find("Template")->string != "DoubleWishbone")
+        config.value().find("Template")->string() != "DoubleWishbone")
       continue;
     SCOPED_TRACE(rel);
     Diagnostics d;

@@ -53,8 +53,8 @@ class LoadedConfig {
 inline Vec3 vec3(const ConfigValue& node, const std::string& object, const std::string& key) {
   const ConfigValue* o = node.find(object);
   const ConfigValue* v = o ? o->find(key) : nullptr;
-  if (!v || v->elements.size() != 3) throw std::runtime_error("test: no " + object + "/" + key);
-  return {v->elements[0].number, v->elements[1].number, v->elements[2].number};
+  if (!v || v->elements().size() != 3) throw std::runtime_error("test: no " + object + "/" + key);
+  return {v->elements()[0].number, v->elements()[1].number, v->elements()[2].number};
 }
 
 // ---- the reference geometry -------------------------------------------------
@@ -226,10 +226,10 @@ inline double spring_tension(const ConfigValue& spring, double l) {
   const double x = l - spring.find("Free Length")->number;
   if (const ConfigValue* k = spring.find("Spring Coefficient")) return k->number * x;
   const ConfigValue& c = *spring.find("Spring Curve Data");
-  for (std::size_t i = 1; i < c.elements.size(); ++i) {
-    const double x0 = c.elements[i - 1].elements[0].number, x1 = c.elements[i].elements[0].number;
-    if (x <= x1 || i + 1 == c.elements.size()) {
-      const double y0 = c.elements[i - 1].elements[1].number, y1 = c.elements[i].elements[1].number;
+  for (std::size_t i = 1; i < c.elements().size(); ++i) {
+    const double x0 = c.elements()[i - 1].elements()[0].number, x1 = c.elements()[i].elements()[0].number;
+    if (x <= x1 || i + 1 == c.elements().size()) {
+      const double y0 = c.elements()[i - 1].elements()[1].number, y1 = c.elements()[i].elements()[1].number;
       return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
     }
   }
@@ -289,7 +289,7 @@ inline void check_wheel_travel(const LoadedConfig& config, const ConfigValue& sp
   if (::testing::Test::HasFatalFailure()) return;
   const Hardpoints h = Hardpoints::read(config.value());
   const WishboneGeometry geometry(h, spin_axis0);
-  const std::string name = config.value().find("Name")->string;
+  const std::string name = config.value().find("Name")->string();
   const System& sys = rig.system;
   const auto upright = sys.find_body(name + "_upright_L");
   ASSERT_TRUE(upright);

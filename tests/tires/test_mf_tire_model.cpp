@@ -126,7 +126,7 @@ TEST(MFClosedForms, PressureScalesTheVerticalSpringByOnePlusPfz1Dpi) {
   ConfigValue p;
   p.kind = ConfigValue::Kind::Number;
   p.number = 1.25 * kP0;
-  high.members.emplace_back("Inflation Pressure [Pa]", p);
+  high.mutable_members().emplace_back("Inflation Pressure [Pa]", p);
   const auto raised = plugins::mf_tire::read_params(high, {kCorpus.string()});
   EXPECT_DOUBLE_EQ(raised.pressure, 1.25 * kP0);
   constexpr double PFZ1 = 0.88241;

@@ -27,9 +27,9 @@ inline const std::filesystem::path kCorpus =
 // Every "Mass" below `v`.
 inline double file_masses(const motive::ConfigValue& v) {
   double m = 0;
-  for (const auto& [key, child] : v.members)
+  for (const auto& [key, child] : v.members())
     m += (key == "Mass" || key == "Mass [kg]") && child.is_number() ? child.number : file_masses(child);
-  for (const motive::ConfigValue& e : v.elements) m += file_masses(e);
+  for (const motive::ConfigValue& e : v.elements()) m += file_masses(e);
   return m;
 }
 
@@ -53,7 +53,7 @@ inline double vehicle_mass_by_hand(const std::string& file, double tire_mass, co
     m += file_masses(n.value());
     if (n.type == "Suspension") {
       const std::set<std::string> single = centre(n);
-      for (const auto& [key, child] : n.value().members)
+      for (const auto& [key, child] : n.value().members())
         if (child.is_object() && !single.count(key)) m += file_masses(child);
       if (extra) m += extra(n);
     }

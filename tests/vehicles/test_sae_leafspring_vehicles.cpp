@@ -47,7 +47,7 @@ double extra_masses(const ConfigNode& n) {
     return 2 * v.find("Leafspring")->find("Half Clamp")->find("Mass")->number;  // two halves a side
   double m = 0;
   if (n.template_name == "GenericWheeledSuspension")  // its mirrored bodies, once more
-    for (const ConfigValue& b : v.find("Bodies")->elements)
+    for (const ConfigValue& b : v.find("Bodies")->elements())
       if (b.find("Mirrored")->boolean) m += b.find("Mass")->number;
   return m;
 }

@@ -27,7 +27,7 @@ Mat3 inertia_matrix(const Vec3& moments, const Vec3& products) {
 
 std::vector<MassComponent> read_mass_components(const ConfigValue& config) {
   std::vector<MassComponent> out;
-  for (const ConfigValue& c : require(config, "Components").elements) {
+  for (const ConfigValue& c : require(config, "Components").elements()) {
     const ConfigValue& frame = require(c, "Centroidal Frame");
     MassComponent k;
     k.p_RCi_R = read_vec3(frame, "Location");

@@ -15,7 +15,7 @@ constexpr motive_param kParams[] = {
 drivers::DriverData read_data(const ConfigValue& config, const CreateContext& context) {
   const ConfigValue& file = require(config, "Data File");
   try {
-    const std::string path = drivers::resolve_data_file(file.string, context.data_path);
+    const std::string path = drivers::resolve_data_file(file.string(), context.data_path);
     return drivers::read_driver_data(path, path);
   } catch (const std::exception& e) {
     throw ConfigError(file.where, e.what());

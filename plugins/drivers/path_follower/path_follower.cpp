@@ -48,7 +48,7 @@ drivers::BezierPath read_path(const ConfigValue& config, const CreateContext& co
                                          : "missing the path: give \"Path File\" or \"Double Lane Change\"");
   if (file) {
     try {
-      const std::string path = drivers::resolve_data_file(file->string, context.data_path);
+      const std::string path = drivers::resolve_data_file(file->string(), context.data_path);
       return drivers::read_path_file(path, path);
     } catch (const ConfigError&) {
       throw;

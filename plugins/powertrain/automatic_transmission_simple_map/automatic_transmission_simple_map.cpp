@@ -35,14 +35,14 @@ AutomaticTransmissionSimpleMap::AutomaticTransmissionSimpleMap(const ConfigValue
   params_.ratios = powertrain::read_gear_ratios(box);
   const ConfigValue& map = require(box, "Shift Points Map RPM");
   const std::size_t n = params_.ratios.forward.size();
-  if (!map.is_array() || map.elements.size() != n)
+  if (!map.is_array() || map.elements().size() != n)
     throw ConfigError(map.where, "expected " + std::to_string(n) +
                                      " rows [downshift rpm, upshift rpm], one per forward gear, got " + map.describe());
-  for (const ConfigValue& row : map.elements) {
-    if (!row.is_array() || row.elements.size() != 2 || !row.elements[0].is_number() || !row.elements[1].is_number() ||
-        !std::isfinite(row.elements[0].number) || !std::isfinite(row.elements[1].number))
+  for (const ConfigValue& row : map.elements()) {
+    if (!row.is_array() || row.elements().size() != 2 || !row.elements()[0].is_number() || !row.elements()[1].is_number() ||
+        !std::isfinite(row.elements()[0].number) || !std::isfinite(row.elements()[1].number))
       throw ConfigError(row.where, "expected a pair [downshift rpm, upshift rpm], got " + row.describe());
-    const double down = row.elements[0].number, up = row.elements[1].number;
+    const double down = row.elements()[0].number, up = row.elements()[1].number;
     if (!(down >= 0) || !(up > down))
       throw ConfigError(row.where, "expected 0 <= downshift rpm < upshift rpm, got " + row.describe());
     params_.downshift.push_back(down * kRpmToRadPerS);

@@ -24,16 +24,16 @@ Curve read_curve(const ConfigValue& node, const std::string& key, double x_scale
   if (raw.empty()) throw ConfigError(table.where, "expected at least one point [x, y], got " + table.describe());
   std::vector<std::pair<double, double>> points;
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    const ConfigValue& row = table.elements[i];
+    const ConfigValue& row = table.elements()[i];
     const auto [x, y] = raw[i];
     if (!std::isfinite(x) || !std::isfinite(y)) throw ConfigError(row.where, "expected finite numbers, got " + row.describe());
     if (i > 0 && !(x > raw[i - 1].first))
       throw ConfigError(row.where, "expected the abscissae to increase strictly, got " + row.describe() + " after " +
-                                       table.elements[i - 1].describe());
+                                       table.elements()[i - 1].describe());
     if ((ordinate == Ordinate::Positive && !(y > 0)) || (ordinate == Ordinate::NonNegative && !(y >= 0)))
-      throw ConfigError(row.elements[1].where, std::string("expected a ") + what_y +
+      throw ConfigError(row.elements()[1].where, std::string("expected a ") + what_y +
                                                    (ordinate == Ordinate::Positive ? " > 0" : " >= 0") + ", got " +
-                                                   row.elements[1].describe());
+                                                   row.elements()[1].describe());
     points.emplace_back(x * x_scale, y);
   }
   return Curve(std::move(points));
@@ -72,9 +72,9 @@ void RatioCoupling::evaluate(const KinematicsView&, ConstraintOutput& out) const
 GearRatios read_gear_ratios(const ConfigValue& gear_box) {
   GearRatios g;
   const ConfigValue& fwd = require(gear_box, "Forward Gear Ratios");
-  if (!fwd.is_array() || fwd.elements.empty())
+  if (!fwd.is_array() || fwd.elements().empty())
     throw ConfigError(fwd.where, "expected an array of at least one gear ratio > 0, got " + fwd.describe());
-  for (const ConfigValue& e : fwd.elements) {
+  for (const ConfigValue& e : fwd.elements()) {
     if (!e.is_number() || !(e.number > 0) || !std::isfinite(e.number))
       throw ConfigError(e.where, "expected a forward gear ratio > 0 (output / input speed), got " + e.describe());
     g.forward.push_back(e.number);

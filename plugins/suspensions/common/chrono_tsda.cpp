@@ -97,13 +97,13 @@ double interpolate(const std::vector<std::pair<double, double>>& table, double x
 std::vector<std::pair<double, double>> read_curve(const ConfigValue& node, const std::string& key) {
   const ConfigValue& c = require(node, key);
   std::vector<std::pair<double, double>> table;
-  for (const ConfigValue& row : c.elements) {
-    if (row.elements.size() != 2 || !row.elements[0].is_number() || !row.elements[1].is_number())
+  for (const ConfigValue& row : c.elements()) {
+    if (row.elements().size() != 2 || !row.elements()[0].is_number() || !row.elements()[1].is_number())
       throw ConfigError(row.where, "expected a row [x, y] of two numbers");
-    if (!table.empty() && !(row.elements[0].number > table.back().first))
-      throw ConfigError(row.where, "expected x to increase from row to row, got " + format(row.elements[0].number) +
+    if (!table.empty() && !(row.elements()[0].number > table.back().first))
+      throw ConfigError(row.where, "expected x to increase from row to row, got " + format(row.elements()[0].number) +
                                        " after " + format(table.back().first));
-    table.emplace_back(row.elements[0].number, row.elements[1].number);
+    table.emplace_back(row.elements()[0].number, row.elements()[1].number);
   }
   if (table.size() < 2) throw ConfigError(c.where, "expected at least two rows [x, y], got " + format(table.size()));
   return table;

@@ -34,32 +34,32 @@ void read_map(const ConfigValue& node, TsdaParams& t) {
   const ConfigValue* defs = node.find("Deformation");
   const ConfigValue& map = require(node, "Map Data");
   if (!defs) throw ConfigError(map.where, "Map Data needs the \"Deformation\" lengths of its columns");
-  for (const ConfigValue& e : defs->elements) t.map_lengths.push_back(e.number);
+  for (const ConfigValue& e : defs->elements()) t.map_lengths.push_back(e.number);
   const std::size_t n = t.map_lengths.size();
   for (std::size_t j = 1; j < n; ++j)
     if (!(t.map_lengths[j] > t.map_lengths[j - 1]))
-      throw ConfigError(defs->elements[j].where, "the Deformation lengths must increase strictly, got " +
+      throw ConfigError(defs->elements()[j].where, "the Deformation lengths must increase strictly, got " +
                                                      format(t.map_lengths[j - 1]) + " then " +
                                                      format(t.map_lengths[j]));
   if (n < 2) throw ConfigError(defs->where, "expected at least 2 Deformation lengths, got " + std::to_string(n));
-  if (!map.is_array() || map.elements.size() < 2)
+  if (!map.is_array() || map.elements().size() < 2)
     throw ConfigError(map.where, "expected at least 2 rows [speed, force...], got " + map.describe());
-  for (const ConfigValue& row : map.elements) {
-    if (!row.is_array() || row.elements.size() != n + 1)
+  for (const ConfigValue& row : map.elements()) {
+    if (!row.is_array() || row.elements().size() != n + 1)
       throw ConfigError(row.where, "expected a row of " + std::to_string(n + 1) +
                                        " numbers (speed, then one force per "
                                        "Deformation length), got " +
                                        row.describe());
-    for (const ConfigValue& e : row.elements)
+    for (const ConfigValue& e : row.elements())
       if (!e.is_number() || !std::isfinite(e.number))
         throw ConfigError(e.where, "expected a number, got " + e.describe());
-    const double v = row.elements[0].number;
+    const double v = row.elements()[0].number;
     if (!t.map_speeds.empty() && !(v > t.map_speeds.back()))
-      throw ConfigError(row.elements[0].where, "the speeds of Map Data must increase strictly, got " +
+      throw ConfigError(row.elements()[0].where, "the speeds of Map Data must increase strictly, got " +
                                                    format(t.map_speeds.back()) + " then " + format(v));
     t.map_speeds.push_back(v);
     std::vector<double> f;
-    for (std::size_t j = 1; j <= n; ++j) f.push_back(row.elements[j].number);
+    for (std::size_t j = 1; j <= n; ++j) f.push_back(row.elements()[j].number);
     t.map_force.push_back(std::move(f));
   }
 }
@@ -70,7 +70,7 @@ void check_curve(const ConfigValue& node, const std::string& key, const std::vec
   for (std::size_t i = 1; i < c.size(); ++i)
     if (!(c[i].first > c[i - 1].first))
       throw ConfigError(
-          require(node, key).elements[i].where,
+          require(node, key).elements()[i].where,
           "the abscissae must increase strictly, got " + format(c[i - 1].first) + " then " + format(c[i].first));
 }
 

@@ -116,16 +116,16 @@ Gws::BodyRef read_ref(const ConfigValue& v) {
   Gws::BodyRef r;
   std::string name;
   if (v.is_string()) {
-    name = v.string;
-  } else if (v.is_array() && v.elements.size() == 2 && v.elements[0].is_string() && v.elements[1].is_string()) {
-    name = v.elements[0].string;
-    const std::string& side = v.elements[1].string;
+    name = v.string();
+  } else if (v.is_array() && v.elements().size() == 2 && v.elements()[0].is_string() && v.elements()[1].is_string()) {
+    name = v.elements()[0].string();
+    const std::string& side = v.elements()[1].string();
     if (side == "Left")
       r.side = 0;
     else if (side == "Right")
       r.side = 1;
     else
-      throw ConfigError(v.elements[1].where, "expected \"Left\" or \"Right\", got \"" + side + "\"");
+      throw ConfigError(v.elements()[1].where, "expected \"Left\" or \"Right\", got \"" + side + "\"");
   } else {
     throw ConfigError(v.where, "expected a body name or [name, \"Left\"|\"Right\"], got " + v.describe());
   }
@@ -144,7 +144,7 @@ Gws::BodyRef read_ref(const ConfigValue& v) {
 
 Gws::JointType read_joint_type(const ConfigValue& joint) {
   const ConfigValue& t = require(joint, "Type");
-  const std::string& s = t.string;
+  const std::string& s = t.string();
   if (s == "Revolute") return Gws::JointType::Revolute;
   if (s == "Spherical") return Gws::JointType::Spherical;
   if (s == "Universal") return Gws::JointType::Universal;
@@ -161,15 +161,15 @@ Gws::JointType read_joint_type(const ConfigValue& joint) {
 // Point2), so the laws are read by the same code as DoubleWishbone's.
 ConfigValue with_location_keys(const ConfigValue& node) {
   ConfigValue copy = node;
-  copy.members.emplace_back("Location Chassis", require(node, "Point1"));
-  copy.members.emplace_back("Location Other", require(node, "Point2"));
+  copy.mutable_members().emplace_back("Location Chassis", require(node, "Point1"));
+  copy.mutable_members().emplace_back("Location Other", require(node, "Point2"));
   return copy;
 }
 
 const std::vector<ConfigValue>& list(const ConfigValue& config, const char* key) {
   static const std::vector<ConfigValue> none;
   const ConfigValue* v = config.find(key);
-  return v && v->is_array() ? v->elements : none;
+  return v && v->is_array() ? v->elements() : none;
 }
 
 Mat3 rotation(const ConfigValue& node, const std::string& key) {
@@ -199,7 +199,7 @@ GenericWheeledSuspension::GenericWheeledSuspension(const ConfigValue& config, co
     throw ConfigError(require(spindle, "COM").where,
                       "expected a left-side point (y > 0 m), got " + format(p.spindle.p_RBo_R));
   p.spindle_attachment = read_ref(require(spindle, "Attachment Body"));
-  if (const ConfigValue* a = config.find("Antiroll Body"); a && !(a->is_string() && a->string.empty()))
+  if (const ConfigValue* a = config.find("Antiroll Body"); a && !(a->is_string() && a->string().empty()))
     p.antiroll = read_ref(*a);
   p.axle_inertia = wishbone::read_positive(require(config, "Axle"), "Inertia");
 

@@ -59,11 +59,11 @@ bool read_pair(const ConfigValue& geometry, const char* key, double& a, double& 
     problems.push_back({geometry.where, std::string("expected \"") + key + "\": [a, b] in m for a height-map patch"});
     return false;
   }
-  if (!v->is_array() || v->elements.size() != 2 || !v->elements[0].is_number() || !v->elements[1].is_number()) {
+  if (!v->is_array() || v->elements().size() != 2 || !v->elements()[0].is_number() || !v->elements()[1].is_number()) {
     problems.push_back({v->where, "expected two numbers [a, b] in m, got " + v->describe()});
     return false;
   }
-  a = v->elements[0].number, b = v->elements[1].number;
+  a = v->elements()[0].number, b = v->elements()[1].number;
   return true;
 }
 
@@ -96,11 +96,11 @@ void set_material(Patch& p, const Material& m) {
 // The file a "... Filename" key names, resolved, or a problem naming the key.
 bool find_file(const ConfigValue& v, const std::vector<std::string>& data_path, std::string& path,
                std::vector<Problem>& problems) {
-  path = find_data_file(v.string, data_path);
+  path = find_data_file(v.string(), data_path);
   if (!path.empty()) return true;
   std::string folders;
   for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;
-  problems.push_back({v.where, "cannot find the file \"" + v.string + "\" (searched " + folders + ")"});
+  problems.push_back({v.where, "cannot find the file \"" + v.string() + "\" (searched " + folders + ")"});
   return false;
 }
 
@@ -271,12 +271,12 @@ Status RigidTerrain::initialize(const BuildContext& ctx) noexcept {
 RigidTerrain::RigidTerrain(const ConfigValue& config, const CreateContext& context)
     : TerrainSubsystem(read_string(config, "Name", "rigid_terrain")) {
   const ConfigValue& patches = require(config, "Patches");
-  if (!patches.is_array() || patches.elements.empty())
+  if (!patches.is_array() || patches.elements().empty())
     throw ConfigError(patches.where, "expected an array of at least one patch, got " + patches.describe());
   // every patch's problems, reported together
   std::vector<Problem> problems;
-  for (std::size_t i = 0; i < patches.elements.size(); ++i)
-    read_patch(patches.elements[i], static_cast<int>(i), context.data_path, params_, problems);
+  for (std::size_t i = 0; i < patches.elements().size(); ++i)
+    read_patch(patches.elements()[i], static_cast<int>(i), context.data_path, params_, problems);
   if (!problems.empty()) {
     std::string message = problems.front().message;
     for (std::size_t i = 1; i < problems.size(); ++i) {
@@ -288,7 +288,7 @@ RigidTerrain::RigidTerrain(const ConfigValue& config, const CreateContext& conte
     throw ConfigError(problems.front().where, message);
   }
   if (const ConfigValue* contact = config.find("Mesh Contact")) {
-    const std::string kind = contact->is_string() ? contact->string : std::string{};
+    const std::string kind = contact->is_string() ? contact->string() : std::string{};
     if (kind != "mesh" && kind != "height field")
       throw ConfigError(contact->where, "expected \"mesh\" or \"height field\", got " + contact->describe());
     params_.mesh_as_height_field = kind == "height field";

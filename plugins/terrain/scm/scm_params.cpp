@@ -157,8 +157,8 @@ Params read_params(const ConfigValue& config) {
     p.add(soil->where, "expected \"Bekker Kphi\" or \"Bekker Kc\" > 0: with both 0 the soil carries no load");
 
   if (const ConfigValue* loc = config.find("Location")) {
-    if (loc->is_array() && loc->elements.size() == 3 && loc->elements[0].is_number() &&
-        loc->elements[1].is_number() && loc->elements[2].is_number())
+    if (loc->is_array() && loc->elements().size() == 3 && loc->elements()[0].is_number() &&
+        loc->elements()[1].is_number() && loc->elements()[2].is_number())
       out.center_W = as_vec3(*loc);
     else
       p.add(loc->where, "expected [x, y, z] in m, got " + loc->describe());

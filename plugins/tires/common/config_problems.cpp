@@ -55,31 +55,31 @@ void pair_at(const ConfigValue& node, const std::string& key, const std::string&
   const std::string expected = "two numbers > 0" + (unit.empty() ? "" : " " + unit) + " [at Fz_nom, at 2 Fz_nom]";
   const ConfigValue* v = node.find(key);
   if (!v) return p.missing(node, key, expected);
-  bool ok = v->is_array() && v->elements.size() == 2;
+  bool ok = v->is_array() && v->elements().size() == 2;
   for (std::size_t i = 0; ok && i < 2; ++i)
-    ok = v->elements[i].is_number() && std::isfinite(v->elements[i].number) && v->elements[i].number > 0;
+    ok = v->elements()[i].is_number() && std::isfinite(v->elements()[i].number) && v->elements()[i].number > 0;
   if (!ok) return p.add(v->where, "expected " + expected + ", got " + v->describe());
-  out[0] = v->elements[0].number;
-  out[1] = v->elements[1].number;
+  out[0] = v->elements()[0].number;
+  out[1] = v->elements()[1].number;
 }
 
 void inertia_at(const ConfigValue& node, const std::string& key, Vec3& out, ConfigProblems& p) {
   const ConfigValue* in = node.find(key);
-  bool ok = in && in->is_array() && in->elements.size() == 3;
-  for (std::size_t i = 0; ok && i < 3; ++i) ok = in->elements[i].is_number() && in->elements[i].number > 0;
+  bool ok = in && in->is_array() && in->elements().size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) ok = in->elements()[i].is_number() && in->elements()[i].number > 0;
   if (!in) p.missing(node, key, "three numbers > 0 kg m^2");
   else if (!ok) p.add(in->where, "expected three numbers > 0 kg m^2, got " + in->describe());
-  else out = Vec3(in->elements[0].number, in->elements[1].number, in->elements[2].number);
+  else out = Vec3(in->elements()[0].number, in->elements()[1].number, in->elements()[2].number);
 }
 
 void spring_curve_at(const ConfigValue& curve, std::vector<std::pair<double, double>>& out, ConfigProblems& p) {
-  bool ok = curve.is_array() && curve.elements.size() >= 2;
+  bool ok = curve.is_array() && curve.elements().size() >= 2;
   double last_d = -1, last_f = -1;
-  for (const ConfigValue& row : curve.elements) {
+  for (const ConfigValue& row : curve.elements()) {
     if (!ok) break;
-    ok = row.is_array() && row.elements.size() == 2 && row.elements[0].is_number() && row.elements[1].is_number();
+    ok = row.is_array() && row.elements().size() == 2 && row.elements()[0].is_number() && row.elements()[1].is_number();
     if (!ok) break;
-    const double d = row.elements[0].number, f = row.elements[1].number;
+    const double d = row.elements()[0].number, f = row.elements()[1].number;
     ok = d >= 0 && d > last_d && f >= 0 && f >= last_f;
     last_d = d, last_f = f;
     out.emplace_back(d, f);

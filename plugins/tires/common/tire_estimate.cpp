@@ -62,8 +62,8 @@ TireFamily read_tire_family(const ConfigValue& root, ConfigProblems& p) {
   const ConfigValue* type = root.find("Vehicle Type");
   if (!type) {
     p.missing(root, "Vehicle Type", "\"Truck\" or \"Passenger\" (needed to estimate the coefficients)");
-  } else if (type->is_string() && (type->string == "Truck" || type->string == "Passenger")) {
-    return type->string == "Truck" ? TireFamily::Truck : TireFamily::Passenger;
+  } else if (type->is_string() && (type->string() == "Truck" || type->string() == "Passenger")) {
+    return type->string() == "Truck" ? TireFamily::Truck : TireFamily::Passenger;
   } else {
     p.add(type->where, "expected \"Truck\" or \"Passenger\", got " + type->describe());
   }

@@ -79,9 +79,9 @@ Params read_params(const ConfigValue& node) {
   tire_common::inertia_at(node, "Inertia", out.inertia, p);
   out.mu0 = number_or(node, "Coefficient of Friction", false, true, "", 0.8, p);
   if (const ConfigValue* m = node.find("Slip Model")) {
-    if (m->is_string() && m->string == "steady state")
+    if (m->is_string() && m->string() == "steady state")
       out.slip_model = SlipModel::SteadyState;
-    else if (m->is_string() && m->string == "relaxation")
+    else if (m->is_string() && m->string() == "relaxation")
       out.slip_model = SlipModel::Relaxation;
     else
       p.add(m->where, "expected \"steady state\" or \"relaxation\", got " + m->describe());

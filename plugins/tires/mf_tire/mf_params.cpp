@@ -343,11 +343,11 @@ TirFile inline_tir(const ConfigValue& node, std::map<std::string, SourceLocation
     const std::string name = section;
     const bool text_allowed = name == "MDI_HEADER" || name == "UNITS" || name == "MODEL";
     text << "[" << section << "]\n";
-    for (const auto& [key, v] : s->members) {
+    for (const auto& [key, v] : s->members()) {
       if (v.is_number() && std::isfinite(v.number)) {
-        text << key << " = " << v.number << "\n";
-      } else if (text_allowed && v.is_string() && v.string.find('\'') == std::string::npos) {
-        text << key << " = '" << v.string << "'\n";
+        text << key.str() << " = " << v.number << "\n";
+      } else if (text_allowed && v.is_string() && v.string().find('\'') == std::string::npos) {
+        text << key.str() << " = '" << v.string() << "'\n";
       } else {
         problem(v.where, key + ": expected " + (text_allowed ? "a number or a name" : "a number") + ", got " +
                              v.describe());
@@ -391,11 +391,11 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
   }
   if (const ConfigValue* tir = node.find("TIR Specification File")) {
     if (!tir->is_string()) throw ConfigError(tir->where, "expected a file name, got " + tir->describe());
-    const std::string path = find_data_file(tir->string, data_path, true);
+    const std::string path = find_data_file(tir->string(), data_path, true);
     if (path.empty()) {
       std::string folders;
       for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;
-      throw ConfigError(tir->where, "cannot find the property file \"" + tir->string + "\" (searched " + folders + ")");
+      throw ConfigError(tir->where, "cannot find the property file \"" + tir->string() + "\" (searched " + folders + ")");
     }
     try {
       const TirFile f = TirFile::read(path);

@@ -368,11 +368,11 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
   Params out;
   if (const ConfigValue* tir = node.find("TIR Specification File")) {
     if (!tir->is_string()) throw ConfigError(tir->where, "expected a file name, got " + tir->describe());
-    const std::string path = find_data_file(tir->string, data_path, true);
+    const std::string path = find_data_file(tir->string(), data_path, true);
     if (path.empty()) {
       std::string folders;
       for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;
-      throw ConfigError(tir->where, "cannot find the property file \"" + tir->string + "\" (searched " + folders +
+      throw ConfigError(tir->where, "cannot find the property file \"" + tir->string() + "\" (searched " + folders +
                                         ")");
     }
     try {
@@ -387,7 +387,7 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
     out.source = "inline coefficients";
   }
   if (const ConfigValue* side = node.find("TYRESIDE")) {
-    const std::optional<TireSide> named = side->is_string() ? tire_side_named(side->string) : std::nullopt;
+    const std::optional<TireSide> named = side->is_string() ? tire_side_named(side->string()) : std::nullopt;
     if (!named) throw ConfigError(side->where, "expected \"LEFT\", \"RIGHT\" or \"UNKNOWN\", got " + side->describe());
     out.measured_side = *named;
   }
@@ -396,9 +396,9 @@ Params read_params(const ConfigValue& node, const std::vector<std::string>& data
     out.combined = std::abs(static_cast<int>(m->number)) % 10 != 3;
   }
   if (const ConfigValue* curve = node.find("Slip Curve")) {
-    if (!curve->is_string() || (curve->string != "chrono" && curve->string != "full"))
+    if (!curve->is_string() || (curve->string() != "chrono" && curve->string() != "full"))
       throw ConfigError(curve->where, "expected \"chrono\" or \"full\", got " + curve->describe());
-    out.chrono_slip_limits = curve->string == "chrono";
+    out.chrono_slip_limits = curve->string() == "chrono";
   }
   const ConfigValue& mass = require(node, "Mass");
   if (!mass.is_number() || !(mass.number > 0))

@@ -99,9 +99,9 @@ Params read_params(const ConfigValue& node) {
   Params out;
   out.mass = number_at(node, "Mass", true, 0, true, "a number > 0 kg", p).value_or(1);
   if (const ConfigValue* in = node.find("Inertia")) {
-    bool ok = in->is_array() && in->elements.size() == 3;
-    for (std::size_t i = 0; ok && i < 3; ++i) ok = in->elements[i].is_number() && in->elements[i].number > 0;
-    if (ok) out.inertia = Vec3(in->elements[0].number, in->elements[1].number, in->elements[2].number);
+    bool ok = in->is_array() && in->elements().size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) ok = in->elements()[i].is_number() && in->elements()[i].number > 0;
+    if (ok) out.inertia = Vec3(in->elements()[0].number, in->elements()[1].number, in->elements()[2].number);
     else p.add(in->where, "expected three numbers > 0 kg m^2, got " + in->describe());
   } else {
     p.add(node.where, "missing required key \"Inertia\": expected three numbers > 0 kg m^2");
@@ -130,8 +130,8 @@ Params read_params(const ConfigValue& node) {
     }
   }
   if (const ConfigValue* curve = node.find("Slip Curve")) {
-    if (curve->is_string() && (curve->string == "chrono" || curve->string == "full"))
-      out.chrono_limits = curve->string == "chrono";
+    if (curve->is_string() && (curve->string() == "chrono" || curve->string() == "full"))
+      out.chrono_limits = curve->string() == "chrono";
     else
       p.add(curve->where, "expected \"chrono\" or \"full\", got " + curve->describe());
   }

@@ -37,11 +37,11 @@ constexpr motive_param kParams[] = {
 pac02_tire::Params read(const ConfigValue& config, const CreateContext& context) {
   const ConfigValue& file = require(config, "Pacejka Parameter File");
   if (!file.is_string()) throw ConfigError(file.where, "expected a file name, got " + file.describe());
-  const std::string path = find_data_file(file.string, context.data_path, true);
+  const std::string path = find_data_file(file.string(), context.data_path, true);
   if (path.empty()) {
     std::string folders;
     for (const std::string& d : context.data_path) folders += (folders.empty() ? "" : ", ") + d;
-    throw ConfigError(file.where, "cannot find the property file \"" + file.string + "\" (searched " + folders + ")");
+    throw ConfigError(file.where, "cannot find the property file \"" + file.string() + "\" (searched " + folders + ")");
   }
   pac02_tire::Params p;
   try {

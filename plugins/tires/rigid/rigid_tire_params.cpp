@@ -69,11 +69,11 @@ Params read_params(const ConfigValue& config, const std::vector<std::string>& da
   if (const ConfigValue* mesh = config.find("Contact Mesh")) {
     const ConfigValue& file = require(*mesh, "Mesh Filename");
     if (!file.is_string()) throw ConfigError(file.where, "expected a file name, got " + file.describe() + kContext);
-    p.mesh_file = find_data_file(file.string, data_path, true);
+    p.mesh_file = find_data_file(file.string(), data_path, true);
     if (p.mesh_file.empty()) {
       std::string folders;
       for (const std::string& d : data_path) folders += (folders.empty() ? "" : ", ") + d;
-      throw ConfigError(file.where, "cannot find the mesh file \"" + file.string + "\" (searched " + folders + ")" +
+      throw ConfigError(file.where, "cannot find the mesh file \"" + file.string() + "\" (searched " + folders + ")" +
                                         kContext);
     }
     try {

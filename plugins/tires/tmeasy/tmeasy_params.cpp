@@ -109,12 +109,12 @@ void read_design(const ConfigValue& root, Params& out, Problems& p) {
 void fit_spring(const ConfigValue& curve, tmeasy::Vertical& v, Problems& p) {
   const std::string expected = "a table [[deflection m, force N], ...] with increasing deflection and force";
   double s2 = 0, s3 = 0, s4 = 0, sf1 = 0, sf2 = 0, dmax = 0, last_d = -1, last_f = -1;
-  bool ok = curve.is_array() && curve.elements.size() >= 2;
-  for (const ConfigValue& row : curve.elements) {
+  bool ok = curve.is_array() && curve.elements().size() >= 2;
+  for (const ConfigValue& row : curve.elements()) {
     if (!ok) break;
-    ok = row.is_array() && row.elements.size() == 2 && row.elements[0].is_number() && row.elements[1].is_number();
+    ok = row.is_array() && row.elements().size() == 2 && row.elements()[0].is_number() && row.elements()[1].is_number();
     if (!ok) break;
-    const double d = row.elements[0].number, f = row.elements[1].number;
+    const double d = row.elements()[0].number, f = row.elements()[1].number;
     ok = d > last_d && f >= last_f && d >= 0;
     last_d = d, last_f = f, dmax = std::max(dmax, d);
     s2 += d * d, s3 += d * d * d, s4 += d * d * d * d, sf1 += d * f, sf2 += d * d * f;
@@ -187,7 +187,7 @@ void estimate_coefficients(const ConfigValue& root, Params& out, Problems& p) {
   // an invalid bearing capacity (reported) still lets the rest be checked
   if (!load && (root.find("Load Index") || !root.find("Maximum Bearing Capacity [N]"))) return;
   in.max_load = load.value_or(0);
-  out.source += type && type->is_string() ? " (" + type->string + ")" : "";
+  out.source += type && type->is_string() ? " (" + type->string() + ")" : "";
   in.width = out.width;
   in.aspect_ratio = (out.unloaded_radius - out.rim_radius) / out.width;
   in.p_design = number_at(root, "Inflation Pressure Design [Pa]", false, 0, true, "a number > 0 Pa", p).value_or(1);

@@ -97,9 +97,9 @@ SegmentedTrackAssembly::SegmentedTrackAssembly(const ConfigValue& config, const 
   idler_ = as<IdlerSubsystem>(make.create(i, "Input File"), i.where, context_);
   idler_R_ = read_vec3(i, "Location");
   const ConfigValue& stations = require(config, "Suspension Subsystems");
-  if (stations.elements.empty())
+  if (stations.elements().empty())
     throw ConfigError(stations.where, "a track assembly needs at least one road-wheel station" + context_);
-  for (const ConfigValue& st : stations.elements) {
+  for (const ConfigValue& st : stations.elements()) {
     if (read_bool(st, "Lock Arm", false))
       throw ConfigError(require(st, "Lock Arm").where, "\"Lock Arm\": true is not supported yet" + context_);
     Station station;
@@ -109,7 +109,7 @@ SegmentedTrackAssembly::SegmentedTrackAssembly(const ConfigValue& config, const 
     stations_.push_back(std::move(station));
   }
   if (const ConfigValue* rollers = config.find("Rollers"))
-    for (const ConfigValue& r : rollers->elements) {
+    for (const ConfigValue& r : rollers->elements()) {
       Roller roller;
       roller.wheel = as<TrackWheelSubsystem>(make.create(r, "Input File"), r.where, context_);
       roller.location_R = read_vec3(r, "Location");

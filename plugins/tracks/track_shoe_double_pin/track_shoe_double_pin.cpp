@@ -97,9 +97,9 @@ class TrackShoeDoublePin final : public TrackShoeSubsystem {
   TrackShoeDoublePin(const ConfigValue& config, const CreateContext&)
       : TrackShoeSubsystem(read_string(config, "Name", "track_shoe_double_pin")) {
     if (const ConfigValue* t = config.find("Topology")) {
-      if (t->string == "One Connector")
+      if (t->string() == "One Connector")
         p_.two_connectors = false;
-      else if (t->string != "Two Connectors")
+      else if (t->string() != "Two Connectors")
         throw ConfigError(t->where, "expected \"One Connector\" or \"Two Connectors\", got " + t->describe() + kContext);
     }
     const ConfigValue& shoe = require(config, "Shoe");
@@ -117,12 +117,12 @@ class TrackShoeDoublePin final : public TrackShoeSubsystem {
     const ConfigValue& contact = require(config, "Contact");
     p_.connector_material =
         tracks::read_contact_material(require(contact, "Connector Material"), kContext).material;
-    for (const ConfigValue& m : require(contact, "Shoe Materials").elements)
+    for (const ConfigValue& m : require(contact, "Shoe Materials").elements())
       p_.materials.push_back(tracks::read_contact_material(m, kContext).material);
     if (p_.materials.empty())
       throw ConfigError(require(contact, "Shoe Materials").where, std::string("expected at least one material") + kContext);
     const ConfigValue& shapes = require(contact, "Shoe Shapes");
-    for (const ConfigValue& s : shapes.elements)
+    for (const ConfigValue& s : shapes.elements())
       p_.shapes.push_back(tracks::read_shoe_shape(s, static_cast<int>(p_.materials.size()), kContext));
     if (p_.shapes.empty()) throw ConfigError(shapes.where, std::string("expected at least one shape") + kContext);
   }

@@ -176,11 +176,11 @@ class TrackShoeSinglePin final : public TrackShoeSubsystem {
     if (!(p_.front_pin > p_.rear_pin))
       throw error_at(cyl, "Front Offset", "expected the front pin ahead of the rear pin (Front Offset > Rear Offset = " +
                                               std::to_string(p_.rear_pin) + " m)");
-    for (const ConfigValue& m : require(contact, "Shoe Materials").elements)
+    for (const ConfigValue& m : require(contact, "Shoe Materials").elements())
       p_.materials.push_back(tracks::read_contact_material(m, kContext).material);
     if (p_.materials.empty()) throw error_at(contact, "Shoe Materials", "expected at least one material");
     const ConfigValue& shapes = require(contact, "Shoe Shapes");
-    for (const ConfigValue& s : shapes.elements) p_.shapes.push_back(read_shape(s, static_cast<int>(p_.materials.size())));
+    for (const ConfigValue& s : shapes.elements()) p_.shapes.push_back(read_shape(s, static_cast<int>(p_.materials.size())));
     if (p_.shapes.empty()) throw error_at(contact, "Shoe Shapes", "expected at least one shape");
     p_.pin_half_length = lateral_half_extent(p_.shapes);
     if (config.find("Guide Pin Center")) {

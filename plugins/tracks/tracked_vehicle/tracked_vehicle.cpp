@@ -64,11 +64,11 @@ class TrackedVehicle final : public SubsystemGroup<VehicleSubsystem> {
     const ConfigValue& chassis = require(config, "Chassis");
     chassis_ = as<ChassisSubsystem>(make.create(chassis, "Input File"), chassis.where);
     const ConfigValue& tracks = require(config, "Track Assemblies");
-    if (tracks.elements.size() != 2)
+    if (tracks.elements().size() != 2)
       throw ConfigError(tracks.where, "expected two track assemblies (left, right), got " +
-                                          std::to_string(tracks.elements.size()) + kContext);
+                                          std::to_string(tracks.elements().size()) + kContext);
     for (int side = 0; side < 2; ++side) {
-      const ConfigValue& t = tracks.elements[side];
+      const ConfigValue& t = tracks.elements()[side];
       tracks_[side] = as<TrackAssemblySubsystem>(make.create(t, "Input File"), t.where);
       offset_[side] = read_number(t, "Offset");
     }

@@ -102,10 +102,10 @@ class WheeledTrailer final : public SubsystemGroup<TrailerSubsystem>, public Whe
                                                "ChassisConnector");
     order_.push_back(connector_.get());
     const ConfigValue& axles = require(config, "Axles");
-    if (axles.elements.empty()) throw ConfigError(axles.where, "a trailer needs at least one axle");
+    if (axles.elements().empty()) throw ConfigError(axles.where, "a trailer needs at least one axle");
     const Vec3 hitch_U = chassis_->front_connector_R();
-    for (std::size_t i = 0; i < axles.elements.size(); ++i) {
-      const ConfigValue& a = axles.elements[i];
+    for (std::size_t i = 0; i < axles.elements().size(); ++i) {
+      const ConfigValue& a = axles.elements()[i];
       Axle axle;
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.file = read_string(a, "Suspension Input File", "");

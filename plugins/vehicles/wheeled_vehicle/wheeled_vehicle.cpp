@@ -159,7 +159,7 @@ class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public Whe
     order_.push_back(chassis_.get());
     if (const ConfigValue* list = config.find("Rear Chassis")) read_rear_units(*list, make);
     if (const ConfigValue* list = config.find("Subchassis"))
-      for (const ConfigValue& s : list->elements) {
+      for (const ConfigValue& s : list->elements()) {
         Subchassis sc;
         sc.subchassis = as<SubchassisSubsystem>(make.create(s, "Input File"), s.where, "Subchassis");
         sc.unit = unit_index(s);  // required by kSubchassisParams
@@ -169,7 +169,7 @@ class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public Whe
       }
 
     if (const ConfigValue* list = config.find("Steering Subsystems"))
-      for (const ConfigValue& s : list->elements) {
+      for (const ConfigValue& s : list->elements()) {
         Steering st;
         st.mechanism = as<SteeringSubsystem>(make.create(s, "Input File"), s.where, "Steering");
         st.unit = unit_index(s);
@@ -179,8 +179,8 @@ class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public Whe
       }
 
     const ConfigValue& axles = require(config, "Axles");
-    if (axles.elements.empty()) throw ConfigError(axles.where, "a wheeled vehicle needs at least one axle");
-    for (const ConfigValue& a : axles.elements) {
+    if (axles.elements().empty()) throw ConfigError(axles.where, "a wheeled vehicle needs at least one axle");
+    for (const ConfigValue& a : axles.elements()) {
       Axle axle;
       axle.suspension = as<SuspensionSubsystem>(make.create(a, "Suspension Input File"), a.where, "Suspension");
       axle.unit = unit_index(a);
@@ -214,7 +214,7 @@ class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public Whe
     if (const ConfigValue* d = config.find("Driveline")) {
       driveline_ = as<DrivelineSubsystem>(make.create(*d, "Input File"), d->where, "Driveline");
       const ConfigValue& indexes = require(*d, "Suspension Indexes");
-      for (const ConfigValue& i : indexes.elements) {
+      for (const ConfigValue& i : indexes.elements()) {
         const int k = static_cast<int>(i.number);
         if (!i.integral || k < 0 || k >= static_cast<int>(axles_.size()))
           throw ConfigError(i.where, "driven axle " + i.describe() + " does not exist (the vehicle has " +
@@ -226,7 +226,7 @@ class WheeledVehicle final : public SubsystemGroup<VehicleSubsystem>, public Whe
   }
 
   void read_rear_units(const ConfigValue& list, SubsystemFactory& make) {
-    for (const ConfigValue& r : list.elements) {
+    for (const ConfigValue& r : list.elements()) {
       RearUnit u;
       u.chassis = as<ChassisRearSubsystem>(make.create(r, "Input File"), r.where, "ChassisRear");
       u.connector = as<ChassisConnectorSubsystem>(make.create(r, "Connector Input File"), r.where, "ChassisConnector");

@@ -57,9 +57,9 @@ inline bool read_visual_mesh(const ConfigValue* visualization, const std::string
                              const std::vector<std::string>& folders, VisualMesh& out) {
   if (!visualization || !visualization->is_object()) return false;
   const ConfigValue* file = visualization->find(key);
-  if (!file || !file->is_string() || file->string.empty()) return false;
-  out.name = file->string;
-  out.path = find_visual_mesh(file->string, folders);
+  if (!file || !file->is_string() || file->string().empty()) return false;
+  out.name = file->string();
+  out.path = find_visual_mesh(file->string(), folders);
   out.key = file->where;
   return true;
 }
