@@ -78,9 +78,9 @@ std::size_t count_values(const ConfigValue& v) {
 // (allocator arenas, fragmentation).  This content has more, shorter
 // containers than bench_config_reader's (12 of 36 values): 8.1 x here (6.8 x
 // kept after the read), where the bench's content measures 6.8 x resident.
-// Before issue 17 a value cost about 250 bytes (160 for the value, its
-// pointer as a heap string of 40-60 characters, a 32-byte string per key):
-// about 20 x.
+// Before issue 17 (this counter and content against c0046dc's libraries):
+// 21.9 x, 274 bytes a value (160 for the value, its pointer as a heap
+// string of 40-60 characters, a 32-byte string per key); 20.3 x kept.
 TEST(ConfigMemory, OrdinaryContentPeaksUnderNineTimesTheText) {
   constexpr long kCopies = 10000;
   std::string text = "{\"Name\": \"many copies\", \"Copies\": [\n";
