@@ -2,7 +2,7 @@
 add_executable(motive main.cpp cmd_inspect.cpp cmd_new_plugin.cpp cmd_run.cpp run_assembly.cpp run_tires.cpp run_trailer.cpp
   channel_table.cpp report_html.cpp cmd_tire_rig.cpp session.cpp vehicle_bundle.cpp validate_listing.cpp
   cmd_suspension_rig.cpp rig_config.cpp rig_assembly.cpp rig_measures.cpp rig_channels.cpp rig_report.cpp
-  cmd_track_rig.cpp track_rig_config.cpp track_rig_assembly.cpp track_rig_channels.cpp track_rig_report.cpp
+  smooth_move.cpp cmd_track_rig.cpp track_rig_config.cpp track_rig_assembly.cpp track_rig_channels.cpp track_rig_report.cpp
   scene.cpp scene_meshes.cpp scene_recorder.cpp replay_html.cpp replay_assets.cpp povray_writer.cpp scene_output.cpp
   checkpoint_file.cpp run_checkpoint.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/web/ReplayAssets.cmake)

@@ -154,13 +154,8 @@ int run_suspension_rig(const Args& args) {
   if (!session) return status;
   Diagnostics& d = session->diagnostics;
   const RigConfig config = read_rig_config(session->tree, args.output, args.report, d);
-  SubsystemPtr vehicle;
-  if (!d.has_errors()) vehicle = instantiate_node(*session->registry, session->tree, session->data, *config.vehicle, d);
-  if (d.has_errors() || !vehicle) {
-    std::cerr << d.to_string() << args.positional[0] << ": " << d.num_errors() << " error(s)\n";
-    return kInvalid;
-  }
-  std::cerr << d.to_string();  // warnings
+  SubsystemPtr vehicle = instantiate_subject(*session, config.vehicle, args);
+  if (!vehicle) return kInvalid;
 
   std::ofstream csv(config.output);
   if (!csv) {

@@ -95,13 +95,8 @@ int run_track_rig(const Args& args) {
   if (!session) return status;
   Diagnostics& d = session->diagnostics;
   const TrackRigConfig config = read_track_rig_config(session->tree, args.output, args.report, d);
-  SubsystemPtr track;
-  if (!d.has_errors()) track = instantiate_node(*session->registry, session->tree, session->data, *config.track, d);
-  if (d.has_errors() || !track) {
-    std::cerr << d.to_string() << args.positional[0] << ": " << d.num_errors() << " error(s)\n";
-    return kInvalid;
-  }
-  std::cerr << d.to_string();  // warnings
+  SubsystemPtr track = instantiate_subject(*session, config.track, args);
+  if (!track) return kInvalid;
 
   std::ofstream csv(config.output);
   if (!csv) {

@@ -18,28 +18,6 @@ const char* suffix(int side) { return side == 0 ? "_L" : "_R"; }
 
 }  // namespace
 
-double Move::value(double t) const {
-  const double u = std::clamp((t - t0) / duration, 0.0, 1.0);
-  return from + (to - from) * u * u * (3 - 2 * u);
-}
-double Move::rate(double t) const {
-  const double u = (t - t0) / duration;
-  if (u <= 0 || u >= 1) return 0;
-  return (to - from) * 6 * u * (1 - u) / duration;
-}
-double Move::rate2(double t) const {
-  const double u = (t - t0) / duration;
-  if (u <= 0 || u >= 1) return 0;
-  return (to - from) * (6 - 12 * u) / (duration * duration);
-}
-TimeFunction Move::function() const {
-  TimeFunction f;
-  f.value = [this](double t) { return value(t); };
-  f.rate = [this](double t) { return rate(t); };
-  f.rate2 = [this](double t) { return rate2(t); };
-  return f;
-}
-
 Rig::Rig(const RigConfig& config, SubsystemPtr vehicle) : config_(config), vehicle_(std::move(vehicle)) {
   vehicle_sub_ = dynamic_cast<VehicleSubsystem*>(vehicle_.get());
   if (!vehicle_sub_) throw std::runtime_error("\"Vehicle Input File\" does not name a vehicle");

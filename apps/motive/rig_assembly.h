@@ -13,6 +13,7 @@
 #pragma once
 
 #include "rig_config.h"
+#include "smooth_move.h"
 #include "rig_measures.h"
 
 #include <array>
@@ -22,15 +23,7 @@
 
 namespace motive::cli::rig {
 
-// A smooth move of one input from `from` to `to` over [t0, t0 + duration]
-// (smoothstep: continuous velocity, so the index-3 integrator sees no jump).
-struct Move {
-  double from = 0, to = 0, t0 = 0, duration = 1;
-  double value(double t) const;
-  double rate(double t) const;
-  double rate2(double t) const;
-  TimeFunction function() const;  // reads this object, which must outlive the System
-};
+using Move = SmoothMove;  // smooth_move.h
 
 // What a sample records of one wheel.
 struct WheelSample {

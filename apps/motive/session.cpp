@@ -19,6 +19,18 @@ SubsystemPtr instantiate_node(PluginRegistry& registry, const ConfigTree& tree, 
   return registry.instantiate(node, options, data, d, &tree);
 }
 
+SubsystemPtr instantiate_subject(Session& s, const ConfigNode* node, const Args& args) {
+  Diagnostics& d = s.diagnostics;
+  SubsystemPtr subject;
+  if (!d.has_errors() && node) subject = instantiate_node(*s.registry, s.tree, s.data, *node, d);
+  if (d.has_errors() || !subject) {
+    std::cerr << d.to_string() << args.positional[0] << ": " << d.num_errors() << " error(s)\n";
+    return nullptr;
+  }
+  std::cerr << d.to_string();  // warnings
+  return subject;
+}
+
 std::unique_ptr<Session> open_session(const Args& args, const char* command, const char* what, int& status) {
   if (args.positional.size() != 1) {
     std::cerr << "motive " << command << ": expected one " << what << " (see motive " << command << " --help)\n";

@@ -29,6 +29,12 @@ const ConfigNode* node_named_by(const ConfigTree& tree, const char* key);
 SubsystemPtr instantiate_node(PluginRegistry& registry, const ConfigTree& tree, const DataPath& data,
                               const ConfigNode& node, Diagnostics& d);
 
+// A rig's subject (a vehicle, a track assembly: `node`, from the rig's
+// config) instantiated, the session's warnings printed; nullptr, with the
+// errors and their count printed, when the config read so far or the
+// instantiation failed (the command then exits kInvalid).
+SubsystemPtr instantiate_subject(Session& s, const ConfigNode* node, const Args& args);
+
 // nullptr with `status` set (and the messages printed) when the command line
 // or the tree is bad; `what` names the positional argument ("SCENARIO").
 std::unique_ptr<Session> open_session(const Args& args, const char* command, const char* what, int& status);

@@ -49,28 +49,6 @@ constexpr double kPostHalfLength = 0.15, kPostHalfWidth = 0.4, kPostHalfHeight =
 
 }  // namespace
 
-double Move::value(double t) const {
-  const double u = std::clamp((t - t0) / duration, 0.0, 1.0);
-  return from + (to - from) * u * u * (3 - 2 * u);
-}
-double Move::rate(double t) const {
-  const double u = (t - t0) / duration;
-  if (u <= 0 || u >= 1) return 0;
-  return (to - from) * 6 * u * (1 - u) / duration;
-}
-double Move::rate2(double t) const {
-  const double u = (t - t0) / duration;
-  if (u <= 0 || u >= 1) return 0;
-  return (to - from) * (6 - 12 * u) / (duration * duration);
-}
-TimeFunction Move::function() const {
-  TimeFunction f;
-  f.value = [this](double t) { return value(t); };
-  f.rate = [this](double t) { return rate(t); };
-  f.rate2 = [this](double t) { return rate2(t); };
-  return f;
-}
-
 TrackRig::TrackRig(const TrackRigConfig& config, SubsystemPtr track) : config_(config), track_(std::move(track)) {
   if (std::string(track_->category()) != TrackAssemblySubsystem::kCategory)
     throw std::runtime_error("\"Track Assembly Input File\" does not name a track assembly");

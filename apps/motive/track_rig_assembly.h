@@ -22,6 +22,7 @@
 // is an error naming it.
 #pragma once
 
+#include "smooth_move.h"
 #include "track_rig_config.h"
 
 #include <memory>
@@ -30,15 +31,7 @@
 
 namespace motive::cli::track_rig {
 
-// A smooth move from `from` to `to` over [t0, t0 + duration] (smoothstep:
-// continuous velocity, so the index-3 integrator sees no jump).
-struct Move {
-  double from = 0, to = 0, t0 = 0, duration = 1;
-  double value(double t) const;
-  double rate(double t) const;
-  double rate2(double t) const;
-  TimeFunction function() const;  // reads this object, which must outlive the System
-};
+using Move = SmoothMove;  // smooth_move.h
 
 // One road-wheel station at a sample.
 struct StationSample {
