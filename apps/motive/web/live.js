@@ -76,36 +76,9 @@
   window.addEventListener('resize', layout);
 
   // ---- cameras: as the replay's, V cycles them ------------------------------
-  const orbit = { azimuth: -2.4, elevation: 0.35, distance: 14 };
-  function placeCamera() {
-    const g = built.groups[built.chassisIndex];
-    const c = g ? g.position : new THREE.Vector3();
-    const heading = new THREE.Vector3(1, 0, 0).applyQuaternion(g ? g.quaternion : new THREE.Quaternion());
-    heading.z = 0;
-    if (heading.lengthSq() < 1e-9) heading.set(1, 0, 0);
-    heading.normalize();
-    const mode = $('camera').value;
-    camera.up.set(0, 0, 1);
-    if (mode === 'chase') camera.position.copy(c).addScaledVector(heading, -11).add(new THREE.Vector3(0, 0, 4));
-    else if (mode === 'top') { camera.up.set(heading.x, heading.y, 0); camera.position.set(c.x, c.y, c.z + 30); }
-    else if (mode === 'side') camera.position.set(c.x, c.y - 14, c.z + 1.5);
-    else {
-      const ce = Math.cos(orbit.elevation);
-      camera.position.set(c.x + orbit.distance * ce * Math.cos(orbit.azimuth), c.y + orbit.distance * ce * Math.sin(orbit.azimuth),
-        c.z + orbit.distance * Math.sin(orbit.elevation));
-    }
-    camera.lookAt(c);
-  }
-  let drag = null;
-  renderer.domElement.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; });
-  window.addEventListener('pointerup', () => { drag = null; });
-  window.addEventListener('pointermove', (e) => {
-    if (!drag || $('camera').value !== 'orbit') return;
-    orbit.azimuth -= 0.008 * (e.clientX - drag.x);
-    orbit.elevation = Math.max(-0.1, Math.min(1.5, orbit.elevation + 0.008 * (e.clientY - drag.y)));
-    drag = { x: e.clientX, y: e.clientY };
-    needsRender = true;
-  });
+  const cameras = window.motiveScene.cameraRig(THREE, camera, renderer.domElement, () => $('camera').value,
+    () => { needsRender = true; });
+  const placeCamera = () => cameras.place(built ? built.groups[built.chassisIndex] : null);
   function cycleCamera() {
     const s = $('camera');
     s.selectedIndex = (s.selectedIndex + 1) % s.options.length;

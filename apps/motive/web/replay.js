@@ -129,51 +129,10 @@
   }
 
   // ---- cameras -------------------------------------------------------------
-  const orbit = { azimuth: -2.4, elevation: 0.35, distance: 14, follow: true, target: new THREE.Vector3() };
-  function placeCamera() {
-    const c = groups.length ? groups[chassisIndex].position : new THREE.Vector3();
-    const q = groups.length ? groups[chassisIndex].quaternion : new THREE.Quaternion();
-    const heading = new THREE.Vector3(1, 0, 0).applyQuaternion(q);
-    heading.z = 0;
-    if (heading.lengthSq() < 1e-9) heading.set(1, 0, 0);
-    heading.normalize();
-    const mode = $('camera').value;
-    camera.up.set(0, 0, 1);
-    if (mode === 'chase') {
-      camera.position.copy(c).addScaledVector(heading, -11).add(new THREE.Vector3(0, 0, 4));
-    } else if (mode === 'top') {
-      camera.up.set(heading.x, heading.y, 0);
-      camera.position.set(c.x, c.y, c.z + 30);
-    } else if (mode === 'side') {
-      camera.position.set(c.x, c.y - 14, c.z + 1.5);
-    } else {
-      if (orbit.follow) orbit.target.copy(c);
-      const ce = Math.cos(orbit.elevation);
-      camera.position.set(orbit.target.x + orbit.distance * ce * Math.cos(orbit.azimuth),
-        orbit.target.y + orbit.distance * ce * Math.sin(orbit.azimuth),
-        orbit.target.z + orbit.distance * Math.sin(orbit.elevation));
-      camera.lookAt(orbit.target);
-      return;
-    }
-    camera.lookAt(c);
-  }
-  // free orbit: drag turns, the wheel zooms
-  let drag = null;
-  renderer.domElement.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; });
-  window.addEventListener('pointerup', () => { drag = null; });
-  window.addEventListener('pointermove', (e) => {
-    if (!drag || $('camera').value !== 'orbit') return;
-    orbit.azimuth -= 0.008 * (e.clientX - drag.x);
-    orbit.elevation = Math.max(-0.1, Math.min(1.5, orbit.elevation + 0.008 * (e.clientY - drag.y)));
-    drag = { x: e.clientX, y: e.clientY };
-    needsRender = true;
-  });
-  renderer.domElement.addEventListener('wheel', (e) => {
-    if ($('camera').value !== 'orbit') return;
-    e.preventDefault();
-    orbit.distance = Math.max(1, Math.min(500, orbit.distance * Math.exp(0.001 * e.deltaY)));
-    needsRender = true;
-  }, { passive: false });
+  const cameras = window.motiveScene.cameraRig(THREE, camera, renderer.domElement, () => $('camera').value,
+    () => { needsRender = true; });
+  const orbit = cameras.orbit;
+  const placeCamera = () => cameras.place(groups.length ? groups[chassisIndex] : null);
 
   // ---- plots: uPlot, one cursor line at the replay's time ------------------
   // built after the first frame (buildPlots, from a timeout), so the 3-D view

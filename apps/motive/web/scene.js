@@ -163,5 +163,58 @@ window.motiveScene = (function () {
     return { scene, groups, chassisIndex, terrainMesh, terrainPos, terrainColor, h0, colourTerrain, setHeights,
       resetHeights, terrainChanged };
   }
-  return { f32, u32, build };
+  // The viewers' cameras, about the chassis group `g` (null before the first
+  // pose): 'chase' 11 m behind and 4 m above along its heading, 'top' 30 m
+  // above with the heading up, 'side' 14 m to the right, 'orbit' free
+  // (orbit: azimuth and elevation in rad, distance in m; with `follow` it
+  // turns about the chassis, otherwise about the `target` it had when
+  // follow was turned off).  Dragging on the canvas turns the orbit, the
+  // wheel zooms it; both call changed().
+  function cameraRig(THREE, camera, canvas, mode, changed) {
+    const orbit = { azimuth: -2.4, elevation: 0.35, distance: 14, follow: true, target: new THREE.Vector3() };
+    function place(g) {
+      const c = g ? g.position : new THREE.Vector3();
+      const heading = new THREE.Vector3(1, 0, 0).applyQuaternion(g ? g.quaternion : new THREE.Quaternion());
+      heading.z = 0;
+      if (heading.lengthSq() < 1e-9) heading.set(1, 0, 0);
+      heading.normalize();
+      const m = mode();
+      camera.up.set(0, 0, 1);
+      let look = c;
+      if (m === 'chase') {
+        camera.position.copy(c).addScaledVector(heading, -11).add(new THREE.Vector3(0, 0, 4));
+      } else if (m === 'top') {
+        camera.up.set(heading.x, heading.y, 0);
+        camera.position.set(c.x, c.y, c.z + 30);
+      } else if (m === 'side') {
+        camera.position.set(c.x, c.y - 14, c.z + 1.5);
+      } else {
+        if (orbit.follow) orbit.target.copy(c);
+        look = orbit.target;
+        const ce = Math.cos(orbit.elevation);
+        camera.position.set(look.x + orbit.distance * ce * Math.cos(orbit.azimuth),
+          look.y + orbit.distance * ce * Math.sin(orbit.azimuth), look.z + orbit.distance * Math.sin(orbit.elevation));
+      }
+      camera.lookAt(look);
+    }
+    let drag = null;
+    canvas.addEventListener('pointerdown', (e) => { drag = { x: e.clientX, y: e.clientY }; });
+    window.addEventListener('pointerup', () => { drag = null; });
+    window.addEventListener('pointermove', (e) => {
+      if (!drag || mode() !== 'orbit') return;
+      orbit.azimuth -= 0.008 * (e.clientX - drag.x);
+      orbit.elevation = Math.max(-0.1, Math.min(1.5, orbit.elevation + 0.008 * (e.clientY - drag.y)));
+      drag = { x: e.clientX, y: e.clientY };
+      changed();
+    });
+    canvas.addEventListener('wheel', (e) => {
+      if (mode() !== 'orbit') return;
+      e.preventDefault();
+      orbit.distance = Math.max(1, Math.min(500, orbit.distance * Math.exp(0.001 * e.deltaY)));
+      changed();
+    }, { passive: false });
+    return { orbit, place };
+  }
+
+  return { f32, u32, build, cameraRig };
 })();
