@@ -5,10 +5,7 @@
 // owner's frame, a revolute about its y axis to the body it turns on, and
 // two contact cylinders of the file's "Radius", each (Width - Gap)/2 wide,
 // centred at +-(Width + Gap)/4 along y, that touch the track shoes only.
-#include "../common/track_wheel_common.h"
-
-#include "motive/plugin_api/plugin_api.h"
-#include "motive/plugin_api/visual_ports.h"
+#include "../common/track_wheel_plugin.h"
 
 namespace motive::plugins {
 
@@ -31,51 +28,17 @@ constexpr motive_param kParams[] = {
         "drawn beside the contact cylinders when the file exists").optional(),
 };
 
-constexpr const char* kContext = " [TrackWheel DoubleTrackWheel]";
-
-class DoubleTrackWheel final : public TrackWheelSubsystem, public VisualShapesPort {
- public:
+struct DoubleTrackWheelKind {
   static constexpr const char* kTemplate = "DoubleTrackWheel";
   static constexpr const char* kMeaning = "a double wheel (two halves and a guide gap) turning on its carrier";
+  static constexpr const char* kDefaultName = "double_track_wheel";
+  static constexpr const char* kContext = " [TrackWheel DoubleTrackWheel]";
+  static constexpr bool kDouble = true;
   static std::span<const motive_param> parameters() { return kParams; }
-
-  DoubleTrackWheel(const ConfigValue& config, const CreateContext& context)
-      : TrackWheelSubsystem(read_string(config, "Name", "double_track_wheel")),
-        p_(tracks::read_track_wheel(config, true, "")) {
-    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
-  }
-
-  Status initialize(const BuildContext& ctx) noexcept override {
-    return guarded([&] {
-      summary_ = {};
-      wheel_ = tracks::build_track_wheel(ctx, name_, p_, kContext, summary_).wheel;
-    });
-  }
-  Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
-  Status advance(double) noexcept override { return {}; }
-  BuildSummary built() const noexcept override { return summary_; }
-  BodyId wheel() const noexcept override { return wheel_; }
-  // the file's "Visualization" "Mesh" on the wheel body (Chrono draws it in the
-  // body's frame); the replay skips it with a warning when the file is absent
-  std::vector<VisualMesh> visual_meshes() const override {
-    if (!has_mesh_ || wheel_.index < 0) return {};
-    VisualMesh m = mesh_;
-    m.body = wheel_;
-    return {m};
-  }
-  double radius() const noexcept override { return p_.radius; }
-  double width() const noexcept override { return p_.width; }
-
- private:
-  tracks::TrackWheelParams p_;
-  BodyId wheel_{-1};
-  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
-  VisualMesh mesh_;
-  BuildSummary summary_;
 };
 
 }  // namespace
 
 }  // namespace motive::plugins
 
-MOTIVE_REGISTER_PLUGIN("motive_double_track_wheel", "0.1.0", motive::plugins::DoubleTrackWheel)
+MOTIVE_REGISTER_PLUGIN("motive_double_track_wheel", "0.1.0", motive::plugins::tracks::TrackWheelPlugin<motive::plugins::DoubleTrackWheelKind>)

@@ -5,10 +5,7 @@
 // "Inertia" at the owner's frame, a revolute about its y axis to the body it
 // turns on, and one contact cylinder of the file's "Radius" and "Width",
 // centred on the wheel, that touches the track shoes only.
-#include "../common/track_wheel_common.h"
-
-#include "motive/plugin_api/plugin_api.h"
-#include "motive/plugin_api/visual_ports.h"
+#include "../common/track_wheel_plugin.h"
 
 namespace motive::plugins {
 
@@ -30,51 +27,17 @@ constexpr motive_param kParams[] = {
         "drawn beside the contact cylinders when the file exists").optional(),
 };
 
-constexpr const char* kContext = " [TrackWheel SingleTrackWheel]";
-
-class SingleTrackWheel final : public TrackWheelSubsystem, public VisualShapesPort {
- public:
+struct SingleTrackWheelKind {
   static constexpr const char* kTemplate = "SingleTrackWheel";
   static constexpr const char* kMeaning = "a single wheel turning on its carrier";
+  static constexpr const char* kDefaultName = "single_track_wheel";
+  static constexpr const char* kContext = " [TrackWheel SingleTrackWheel]";
+  static constexpr bool kDouble = false;
   static std::span<const motive_param> parameters() { return kParams; }
-
-  SingleTrackWheel(const ConfigValue& config, const CreateContext& context)
-      : TrackWheelSubsystem(read_string(config, "Name", "single_track_wheel")),
-        p_(tracks::read_track_wheel(config, false, "")) {
-    has_mesh_ = read_visual_mesh(config.find("Visualization"), "Mesh", context.data_path, mesh_);
-  }
-
-  Status initialize(const BuildContext& ctx) noexcept override {
-    return guarded([&] {
-      summary_ = {};
-      wheel_ = tracks::build_track_wheel(ctx, name_, p_, kContext, summary_).wheel;
-    });
-  }
-  Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
-  Status advance(double) noexcept override { return {}; }
-  BuildSummary built() const noexcept override { return summary_; }
-  BodyId wheel() const noexcept override { return wheel_; }
-  // the file's "Visualization" "Mesh" on the wheel body (Chrono draws it in the
-  // body's frame); the replay skips it with a warning when the file is absent
-  std::vector<VisualMesh> visual_meshes() const override {
-    if (!has_mesh_ || wheel_.index < 0) return {};
-    VisualMesh m = mesh_;
-    m.body = wheel_;
-    return {m};
-  }
-  double radius() const noexcept override { return p_.radius; }
-  double width() const noexcept override { return p_.width; }
-
- private:
-  tracks::TrackWheelParams p_;
-  BodyId wheel_{-1};
-  bool has_mesh_ = false;  // "Visualization" names a "Mesh"
-  VisualMesh mesh_;
-  BuildSummary summary_;
 };
 
 }  // namespace
 
 }  // namespace motive::plugins
 
-MOTIVE_REGISTER_PLUGIN("motive_single_track_wheel", "0.1.0", motive::plugins::SingleTrackWheel)
+MOTIVE_REGISTER_PLUGIN("motive_single_track_wheel", "0.1.0", motive::plugins::tracks::TrackWheelPlugin<motive::plugins::SingleTrackWheelKind>)
