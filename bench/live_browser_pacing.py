@@ -14,22 +14,20 @@ chromium-driver through python3-selenium, software WebGL) and reports:
                 second: the slope of a least-squares line through the samples
                 over the whole run, and the largest lag of the page behind
                 the run's real-time schedule;
-  frames        frames the page drew and the rate it drew them at.
+  frames        frames the page received (motiveLive.frames) and their rate.
 
 Timings on a shared machine are noisy; the page is software-rendered (a GPU
 browser draws faster).
 
 usage: bench/live_browser_pacing.py [D]   (from the source folder, after building motive)"""
 import os
-import re
-import subprocess
 import sys
 import tempfile
-import threading
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "apps"))
 import headless_browser  # noqa: E402
+import live_process  # noqa: E402
 
 D = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
 
@@ -46,24 +44,17 @@ def main():
            # so that the lane change comes after 360 m of straight
            "--set", "Terrain Input File=terrain/flat_1km.yaml", "--set", "Initial Location [m]=[-480, 0, 0.7]",
            "--output", os.path.join(work, "live.csv"), "--live", "0"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=work)
-    err = {"text": "", "end": None}
-
-    def drain():
-        for c in iter(lambda: p.stderr.read(1), ""):
-            err["text"] += c
-            if err["end"] is None and c == ";" and re.search(r"live view: \d+ frames;$", err["text"]):
-                err["end"] = time.monotonic()
-    threading.Thread(target=drain, daemon=True).start()
-    while not re.search(r"live view: http\S+", err["text"]) and p.poll() is None:
-        time.sleep(0.01)
-    started = time.monotonic()
-    url = re.search(r"live view: (http\S+)", err["text"]).group(1)
+    run = live_process.LiveRun(cmd, cwd=work)
+    if not run.url:
+        print(run.err[-2000:])
+        print("the run printed no URL")
+        return 1
+    p, started, url = run.proc, run.url_seen, run.url
     browser = headless_browser.start(*found)
     samples = []  # (wall s since the URL, the page's simulated time)
     try:
         browser.get(url)
-        while p.poll() is None and err["end"] is None:
+        while p.poll() is None and run.loop_ended is None:
             t = browser.execute_script("return window.motiveLive ? [motiveLive.ready, motiveLive.time, "
                                        "motiveLive.frames] : null")
             if t and t[0]:
@@ -72,11 +63,11 @@ def main():
     finally:
         browser.quit()
     p.wait(timeout=60)
-    if err["end"] is None:
-        print(err["text"][-2000:])
+    if run.loop_ended is None:
+        print(run.err[-2000:])
         print("the run did not report its end")
         return 1
-    wall = err["end"] - started
+    wall = run.loop_ended - started
     print(f"{D:g} s of the DLC with --live and headless Chromium attached:")
     print(f"  run pacing: {D:.1f} s simulated in {wall:.2f} s wall: {D / wall:.4f} (issue: within 1 % of 1)")
     pts = [(w, s) for w, s, _ in samples if s > 0]
@@ -89,9 +80,9 @@ def main():
         frames = samples[-1][2] - samples[0][2]
         span = samples[-1][0] - samples[0][0]
         print(f"  page pacing: slope {slope:.4f} simulated s a wall s over {n} samples; the page's lag behind "
-              f"real time varies by {lag:.3f} s; {frames} frames drawn in {span:.1f} s "
-              f"({frames / span:.1f} a second, software WebGL)")
-    last = err["text"][err["text"].rfind("live view: "):].splitlines()[0]
+              f"real time varies by {lag:.3f} s; {frames} frames received in {span:.1f} s "
+              f"({frames / span:.1f} a second)")
+    last = run.err[run.err.rfind("live view: "):].splitlines()[0]
     print("  motive: " + last)
     return 0
 

@@ -24,13 +24,12 @@ Exits 77 (ctest: skipped) when Chromium, its driver or Selenium is absent.
 """
 import csv
 import os
-import re
 import subprocess
 import sys
-import threading
 import time
 
 import headless_browser
+import live_process
 
 SKIP = 77
 
@@ -143,21 +142,13 @@ def soil_in_browser(browser_found, cli, source, work, failures):
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
-    proc = subprocess.Popen([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_scm.yaml"),
-                             "--data-root", os.path.join(source, "configs"),
-                             "--output", os.path.join(work, "live_soil_browser.csv"),
-                             "--set", "Duration [s]=120", "--set", "Driver Input File=drivers/InteractiveDriver.json",
-                             "--live", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=work)
-    err = {"text": ""}
-    threading.Thread(target=lambda: [err.__setitem__("text", err["text"] + c)
-                                     for c in iter(lambda: proc.stderr.read(1), "")], daemon=True).start()
-    url, deadline = None, time.monotonic() + 120
-    while time.monotonic() < deadline and proc.poll() is None and not url:
-        m = re.search(r"live view: (\S+)", err["text"])
-        url = m.group(1) if m else None
-        time.sleep(0.05)
+    run = live_process.LiveRun([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_scm.yaml"),
+                                "--data-root", os.path.join(source, "configs"),
+                                "--output", os.path.join(work, "live_soil_browser.csv"),
+                                "--set", "Duration [s]=120", "--set", "Driver Input File=drivers/InteractiveDriver.json",
+                                "--live", "0"], cwd=work)
+    proc, url = run.proc, run.url
     if not url:
-        proc.kill()
         failures.append("SCM: no URL printed")
         return
     browser = headless_browser.start(*browser_found)
@@ -245,26 +236,13 @@ def main():
     from selenium.webdriver.common.keys import Keys
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "live_browser.csv")
-    proc = subprocess.Popen([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_dlc.yaml"),
-                             "--data-root", os.path.join(source, "configs"), "--output", out,
-                             "--set", "Duration [s]=300", "--set", "Driver Input File=drivers/InteractiveDriver.json",
-                             "--set", "Terrain Input File=terrain/flat_1km.yaml",
-                             "--live", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    err = {"text": ""}
-
-    def drain():
-        for c in iter(lambda: proc.stderr.read(1), ""):
-            err["text"] += c
-    threading.Thread(target=drain, daemon=True).start()
-    url = None
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and proc.poll() is None and not url:
-        m = re.search(r"live view: (\S+)", err["text"])
-        url = m.group(1) if m else None
-        time.sleep(0.05)
+    run = live_process.LiveRun([cli, "run", os.path.join(source, "configs", "scenarios", "hmmwv_dlc.yaml"),
+                                "--data-root", os.path.join(source, "configs"), "--output", out,
+                                "--set", "Duration [s]=300", "--set", "Driver Input File=drivers/InteractiveDriver.json",
+                                "--set", "Terrain Input File=terrain/flat_1km.yaml", "--live", "0"])
+    proc, url, err = run.proc, run.url, run
     if not url:
-        proc.kill()
-        print(err["text"])
+        print(run.err)
         print("FAIL: no URL printed")
         return 1
 
@@ -371,7 +349,7 @@ def main():
     for f in failures:
         print("FAIL:", f)
     if failures:
-        print(err["text"][-2000:])
+        print(err.err[-2000:])
     print("PASS" if not failures else f"{len(failures)} failure(s)")
     return 1 if failures else 0
 

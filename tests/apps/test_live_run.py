@@ -41,6 +41,8 @@ except ImportError:
     print("skipped: no websocket module (Debian's python3-websocket)")
     sys.exit(77)
 
+import live_process  # noqa: E402
+
 MOTIVE, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
 SCENARIO = os.path.join(SOURCE, "configs", "scenarios", "hmmwv_dlc.yaml")
@@ -61,23 +63,10 @@ def start(duration, csv_path):
     cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % duration,
            "--set", "Driver Input File=drivers/InteractiveDriver.json",
            "--set", "Terrain Input File=terrain/flat_1km.yaml", "--output", csv_path, "--live", "0"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    log = {"err": ""}
-
-    def drain():
-        for chunk in iter(lambda: p.stderr.read(1), ""):
-            log["err"] += chunk
-    threading.Thread(target=drain, daemon=True).start()
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        m = re.search(r"live view: (http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]+))", log["err"])
-        if m:
-            return p, log, m.group(1), int(m.group(2)), m.group(3)
-        if p.poll() is not None:
-            break
-        time.sleep(0.05)
-    p.kill()
-    print(log["err"])
+    run = live_process.LiveRun(cmd)
+    if run.url:
+        return run.proc, run, run.url, run.port, run.token
+    print(run.err)
     sys.exit("motive run --live printed no URL")
 
 
@@ -220,13 +209,13 @@ try:
     check(rc == 0, "a stop message ends the run cleanly (exit %s)" % rc)
     ws.close()
 except Exception:
-    print(log["err"][-3000:])
+    print(log.err[-3000:])
     raise
 finally:
     if proc.poll() is None:
         proc.kill()
 time.sleep(0.2)
-err = log["err"]
+err = log.err
 check("closing the connection of" in err and "\"steering\" must be in [-1, 1], got 5" in err,
       "the reason is logged")
 check("WebSocket refused" in err and "token" in err, "the refused WebSocket is logged")

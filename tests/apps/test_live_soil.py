@@ -26,9 +26,7 @@ import csv
 import json
 import math
 import os
-import re
 import struct
-import subprocess
 import sys
 import threading
 import time
@@ -38,6 +36,8 @@ try:
 except ImportError:
     print("skipped: no websocket module (Debian's python3-websocket)")
     sys.exit(77)
+
+import live_process  # noqa: E402
 
 MOTIVE, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(WORK, exist_ok=True)
@@ -60,23 +60,10 @@ def start():
     cmd = [MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=%g" % DURATION,
            "--output", os.path.join(WORK, "live_soil.h5"), "--csv", os.path.join(WORK, "live_soil.csv"),
            "--live", "0"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=WORK)
-    log = {"err": ""}
-
-    def drain():
-        for chunk in iter(lambda: p.stderr.read(1), ""):
-            log["err"] += chunk
-    threading.Thread(target=drain, daemon=True).start()
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        m = re.search(r"live view: http://(127\.0\.0\.1:\d+)/\?token=([0-9a-f]+)", log["err"])
-        if m:
-            return p, log, m.group(1), m.group(2)
-        if p.poll() is not None:
-            break
-        time.sleep(0.05)
-    p.kill()
-    print(log["err"])
+    run = live_process.LiveRun(cmd, cwd=WORK)
+    if run.url:
+        return run.proc, run, run.host, run.token
+    print(run.err)
     sys.exit("motive run --live printed no URL")
 
 
@@ -207,13 +194,13 @@ try:
     reader.join(timeout=10)
     late_reader.join(timeout=10)
 except Exception:
-    print(log["err"][-3000:])
+    print(log.err[-3000:])
     raise
 finally:
     if proc.poll() is None:
         proc.kill()
 check(rc == 0, "the live run on the SCM soil, reset at 2.5 s, stops 1 s into its new segment (exit %s)" % rc)
-print(log["err"][-400:].strip())
+print(log.err[-400:].strip())
 for page, what in ((early, "the page from the start"), (late, "the page joining at t = 1.5 s")):
     check(not page.bad, "%s: every soil message well formed (%s)" % (what, page.bad[:3]))
     check(page.soil_messages > 0 and page.largest <= MAX_NODES,
