@@ -12,7 +12,8 @@
 # build/fuzz/artifacts/TARGET/; copy it to tests/fuzz/regressions/TARGET/
 # once the loader is fixed.  The corpus each run grows is kept in
 # build/fuzz/corpus/TARGET/ for the next run.  Ends with one line per
-# target: status, executions, coverage (libFuzzer's cov: and ft:), corpus.
+# target: status, executions, seconds, executions per second, coverage
+# (libFuzzer's cov: and ft:), corpus, peak RSS and the slowest input.
 # Exit status 1 when any target found a problem.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -59,6 +60,10 @@ seeds_of() {
   esac
 }
 
+# the loaders that read a path get the input as a file, rewritten at every
+# execution: on a RAM file system when there is one (on the shared machine's
+# disk fuzz_bmp spent two thirds of its time in the kernel, ~900 exec/s)
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 summary=()
@@ -79,12 +84,16 @@ for t in "${targets[@]}"; do
   fi
   elapsed=$(($(date +%s) - start))
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+  slowest=$(sed -n 's/^stat::slowest_unit_time_sec: *//p' "$log" | tail -1)
   last=$(grep -E "^#[0-9]+" "$log" | grep "cov:" | tail -1 || true)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
   corp=$(sed -n 's/.* corp: \([0-9]*\/[0-9]*[a-zA-Z]*\).*/\1/p' <<<"$last")
-  summary+=("$(printf '%-12s %-7s %12s execs %6s s  cov: %-6s ft: %-7s corpus: %s' \
-    "$t" "$result" "${executions:-?}" "$elapsed" "${cov:-?}" "${ft:-?}" "${corp:-?}")")
+  summary+=("$(printf '%-12s %-7s %12s execs %6s s %7s exec/s  cov: %-6s ft: %-7s corpus: %-10s rss: %s MB  slowest: %s s' \
+    "$t" "$result" "${executions:-?}" "$elapsed" "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" \
+    "${rss:-?}" "${slowest:-?}")")
 done
 echo
 echo "fuzz summary (logs in $out/logs/):"
