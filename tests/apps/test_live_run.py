@@ -263,6 +263,19 @@ rows = read_csv(csv2)
 check(abs(rows[-1]["t"] - 1.0) < 1e-6, "... at t = 1 s")
 check(all(r["braking"] == 1.0 and r["throttle"] == 0.0 for r in rows), "... holding full brake, zero throttle")
 
+# ---- a port in use: exit code 4 before the run, naming the address ------------
+import socket  # noqa: E402
+
+with socket.socket() as taken:
+    taken.bind(("127.0.0.1", 0))
+    taken.listen()
+    busy = taken.getsockname()[1]
+    r = subprocess.run([MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=1",
+                        "--output", os.path.join(WORK, "busy.csv"), "--live", str(busy)],
+                       capture_output=True, text=True, timeout=120)
+check(r.returncode == 4 and ("127.0.0.1:%d" % busy) in r.stderr and "in use" in r.stderr,
+      "a port in use is refused with exit code 4 naming it (exit %s: %s)" % (r.returncode, r.stderr.strip()[-120:]))
+
 # ---- 3. watching changes nothing: the DLC's own driver, with and without --live
 def state_hash(extra):
     r = subprocess.run([MOTIVE, "run", SCENARIO, "--data-root", CONFIGS, "--set", "Duration [s]=1", "--state-hash",
