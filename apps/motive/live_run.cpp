@@ -72,27 +72,11 @@ void LiveRun::anchor(double t) {
   anchor_t_ = t;
 }
 
-// The grid nodes within the replay's radius of the chassis (where a wheel or
-// a track can have moved the soil since the last sampling), as
-// SceneRecorder samples them; published when one changed.
+// The soil near the chassis sampled as the replay's recorder samples it
+// (resample_terrain_near), any change kept; published when one changed.
 void LiveRun::sample_soil(const RunAssembly& a) {
   if (!soil_live_) return;
-  const HeightGrid& g = scene_.terrain;
-  const auto& terrain = *static_cast<const TerrainSubsystem*>(a.terrain.get());
-  const Vec3 c = a.system.body(a.chassis).p_W;
-  if (!c.allFinite()) return;  // a failed run's last state
-  const double r = RecorderOptions{}.terrain_radius;
-  const int ix0 = std::max(0, static_cast<int>(std::floor((c.x() - r - g.x0) / g.dx)));
-  const int ix1 = std::min(g.nx - 1, static_cast<int>(std::ceil((c.x() + r - g.x0) / g.dx)));
-  const int iy0 = std::max(0, static_cast<int>(std::floor((c.y() - r - g.y0) / g.dy)));
-  const int iy1 = std::min(g.ny - 1, static_cast<int>(std::ceil((c.y() + r - g.y0) / g.dy)));
-  bool changed = false;
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const std::size_t n = static_cast<std::size_t>(iy) * g.nx + ix;
-      const float h = static_cast<float>(terrain.height(g.x0 + ix * g.dx, g.y0 + iy * g.dy));
-      if (std::isfinite(h) && h != soil_[n]) soil_[n] = h, changed = true;
-    }
+  const bool changed = resample_terrain_near(a, scene_.terrain, RecorderOptions{}.terrain_radius, 0, soil_);
   if (!changed) return;
   live::LiveExchange& x = server_.exchange();
   std::lock_guard lock(x.mutex);

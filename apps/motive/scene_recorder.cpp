@@ -32,28 +32,35 @@ void SceneRecorder::add_frame(const RunAssembly& a) {
   // the soil near the vehicle, where it can have changed
   const HeightGrid& g = scene_.terrain;
   if (a.terrain && g.nx > 0 && frame_ % options_.terrain_every == 0 && frame_ > 0) {
-    const auto& terrain = *static_cast<const TerrainSubsystem*>(a.terrain.get());
-    const Vec3 c = sys.body(a.chassis).p_W;
-    const double r = options_.terrain_radius;
-    const int ix0 = std::max(0, static_cast<int>(std::floor((c.x() - r - g.x0) / g.dx)));
-    const int ix1 = std::min(g.nx - 1, static_cast<int>(std::ceil((c.x() + r - g.x0) / g.dx)));
-    const int iy0 = std::max(0, static_cast<int>(std::floor((c.y() - r - g.y0) / g.dy)));
-    const int iy1 = std::min(g.ny - 1, static_cast<int>(std::ceil((c.y() + r - g.y0) / g.dy)));
     TerrainChange change;
     change.frame = frame_;
-    for (int iy = iy0; iy <= iy1; ++iy)
-      for (int ix = ix0; ix <= ix1; ++ix) {
-        const std::size_t n = static_cast<std::size_t>(iy) * g.nx + ix;
-        const float h = static_cast<float>(terrain.height(g.x0 + ix * g.dx, g.y0 + iy * g.dy));
-        if (std::isfinite(h) && std::abs(h - current_[n]) > options_.terrain_threshold) {
-          current_[n] = h;
-          change.nodes.push_back(static_cast<std::uint32_t>(n));
-          change.heights.push_back(h);
-        }
-      }
+    resample_terrain_near(a, g, options_.terrain_radius, options_.terrain_threshold, current_, &change.nodes);
+    for (const std::uint32_t n : change.nodes) change.heights.push_back(current_[n]);
     if (!change.nodes.empty()) rec_.terrain.push_back(std::move(change));
   }
   ++frame_;
+}
+
+bool resample_terrain_near(const RunAssembly& a, const HeightGrid& g, double r, double threshold,
+                           std::vector<float>& heights, std::vector<std::uint32_t>* changed) {
+  const auto& terrain = *static_cast<const TerrainSubsystem*>(a.terrain.get());
+  const Vec3 c = a.system.body(a.chassis).p_W;
+  if (!c.allFinite()) return false;
+  const int ix0 = std::max(0, static_cast<int>(std::floor((c.x() - r - g.x0) / g.dx)));
+  const int ix1 = std::min(g.nx - 1, static_cast<int>(std::ceil((c.x() + r - g.x0) / g.dx)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor((c.y() - r - g.y0) / g.dy)));
+  const int iy1 = std::min(g.ny - 1, static_cast<int>(std::ceil((c.y() + r - g.y0) / g.dy)));
+  bool any = false;
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const std::size_t n = static_cast<std::size_t>(iy) * g.nx + ix;
+      const float h = static_cast<float>(terrain.height(g.x0 + ix * g.dx, g.y0 + iy * g.dy));
+      if (!std::isfinite(h) || std::abs(h - heights[n]) <= threshold) continue;
+      heights[n] = h;
+      any = true;
+      if (changed) changed->push_back(static_cast<std::uint32_t>(n));
+    }
+  return any;
 }
 
 }  // namespace motive::cli

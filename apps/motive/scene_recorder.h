@@ -41,6 +41,16 @@ struct RecorderOptions {
   double terrain_threshold = 1e-3;
 };
 
+// Samples the terrain's height() at the nodes of `grid` within `radius` (m,
+// in x and y) of the chassis, where a wheel or a track can have moved a
+// soil since the last sampling, into `heights` (one per grid node): a node
+// whose finite new height differs from the stored one by more than
+// `threshold` (m) is stored and, with `changed`, listed.  True when one was.
+// Nothing when the chassis's position is not finite (a failed run's last
+// state).  The replay's recorder and the live view both sample this way.
+bool resample_terrain_near(const RunAssembly& a, const HeightGrid& grid, double radius, double threshold,
+                           std::vector<float>& heights, std::vector<std::uint32_t>* changed = nullptr);
+
 class SceneRecorder {
  public:
   SceneRecorder(const Scene& scene, const RecorderOptions& options = {});
