@@ -94,7 +94,10 @@ class Converter {
         members.reserve(node.size());
         for (const auto& kv : node) {
           const std::uint32_t key = intern(kv.first.Scalar());
-          members.emplace_back(file_->key(key), convert(kv.second, self, key, depth + 1));
+          // the value first: its own keys may grow the file's key table,
+          // which would leave a reference into it dangling (found by fuzz_yaml)
+          ConfigValue value = convert(kv.second, self, key, depth + 1);
+          members.emplace_back(file_->key(key), std::move(value));
         }
         break;
       }
