@@ -21,6 +21,7 @@ add_library(motive_kernel SHARED
   src/contact_geometry.cpp
   src/contact_fcl.cpp
   src/contact_force.cpp
+  src/contact_broad_phase.cpp
   src/contact_stage.cpp
   src/contact_system.cpp
 )

@@ -65,6 +65,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -317,24 +318,83 @@ void all_of(std::size_t n, std::vector<int>& v) {
   for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<int>(i);
 }
 
-// FCL's contacts of the pair, converted to RawContact (normal C -> A).
-void fcl_points(const FclGeometry& ga, const FclGeometry& gc, const fcl::CollisionResultd& result, std::vector<RawContact>& out) {
+// One FCL contact (point, normal, penetration depth), converted to a
+// RawContact (normal C -> A) when it is usable.
+void fcl_point(const FclGeometry& ga, const FclGeometry& gc, const Vec3& pos, const Vec3& normal, double penetration,
+               std::vector<RawContact>& out) {
   const bool mesh_shape = ga.is_mesh != gc.is_mesh;
   // a shape vs a mesh: FCL's normal leaves the mesh; otherwise o1 (A) -> o2 (C)
   const double sign = mesh_shape ? (gc.is_mesh ? 1.0 : -1.0) : -1.0;
   const double ra = ga.round_radius > 0 ? ga.round_radius : (ga.is_mesh ? kInf : ga.contact_radius);
   const double rc = gc.round_radius > 0 ? gc.round_radius : (gc.is_mesh ? kInf : gc.contact_radius);
+  const double depth = std::abs(penetration);
+  const double l = normal.norm();
+  if (!(depth > 0) || !(l > 0) || !std::isfinite(depth) || depth > 2 * std::min(ga.size, gc.size)) return;
+  const Vec3 n = sign * normal / l;
+  // against a mesh FCL's point lies on the triangle: move it half-way
+  Vec3 p = pos;
+  if (mesh_shape) p += (gc.is_mesh ? -0.5 : 0.5) * depth * n;
+  out.push_back({p, n, depth, ra, rc});
+}
+
+// FCL's contacts of the pair, converted to RawContact (normal C -> A).
+void fcl_points(const FclGeometry& ga, const FclGeometry& gc, const fcl::CollisionResultd& result, std::vector<RawContact>& out) {
   for (std::size_t i = 0; i < result.numContacts(); ++i) {
     const fcl::Contactd& k = result.getContact(i);
-    const double depth = std::abs(k.penetration_depth);
-    const double l = k.normal.norm();
-    if (!(depth > 0) || !(l > 0) || !std::isfinite(depth) || depth > 2 * std::min(ga.size, gc.size)) continue;
-    const Vec3 n = sign * k.normal / l;
-    // against a mesh FCL's point lies on the triangle: move it half-way
-    Vec3 p = k.pos;
-    if (mesh_shape) p += (gc.is_mesh ? -0.5 : 0.5) * depth * n;
-    out.push_back({p, n, depth, ra, rc});
+    fcl_point(ga, gc, k.pos, k.normal, k.penetration_depth, out);
   }
+}
+
+// Two primitive shapes (sphere, capsule, cylinder, box) through FCL's libccd
+// solver directly: what fcl::collide computes for them with one contact
+// asked (its shape-shape traversal calls this very shapeIntersect, with the
+// request's GJK tolerance, and keeps the deepest of the points it returns),
+// without the dispatch, the traversal node and the result's allocations.
+// False when a shape is not a primitive (the caller then asks fcl::collide).
+// True when the shapes intersect (`contacts` may hold a point either way:
+// libccd's solver appends one before it knows).
+template <class Shape1>
+bool primitive_intersect_with(const Shape1& s1, const fcl::Transform3d& tf1, const FclGeometry& g2,
+                              const fcl::Transform3d& tf2, std::vector<fcl::ContactPoint<double>>& contacts) {
+  static const double tolerance = fcl::CollisionRequestd().gjk_tolerance;
+  fcl::detail::GJKSolver_libccd<double> solver;
+  solver.collision_tolerance = tolerance;
+  const fcl::CollisionGeometryd* o2 = g2.geometry.get();
+  switch (g2.kind) {
+    case ShapeKind::Sphere: return solver.shapeIntersect(s1, tf1, *static_cast<const fcl::Sphered*>(o2), tf2, &contacts);
+    case ShapeKind::Capsule: return solver.shapeIntersect(s1, tf1, *static_cast<const fcl::Capsuled*>(o2), tf2, &contacts);
+    case ShapeKind::Cylinder: return solver.shapeIntersect(s1, tf1, *static_cast<const fcl::Cylinderd*>(o2), tf2, &contacts);
+    case ShapeKind::Box: return solver.shapeIntersect(s1, tf1, *static_cast<const fcl::Boxd*>(o2), tf2, &contacts);
+    default: return false;  // not reached: primitive_intersect checks the kinds
+  }
+}
+
+bool primitive_intersect(const PlacedShape& a, const FclGeometry& ga, const PlacedShape& c, const FclGeometry& gc,
+                         std::vector<RawContact>& out) {
+  auto primitive = [](ShapeKind k) {
+    return k == ShapeKind::Sphere || k == ShapeKind::Capsule || k == ShapeKind::Cylinder || k == ShapeKind::Box;
+  };
+  if (!primitive(ga.kind) || !primitive(gc.kind)) return false;
+  thread_local std::vector<fcl::ContactPoint<double>> contacts;  // keeps its capacity
+  contacts.clear();
+  const fcl::Transform3d tf1 = transform_of(a), tf2 = transform_of(c);
+  const fcl::CollisionGeometryd* o1 = ga.geometry.get();
+  bool touching = false;
+  switch (ga.kind) {
+    case ShapeKind::Sphere: touching = primitive_intersect_with(*static_cast<const fcl::Sphered*>(o1), tf1, gc, tf2, contacts); break;
+    case ShapeKind::Capsule: touching = primitive_intersect_with(*static_cast<const fcl::Capsuled*>(o1), tf1, gc, tf2, contacts); break;
+    case ShapeKind::Cylinder: touching = primitive_intersect_with(*static_cast<const fcl::Cylinderd*>(o1), tf1, gc, tf2, contacts); break;
+    default: touching = primitive_intersect_with(*static_cast<const fcl::Boxd*>(o1), tf1, gc, tf2, contacts); break;
+  }
+  if (!touching || contacts.empty()) return true;
+  // one contact asked: the deepest, as FCL's traversal keeps it
+  if (contacts.size() > 1)
+    std::partial_sort(contacts.begin(), contacts.begin() + 1, contacts.end(),
+                      [](const fcl::ContactPoint<double>& x, const fcl::ContactPoint<double>& y) {
+                        return x.penetration_depth > y.penetration_depth;
+                      });
+  fcl_point(ga, gc, contacts[0].pos, contacts[0].normal, contacts[0].penetration_depth, out);
+  return true;
 }
 
 // The triangles of a mesh side that FCL found overlapping (its index is in
@@ -667,7 +727,9 @@ void fcl_collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawCont
     if (gc.is_mesh) round_vs_mesh(a, ga, c, gc, faces, 1, candidates);
     else round_vs_mesh(c, gc, a, ga, faces, -1, candidates);
   } else {
-    // round shapes against each other or against a hull: GJK/EPA
+    // round shapes against each other, a box or a hull: GJK/EPA (libccd's
+    // MPR); a single point, which needs no reduction
+    if (primitive_intersect(a, ga, c, gc, out)) return;
     fcl::CollisionResultd result;
     query(1, result);
     fcl_points(ga, gc, result, candidates);

@@ -55,6 +55,12 @@ class ContactProxy final : public ForceElement {
   int index_;
 };
 
+// The broad phase's margin (contact_broad_phase.h): any value gives the same
+// candidates; this one, at the scale of vehicle parts, keeps the neighbour
+// list a few times the candidates and rebuilds it every few steps at the
+// speeds of a track's top run.
+constexpr double kBroadPhaseMargin = 0.05;  // m
+
 void check_positive(double x, const std::string& label, const char* what, const char* unit) {
   if (!(x > 0) || !std::isfinite(x))
     throw ModelError(label + ": " + what + " must be a finite number > 0 " + unit + ", got " + fmt(x));
@@ -197,15 +203,16 @@ void ContactStage::build(SystemImpl& system) {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (used[i]) placed_shapes_.push_back(static_cast<int>(i));
   placed_.assign(shapes.size(), {});
-  centres_.assign(shapes.size(), Vec3::Zero());
-  pair_bounds_.clear();
-  for (const ContactPair& p : pairs_) {
-    auto is_surface = [&](int i) {
-      const ShapeKind k = shapes[i].spec.shape.kind;
-      return k == ShapeKind::Plane || k == ShapeKind::HeightField;
-    };
-    const double ra = shapes[p.shape_A].bound, rc = shapes[p.shape_C].bound;
-    pair_bounds_.push_back({p.shape_A, p.shape_C, (ra + rc) * (ra + rc), is_surface(p.shape_A) || is_surface(p.shape_C)});
+  {
+    std::vector<double> bounds;
+    std::vector<char> surface;
+    for (const ContactShapeRecord& r : shapes) {
+      bounds.push_back(r.bound);
+      surface.push_back(r.spec.shape.kind == ShapeKind::Plane || r.spec.shape.kind == ShapeKind::HeightField);
+    }
+    std::vector<ContactBroadPhase::Pair> list;
+    for (const ContactPair& p : pairs_) list.push_back({p.shape_A, p.shape_C});
+    broad_phase_.build(std::move(bounds), std::move(surface), std::move(list), kBroadPhaseMargin);
   }
   candidates_.clear();
   candidates_.reserve(pairs_.size());
@@ -219,7 +226,6 @@ void ContactStage::place_shapes(const KinematicsView& kin) {
     const ContactShapeRecord& s = shapes[i];
     const BodyKinematics& b = kin.bodies[s.spec.body.index];
     placed_[i] = PlacedShape{&s.spec.shape, b.p_W + b.R_WB * s.spec.shape.p_BS, b.R_WB * s.spec.shape.R_BS, s.fcl.get()};
-    centres_[i] = placed_[i].p_WS;
   }
 }
 
@@ -305,15 +311,7 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   if (num_pairs() == 0) return;  // static shapes only (terrain without contact users): no cost
   // broad phase: each shape placed once, then the pairs whose bounds overlap
   place_shapes(kin);
-  candidates_.clear();
-  for (int i = 0; i < num_pairs(); ++i) {
-    const PairBound& b = pair_bounds_[i];
-    // the bounding spheres' test of bounds_overlap, inline
-    const bool near = b.surface ? bounds_overlap(placed_[b.shape_A], shapes[b.shape_A].bound, placed_[b.shape_C],
-                                                 shapes[b.shape_C].bound)
-                                : (centres_[b.shape_A] - centres_[b.shape_C]).squaredNorm() < b.reach_squared;
-    if (near) candidates_.push_back(i);
-  }
+  broad_phase_.find(placed_, candidates_);
   // narrow phase and forces over the candidates (the TBB threshold counts
   // them: a loop of a few cheap pairs is not worth the threads)
   const int count = static_cast<int>(candidates_.size());

@@ -16,10 +16,12 @@
 // every proxy's blocks; the proxies then only copy them out.
 //
 // The broad phase of update(): every shape of a pair is placed in the world
-// once (not once per pair), then a serial pass keeps the pairs whose bounds
-// overlap (bounds_overlap) as this update's candidates, in pair order; only
-// they reach the narrow phase and the reduction.  A tracked vehicle lists
-// thousands of shoe-wheel pairs of which a few hundred are near.
+// once (not once per pair), then the pairs whose bounds overlap
+// (bounds_overlap) are this update's candidates, in pair order; only they
+// reach the narrow phase and the reduction.  A tracked vehicle lists
+// thousands of shoe-wheel pairs of which a few hundred are near: the broad
+// phase keeps a neighbour list (contact_broad_phase.h) that finds exactly
+// the pairs the test of every pair finds, testing only those near.
 //
 // Determinism: the pair list is fixed at finalize (shape order); the
 // candidates keep that order; each pair writes only its own result slot,
@@ -28,6 +30,7 @@
 // serial and parallel loops give bitwise-identical forces.
 #pragma once
 
+#include "contact_broad_phase.h"
 #include "contact_geometry.h"
 #include "contact_force.h"
 #include "motive/kernel/contact.h"
@@ -122,16 +125,7 @@ class ContactStage {
   std::vector<int> placed_shapes_;    // the shapes of some pair, in shape order
   std::vector<PlacedShape> placed_;   // per shape, as of the last update (those of placed_shapes_)
   std::vector<int> candidates_;       // pairs whose bounds overlap at the last update, in pair order
-  // the broad phase's compact view of each pair: its shapes, and for two
-  // bounded shapes the square of their summed bounding radii (a pair with a
-  // plane or height field is tested by bounds_overlap instead)
-  struct PairBound {
-    int shape_A, shape_C;
-    double reach_squared;
-    bool surface;
-  };
-  std::vector<PairBound> pair_bounds_;
-  std::vector<Vec3> centres_;  // per shape, its placed origin (of placed_shapes_)
+  ContactBroadPhase broad_phase_;     // finds them (contact_broad_phase.h)
 };
 
 }  // namespace detail

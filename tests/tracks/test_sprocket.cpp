@@ -15,10 +15,12 @@
 //     naming file and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <random>
 #include <tuple>
 
 #include "drivelines/driveline_rig.h"
@@ -454,6 +456,119 @@ TEST(SprocketContact, JacobianMatchesFiniteDifferences) {
   // and the block is symmetric
   for (int r = 0; r < 12; ++r)
     for (int c2 = 0; c2 < 12; ++c2) EXPECT_NEAR(K0[r * 12 + c2], K0[c2 * 12 + r], 1e-9 * std::abs(K0[8 * 12 + 8]));
+}
+
+// The element zeroes its blocks only when its last evaluation into them
+// wrote a contact (writes_every_output): blocks of garbage are zeroed on the
+// first call; a contact that ends leaves zero blocks, not its last values;
+// the blocks of a contact equal those written into fresh zero blocks.
+TEST(SprocketContact, BlocksAreZeroOutOfContactWhateverTheyHeldBefore) {
+  using namespace plugins::tracks;
+  System sys;
+  sys.set_gravity(Vec3::Zero());
+  BodySpec g;
+  g.name = "gear";
+  g.mass = 27.68;
+  g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
+  const BodyId gear = sys.add_body(g);
+  BodySpec s;
+  s.name = "pin";
+  s.mass = 2;
+  s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
+  s.position_W = Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001);  // 1 mm into gap 0
+  const BodyId pin = sys.add_body(s);
+  SprocketContactSpec spec;
+  spec.name = "c";
+  spec.gear = gear;
+  spec.body = pin;
+  spec.pins.push_back({pin, Vec3::Zero(), 0.015, 0.15});
+  spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
+  spec.separation = 0.225;
+  spec.material = detail::combine(shoe_material(), shoe_material());
+  spec.effective_mass = 1.86;
+  const SprocketContact c(spec);
+  ASSERT_TRUE(c.writes_every_output());
+  sys.finalize();
+  const KinematicsView base = sys.kinematics();
+  std::vector<BodyKinematics> touching(base.bodies.begin(), base.bodies.end()), apart = touching;
+  apart[pin.index].p_W.z() -= 0.05;  // 5 cm out of the gap, below the gear
+  std::vector<double> block(12 + 2 * 144, std::nan(""));
+  ForceOutput out{block.data(), block.data() + 12, block.data() + 156, 12};
+  auto all_zero = [&] { return std::all_of(block.begin(), block.end(), [](double x) { return x == 0.0; }); };
+  c.evaluate(KinematicsView{apart, base.shafts, 0}, out);
+  EXPECT_TRUE(all_zero()) << "garbage blocks out of contact";
+  c.evaluate(KinematicsView{apart, base.shafts, 0}, out);
+  EXPECT_TRUE(all_zero()) << "out of contact twice";
+  c.evaluate(KinematicsView{touching, base.shafts, 0}, out);
+  std::vector<double> fresh(12 + 2 * 144, 0.0);
+  ForceOutput fresh_out{fresh.data(), fresh.data() + 12, fresh.data() + 156, 12};
+  SprocketContact(spec).evaluate(KinematicsView{touching, base.shafts, 0}, fresh_out);
+  ASSERT_GT(std::abs(fresh[8]), 1.0);
+  EXPECT_EQ(block, fresh) << "a contact after a zero evaluation";
+  c.evaluate(KinematicsView{apart, base.shafts, 0}, out);
+  EXPECT_TRUE(all_zero()) << "the contact ended";
+}
+
+// The skip of far pins (their centre beyond outer + r + half_length +
+// separation of the gear's centre) drops no contact: pins placed at random
+// around the gear, tilted up to 60 degrees, touch exactly where the
+// profile's own test, applied in both plates without any bound, finds them
+// touching.
+TEST(SprocketContact, FarPinsAreSkippedOnlyWhereNoPlateCanTouch) {
+  using namespace plugins::tracks;
+  const auto profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
+  const double separation = 0.225, radius = 0.015, half_length = 0.15;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int touching = 0, near_but_apart = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    System sys;
+    sys.set_gravity(Vec3::Zero());
+    BodySpec g;
+    g.name = "gear";
+    g.mass = 27.68;
+    g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
+    const BodyId gear = sys.add_body(g);
+    BodySpec s;
+    s.name = "pin";
+    s.mass = 2;
+    s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
+    // centres up to 0.7 m from the gear's (the bound is 0.65 m), axes
+    // tilted about x and z
+    s.position_W = 0.4 * Vec3(unit(rng), unit(rng), unit(rng));
+    const Mat3 R = (Eigen::AngleAxisd(0.5 * unit(rng), Vec3::UnitX()) * Eigen::AngleAxisd(0.5 * unit(rng), Vec3::UnitZ()))
+                       .toRotationMatrix();
+    s.orientation_WB = Quat(R);
+    const BodyId pin = sys.add_body(s);
+    SprocketContactSpec spec;
+    spec.name = "c";
+    spec.gear = gear;
+    spec.body = pin;
+    spec.pins.push_back({pin, Vec3::Zero(), radius, half_length});
+    spec.profile = profile;
+    spec.full_profile = true;
+    spec.separation = separation;
+    spec.material = detail::combine(shoe_material(), shoe_material());
+    const SprocketContact c(spec);
+    sys.finalize();
+    // the reference: the pin's axis cut with each plate y = +-s/2 (gear
+    // frame = world), kept where the cut lies on the pin, then the profile
+    const Vec3 a = s.position_W, d = R.col(1);
+    int expected = 0;
+    for (double y : {0.5 * separation, -0.5 * separation}) {
+      const double along = (y - a.y()) / d.y();
+      if (std::abs(along) - half_length > 0.5 * separation) continue;
+      const Vec3 cut = a + along * d;
+      expected += static_cast<int>(profile->contacts(Vec2(cut.x(), cut.z()), radius, true).size());
+    }
+    const int found = static_cast<int>(c.points(sys.kinematics()).size());
+    EXPECT_EQ(found, expected) << "pin at " << a.transpose();
+    touching += expected > 0;
+    near_but_apart += expected == 0 && a.norm() < 0.65;
+  }
+  // not vacuous: both sides of the bound are visited
+  EXPECT_GT(touching, 20);
+  EXPECT_GT(near_but_apart, 100);
 }
 
 TEST(SprocketCorpus, EverySprocketFileLoadsAndBuilds) {

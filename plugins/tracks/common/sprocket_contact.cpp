@@ -1,5 +1,6 @@
 #include "sprocket_contact.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace motive::plugins::tracks {
@@ -27,7 +28,7 @@ SprocketContact::SprocketContact(SprocketContactSpec spec)
     : ForceElement(spec.name), spec_(std::move(spec)), nodes_{NodeRef::body(spec_.gear), NodeRef::body(spec_.body)} {}
 
 double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
-                                   std::vector<SprocketContactPoint>* points) const {
+                                   std::vector<SprocketContactPoint>* points, bool* wrote) const {
   const BodyKinematics& G = kin.bodies[spec_.gear.index];
   const BodyKinematics& S = kin.bodies[spec_.body.index];
   const Mat3& R_WG = G.R_WB;
@@ -49,6 +50,7 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
     const Vec3 F = nf.force * n_W + ff.force_W;  // on the pins' body
     if (points) points->push_back({x_W, n_W, depth, F, lateral});
     if (!out) return;
+    if (wrote) *wrote = true;
     Mat3x12 J;
     J.leftCols<6>() = -point_jacobian(G, s_G);
     J.rightCols<6>() = point_jacobian(S, s_S);
@@ -56,15 +58,32 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
     Q += J.transpose() * F;
     const Eigen::Matrix<double, 1, 12> Jn = n_W.transpose() * J;
     if (out->stiffness) Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(out->stiffness) += nf.stiffness * Jn.transpose() * Jn;
-    if (out->damping)
+    if (out->damping) {
+      // J^T D_t J coefficient by coefficient: Eigen sends a 12 x 3 x 12
+      // product to its general matrix kernel, whose packing cost more than
+      // the 432 products (the same sums, in the same order)
+      const Mat12 friction_damping = (J.transpose() * ff.damping).lazyProduct(J);
       Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(out->damping) +=
-          nf.damping * Jn.transpose() * Jn + J.transpose() * ff.damping * J;
+          nf.damping * Jn.transpose() * Jn + friction_damping;
+    }
   };
 
   // pins against the tooth profile of each gear plate
   ProfileContacts found;
+  const double outer = spec_.profile->outer_radius();
   for (const TrackPin& pin : spec_.pins) {
-    const Vec3 a_G = R_WG.transpose() * (S.point_W(pin.center_B) - G.p_W);
+    const Vec3 a_W = S.point_W(pin.center_B) - G.p_W;
+    // a pin of finite length touches a plate only with its centre within
+    // outer + r + half_length + separation of the gear's centre: the point
+    // cut in a plate lies within half_length + separation/2 of the pin's
+    // centre, and within outer + r of the axis, separation/2 off the
+    // mid-plane (the bound grown by a relative 1e-9 against rounding); most
+    // of a track's shoes are beyond it
+    if (pin.half_length > 0) {
+      const double reach = (outer + pin.radius + pin.half_length + spec_.separation) * (1 + 1e-9) + 1e-9;
+      if (a_W.squaredNorm() > reach * reach) continue;
+    }
+    const Vec3 a_G = R_WG.transpose() * a_W;
     const Vec3 d_G = R_WG.transpose() * S.R_WB.col(1);
     if (std::abs(d_G.y()) < 1e-6) continue;  // the pin lies in the plates' plane: it cannot cut them
     for (double y_plate : {0.5 * spec_.separation, -0.5 * spec_.separation}) {
@@ -108,7 +127,18 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
   return energy;
 }
 
-void SprocketContact::evaluate(const KinematicsView& kin, ForceOutput& out) const { accumulate(kin, &out, nullptr); }
+void SprocketContact::evaluate(const KinematicsView& kin, ForceOutput& out) const {
+  const int n = out.cols;
+  const std::array<const double*, 3> blocks{out.force, out.stiffness, out.damping};
+  if (blocks != zero_blocks_ || !out.force) {
+    std::fill(out.force, out.force + n, 0.0);
+    if (out.stiffness) std::fill(out.stiffness, out.stiffness + n * n, 0.0);
+    if (out.damping) std::fill(out.damping, out.damping + n * n, 0.0);
+  }
+  bool wrote = false;
+  accumulate(kin, &out, nullptr, &wrote);
+  zero_blocks_ = wrote ? std::array<const double*, 3>{} : blocks;
+}
 
 double SprocketContact::potential_energy(const KinematicsView& kin) const { return accumulate(kin, nullptr, nullptr); }
 

@@ -96,6 +96,11 @@ class SprocketContact final : public ForceElement {
   const char* kind() const override { return "SprocketContact"; }
   std::span<const NodeRef> nodes() const override { return nodes_; }
   bool has_jacobian() const override { return true; }
+  // evaluate() zeroes its blocks itself, and only when the last evaluation
+  // into the same blocks touched them: a track's shoes are out of a gear's
+  // reach most of the time, and zeroing every shoe's 12 x 12 blocks at each
+  // evaluation cost more than the contacts themselves
+  bool writes_every_output() const override { return true; }
   void evaluate(const KinematicsView& kin, ForceOutput& out) const override;
   double potential_energy(const KinematicsView& kin) const override;
 
@@ -105,10 +110,17 @@ class SprocketContact final : public ForceElement {
  private:
   SprocketContactSpec spec_;
   std::array<NodeRef, 2> nodes_;
+  // the blocks of the last evaluation, when it left them all zero (nulls:
+  // it wrote a contact, or none yet); a cache of what is in the caller's
+  // blocks, not state: it holds as long as only this element writes them,
+  // as the kernel's element blocks are
+  mutable std::array<const double*, 3> zero_blocks_{};
 
   // Adds every contact's force (and blocks, when out is given) at `kin`;
-  // returns the stored elastic energy.
-  double accumulate(const KinematicsView& kin, ForceOutput* out, std::vector<SprocketContactPoint>* points) const;
+  // returns the stored elastic energy; `wrote` (when given) tells whether
+  // it added to out.
+  double accumulate(const KinematicsView& kin, ForceOutput* out, std::vector<SprocketContactPoint>* points,
+                    bool* wrote = nullptr) const;
 };
 
 }  // namespace motive::plugins::tracks
