@@ -165,20 +165,21 @@ void sphere_vs_box(const Vec3& c_W, double r, const PlacedShape& box, double sig
 // meeting the rim between the end circles is not seen.
 void cylinder_vs_box(const PlacedShape& cyl, const PlacedShape& box, std::vector<RawContact>& out) {
   const Vec3& h = box.shape->half_extents;
+  const double r = cyl.shape->radius, hl = cyl.shape->half_length;
+  const Vec3 a = cyl.R_WS.col(2);
   for (int axis = 0; axis < 3; ++axis)
     for (double side : {-1.0, 1.0}) {
-      ContactShape face_plane = ContactShape::plane();
+      // the face's plane (outward normal n through face_W), and on it
+      // cylinder_vs_plane's rim points with point_vs_plane's depth, inline
+      // (the same operations in the same order, without building a plane
+      // shape and a list per face)
       const Vec3 n = side * box.R_WS.col(axis);
-      Mat3 R;
-      R.col(2) = n;
-      R.col(0) = box.R_WS.col((axis + 1) % 3);
-      R.col(1) = n.cross(R.col(0));
-      const PlacedShape plane{&face_plane, box.p_WS + side * h[axis] * box.R_WS.col(axis), R};
-      thread_local std::vector<RawContact> candidates;  // keeps its capacity
-      candidates.clear();
-      cylinder_vs_plane(cyl, plane, candidates);
-      for (const RawContact& c : candidates) {
-        const Vec3 deep = c.point_W - 0.5 * c.depth * n;  // the rim point itself
+      const Vec3 face_W = box.p_WS + side * h[axis] * box.R_WS.col(axis);
+      auto rim_point = [&](const Vec3& p, double radius_A) {
+        const double depth = -n.dot(p - face_W);
+        if (!(depth > 0)) return;
+        const Vec3 point_W = p + 0.5 * depth * n;       // as point_vs_plane reports it
+        const Vec3 deep = point_W - 0.5 * depth * n;    // the rim point itself
         const Vec3 local = box.R_WS.transpose() * (deep - box.p_WS);
         int nearest = -1;
         double best = std::numeric_limits<double>::infinity();
@@ -189,7 +190,20 @@ void cylinder_vs_box(const PlacedShape& cyl, const PlacedShape& box, std::vector
           if (d < best) best = d, nearest = i;
         }
         if (inside && nearest == axis && (local[axis] >= 0) == (side > 0))
-          out.push_back({deep + 0.5 * best * n, n, best, c.radius_A, std::numeric_limits<double>::infinity()});
+          out.push_back({deep + 0.5 * best * n, n, best, radius_A, std::numeric_limits<double>::infinity()});
+      };
+      const Vec3 down = -(n - n.dot(a) * a);
+      const double s = down.norm();
+      for (double end : {-1.0, 1.0}) {
+        const Vec3 centre = cyl.p_WS + end * hl * a;
+        if (s > 1e-9) {
+          rim_point(centre + (r / s) * down, r);
+        } else if (end * n.dot(a) < 0) {  // the end face that faces the plane
+          for (int k = 0; k < 4; ++k) {
+            const Vec3 e = (k & 1 ? -1.0 : 1.0) * cyl.R_WS.col(k < 2 ? 0 : 1);
+            rim_point(centre + r * e, kInf);
+          }
+        }
       }
     }
 }
@@ -238,6 +252,13 @@ void ordered(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>
         const double h0 = n.dot(a.p_WS - c.p_WS);
         const double r = a.shape->contact_radius;
         if (a.shape->kind == ShapeKind::Box) {
+          // no vertex below the plane when the centre is higher than the
+          // box's half width along the normal, sum_i h_i |n.u_i| (with a
+          // micron to spare for the rounding of each vertex's own depth):
+          // a track's shoes near the ground but not on it
+          const Vec3& he = a.shape->half_extents;
+          const double support = he.x() * std::abs(n_S.x()) + he.y() * std::abs(n_S.y()) + he.z() * std::abs(n_S.z());
+          if (h0 - support > 1e-6) return;
           for_each_vertex(a, [&](const Vec3& p) { point_vs_plane(p, r, c, out); });
           return;
         }
