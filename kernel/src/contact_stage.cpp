@@ -61,6 +61,27 @@ class ContactProxy final : public ForceElement {
 // speeds of a track's top run.
 constexpr double kBroadPhaseMargin = 0.05;  // m
 
+// dst += JA^T (D JA) for JA = [sign I | B], a point Jacobian
+// (point_jacobian: sign 1) or its negative (sign -1), D 3 x 3: the values
+// of Eigen's product of that expression, with the products by the
+// identity's ones and zeros left out (they can only change the sign of a
+// zero).  D JA is [sign D | D B], D B by Eigen as in the 3 x 6 product
+// (the same sums: checked bitwise on random matrices); JA^T (D JA) has the
+// rows sign (D JA) and B^T (D JA), the latter summed term by term in the
+// order of Eigen's coefficient-based product.  Half the multiplications of
+// the generic 6 x 3 x 6 product, a tenth of a tracked vehicle's contacts.
+template <class Dst>
+void add_point_damping(const Mat3& D, double sign, const Mat3& B, Dst&& dst) {
+  Eigen::Matrix<double, 3, 6> T;  // D JA
+  T.leftCols<3>() = sign * D;
+  T.rightCols<3>().noalias() = D * B;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 3; ++i) {
+      dst(i, j) += sign * T(i, j);
+      dst(3 + i, j) += B(0, i) * T(0, j) + B(1, i) * T(1, j) + B(2, i) * T(2, j);
+    }
+}
+
 void check_positive(double x, const std::string& label, const char* what, const char* unit) {
   if (!(x > 0) || !std::isfinite(x))
     throw ModelError(label + ": " + what + " must be a finite number > 0 " + unit + ", got " + fmt(x));
@@ -284,8 +305,11 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
       const Eigen::Matrix<double, 3, 6> JA = J.leftCols<6>(), JC = J.rightCols<6>();
       r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn.head<6>() * Jn.head<6>().transpose();
       r.stiffness.bottomRightCorner<6, 6>().noalias() += nf.stiffness * Jn.tail<6>() * Jn.tail<6>().transpose();
-      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
-      r.damping.bottomRightCorner<6, 6>().noalias() += JC.transpose() * (D * JC);
+      add_point_damping(D, 1.0, JA.rightCols<3>(), r.damping.topLeftCorner<6, 6>());
+      // C's columns hold minus its point Jacobian against a body, nothing
+      // against a static shape
+      if (p.body_body) add_point_damping(D, -1.0, JC.rightCols<3>(), r.damping.bottomRightCorner<6, 6>());
+      else r.damping.bottomRightCorner<6, 6>().noalias() += JC.transpose() * (D * JC);
     } else if (p.body_body) {
       r.force.noalias() += J.transpose() * F;
       const Eigen::Matrix<double, 12, 1> Jn = J.transpose() * n;
@@ -299,7 +323,7 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
       r.force.head<6>().noalias() += JA.transpose() * F;
       const Eigen::Matrix<double, 6, 1> Jn = JA.transpose() * n;
       r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn * Jn.transpose();
-      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
+      add_point_damping(D, 1.0, JA.rightCols<3>(), r.damping.topLeftCorner<6, 6>());
     }
     r.energy += nf.energy;
   }
@@ -353,6 +377,20 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
       }
     }
   };
+  // a body's own 6 x 6 block at rows/columns [first, first + 6) of the
+  // pair's result, the common case (a static contact, a decoupled pair):
+  // the same additions with the sizes known to the compiler
+  auto add_body_block = [&](int k, const PairResult& r, int first) {
+    ProxyBlock& b = blocks_[k];
+    if (!b.dirty) {
+      b.dirty = true;
+      dirty_blocks_.push_back(k);
+    }
+    using Row6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+    Eigen::Map<Eigen::Matrix<double, 6, 1>>(b.force.data()) += r.force.segment<6>(first);
+    Eigen::Map<Row6>(b.stiffness.data()) += r.stiffness.block<6, 6>(first, first);
+    Eigen::Map<Row6>(b.damping.data()) += r.damping.block<6, 6>(first, first);
+  };
   for (int i : candidates_) {
     const PairResult& r = results_[i];
     if (!r.touching) continue;
@@ -361,8 +399,10 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
     if (p.proxy_C >= 0) {
       // decoupled: each body keeps its own diagonal blocks of the pair's
       // Jacobian, the cross blocks are left out of the iteration matrix
-      add_block(p.proxy, r, [](int k) { return k; });
-      add_block(p.proxy_C, r, [](int k) { return k + 6; });
+      add_body_block(p.proxy, r, 0);
+      add_body_block(p.proxy_C, r, 6);
+    } else if (!p.body_body) {
+      add_body_block(p.proxy, r, 0);
     } else {
       // proxy columns: its first node's six, then the second's; the pair's
       // result has A's then C's
