@@ -163,12 +163,44 @@ void sphere_vs_box(const Vec3& c_W, double r, const PlacedShape& box, double sig
 // plane), kept when they lie inside the box with that face the nearest.
 // Covers a wheel on a block's top and against its sides; a box edge
 // meeting the rim between the end circles is not seen.
+// Whether the rim point q_L (box coordinates, computed there: within
+// `slack` of the world-frame computation's) is certainly rejected for the
+// face (axis, side): outside the box, on the other half, or nearer another
+// face, each by more than the slack.
+bool surely_rejected(const Vec3& q_L, const Vec3& h, int axis, double side, double slack) {
+  if (side * q_L[axis] < -slack) return true;
+  const double own = h[axis] - std::abs(q_L[axis]);
+  for (int i = 0; i < 3; ++i) {
+    const double d = h[i] - std::abs(q_L[i]);
+    if (d < -slack || (i != axis && d < own - 2 * slack)) return true;
+  }
+  return false;
+}
+
 void cylinder_vs_box(const PlacedShape& cyl, const PlacedShape& box, std::vector<RawContact>& out) {
   const Vec3& h = box.shape->half_extents;
   const double r = cyl.shape->radius, hl = cyl.shape->half_length;
   const Vec3 a = cyl.R_WS.col(2);
+  // the cylinder in box coordinates, for a cheap rejection of each face's
+  // rim points before the world-frame computation below decides
+  const Vec3 c_L = box.R_WS.transpose() * (cyl.p_WS - box.p_WS);
+  const Vec3 a_L = box.R_WS.transpose() * a;
   for (int axis = 0; axis < 3; ++axis)
     for (double side : {-1.0, 1.0}) {
+      {
+        // the face's rim points in box coordinates: the end circles'
+        // deepest points along -n, n = side e_axis
+        Vec3 down_L = side * a_L[axis] * a_L;
+        down_L[axis] -= side;
+        const double s_L = down_L.norm();
+        // the two computations differ by rounding: ~1e-16 of the
+        // coordinates, and of r / s for the direction down / s (a slack
+        // ten thousand times that and more)
+        const double slack = 1e-9 * (1 + c_L.lpNorm<Eigen::Infinity>() + hl) + 1e-12 * r / s_L;
+        if (s_L > 1e-7 && surely_rejected(c_L - hl * a_L + (r / s_L) * down_L, h, axis, side, slack) &&
+            surely_rejected(c_L + hl * a_L + (r / s_L) * down_L, h, axis, side, slack))
+          continue;
+      }
       // the face's plane (outward normal n through face_W), and on it
       // cylinder_vs_plane's rim points with point_vs_plane's depth, inline
       // (the same operations in the same order, without building a plane
