@@ -57,7 +57,8 @@ bool ContactBroadPhase::moved(std::span<const PlacedShape> placed) const {
 void ContactBroadPhase::rebuild(std::span<const PlacedShape> placed) {
   ++rebuilds_;
   near_.clear();
-  for (int i : shapes_) anchors_[i] = placed[i].p_WS, axes_[i] = placed[i].R_WS;
+  for (int i : shapes_) anchors_[i] = placed[i].p_WS;
+  for (int i : surfaces_) axes_[i] = placed[i].R_WS;
   for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
     const PairBound& b = pairs_[k];
     bool near;

@@ -35,7 +35,8 @@ class ContactBroadPhase {
   // bounding_radius); surface[i]: a plane or a height field; margin > 0, m
   void build(std::vector<double> bounds, std::vector<char> surface, std::vector<Pair> pairs, double margin);
   // The pairs whose bounds overlap at `placed` (indexed by shape; only the
-  // shapes of some pair are read), in pair order, into `candidates`.
+  // origins of the shapes of some pair are read, and the axes of the
+  // planes and height fields), in pair order, into `candidates`.
   void find(std::span<const PlacedShape> placed, std::vector<int>& candidates);
   // Forgets the list: the next find() tests every pair.
   void invalidate() { valid_ = false; }
@@ -61,7 +62,7 @@ class ContactBroadPhase {
   std::vector<int> shapes_;      // the shapes of some pair
   std::vector<int> surfaces_;    // those that are planes or height fields
   std::vector<Vec3> anchors_;    // per shape, its origin at the last rebuild
-  std::vector<Mat3> axes_;       // per shape, its axes then (read for surfaces)
+  std::vector<Mat3> axes_;       // per shape, its axes then (planes and height fields)
   std::vector<int> near_;        // pairs within the margin at the last rebuild, in pair order
   double margin_ = 0;
   bool valid_ = false;

@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <limits>
@@ -224,6 +225,11 @@ void ContactStage::build(SystemImpl& system) {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (used[i]) placed_shapes_.push_back(static_cast<int>(i));
   placed_.assign(shapes.size(), {});
+  axes_placed_.assign(shapes.size(), 0);
+  placed_surfaces_.clear();
+  for (int i : placed_shapes_)
+    if (shapes[i].spec.shape.kind == ShapeKind::Plane || shapes[i].spec.shape.kind == ShapeKind::HeightField)
+      placed_surfaces_.push_back(i);
   {
     std::vector<double> bounds;
     std::vector<char> surface;
@@ -243,11 +249,26 @@ void ContactStage::build(SystemImpl& system) {
 }
 
 void ContactStage::place_shapes(const KinematicsView& kin) {
+  // origins of all (the broad phase's test), axes of the planes and height
+  // fields only (their test turns with them); the other shapes' axes when
+  // a candidate pair needs them (place_axes)
   for (int i : placed_shapes_) {
     const ContactShapeRecord& s = shapes[i];
     const BodyKinematics& b = kin.bodies[s.spec.body.index];
-    placed_[i] = PlacedShape{&s.spec.shape, b.p_W + b.R_WB * s.spec.shape.p_BS, b.R_WB * s.spec.shape.R_BS, s.fcl.get()};
+    PlacedShape& p = placed_[i];
+    p.shape = &s.spec.shape;
+    p.p_WS = b.p_W + b.R_WB * s.spec.shape.p_BS;
+    p.fcl = s.fcl.get();
+    axes_placed_[i] = 0;
   }
+  for (int i : placed_surfaces_) place_axes(kin, i);
+}
+
+void ContactStage::place_axes(const KinematicsView& kin, int i) {
+  if (axes_placed_[i]) return;
+  const ContactShapeRecord& s = shapes[i];
+  placed_[i].R_WS = kin.bodies[s.spec.body.index].R_WB * s.spec.shape.R_BS;
+  axes_placed_[i] = 1;
 }
 
 void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
@@ -336,10 +357,12 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   // broad phase: each shape placed once, then the pairs whose bounds overlap
   place_shapes(kin);
   broad_phase_.find(placed_, candidates_);
+  for (int i : candidates_) place_axes(kin, pairs_[i].shape_A), place_axes(kin, pairs_[i].shape_C);
   // narrow phase and forces over the candidates (the TBB threshold counts
   // them: a loop of a few cheap pairs is not worth the threads)
   const int count = static_cast<int>(candidates_.size());
-  if (parallel && count >= settings.parallel_min_pairs) {
+  // (one thread: the serial loop, the same results without TBB's tasks)
+  if (parallel && count >= settings.parallel_min_pairs && tbb::this_task_arena::max_concurrency() > 1) {
     tbb::parallel_for(tbb::blocked_range<int>(0, count), [&](const tbb::blocked_range<int>& range) {
       for (int i = range.begin(); i != range.end(); ++i) evaluate_pair(kin, candidates_[i]);
     });

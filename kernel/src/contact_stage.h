@@ -112,6 +112,7 @@ class ContactStage {
 
  private:
   void place_shapes(const KinematicsView& kin);
+  void place_axes(const KinematicsView& kin, int shape);
   void evaluate_pair(const KinematicsView& kin, int index);
 
   std::vector<ContactPair> pairs_;
@@ -123,7 +124,10 @@ class ContactStage {
   std::vector<double> weight_sums_;               // per body
   std::vector<int> dirty_blocks_;  // blocks written by the last update, zeroed by the next
   std::vector<int> placed_shapes_;    // the shapes of some pair, in shape order
-  std::vector<PlacedShape> placed_;   // per shape, as of the last update (those of placed_shapes_)
+  std::vector<PlacedShape> placed_;   // per shape, as of the last update (those of placed_shapes_;
+                                      // the axes of surfaces and of the candidates' shapes only)
+  std::vector<char> axes_placed_;     // per shape: placed_'s axes are this update's
+  std::vector<int> placed_surfaces_;  // the planes and height fields of placed_shapes_
   std::vector<int> candidates_;       // pairs whose bounds overlap at the last update, in pair order
   ContactBroadPhase broad_phase_;     // finds them (contact_broad_phase.h)
 };
