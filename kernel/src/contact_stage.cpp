@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <cmath>
@@ -361,8 +362,12 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   // narrow phase and forces over the candidates (the TBB threshold counts
   // them: a loop of a few cheap pairs is not worth the threads)
   const int count = static_cast<int>(candidates_.size());
-  // (one thread: the serial loop, the same results without TBB's tasks)
-  if (parallel && count >= settings.parallel_min_pairs && tbb::this_task_arena::max_concurrency() > 1) {
+  // (one thread, in the arena or allowed by a tbb::global_control such as
+  // the CLI's --threads 1: the serial loop, the same results without TBB's
+  // tasks)
+  const bool threads = tbb::this_task_arena::max_concurrency() > 1 &&
+                       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+  if (parallel && count >= settings.parallel_min_pairs && threads) {
     tbb::parallel_for(tbb::blocked_range<int>(0, count), [&](const tbb::blocked_range<int>& range) {
       for (int i = range.begin(); i != range.end(); ++i) evaluate_pair(kin, candidates_[i]);
     });
