@@ -8,6 +8,8 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <limits>
@@ -54,6 +56,33 @@ class ContactProxy final : public ForceElement {
   const ContactStage* stage_;
   int index_;
 };
+
+// The broad phase's margin (contact_broad_phase.h): any value gives the same
+// candidates; this one, at the scale of vehicle parts, keeps the neighbour
+// list a few times the candidates and rebuilds it every few steps at the
+// speeds of a track's top run.
+constexpr double kBroadPhaseMargin = 0.05;  // m
+
+// dst += JA^T (D JA) for JA = [sign I | B], a point Jacobian
+// (point_jacobian: sign 1) or its negative (sign -1), D 3 x 3: the values
+// of Eigen's product of that expression, with the products by the
+// identity's ones and zeros left out (they can only change the sign of a
+// zero).  D JA is [sign D | D B], D B by Eigen as in the 3 x 6 product
+// (the same sums: checked bitwise on random matrices); JA^T (D JA) has the
+// rows sign (D JA) and B^T (D JA), the latter summed term by term in the
+// order of Eigen's coefficient-based product.  Half the multiplications of
+// the generic 6 x 3 x 6 product, a tenth of a tracked vehicle's contacts.
+template <class Dst>
+void add_point_damping(const Mat3& D, double sign, const Mat3& B, Dst&& dst) {
+  Eigen::Matrix<double, 3, 6> T;  // D JA
+  T.leftCols<3>() = sign * D;
+  T.rightCols<3>().noalias() = D * B;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 3; ++i) {
+      dst(i, j) += sign * T(i, j);
+      dst(3 + i, j) += B(0, i) * T(0, j) + B(1, i) * T(1, j) + B(2, i) * T(2, j);
+    }
+}
 
 void check_positive(double x, const std::string& label, const char* what, const char* unit) {
   if (!(x > 0) || !std::isfinite(x))
@@ -197,15 +226,21 @@ void ContactStage::build(SystemImpl& system) {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (used[i]) placed_shapes_.push_back(static_cast<int>(i));
   placed_.assign(shapes.size(), {});
-  centres_.assign(shapes.size(), Vec3::Zero());
-  pair_bounds_.clear();
-  for (const ContactPair& p : pairs_) {
-    auto is_surface = [&](int i) {
-      const ShapeKind k = shapes[i].spec.shape.kind;
-      return k == ShapeKind::Plane || k == ShapeKind::HeightField;
-    };
-    const double ra = shapes[p.shape_A].bound, rc = shapes[p.shape_C].bound;
-    pair_bounds_.push_back({p.shape_A, p.shape_C, (ra + rc) * (ra + rc), is_surface(p.shape_A) || is_surface(p.shape_C)});
+  axes_placed_.assign(shapes.size(), 0);
+  placed_surfaces_.clear();
+  for (int i : placed_shapes_)
+    if (shapes[i].spec.shape.kind == ShapeKind::Plane || shapes[i].spec.shape.kind == ShapeKind::HeightField)
+      placed_surfaces_.push_back(i);
+  {
+    std::vector<double> bounds;
+    std::vector<char> surface;
+    for (const ContactShapeRecord& r : shapes) {
+      bounds.push_back(r.bound);
+      surface.push_back(r.spec.shape.kind == ShapeKind::Plane || r.spec.shape.kind == ShapeKind::HeightField);
+    }
+    std::vector<ContactBroadPhase::Pair> list;
+    for (const ContactPair& p : pairs_) list.push_back({p.shape_A, p.shape_C});
+    broad_phase_.build(std::move(bounds), std::move(surface), std::move(list), kBroadPhaseMargin);
   }
   candidates_.clear();
   candidates_.reserve(pairs_.size());
@@ -215,12 +250,26 @@ void ContactStage::build(SystemImpl& system) {
 }
 
 void ContactStage::place_shapes(const KinematicsView& kin) {
+  // origins of all (the broad phase's test), axes of the planes and height
+  // fields only (their test turns with them); the other shapes' axes when
+  // a candidate pair needs them (place_axes)
   for (int i : placed_shapes_) {
     const ContactShapeRecord& s = shapes[i];
     const BodyKinematics& b = kin.bodies[s.spec.body.index];
-    placed_[i] = PlacedShape{&s.spec.shape, b.p_W + b.R_WB * s.spec.shape.p_BS, b.R_WB * s.spec.shape.R_BS, s.fcl.get()};
-    centres_[i] = placed_[i].p_WS;
+    PlacedShape& p = placed_[i];
+    p.shape = &s.spec.shape;
+    p.p_WS = b.p_W + b.R_WB * s.spec.shape.p_BS;
+    p.fcl = s.fcl.get();
+    axes_placed_[i] = 0;
   }
+  for (int i : placed_surfaces_) place_axes(kin, i);
+}
+
+void ContactStage::place_axes(const KinematicsView& kin, int i) {
+  if (axes_placed_[i]) return;
+  const ContactShapeRecord& s = shapes[i];
+  placed_[i].R_WS = kin.bodies[s.spec.body.index].R_WB * s.spec.shape.R_BS;
+  axes_placed_[i] = 1;
 }
 
 void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
@@ -278,8 +327,11 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
       const Eigen::Matrix<double, 3, 6> JA = J.leftCols<6>(), JC = J.rightCols<6>();
       r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn.head<6>() * Jn.head<6>().transpose();
       r.stiffness.bottomRightCorner<6, 6>().noalias() += nf.stiffness * Jn.tail<6>() * Jn.tail<6>().transpose();
-      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
-      r.damping.bottomRightCorner<6, 6>().noalias() += JC.transpose() * (D * JC);
+      add_point_damping(D, 1.0, JA.rightCols<3>(), r.damping.topLeftCorner<6, 6>());
+      // C's columns hold minus its point Jacobian against a body, nothing
+      // against a static shape
+      if (p.body_body) add_point_damping(D, -1.0, JC.rightCols<3>(), r.damping.bottomRightCorner<6, 6>());
+      else r.damping.bottomRightCorner<6, 6>().noalias() += JC.transpose() * (D * JC);
     } else if (p.body_body) {
       r.force.noalias() += J.transpose() * F;
       const Eigen::Matrix<double, 12, 1> Jn = J.transpose() * n;
@@ -293,7 +345,7 @@ void ContactStage::evaluate_pair(const KinematicsView& kin, int index) {
       r.force.head<6>().noalias() += JA.transpose() * F;
       const Eigen::Matrix<double, 6, 1> Jn = JA.transpose() * n;
       r.stiffness.topLeftCorner<6, 6>().noalias() += nf.stiffness * Jn * Jn.transpose();
-      r.damping.topLeftCorner<6, 6>().noalias() += JA.transpose() * (D * JA);
+      add_point_damping(D, 1.0, JA.rightCols<3>(), r.damping.topLeftCorner<6, 6>());
     }
     r.energy += nf.energy;
   }
@@ -305,19 +357,17 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
   if (num_pairs() == 0) return;  // static shapes only (terrain without contact users): no cost
   // broad phase: each shape placed once, then the pairs whose bounds overlap
   place_shapes(kin);
-  candidates_.clear();
-  for (int i = 0; i < num_pairs(); ++i) {
-    const PairBound& b = pair_bounds_[i];
-    // the bounding spheres' test of bounds_overlap, inline
-    const bool near = b.surface ? bounds_overlap(placed_[b.shape_A], shapes[b.shape_A].bound, placed_[b.shape_C],
-                                                 shapes[b.shape_C].bound)
-                                : (centres_[b.shape_A] - centres_[b.shape_C]).squaredNorm() < b.reach_squared;
-    if (near) candidates_.push_back(i);
-  }
+  broad_phase_.find(placed_, candidates_);
+  for (int i : candidates_) place_axes(kin, pairs_[i].shape_A), place_axes(kin, pairs_[i].shape_C);
   // narrow phase and forces over the candidates (the TBB threshold counts
   // them: a loop of a few cheap pairs is not worth the threads)
   const int count = static_cast<int>(candidates_.size());
-  if (parallel && count >= settings.parallel_min_pairs) {
+  // (one thread, in the arena or allowed by a tbb::global_control such as
+  // the CLI's --threads 1: the serial loop, the same results without TBB's
+  // tasks)
+  const bool threads = tbb::this_task_arena::max_concurrency() > 1 &&
+                       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+  if (parallel && count >= settings.parallel_min_pairs && threads) {
     tbb::parallel_for(tbb::blocked_range<int>(0, count), [&](const tbb::blocked_range<int>& range) {
       for (int i = range.begin(); i != range.end(); ++i) evaluate_pair(kin, candidates_[i]);
     });
@@ -355,6 +405,20 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
       }
     }
   };
+  // a body's own 6 x 6 block at rows/columns [first, first + 6) of the
+  // pair's result, the common case (a static contact, a decoupled pair):
+  // the same additions with the sizes known to the compiler
+  auto add_body_block = [&](int k, const PairResult& r, int first) {
+    ProxyBlock& b = blocks_[k];
+    if (!b.dirty) {
+      b.dirty = true;
+      dirty_blocks_.push_back(k);
+    }
+    using Row6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+    Eigen::Map<Eigen::Matrix<double, 6, 1>>(b.force.data()) += r.force.segment<6>(first);
+    Eigen::Map<Row6>(b.stiffness.data()) += r.stiffness.block<6, 6>(first, first);
+    Eigen::Map<Row6>(b.damping.data()) += r.damping.block<6, 6>(first, first);
+  };
   for (int i : candidates_) {
     const PairResult& r = results_[i];
     if (!r.touching) continue;
@@ -363,8 +427,10 @@ void ContactStage::update(const KinematicsView& kin, bool parallel) {
     if (p.proxy_C >= 0) {
       // decoupled: each body keeps its own diagonal blocks of the pair's
       // Jacobian, the cross blocks are left out of the iteration matrix
-      add_block(p.proxy, r, [](int k) { return k; });
-      add_block(p.proxy_C, r, [](int k) { return k + 6; });
+      add_body_block(p.proxy, r, 0);
+      add_body_block(p.proxy_C, r, 6);
+    } else if (!p.body_body) {
+      add_body_block(p.proxy, r, 0);
     } else {
       // proxy columns: its first node's six, then the second's; the pair's
       // result has A's then C's
