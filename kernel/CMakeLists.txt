@@ -12,6 +12,7 @@ add_library(motive_kernel SHARED
   src/shaft_torsion.cpp
   src/sparse_ldl.cpp
   src/sparse_ldl_split.cpp
+  src/sparse_ldl_supernodal.cpp
   src/thread_team.cpp
   src/kkt_structure.cpp
   src/system_build.cpp

@@ -1,6 +1,7 @@
-// Up-looking sparse LDL^T after Davis, ACM TOMS 31(4), 2005 (ldl_symbolic,
-// ldl_numeric), with the row patterns of L kept from the symbolic pass so the
-// numeric pass walks no tree.
+// Symbolic analysis of the sparse LDL^T after Davis, ACM TOMS 31(4), 2005
+// (ldl_symbolic): elimination tree, row and column patterns of L; then either
+// the subtree split (sparse_ldl_split.cpp, up-looking over the row patterns)
+// or the supernodal layout (sparse_ldl_supernodal.cpp).
 #include "sparse_ldl.h"
 
 #include <algorithm>
@@ -94,12 +95,14 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
     }
   }
 
-  l_val_.assign(row_cols.size(), 0.0);
   d_inv_.assign(n, 0.0);
-  y_.assign(n, 0.0);
   nnz_l_ = row_cols.size();
   split_ = Split{};
-  if (plan_split(parent)) build_split();
+  if (plan_split(parent)) {
+    build_split();
+  } else {
+    build_supernodes(parent, col_count);
+  }
 }
 
 bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
@@ -113,30 +116,8 @@ bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
     factorized_ = factorize_split(values, team);
     return factorized_;
   }
-  double min_abs = std::numeric_limits<double>::infinity();
-  double* const y = y_.data();
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  double* const lx = l_val_.data();
-
-  // row k of L from the sparse triangular solve L(0:k-1, 0:k-1) y = A(0:k-1, k),
-  // L_kj = y_j / D_jj, D_kk = A_kk - sum_j L_kj y_j (ldl_numeric); y is all
-  // zero between rows, each entry being cleared once it is consumed
-  for (int k = 0; k < n_; ++k) {
-    for (int p = a_col_ptr_[k]; p < a_col_ptr_[k + 1]; ++p) y[a_row_[p]] = values[p];
-    const double a_kk = y[k];
-    y[k] = 0.0;
-    const double dk = eliminate(r_ent_.data() + r_ptr_[k], r_ent_.data() + r_ptr_[k + 1], a_kk, y, lp, li, lx, d_inv_.data());
-    if (dk == 0.0 || !std::isfinite(dk)) {
-      bad_pivot_ = k;
-      return false;
-    }
-    d_inv_[k] = 1.0 / dk;
-    min_abs = std::min(min_abs, std::abs(dk));
-  }
-  min_abs_pivot_ = n_ > 0 ? min_abs : 0.0;
-  factorized_ = true;
-  return true;
+  factorized_ = factorize_supernodal(values);
+  return factorized_;
 }
 
 void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
@@ -151,20 +132,8 @@ void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
     solve_split<1>(xs, team);
     return;
   }
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  const double* const lx = l_val_.data();
-  // L z = b by columns, then D, then L^T x = z by rows of L^T (columns of L)
-  for (int j = 0; j < n_; ++j) {
-    const double xj = x[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) x[li[p]] -= lx[p] * xj;
-  }
-  for (int j = 0; j < n_; ++j) x[j] *= d_inv_[j];
-  for (int j = n_ - 1; j >= 0; --j) {
-    double xj = x[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) xj -= lx[p] * x[li[p]];
-    x[j] = xj;
-  }
+  double* const xs[1] = {x};
+  solve_supernodal<1>(xs);
 }
 
 void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out, ThreadTeam* team) {
@@ -178,29 +147,8 @@ void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out, T
     solve_split<2>(xs, team);
     return;
   }
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  const double* const lx = l_val_.data();
-  for (int j = 0; j < n_; ++j) {
-    const double xj = x[j], yj = y[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) {
-      x[li[p]] -= lx[p] * xj;
-      y[li[p]] -= lx[p] * yj;
-    }
-  }
-  for (int j = 0; j < n_; ++j) {
-    x[j] *= d_inv_[j];
-    y[j] *= d_inv_[j];
-  }
-  for (int j = n_ - 1; j >= 0; --j) {
-    double xj = x[j], yj = y[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) {
-      xj -= lx[p] * x[li[p]];
-      yj -= lx[p] * y[li[p]];
-    }
-    x[j] = xj;
-    y[j] = yj;
-  }
+  double* const xs[2] = {x, y};
+  solve_supernodal<2>(xs);
 }
 
 }  // namespace motive::detail

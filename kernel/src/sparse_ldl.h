@@ -1,14 +1,25 @@
 // Sparse LDL^T factorization of the kernel's KKT matrix.
 //
-// Up-looking algorithm of T. A. Davis, "Algorithm 849: A concise sparse
+// Symbolic analysis after T. A. Davis, "Algorithm 849: A concise sparse
 // Cholesky factorization package", ACM TOMS 31(4), 2005: the elimination tree
-// and the row patterns of L (etree reaches) are found once in analyze(); each
-// factorize() then computes row k of L and D_kk by a sparse triangular solve
-// against the rows above it.  There is no pivoting: the matrix must be
+// and the row patterns of L (etree reaches) are found once in analyze().  The
+// split path's factorize() computes row k of L and D_kk by a sparse
+// triangular solve against the rows above it (Davis's up-looking
+// ldl_numeric); the supernodal path below does the same elimination by
+// columns of dense blocks.  There is no pivoting: the matrix must be
 // factorizable in the given order, which holds for symmetric quasi-definite
 // matrices [H B^T; B -E] (H, E positive definite) in any order, the case of
 // the kernel's [M J^T; J -eps I] ordered so each constraint row follows the
 // coordinates it touches (Vanderbei, SIAM J. Optim. 5(1), 1995).
+//
+// Supernodes (sparse_ldl_supernodal.cpp): when the matrix is not split, the
+// numeric passes run instead over runs of consecutive columns forming a chain
+// of the elimination tree (a body's 6 coordinates, a joint's rows), stored as
+// dense column-major panels with the union of their patterns (a few explicit
+// zeros: relaxed supernodes, Ashcraft & Grimes, ACM TOMS 15(4), 1989), so the
+// inner loops run over contiguous memory (left-looking supernodal Cholesky,
+// Ng & Peyton, SIAM J. Sci. Comput. 14(5), 1993; Davis, "Direct Methods for
+// Sparse Linear Systems", SIAM 2006, ch. 4 and 9).
 //
 // Subtree parallelism (sparse_ldl_split.cpp): rows in disjoint subtrees of
 // the elimination tree depend on nothing outside their subtree (Liu, "The
@@ -28,7 +39,7 @@
 
 namespace motive::detail {
 
-// Up-looking sparse LDL^T of a symmetric matrix given by its upper triangle
+// Sparse LDL^T of a symmetric matrix given by its upper triangle
 // (diagonal included) in compressed-column form, rows ascending within each
 // column, already in elimination order (the caller permutes). After analyze(),
 // factorize() and solve() never allocate.
@@ -154,14 +165,38 @@ class SparseLdl {
   template <int R>
   void solve_split(double* const (&x)[R], ThreadTeam* team);
 
+  // The supernodal layout and passes (sparse_ldl_supernodal.cpp).  Supernode
+  // s holds the columns sn_col_[s] .. sn_col_[s+1]) and the rows
+  // sn_row_[sn_row_ptr_[s] .. sn_row_ptr_[s+1]), ascending, its own columns
+  // first; its panel (rows x columns, column-major, the diagonal block's
+  // strict lower triangle holding L and its upper part unused) starts at
+  // sn_val_[sn_val_ptr_[s]].  A descendant's update of supernode s is listed
+  // in upd_[upd_ptr_[s] .. upd_ptr_[s+1]), sources ascending.
+  struct Update {
+    int src;    // source supernode
+    int first;  // its rows [first, last) fall in the target's columns
+    int last;
+    int map;    // upd_map_[map + i - first]: target row of source row i >= first
+  };
+  void build_supernodes(const std::vector<int>& parent, const std::vector<int>& col_count);
+  bool factorize_supernodal(std::span<const double> values);
+  template <int R>
+  void solve_supernodal(double* const (&x)[R]);
+
+  std::vector<int> sn_col_, sn_row_ptr_, sn_row_, sn_val_ptr_;
+  std::vector<int> upd_ptr_, upd_map_;
+  std::vector<Update> upd_;
+  std::vector<int> a_dst_;   // panel slot of each value of A
+  std::vector<double> sn_val_, ld_val_, sn_work_;  // L and L D panels, scratch
+  int sn_max_rows_ = 0, sn_max_cols_ = 0;
+
   Split split_;
   int n_ = 0;
   std::vector<int> a_col_ptr_, a_row_;  // pattern of A's upper triangle
   std::vector<int> l_col_ptr_, l_row_;  // column storage of L, rows ascending
   std::vector<int> r_ptr_;              // row k of L: r_ent_[r_ptr_[k] .. r_ptr_[k+1])
   std::vector<RowEntry> r_ent_;         // in topological order of the etree
-  std::vector<double> l_val_, d_inv_;  // L below the diagonal, 1 / D_kk
-  std::vector<double> y_;  // dense accumulator of the row being factorized
+  std::vector<double> d_inv_;  // 1 / D_kk (supernodal layout)
   std::size_t nnz_l_ = 0;
   int bad_pivot_ = -1;
   double min_abs_pivot_ = 0.0;

@@ -176,9 +176,7 @@ void SparseLdl::build_split() {
   for (int& r : a_row_) r = s.phys[r];
   l_col_ptr_.swap(lp);
   l_row_.swap(li);
-  l_val_.clear();
   d_inv_.clear();
-  y_.clear();
   auto padded = [](std::vector<double>& mem, std::size_t size) {
     mem.assign(size + 2 * kPadRows, 0.0);
     return mem.data() + kPadRows;

@@ -1,6 +1,7 @@
 // SparseLdl against Eigen's dense solvers: random sparse SPD matrices, the KKT
 // matrix of a chain of bodies, pivot failures and the no-allocation promise.
 #include "sparse_ldl.h"
+#include "vehicle_kkt_patterns.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <random>
 #include <stdexcept>
@@ -325,6 +327,152 @@ TEST(SparseLdl, RefusesZeroPivotAndReportsItsColumn) {
   ldl.analyze(3, col_ptr3, row3);
   EXPECT_FALSE(ldl.factorize(std::vector<double>{2.0, 1.0, 3.0}));
   EXPECT_EQ(ldl.bad_pivot(), 1);
+}
+
+// dense symmetric matrix from an upper triangle in compressed columns
+MatrixXd dense_from_upper(int n, const std::vector<int>& col_ptr, const std::vector<int>& row,
+                          const std::vector<double>& val) {
+  MatrixXd a = MatrixXd::Zero(n, n);
+  for (int k = 0; k < n; ++k)
+    for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) a(row[p], k) = a(k, row[p]) = val[p];
+  return a;
+}
+
+// The kernel's vehicle-shaped KKT matrices in the kernel's own order (AMD,
+// vehicle_kkt_patterns.h), eps 1e-9: the supernodal path (two and three
+// axles) and the split path (the M113-sized track loops) against Eigen's
+// dense LU with partial pivoting, an independent solver; the residual of
+// both right-hand sides of solve2 and agreement of solve with solve2.
+TEST(SparseLdl, VehicleShapedKktMatchesDenseLu) {
+  struct Case {
+    const char* name;
+    test::KktModel::Assembled m;
+    bool split;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"two axles", test::wheeled_kkt(2, 3), false});
+  cases.push_back({"three axles", test::wheeled_kkt(3, 4), false});
+  cases.push_back({"track loops of 63 shoes", test::tracked_kkt(63, 5), true});
+  std::mt19937 rng(1993);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const int n = c.m.n;
+    const MatrixXd a = dense_from_upper(n, c.m.col_ptr, c.m.row, c.m.val);
+    SparseLdl ldl;
+    ldl.analyze(n, c.m.col_ptr, c.m.row);
+    EXPECT_EQ(ldl.top_rows() < n, c.split);
+    ASSERT_TRUE(ldl.factorize(c.m.val));
+    // the smallest pivot is one of the regularized equations' ~ -eps
+    EXPECT_GT(ldl.min_abs_pivot(), 0.0);
+    EXPECT_LT(ldl.min_abs_pivot(), 1e-6);
+    const VectorXd b = VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    const VectorXd e = VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    Eigen::PartialPivLU<MatrixXd> lu(a);
+    const VectorXd x_ref = lu.solve(b), y_ref = lu.solve(e);
+    VectorXd x = b, y = e;
+    ldl.solve2(std::span<double>(x.data(), x.size()), std::span<double>(y.data(), y.size()));
+    // without pivoting, the element growth of a quasi-definite matrix's
+    // LDL^T grows as |H| / eps (Gill, Saunders & Shinnerl, SIAM J. Matrix
+    // Anal. Appl. 17(1), 1996): residuals relative to |A| |x|, bound 1e-8
+    // for eps 1e-9 (the rows' scale is 1)
+    const double scale_x = a.cwiseAbs().maxCoeff() * x_ref.cwiseAbs().maxCoeff();
+    const double scale_y = a.cwiseAbs().maxCoeff() * y_ref.cwiseAbs().maxCoeff();
+    EXPECT_LT((a * x - b).cwiseAbs().maxCoeff() / scale_x, 1e-8);
+    EXPECT_LT((a * y - e).cwiseAbs().maxCoeff() / scale_y, 1e-8);
+    EXPECT_LT((x - x_ref).norm() / x_ref.norm(), 1e-6);
+    EXPECT_LT((y - y_ref).norm() / y_ref.norm(), 1e-6);
+    const VectorXd x1 = sparse_solve(ldl, b);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(x1[i], x[i]) << "row " << i;  // solve == solve2, bitwise
+  }
+}
+
+// Pivot failures in the supernodal path: a NaN diagonal early, in the middle
+// and last is reported at its column; a diagonal set so that the pivot is
+// zero in exact arithmetic either fails there or leaves a pivot at rounding
+// level; the factor then recovers.
+TEST(SparseLdl, SupernodalPivotFailuresNameTheirColumn) {
+  const test::KktModel::Assembled m = test::wheeled_kkt(2, 8);
+  const MatrixXd a = dense_from_upper(m.n, m.col_ptr, m.row, m.val);
+  SparseLdl ldl;
+  ldl.analyze(m.n, m.col_ptr, m.row);
+  ASSERT_EQ(ldl.top_rows(), m.n);  // not split
+  ASSERT_TRUE(ldl.factorize(m.val));
+  // D_jj = a_jj - a_j^T A_11^-1 a_j with A_11 the leading j x j block (the
+  // Schur complement, from Eigen's dense LU): a_jj := a_j^T A_11^-1 a_j
+  // makes the j-th pivot vanish up to rounding.
+  for (int j : {3, m.n / 2, m.n - 1}) {
+    SCOPED_TRACE("column " + std::to_string(j));
+    std::vector<double> bad = m.val;
+    // the diagonal's slot: the last of column j (rows ascend, diagonal present)
+    const int diag = m.col_ptr[j + 1] - 1;
+    ASSERT_EQ(m.row[diag], j);
+    bad[diag] = std::nan("");
+    EXPECT_FALSE(ldl.factorize(bad));
+    EXPECT_EQ(ldl.bad_pivot(), j);
+    EXPECT_EQ(ldl.min_abs_pivot(), 0.0);
+    EXPECT_THROW(sparse_solve(ldl, VectorXd::Ones(m.n)), std::logic_error);
+    if (j > 0) {
+      const MatrixXd a11 = a.topLeftCorner(j, j);
+      const VectorXd aj = a.col(j).head(j);
+      bad[diag] = aj.dot(a11.partialPivLu().solve(aj));
+      const bool ok = ldl.factorize(bad);
+      if (ok) {
+        EXPECT_LT(ldl.min_abs_pivot(), 1e-9 * std::abs(bad[diag]) + 1e-12);
+      } else {
+        EXPECT_EQ(ldl.bad_pivot(), j);
+      }
+    }
+  }
+  // recovers
+  ASSERT_TRUE(ldl.factorize(m.val));
+  EXPECT_EQ(ldl.bad_pivot(), -1);
+  const VectorXd b = VectorXd::Ones(m.n);
+  const VectorXd x = sparse_solve(ldl, b);
+  EXPECT_LT((a * x - b).cwiseAbs().maxCoeff() / (a.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff()), 1e-8);
+}
+
+// Supernodes of every width from 1 to 40 (dense diagonal blocks chained by a
+// few couplings, so relaxed and fundamental supernodes of many sizes and
+// update maps of every offset occur), against dense LDLT: the vector kernels'
+// remainders of 1, 2 and 3 rows.
+TEST(SparseLdl, BlocksOfEveryWidthMatchDenseLdlt) {
+  std::mt19937 rng(989);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int width = 1; width <= 40; ++width) {
+    SCOPED_TRACE("width " + std::to_string(width));
+    const int blocks = 4, n = blocks * width + 3;
+    MatrixXd a = MatrixXd::Zero(n, n);
+    for (int b = 0; b < blocks; ++b) {
+      const MatrixXd r = MatrixXd::NullaryExpr(width, width, [&] { return u(rng); });
+      a.block(b * width, b * width, width, width) = r.transpose() * r + MatrixXd::Identity(width, width);
+      // each block couples to one of the three last rows, and to the next block's first row
+      const int hub = blocks * width + b % 3;
+      for (int i = 0; i < width; i += 2) a(hub, b * width + i) = a(b * width + i, hub) = u(rng);
+      if (b + 1 < blocks) a((b + 1) * width, b * width + width - 1) = a(b * width + width - 1, (b + 1) * width) = u(rng);
+    }
+    for (int h = blocks * width; h < n; ++h) a(h, h) = a.row(h).cwiseAbs().sum() + 1.0;
+    const UpperCsc m = to_upper_csc(a);
+    SparseLdl ldl;
+    ldl.analyze(m.n, m.col_ptr, m.row);
+    EXPECT_EQ(ldl.nnz_L(), symbolic_nnz_l(a));
+    ASSERT_TRUE(ldl.factorize(m.val));
+    const VectorXd b = VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    const VectorXd x = sparse_solve(ldl, b);
+    const VectorXd x_ref = a.ldlt().solve(b);
+    EXPECT_LT(rel_residual(a, x, b), 1e-12);
+    EXPECT_LT((x - x_ref).norm() / x_ref.norm(), 1e-12);
+    // the smallest |D_kk| against dense Gaussian elimination in the same
+    // order without pivoting (the matrix may be indefinite)
+    MatrixXd g = a;
+    double min_pivot = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < n; ++k) {
+      min_pivot = std::min(min_pivot, std::abs(g(k, k)));
+      for (int i = k + 1; i < n; ++i)
+        for (int j = k + 1; j < n; ++j) g(i, j) -= g(i, k) * g(k, j) / g(k, k);
+    }
+    EXPECT_NEAR(ldl.min_abs_pivot(), min_pivot, 1e-12 * min_pivot);
+  }
 }
 
 TEST(SparseLdl, RejectsMalformedPatterns) {
