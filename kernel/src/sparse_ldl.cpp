@@ -46,18 +46,55 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
   }
 
   n_ = n;
-  a_col_ptr_.assign(col_ptr.begin(), col_ptr.end());
-  a_row_.assign(row_idx.begin(), row_idx.end());
+  n_values_ = row_idx.size();
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
+  std::vector<int> parent, col_count;
+  symbolic(n, col_ptr, row_idx, parent, col_count);
+  nnz_l_ = l_row_.size();
+  split_ = Split{};
+  std::vector<int> new_of(n);  // new index of each of the caller's rows
+  order_.clear();
+  if (plan_split(parent)) {
+    split_.on = true;
+    // renumber group 0, group 1, top and analyze the renumbered pattern
+    for (const auto* list : {&split_.rows[0], &split_.rows[1], &split_.top})
+      for (int k : *list) {
+        new_of[k] = static_cast<int>(order_.size());
+        order_.push_back(k);
+      }
+    std::vector<std::vector<int>> cols(n);
+    for (int k = 0; k < n; ++k)
+      for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
+        const int a = new_of[row_idx[p]], b = new_of[k];
+        cols[std::max(a, b)].push_back(std::min(a, b));
+      }
+    std::vector<int> pc(n + 1, 0), pr;
+    pr.reserve(row_idx.size());
+    for (int k = 0; k < n; ++k) {
+      std::sort(cols[k].begin(), cols[k].end());
+      pr.insert(pr.end(), cols[k].begin(), cols[k].end());
+      pc[k + 1] = static_cast<int>(pr.size());
+    }
+    symbolic(n, pc, pr, parent, col_count);
+    if (l_row_.size() != nnz_l_) throw std::logic_error("SparseLdl::analyze: the split's renumbering changed L");
+  } else {
+    for (int k = 0; k < n; ++k) new_of[k] = k;
+  }
+  build_supernodes(parent, col_count, new_of, col_ptr, row_idx);
+}
 
+void SparseLdl::symbolic(int n, std::span<const int> col_ptr, std::span<const int> row_idx, std::vector<int>& parent,
+                         std::vector<int>& col_count) {
   // elimination tree and row patterns in one sweep (ldl_symbolic): the
   // pattern of row k of L is the set of nodes reached from the rows of
   // A(0:k-1, k) walking up the tree until a node already marked for k.
   // Each path is pushed in front of the earlier ones, so descendants come
   // before ancestors (the topological order ldl_numeric builds on a stack).
-  std::vector<int> parent(n, -1), flag(n, -1), col_count(n, 0), path(n), stack(n);
+  parent.assign(n, -1);
+  col_count.assign(n, 0);
+  std::vector<int> flag(n, -1), path(n), stack(n);
   r_ptr_.assign(n + 1, 0);
   std::vector<int> row_cols;  // column indices of the row patterns
   for (int k = 0; k < n; ++k) {
@@ -94,29 +131,16 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
       r_ent_[t] = RowEntry{j, pos};
     }
   }
-
-  d_inv_.assign(n, 0.0);
-  nnz_l_ = row_cols.size();
-  split_ = Split{};
-  if (plan_split(parent)) {
-    build_split();
-  } else {
-    build_supernodes(parent, col_count);
-  }
 }
 
 bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
-  if (values.size() != a_row_.size())
+  if (values.size() != n_values_)
     throw std::invalid_argument("SparseLdl::factorize: " + std::to_string(values.size()) +
-                                " values for a pattern of " + std::to_string(a_row_.size()));
+                                " values for a pattern of " + std::to_string(n_values_));
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
-  if (split_.on) {
-    factorized_ = factorize_split(values, team);
-    return factorized_;
-  }
-  factorized_ = factorize_supernodal(values);
+  factorized_ = factorize_supernodal(values, team);
   return factorized_;
 }
 
@@ -126,29 +150,16 @@ void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
     throw std::invalid_argument("SparseLdl::solve: right-hand side of size " +
                                 std::to_string(rhs_in_out.size()) + ", matrix of size " +
                                 std::to_string(n_));
-  double* const x = rhs_in_out.data();
-  if (split_.on) {
-    double* const xs[1] = {x};
-    solve_split<1>(xs, team);
-    return;
-  }
-  double* const xs[1] = {x};
-  solve_supernodal<1>(xs);
+  double* const xs[1] = {rhs_in_out.data()};
+  solve_supernodal<1>(xs, team);
 }
 
 void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out, ThreadTeam* team) {
   if (!factorized_) throw std::logic_error("SparseLdl::solve2: no successful factorize()");
   if (a_in_out.size() != static_cast<std::size_t>(n_) || b_in_out.size() != static_cast<std::size_t>(n_))
     throw std::invalid_argument("SparseLdl::solve2: right-hand sides must have the matrix size " + std::to_string(n_));
-  double* const x = a_in_out.data();
-  double* const y = b_in_out.data();
-  if (split_.on) {
-    double* const xs[2] = {x, y};
-    solve_split<2>(xs, team);
-    return;
-  }
-  double* const xs[2] = {x, y};
-  solve_supernodal<2>(xs);
+  double* const xs[2] = {a_in_out.data(), b_in_out.data()};
+  solve_supernodal<2>(xs, team);
 }
 
 }  // namespace motive::detail

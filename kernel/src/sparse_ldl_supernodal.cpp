@@ -2,7 +2,8 @@
 // passes: left-looking supernodal LDL^T (Ng & Peyton, SIAM J. Sci. Comput.
 // 14(5), 1993; Davis, "Direct Methods for Sparse Linear Systems", SIAM 2006,
 // sec. 9.1) with relaxed supernodes (Ashcraft & Grimes, ACM TOMS 15(4),
-// 1989), without pivoting, as the up-looking pass it replaces.
+// 1989), without pivoting; for a split matrix, region by region (the two
+// groups concurrently, then the top: see sparse_ldl.h).
 //
 // Why a supernode may be any chain j, j+1, ..., l of the elimination tree
 // (parent(j) = j + 1): the pattern of column j of L, less its parent, lies in
@@ -41,115 +42,15 @@ bool worth_merging(int width, long zeros, long slots) {
   return width <= kMaxRelaxedWidth && static_cast<double>(zeros) < kMaxZeroFraction * static_cast<double>(slots);
 }
 
-}  // namespace
-
-void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vector<int>& col_count) {
-  const int n = n_;
-  // partition into chains of the elimination tree, relaxed
-  sn_col_.assign(1, 0);
-  {
-    int first = 0;
-    for (int j = 1; j <= n; ++j) {
-      bool merge = false;
-      if (j < n && parent[j - 1] == j) {
-        // candidate supernode first .. j: column i holds (j - i) rows of the
-        // diagonal block below its diagonal and column j's count below j
-        long zeros = 0, slots = 0;
-        for (int i = first; i <= j; ++i) {
-          const long rows_below = (j - i) + col_count[j];
-          slots += rows_below + 1;
-          zeros += rows_below - col_count[i];
-        }
-        merge = worth_merging(j - first + 1, zeros, slots);
-      }
-      if (!merge) {
-        sn_col_.push_back(j);
-        first = j;
-      }
-    }
+// f(g) for each group, on the team when there is one.
+template <class F>
+void each_group(ThreadTeam* team, F&& f) {
+  if (team) {
+    team->run(SparseLdl::kGroups, f);
+  } else {
+    for (int g = 0; g < SparseLdl::kGroups; ++g) f(g);
   }
-  const int ns = static_cast<int>(sn_col_.size()) - 1;
-  std::vector<int> sn_of(n);
-  for (int s = 0; s < ns; ++s)
-    for (int j = sn_col_[s]; j < sn_col_[s + 1]; ++j) sn_of[j] = s;
-
-  // rows of each supernode: its columns, then its last column's pattern
-  sn_row_ptr_.assign(1, 0);
-  sn_row_.clear();
-  sn_val_ptr_.assign(1, 0);
-  sn_max_rows_ = sn_max_cols_ = 0;
-  long slots = 0;
-  for (int s = 0; s < ns; ++s) {
-    const int f = sn_col_[s], l = sn_col_[s + 1] - 1;
-    for (int j = f; j <= l; ++j) sn_row_.push_back(j);
-    sn_row_.insert(sn_row_.end(), l_row_.begin() + l_col_ptr_[l], l_row_.begin() + l_col_ptr_[l + 1]);
-    sn_row_ptr_.push_back(static_cast<int>(sn_row_.size()));
-    const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s], w = l - f + 1;
-    slots += static_cast<long>(m) * w;
-    if (slots > std::numeric_limits<int>::max())
-      throw std::invalid_argument("SparseLdl::analyze: the supernodal factor exceeds INT_MAX slots");
-    sn_val_ptr_.push_back(static_cast<int>(slots));
-    sn_max_rows_ = std::max(sn_max_rows_, m);
-    sn_max_cols_ = std::max(sn_max_cols_, w);
-  }
-
-  // position of row i in supernode s's rows (they ascend)
-  auto row_pos = [&](int s, int i) {
-    const auto first = sn_row_.begin() + sn_row_ptr_[s], last = sn_row_.begin() + sn_row_ptr_[s + 1];
-    return static_cast<int>(std::lower_bound(first, last, i) - first);
-  };
-  // A's upper entry (i, k), i <= k, is L's lower (k, i): column i's supernode
-  a_dst_.resize(a_row_.size());
-  for (int k = 0; k < n; ++k) {
-    for (int p = a_col_ptr_[k]; p < a_col_ptr_[k + 1]; ++p) {
-      const int i = a_row_[p], s = sn_of[i];
-      const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
-      a_dst_[p] = sn_val_ptr_[s] + (i - sn_col_[s]) * m + row_pos(s, k);
-    }
-  }
-
-  // updates: supernode d's rows below its columns, in runs falling within
-  // one target's columns; each update maps d's rows from the run on to the
-  // target's rows (a subset, by the etree property above)
-  std::vector<std::vector<Update>> into(ns);
-  upd_map_.clear();
-  for (int d = 0; d < ns; ++d) {
-    const int r0 = sn_row_ptr_[d], m = sn_row_ptr_[d + 1] - r0, w = sn_col_[d + 1] - sn_col_[d];
-    for (int i = w; i < m;) {
-      const int t = sn_of[sn_row_[r0 + i]];
-      int last = i;
-      while (last < m && sn_row_[r0 + last] < sn_col_[t + 1]) ++last;
-      into[t].push_back(Update{d, i, last, static_cast<int>(upd_map_.size())});
-      const int t0 = sn_row_ptr_[t], tm = sn_row_ptr_[t + 1] - t0;
-      int q = 0;
-      for (int r = i; r < m; ++r) {
-        while (q < tm && sn_row_[t0 + q] < sn_row_[r0 + r]) ++q;
-        if (q == tm || sn_row_[t0 + q] != sn_row_[r0 + r])
-          throw std::logic_error("SparseLdl: a supernode's rows are not in its ancestor's");
-        upd_map_.push_back(q);
-      }
-      i = last;
-    }
-  }
-  upd_ptr_.assign(1, 0);
-  upd_.clear();
-  for (int t = 0; t < ns; ++t) {
-    upd_.insert(upd_.end(), into[t].begin(), into[t].end());
-    upd_ptr_.push_back(static_cast<int>(upd_.size()));
-  }
-
-  // L D twice per entry, row-major in each panel: (r, k) at
-  // 2 (sn_val_ptr_[s] + r w + k), so a row of it is a ready vector of
-  // coefficients; the padding covers the kernels' reads past a panel's end
-  constexpr int kPad = 8;
-  sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
-  ld_val_.assign(2 * static_cast<std::size_t>(slots) + kPad, 0.0);
-  // scratch: one column's update (factorize), or the rows below a
-  // supernode for each of the solves' two right-hand sides
-  sn_work_.assign(static_cast<std::size_t>(2 * (sn_max_rows_ + kPad)), 0.0);
 }
-
-namespace {
 
 // Two doubles in one SSE2 register (GCC's and Clang's vector extension);
 // loads and stores through memcpy, as the panels are not 16-byte aligned.
@@ -243,54 +144,252 @@ void dots(const double* a, double* const (&g)[R], int len, double (&v)[R]) {
 
 }  // namespace
 
-// Column by column of each supernode: its descendants' updates (left-looking,
-// in ascending order of source), then the dense LDL^T of the panel.  Each
-// panel keeps L D beside L: a column of L D is the column before its
-// division by D_cc, and it is what both kinds of update multiply by.
-bool SparseLdl::factorize_supernodal(std::span<const double> values) {
+void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vector<int>& col_count,
+                                 const std::vector<int>& new_of, std::span<const int> col_ptr,
+                                 std::span<const int> row_idx) {
+  const int n = n_;
+  const bool split = split_.on;
+  constexpr int kTop = kGroups;
+  region_[0] = 0;
+  region_[1] = split ? static_cast<int>(split_.rows[0].size()) : 0;
+  region_[2] = split ? region_[1] + static_cast<int>(split_.rows[1].size()) : 0;
+  region_[3] = n;
+  auto region_of = [&](int j) { return j >= region_[2] ? 2 : j >= region_[1] ? 1 : 0; };
+  const int top_count = n - region_[kTop];
+
+  // partition into chains of the elimination tree, relaxed, none spanning
+  // two regions
+  sn_col_.assign(1, 0);
+  {
+    int first = 0;
+    for (int j = 1; j <= n; ++j) {
+      bool merge = false;
+      if (j < n && parent[j - 1] == j && region_of(j) == region_of(j - 1)) {
+        // candidate supernode first .. j: column i holds (j - i) rows of the
+        // diagonal block below its diagonal and column j's count below j
+        long zeros = 0, slots = 0;
+        for (int i = first; i <= j; ++i) {
+          const long rows_below = (j - i) + col_count[j];
+          slots += rows_below + 1;
+          zeros += rows_below - col_count[i];
+        }
+        merge = worth_merging(j - first + 1, zeros, slots);
+      }
+      if (!merge) {
+        sn_col_.push_back(j);
+        first = j;
+      }
+    }
+  }
+  const int ns = static_cast<int>(sn_col_.size()) - 1;
+  std::vector<int> sn_of(n);
+  for (int s = 0; s < ns; ++s)
+    for (int j = sn_col_[s]; j < sn_col_[s + 1]; ++j) sn_of[j] = s;
+  for (int g = 0; g <= kRegions; ++g) {
+    sn_region_[g] = ns;
+    for (int s = 0; s < ns; ++s)
+      if (sn_col_[s] >= region_[g]) {
+        sn_region_[g] = s;
+        break;
+      }
+  }
+  sn_region_[kRegions] = ns;
+
+  // rows of each supernode (its columns, then its last column's pattern)
+  // and its panel, each region's panels kPad slots after the previous one's
+  sn_row_ptr_.assign(1, 0);
+  sn_row_.clear();
+  sn_val_ptr_.assign(ns, 0);
+  sn_max_rows_ = 0;
+  long slots = 0;
+  for (int g = 0; g < kRegions; ++g) {
+    if (split && g > 0) slots += kPad;
+    val_region_[g] = static_cast<int>(slots);
+    for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
+      const int f = sn_col_[s], l = sn_col_[s + 1] - 1;
+      for (int j = f; j <= l; ++j) sn_row_.push_back(j);
+      sn_row_.insert(sn_row_.end(), l_row_.begin() + l_col_ptr_[l], l_row_.begin() + l_col_ptr_[l + 1]);
+      sn_row_ptr_.push_back(static_cast<int>(sn_row_.size()));
+      const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s], w = l - f + 1;
+      sn_val_ptr_[s] = static_cast<int>(slots);
+      slots += static_cast<long>(m) * w;
+      if (slots > std::numeric_limits<int>::max() / 2 - 4 * kPad)
+        throw std::invalid_argument("SparseLdl::analyze: the supernodal factor exceeds INT_MAX / 2 slots");
+      sn_max_rows_ = std::max(sn_max_rows_, m);
+    }
+  }
+  val_region_[kRegions] = static_cast<int>(slots);
+
+  // where the solves keep each unknown (xi)
+  for (int g = 0; g < kRegions; ++g) x_region_[g] = split ? g * kPad : 0;
+  for (int g = 0; g < kGroups; ++g) x_part_[g] = n + kRegions * kPad + g * (top_count + kPad);
+  sn_xi_.assign(ns, 0);
+  sn_row_fwd_.assign(sn_row_.size(), 0);
+  sn_row_bwd_.assign(sn_row_.size(), 0);
+  for (int s = 0; s < ns; ++s) {
+    const int g = region_of(sn_col_[s]);
+    sn_xi_[s] = sn_col_[s] + x_region_[g];
+    for (int p = sn_row_ptr_[s]; p < sn_row_ptr_[s + 1]; ++p) {
+      const int j = sn_row_[p], rj = region_of(j);
+      if (split && rj != g && rj != kTop)
+        throw std::logic_error("SparseLdl: a group's supernode reaches the other group");
+      sn_row_bwd_[p] = j + x_region_[rj];
+      sn_row_fwd_[p] = (split && g < kTop && rj == kTop) ? x_part_[g] + (j - region_[kTop]) : sn_row_bwd_[p];
+    }
+  }
+
+  // position of row i in supernode s's rows (they ascend)
+  auto row_pos = [&](int s, int i) {
+    const auto first = sn_row_.begin() + sn_row_ptr_[s], last = sn_row_.begin() + sn_row_ptr_[s + 1];
+    return static_cast<int>(std::lower_bound(first, last, i) - first);
+  };
+  // A's upper entry (i, k) is L's lower (max, min) in the new numbering:
+  // column min's supernode; listed by the region that owns that panel
+  {
+    std::vector<std::pair<int, int>> by_region[kRegions];
+    for (int k = 0; k < n; ++k) {
+      for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
+        const int a = new_of[row_idx[p]], b = new_of[k];
+        const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
+        const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
+        by_region[region_of(c)].emplace_back(p, sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r));
+      }
+    }
+    a_ptr_.assign(1, 0);
+    a_src_.clear();
+    a_dst_.clear();
+    for (const auto& list : by_region) {
+      for (auto [p, slot] : list) {
+        a_src_.push_back(p);
+        a_dst_.push_back(slot);
+      }
+      a_ptr_.push_back(static_cast<int>(a_src_.size()));
+    }
+  }
+
+  // updates: supernode d's rows below its columns, in runs falling within
+  // one target's columns; each update maps d's rows from the run on to the
+  // target's rows (a subset, by the etree property above)
+  std::vector<std::vector<Update>> into(ns);
+  upd_map_.clear();
+  for (int d = 0; d < ns; ++d) {
+    const int r0 = sn_row_ptr_[d], m = sn_row_ptr_[d + 1] - r0, w = sn_col_[d + 1] - sn_col_[d];
+    for (int i = w; i < m;) {
+      const int t = sn_of[sn_row_[r0 + i]];
+      int last = i;
+      while (last < m && sn_row_[r0 + last] < sn_col_[t + 1]) ++last;
+      into[t].push_back(Update{d, i, last, static_cast<int>(upd_map_.size())});
+      const int t0 = sn_row_ptr_[t], tm = sn_row_ptr_[t + 1] - t0;
+      int q = 0;
+      for (int r = i; r < m; ++r) {
+        while (q < tm && sn_row_[t0 + q] < sn_row_[r0 + r]) ++q;
+        if (q == tm || sn_row_[t0 + q] != sn_row_[r0 + r])
+          throw std::logic_error("SparseLdl: a supernode's rows are not in its ancestor's");
+        upd_map_.push_back(q);
+      }
+      i = last;
+    }
+  }
+  upd_ptr_.assign(1, 0);
+  upd_cut_.assign(static_cast<std::size_t>(ns) * (kRegions + 1), 0);
+  upd_.clear();
+  for (int t = 0; t < ns; ++t) {
+    // sources ascend, so they come region by region
+    int* const cut = upd_cut_.data() + static_cast<std::size_t>(t) * (kRegions + 1);
+    for (int g = 0; g <= kRegions; ++g) {
+      cut[g] = static_cast<int>(upd_.size());
+      for (const Update& u : into[t])
+        if (g < kRegions && region_of(sn_col_[u.src]) < g) ++cut[g];
+    }
+    upd_.insert(upd_.end(), into[t].begin(), into[t].end());
+    upd_ptr_.push_back(static_cast<int>(upd_.size()));
+    cut[kRegions] = upd_ptr_[t + 1];
+  }
+
+  // L and L D (twice per entry, row-major in each panel: (r, k) at
+  // 2 (sn_val_ptr_[s] + r w + k), so a row of it is a ready vector of
+  // coefficients); the padding covers the kernels' reads past a panel's end
+  sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
+  ld_val_.assign(2 * static_cast<std::size_t>(slots) + kPad, 0.0);
+  d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
+  for (auto& x : x_) x.assign(split ? static_cast<std::size_t>(x_part_[kGroups - 1] + top_count + kPad) : 0, 0.0);
+  // each region's scratch (two columns' updates, or the rows below a
+  // supernode for each of two right-hand sides) and, for a group, its
+  // updates of the top's panels, kPad doubles from any other's
+  const int scratch = sn_max_rows_ + 8;
+  const int top_slots = val_region_[kRegions] - val_region_[kTop];
+  for (int g = 0; g < kRegions; ++g) {
+    Worker& wk = worker_[g];
+    const bool buf = split && g < kTop;
+    wk.mem.assign(static_cast<std::size_t>(2 * kPad + 2 * scratch + (buf ? top_slots + 8 : 0)), 0.0);
+    wk.acc = wk.mem.data() + kPad;
+    wk.acc2 = wk.acc + scratch;
+    wk.top_buf = buf ? wk.acc2 + scratch : nullptr;
+  }
+}
+
+// L(t-rows, t-cols) -= L(t-rows, d) D_d L(t-cols, d)^T for the update's
+// source d, into the target panel (m rows)
+void SparseLdl::apply_update(const Update& up, double* target_panel, int m, double* acc, double* acc2) const {
+  const int sw = sn_col_[up.src + 1] - sn_col_[up.src];
+  const int sm = sn_row_ptr_[up.src + 1] - sn_row_ptr_[up.src];
+  const double* const src = sn_val_.data() + sn_val_ptr_[up.src];
+  const double* const ld_src = ld_val_.data() + 2 * static_cast<std::size_t>(sn_val_ptr_[up.src]);
+  // target column = source row i (a target row within its columns is its
+  // column); rows from i down (the lower part), two target columns at a
+  // time when there are two (the second's row i, above its diagonal, lands
+  // in the panel's unused upper part and is skipped)
+  const int* const map0 = upd_map_.data() + up.map - up.first;
+  for (int i = up.first; i < up.last; i += 2) {
+    const int len = sm - i;
+    const int* const map = map0 + i;
+    double* const target = target_panel + map[0] * m;
+    if (i + 1 < up.last) {
+      block_times_two_vectors(src + i, sm, ld_src + 2 * i * sw, ld_src + 2 * (i + 1) * sw, sw, len, acc, acc2);
+      double* const target1 = target_panel + map[1] * m;
+      target[map[0]] -= acc[0];
+      for (int r = 1; r < len; ++r) {
+        target[map[r]] -= acc[r];
+        target1[map[r]] -= acc2[r];
+      }
+    } else {
+      block_times_vector(src + i, sm, ld_src + 2 * i * sw, sw, len, acc);
+      for (int r = 0; r < len; ++r) target[map[r]] -= acc[r];
+    }
+  }
+}
+
+// One region's supernodes, column by column: its descendants' updates
+// (left-looking, sources ascending), then the dense LDL^T of the panel.
+// Each panel keeps L D beside L: a column of L D is the column before its
+// division by D_cc, and it is what both kinds of update multiply by.  The
+// top first adds the groups' updates of its panels (group 0's, then group
+// 1's); a group ends with its updates of the top's panels, into its buffer.
+void SparseLdl::factorize_region(int g, std::span<const double> values) {
+  constexpr int kTop = kGroups;
+  Worker& wk = worker_[g];
+  wk.bad = -1;
   double* const lx = sn_val_.data();
   double* const ldx = ld_val_.data();
-  std::fill(sn_val_.begin(), sn_val_.end(), 0.0);
-  for (std::size_t p = 0; p < values.size(); ++p) lx[a_dst_[p]] = values[p];
+  std::fill(lx + val_region_[g], lx + val_region_[g + 1], 0.0);
+  for (int a = a_ptr_[g]; a < a_ptr_[g + 1]; ++a) lx[a_dst_[a]] = values[a_src_[a]];
+  if (g == kTop && split_.on) {
+    const int first = val_region_[kTop], count = val_region_[kTop + 1] - first;
+    for (int q = 0; q < kGroups; ++q) {
+      const double* const buf = worker_[q].top_buf;
+      for (int i = 0; i < count; ++i) lx[first + i] += buf[i];
+    }
+  }
   double* const d_inv = d_inv_.data();
-  double* const acc = sn_work_.data();  // two columns' updates
-  double* const acc2 = acc + sn_max_rows_ + 8;
+  double* const acc = wk.acc;
   double min_abs = std::numeric_limits<double>::infinity();
-  const int ns = static_cast<int>(sn_col_.size()) - 1;
-  for (int s = 0; s < ns; ++s) {
-    const int f = sn_col_[s], w = sn_col_[s + 1] - f;
+  for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
+    const int w = sn_col_[s + 1] - sn_col_[s], xf = sn_xi_[s];
     const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
     double* const panel = lx + sn_val_ptr_[s];
     double* const ld_panel = ldx + 2 * static_cast<std::size_t>(sn_val_ptr_[s]);
-
-    // L(s-rows, s-cols) -= L(s-rows, d) D_d L(s-cols, d)^T for each descendant d
-    for (int u = upd_ptr_[s]; u < upd_ptr_[s + 1]; ++u) {
-      const Update& up = upd_[u];
-      const int sw = sn_col_[up.src + 1] - sn_col_[up.src];
-      const int s0 = sn_row_ptr_[up.src], sm = sn_row_ptr_[up.src + 1] - s0;
-      const double* const src = lx + sn_val_ptr_[up.src];
-      const double* const ld_src = ldx + 2 * static_cast<std::size_t>(sn_val_ptr_[up.src]);
-      // target column c = source row i; rows from i down (the lower part),
-      // two target columns at a time when there are two
-      const int* const map0 = upd_map_.data() + up.map - up.first;  // map0[i]: target row of source row i
-      for (int i = up.first; i < up.last; i += 2) {
-        const int len = sm - i;
-        const int* const map = map0 + i;
-        double* const target = panel + map[0] * m;  // a target row within its columns is its column
-        if (i + 1 < up.last) {
-          block_times_two_vectors(src + i, sm, ld_src + 2 * i * sw, ld_src + 2 * (i + 1) * sw, sw, len, acc, acc2);
-          double* const target1 = panel + map[1] * m;
-          target[map[0]] -= acc[0];
-          for (int r = 1; r < len; ++r) {
-            target[map[r]] -= acc[r];
-            target1[map[r]] -= acc2[r];
-          }
-        } else {
-          block_times_vector(src + i, sm, ld_src + 2 * i * sw, sw, len, acc);
-          for (int r = 0; r < len; ++r) target[map[r]] -= acc[r];
-        }
-      }
-    }
+    const int* const cut = upd_cut_.data() + static_cast<std::size_t>(s) * (kRegions + 1);
+    for (int u = cut[g]; u < cut[g + 1]; ++u) apply_update(upd_[u], panel, m, acc, wk.acc2);
 
     // dense left-looking LDL^T of the panel; L_rc = y_r / D_cc as up-looking
     for (int c = 0; c < w; ++c) {
@@ -301,11 +400,12 @@ bool SparseLdl::factorize_supernodal(std::span<const double> values) {
       }
       const double dc = pc[c];
       if (dc == 0.0 || !std::isfinite(dc)) {
-        bad_pivot_ = f + c;
-        return false;
+        const int j = sn_col_[s] + c;
+        wk.bad = order_.empty() ? j : order_[j];
+        return;
       }
       const double inv = 1.0 / dc;
-      d_inv[f + c] = inv;
+      d_inv[xf + c] = inv;
       min_abs = std::min(min_abs, std::abs(dc));
       for (int r = c; r < m; ++r) {
         double* const ld_rc = ld_panel + 2 * (r * w + c);
@@ -314,64 +414,142 @@ bool SparseLdl::factorize_supernodal(std::span<const double> values) {
       }
     }
   }
+  wk.min_abs = min_abs;
+  if (g < kTop && split_.on) {
+    const int first = val_region_[kTop];
+    std::fill(wk.top_buf, wk.top_buf + (val_region_[kTop + 1] - first), 0.0);
+    for (int t = sn_region_[kTop]; t < sn_region_[kTop + 1]; ++t) {
+      const int m = sn_row_ptr_[t + 1] - sn_row_ptr_[t];
+      const int* const cut = upd_cut_.data() + static_cast<std::size_t>(t) * (kRegions + 1);
+      for (int u = cut[g]; u < cut[g + 1]; ++u)
+        apply_update(upd_[u], wk.top_buf + (sn_val_ptr_[t] - first), m, acc, wk.acc2);
+    }
+  }
+}
+
+bool SparseLdl::factorize_supernodal(std::span<const double> values, ThreadTeam* team) {
+  constexpr int kTop = kGroups;
+  if (split_.on) {
+    each_group(team, [&](int g) { factorize_region(g, values); });
+    int bad = -1;
+    for (int g = 0; g < kGroups; ++g)
+      if (worker_[g].bad >= 0 && (bad < 0 || worker_[g].bad < bad)) bad = worker_[g].bad;
+    if (bad >= 0) {
+      bad_pivot_ = bad;
+      return false;
+    }
+  }
+  factorize_region(kTop, values);
+  if (worker_[kTop].bad >= 0) {
+    bad_pivot_ = worker_[kTop].bad;
+    return false;
+  }
+  double min_abs = worker_[kTop].min_abs;
+  if (split_.on)
+    for (int g = 0; g < kGroups; ++g) min_abs = std::min(min_abs, worker_[g].min_abs);
   min_abs_pivot_ = n_ > 0 ? min_abs : 0.0;
   return true;
 }
 
-// L z = b by supernodes (the diagonal block's triangle, then the rows below
-// as one dense product scattered), D, then L^T x = z backwards with the rows
-// below gathered once per supernode; R right-hand sides in one pass over L.
+// L z = b over one region's supernodes (the diagonal block's triangle, then
+// the rows below as one dense product scattered: a group's top rows into
+// its partial sums), then D for the region's rows.
 template <int R>
-void SparseLdl::solve_supernodal(double* const (&x)[R]) {
+void SparseLdl::forward_region(int g, double* const (&xs)[R], double* work) const {
   const double* const lx = sn_val_.data();
-  const int stride = sn_max_rows_ + 8;  // scratch per right-hand side (build_supernodes)
-  double* const work = sn_work_.data();
-  const int* const rows = sn_row_.data();
-  const int ns = static_cast<int>(sn_col_.size()) - 1;
-  for (int s = 0; s < ns; ++s) {
-    const int f = sn_col_[s], w = sn_col_[s + 1] - f;
+  const int stride = sn_max_rows_ + 8;
+  for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
+    const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
     for (int c = 0; c < w; ++c) {
       const double* const pc = panel + c * m;
       double xc[R];
-      for (int q = 0; q < R; ++q) xc[q] = x[q][f + c];
+      for (int q = 0; q < R; ++q) xc[q] = xs[q][f + c];
       for (int r = c + 1; r < w; ++r)
-        for (int q = 0; q < R; ++q) x[q][f + r] -= pc[r] * xc[q];
+        for (int q = 0; q < R; ++q) xs[q][f + r] -= pc[r] * xc[q];
     }
     if (below == 0) continue;
     double* acc[R];
     for (int q = 0; q < R; ++q) acc[q] = work + q * stride;
-    block_times_vectors<R>(panel + w, m, x, f, w, below, acc);
-    const int* const ri = rows + r0 + w;
+    block_times_vectors<R>(panel + w, m, xs, f, w, below, acc);
+    const int* const ri = sn_row_fwd_.data() + r0 + w;
     for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) x[q][ri[r]] -= acc[q][r];
+      for (int q = 0; q < R; ++q) xs[q][ri[r]] -= acc[q][r];
   }
+  const int x0 = region_[g] + x_region_[g], x1 = region_[g + 1] + x_region_[g];
   for (int q = 0; q < R; ++q)
-    for (int j = 0; j < n_; ++j) x[q][j] *= d_inv_[j];
-  for (int s = ns - 1; s >= 0; --s) {
-    const int f = sn_col_[s], w = sn_col_[s + 1] - f;
+    for (int j = x0; j < x1; ++j) xs[q][j] *= d_inv_[j];
+}
+
+// L^T x = z over one region's supernodes, last first, the rows below each
+// gathered once
+template <int R>
+void SparseLdl::backward_region(int g, double* const (&xs)[R], double* work) const {
+  const double* const lx = sn_val_.data();
+  const int stride = sn_max_rows_ + 8;
+  for (int s = sn_region_[g + 1] - 1; s >= sn_region_[g]; --s) {
+    const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
-    const int* const ri = rows + r0 + w;
-    double* g[R];
-    for (int q = 0; q < R; ++q) g[q] = work + q * stride;
+    const int* const ri = sn_row_bwd_.data() + r0 + w;
+    double* gathered[R];
+    for (int q = 0; q < R; ++q) gathered[q] = work + q * stride;
     for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) g[q][r] = x[q][ri[r]];
+      for (int q = 0; q < R; ++q) gathered[q][r] = xs[q][ri[r]];
     for (int c = w - 1; c >= 0; --c) {
       const double* const pc = panel + c * m;
       double v[R];
-      dots<R>(pc + w, g, below, v);
+      dots<R>(pc + w, gathered, below, v);
       for (int q = 0; q < R; ++q) {
-        double xv = x[q][f + c] - v[q];
-        for (int r = c + 1; r < w; ++r) xv -= pc[r] * x[q][f + r];
-        x[q][f + c] = xv;
+        double xv = xs[q][f + c] - v[q];
+        for (int r = c + 1; r < w; ++r) xv -= pc[r] * xs[q][f + r];
+        xs[q][f + c] = xv;
       }
     }
   }
 }
 
-template void SparseLdl::solve_supernodal<1>(double* const (&)[1]);
-template void SparseLdl::solve_supernodal<2>(double* const (&)[2]);
+// Unsplit: in place.  Split: the groups' forward passes concurrently (each
+// copying its rows in), the top's rows gathered with the groups' partial
+// sums (group 0's, then group 1's), the top's passes, then the groups'
+// backward passes concurrently (each copying its rows out).
+template <int R>
+void SparseLdl::solve_supernodal(double* const (&x)[R], ThreadTeam* team) {
+  constexpr int kTop = kGroups;
+  if (!split_.on) {
+    forward_region<R>(kTop, x, worker_[kTop].acc);
+    backward_region<R>(kTop, x, worker_[kTop].acc);
+    return;
+  }
+  double* xs[R];
+  for (int q = 0; q < R; ++q) xs[q] = x_[q].data();
+  double* const(&cxs)[R] = xs;
+  const int top_count = region_[kTop + 1] - region_[kTop];
+  each_group(team, [&](int g) {
+    for (int q = 0; q < R; ++q) {
+      std::fill(xs[q] + x_part_[g], xs[q] + x_part_[g] + top_count, 0.0);
+      for (int j = region_[g]; j < region_[g + 1]; ++j) xs[q][j + x_region_[g]] = x[q][order_[j]];
+    }
+    forward_region<R>(g, cxs, worker_[g].acc);
+  });
+  for (int q = 0; q < R; ++q)
+    for (int t = 0; t < top_count; ++t) {
+      const int j = region_[kTop] + t;
+      xs[q][j + x_region_[kTop]] = x[q][order_[j]] + xs[q][x_part_[0] + t] + xs[q][x_part_[1] + t];
+    }
+  forward_region<R>(kTop, cxs, worker_[kTop].acc);
+  backward_region<R>(kTop, cxs, worker_[kTop].acc);
+  for (int q = 0; q < R; ++q)
+    for (int j = region_[kTop]; j < region_[kTop + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[kTop]];
+  each_group(team, [&](int g) {
+    backward_region<R>(g, cxs, worker_[g].acc);
+    for (int q = 0; q < R; ++q)
+      for (int j = region_[g]; j < region_[g + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[g]];
+  });
+}
+
+template void SparseLdl::solve_supernodal<1>(double* const (&)[1], ThreadTeam*);
+template void SparseLdl::solve_supernodal<2>(double* const (&)[2], ThreadTeam*);
 
 }  // namespace motive::detail
