@@ -161,10 +161,22 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
   // two regions
   sn_col_.assign(1, 0);
   {
+    std::vector<int> mark(n, -1);
+    // whether columns first .. j-1 fit in the rows {first..j} plus column j's
+    // pattern: always for a chain (parent(j-1) = j), and for siblings of one
+    // pattern (a joint's rows), whose block then holds explicit zeros
+    auto fits = [&](int first, int j) {
+      if (parent[j - 1] == j) return true;
+      for (int p = l_col_ptr_[j]; p < l_col_ptr_[j + 1]; ++p) mark[l_row_[p]] = j;
+      for (int c = first; c < j; ++c)
+        for (int p = l_col_ptr_[c]; p < l_col_ptr_[c + 1]; ++p)
+          if (l_row_[p] > j && mark[l_row_[p]] != j) return false;
+      return true;
+    };
     int first = 0;
     for (int j = 1; j <= n; ++j) {
       bool merge = false;
-      if (j < n && parent[j - 1] == j && region_of(j) == region_of(j - 1)) {
+      if (j < n && region_of(j) == region_of(j - 1) && fits(first, j)) {
         // candidate supernode first .. j: column i holds (j - i) rows of the
         // diagonal block below its diagonal and column j's count below j
         long zeros = 0, slots = 0;
@@ -340,6 +352,16 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
   // time when there are two (the second's row i, above its diagonal, lands
   // in the panel's unused upper part and is skipped)
   const int* const map0 = upd_map_.data() + up.map - up.first;
+  if (sw == 1) {
+    // a single source column (a joint's row, a shaft): scaled, no sum to form
+    for (int i = up.first; i < up.last; ++i) {
+      const int* const map = map0 + i;
+      double* const target = target_panel + map[0] * m;
+      const double t = ld_src[2 * i];
+      for (int r = 0; r < sm - i; ++r) target[map[r]] -= src[i + r] * t;
+    }
+    return;
+  }
   for (int i = up.first; i < up.last; i += 2) {
     const int len = sm - i;
     const int* const map = map0 + i;
