@@ -170,7 +170,7 @@ class SparseLdl {
                                               // top rows: its partial sums), for the backward gather
   std::vector<int> upd_ptr_, upd_cut_, upd_map_;  // upd_cut_[s * (kRegions + 1) + g]: first from region g
   std::vector<Update> upd_;
-  std::vector<int> a_ptr_;                 // region g's values of A: a_src_/a_dst_[a_ptr_[g] .. a_ptr_[g+1])
+  std::vector<int> a_ptr_;                 // supernode s's values of A: a_src_/a_dst_[a_ptr_[s] .. a_ptr_[s+1])
   std::vector<int> a_src_, a_dst_;         // index in `values`, panel slot
   std::vector<double> sn_val_, ld_val_, d_inv_;  // L and L D panels, 1 / D_kk (by xi)
   std::vector<double> x_[2];

@@ -72,7 +72,7 @@ void block_times_vector(const double* a, int lda, const double* b2, int kn, int 
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = load_pair(b2 + 2 * k);
+      const Pair bk = {b2[k], b2[k]};
       s0 += load_pair(ar) * bk;
       s1 += load_pair(ar + 2) * bk;
       ar += lda;
@@ -90,7 +90,7 @@ void block_times_two_vectors(const double* a, int lda, const double* b2, const d
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = load_pair(b2 + 2 * k), ck = load_pair(c2 + 2 * k);
+      const Pair bk = {b2[k], b2[k]}, ck = {c2[k], c2[k]};
       const Pair a0 = load_pair(ar), a1 = load_pair(ar + 2);
       s0 += a0 * bk;
       s1 += a1 * bk;
@@ -256,21 +256,21 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
     return static_cast<int>(std::lower_bound(first, last, i) - first);
   };
   // A's upper entry (i, k) is L's lower (max, min) in the new numbering:
-  // column min's supernode; listed by the region that owns that panel
+  // column min's supernode; listed by supernode, so region by region
   {
-    std::vector<std::pair<int, int>> by_region[kRegions];
+    std::vector<std::vector<std::pair<int, int>>> by_sn(ns);
     for (int k = 0; k < n; ++k) {
       for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
         const int a = new_of[row_idx[p]], b = new_of[k];
         const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
         const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
-        by_region[region_of(c)].emplace_back(p, sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r));
+        by_sn[s].emplace_back(p, sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r));
       }
     }
     a_ptr_.assign(1, 0);
     a_src_.clear();
     a_dst_.clear();
-    for (const auto& list : by_region) {
+    for (const auto& list : by_sn) {
       for (auto [p, slot] : list) {
         a_src_.push_back(p);
         a_dst_.push_back(slot);
@@ -322,7 +322,7 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
   // 2 (sn_val_ptr_[s] + r w + k), so a row of it is a ready vector of
   // coefficients); the padding covers the kernels' reads past a panel's end
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
-  ld_val_.assign(2 * static_cast<std::size_t>(slots) + kPad, 0.0);
+  ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
   for (auto& x : x_) x.assign(split ? static_cast<std::size_t>(x_part_[kGroups - 1] + top_count + kPad) : 0, 0.0);
   // each region's scratch (two columns' updates, or the rows below a
@@ -346,7 +346,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
   const int sw = sn_col_[up.src + 1] - sn_col_[up.src];
   const int sm = sn_row_ptr_[up.src + 1] - sn_row_ptr_[up.src];
   const double* const src = sn_val_.data() + sn_val_ptr_[up.src];
-  const double* const ld_src = ld_val_.data() + 2 * static_cast<std::size_t>(sn_val_ptr_[up.src]);
+  const double* const ld_src = ld_val_.data() + sn_val_ptr_[up.src];
   // target column = source row i (a target row within its columns is its
   // column); rows from i down (the lower part), two target columns at a
   // time when there are two (the second's row i, above its diagonal, lands
@@ -357,7 +357,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
     for (int i = up.first; i < up.last; ++i) {
       const int* const map = map0 + i;
       double* const target = target_panel + map[0] * m;
-      const double t = ld_src[2 * i];
+      const double t = ld_src[i];
       for (int r = 0; r < sm - i; ++r) target[map[r]] -= src[i + r] * t;
     }
     return;
@@ -367,7 +367,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
     const int* const map = map0 + i;
     double* const target = target_panel + map[0] * m;
     if (i + 1 < up.last) {
-      block_times_two_vectors(src + i, sm, ld_src + 2 * i * sw, ld_src + 2 * (i + 1) * sw, sw, len, acc, acc2);
+      block_times_two_vectors(src + i, sm, ld_src + i * sw, ld_src + (i + 1) * sw, sw, len, acc, acc2);
       double* const target1 = target_panel + map[1] * m;
       target[map[0]] -= acc[0];
       for (int r = 1; r < len; ++r) {
@@ -375,7 +375,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
         target1[map[r]] -= acc2[r];
       }
     } else {
-      block_times_vector(src + i, sm, ld_src + 2 * i * sw, sw, len, acc);
+      block_times_vector(src + i, sm, ld_src + i * sw, sw, len, acc);
       for (int r = 0; r < len; ++r) target[map[r]] -= acc[r];
     }
   }
@@ -393,15 +393,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
   wk.bad = -1;
   double* const lx = sn_val_.data();
   double* const ldx = ld_val_.data();
-  std::fill(lx + val_region_[g], lx + val_region_[g + 1], 0.0);
-  for (int a = a_ptr_[g]; a < a_ptr_[g + 1]; ++a) lx[a_dst_[a]] = values[a_src_[a]];
-  if (g == kTop && split_.on) {
-    const int first = val_region_[kTop], count = val_region_[kTop + 1] - first;
-    for (int q = 0; q < kGroups; ++q) {
-      const double* const buf = worker_[q].top_buf;
-      for (int i = 0; i < count; ++i) lx[first + i] += buf[i];
-    }
-  }
+  const bool add_groups = g == kTop && split_.on;
   double* const d_inv = d_inv_.data();
   double* const acc = wk.acc;
   double min_abs = std::numeric_limits<double>::infinity();
@@ -409,7 +401,16 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
     const int w = sn_col_[s + 1] - sn_col_[s], xf = sn_xi_[s];
     const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
     double* const panel = lx + sn_val_ptr_[s];
-    double* const ld_panel = ldx + 2 * static_cast<std::size_t>(sn_val_ptr_[s]);
+    double* const ld_panel = ldx + sn_val_ptr_[s];
+    // the panel: A's entries, zeros elsewhere, then (top) the groups' updates
+    std::fill(panel, panel + m * w, 0.0);
+    for (int a = a_ptr_[s]; a < a_ptr_[s + 1]; ++a) lx[a_dst_[a]] = values[a_src_[a]];
+    if (add_groups) {
+      for (int q = 0; q < kGroups; ++q) {
+        const double* const buf = worker_[q].top_buf + (sn_val_ptr_[s] - val_region_[kTop]);
+        for (int i = 0; i < m * w; ++i) panel[i] += buf[i];
+      }
+    }
     const int* const cut = upd_cut_.data() + static_cast<std::size_t>(s) * (kRegions + 1);
     for (int u = cut[g]; u < cut[g + 1]; ++u) apply_update(upd_[u], panel, m, acc, wk.acc2);
 
@@ -417,7 +418,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
     for (int c = 0; c < w; ++c) {
       double* const pc = panel + c * m;
       if (c > 0) {
-        block_times_vector(panel + c, m, ld_panel + 2 * c * w, c, m - c, acc);
+        block_times_vector(panel + c, m, ld_panel + c * w, c, m - c, acc);
         for (int r = 0; r < m - c; ++r) pc[c + r] -= acc[r];
       }
       const double dc = pc[c];
@@ -430,8 +431,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
       d_inv[xf + c] = inv;
       min_abs = std::min(min_abs, std::abs(dc));
       for (int r = c; r < m; ++r) {
-        double* const ld_rc = ld_panel + 2 * (r * w + c);
-        ld_rc[0] = ld_rc[1] = pc[r];
+        ld_panel[r * w + c] = pc[r];
         pc[r] *= inv;
       }
     }
