@@ -62,17 +62,17 @@ inline Pair load_pair(const double* p) {
 }
 inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
 
-// out[r] = sum over k < kn of a[r + k lda] b2[2k], r < len rounded up to a
-// multiple of 4: a dense block times a vector, b2 holding each coefficient
-// twice.  The sum over k runs in registers, four rows at a time; the rows
+// out[r] = sum over k < kn of a[r + k lda] b[k], r < len rounded up to a
+// multiple of 4: a dense block times a vector.  The sum over k runs in
+// registers, four rows at a time; the rows
 // past len read whatever follows in the panel storage (padded at its end)
 // and their sums are dropped.  Every row sums in the same order.
-void block_times_vector(const double* a, int lda, const double* b2, int kn, int len, double* out) {
+void block_times_vector(const double* a, int lda, const double* b, int kn, int len, double* out) {
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b2[k], b2[k]};
+      const Pair bk = {b[k], b[k]};
       s0 += load_pair(ar) * bk;
       s1 += load_pair(ar + 2) * bk;
       ar += lda;
@@ -84,13 +84,13 @@ void block_times_vector(const double* a, int lda, const double* b2, int kn, int 
 
 // The same for two coefficient vectors at once (two target columns), each
 // row of a loaded once for both.
-void block_times_two_vectors(const double* a, int lda, const double* b2, const double* c2, int kn, int len,
+void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int kn, int len,
                              double* out_b, double* out_c) {
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b2[k], b2[k]}, ck = {c2[k], c2[k]};
+      const Pair bk = {b[k], b[k]}, ck = {c[k], c[k]};
       const Pair a0 = load_pair(ar), a1 = load_pair(ar + 2);
       s0 += a0 * bk;
       s1 += a1 * bk;
@@ -318,9 +318,9 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
     cut[kRegions] = upd_ptr_[t + 1];
   }
 
-  // L and L D (twice per entry, row-major in each panel: (r, k) at
-  // 2 (sn_val_ptr_[s] + r w + k), so a row of it is a ready vector of
-  // coefficients); the padding covers the kernels' reads past a panel's end
+  // L, and L D row-major in each panel ((r, k) at sn_val_ptr_[s] + r w + k,
+  // so a row of it is a contiguous vector of coefficients); the padding
+  // covers the kernels' reads past a panel's end
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
