@@ -62,17 +62,17 @@ inline Pair load_pair(const double* p) {
 }
 inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
 
-// out[r] = sum over k < kn of a[r + k lda] b[k], r < len rounded up to a
+// out[r] = sum over k < kn of a[r + k lda] b[k ldb], r < len rounded up to a
 // multiple of 4: a dense block times a vector.  The sum over k runs in
 // registers, four rows at a time; the rows
 // past len read whatever follows in the panel storage (padded at its end)
 // and their sums are dropped.  Every row sums in the same order.
-void block_times_vector(const double* a, int lda, const double* b, int kn, int len, double* out) {
+void block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k], b[k]};
+      const Pair bk = {b[k * ldb], b[k * ldb]};
       s0 += load_pair(ar) * bk;
       s1 += load_pair(ar + 2) * bk;
       ar += lda;
@@ -84,13 +84,13 @@ void block_times_vector(const double* a, int lda, const double* b, int kn, int l
 
 // The same for two coefficient vectors at once (two target columns), each
 // row of a loaded once for both.
-void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int kn, int len,
+void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
                              double* out_b, double* out_c) {
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k], b[k]}, ck = {c[k], c[k]};
+      const Pair bk = {b[k * ldb], b[k * ldb]}, ck = {c[k * ldb], c[k * ldb]};
       const Pair a0 = load_pair(ar), a1 = load_pair(ar + 2);
       s0 += a0 * bk;
       s1 += a1 * bk;
@@ -318,9 +318,8 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
     cut[kRegions] = upd_ptr_[t + 1];
   }
 
-  // L, and L D row-major in each panel ((r, k) at sn_val_ptr_[s] + r w + k,
-  // so a row of it is a contiguous vector of coefficients); the padding
-  // covers the kernels' reads past a panel's end
+  // L and L D, in panels of the same layout; the padding covers the
+  // kernels' reads past a panel's end
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
@@ -367,7 +366,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
     const int* const map = map0 + i;
     double* const target = target_panel + map[0] * m;
     if (i + 1 < up.last) {
-      block_times_two_vectors(src + i, sm, ld_src + i * sw, ld_src + (i + 1) * sw, sw, len, acc, acc2);
+      block_times_two_vectors(src + i, sm, ld_src + i, ld_src + i + 1, sm, sw, len, acc, acc2);
       double* const target1 = target_panel + map[1] * m;
       target[map[0]] -= acc[0];
       for (int r = 1; r < len; ++r) {
@@ -375,7 +374,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
         target1[map[r]] -= acc2[r];
       }
     } else {
-      block_times_vector(src + i, sm, ld_src + i * sw, sw, len, acc);
+      block_times_vector(src + i, sm, ld_src + i, sm, sw, len, acc);
       for (int r = 0; r < len; ++r) target[map[r]] -= acc[r];
     }
   }
@@ -418,7 +417,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
     for (int c = 0; c < w; ++c) {
       double* const pc = panel + c * m;
       if (c > 0) {
-        block_times_vector(panel + c, m, ld_panel + c * w, c, m - c, acc);
+        block_times_vector(panel + c, m, ld_panel + c, m, c, m - c, acc);
         for (int r = 0; r < m - c; ++r) pc[c + r] -= acc[r];
       }
       const double dc = pc[c];
@@ -431,7 +430,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
       d_inv[xf + c] = inv;
       min_abs = std::min(min_abs, std::abs(dc));
       for (int r = c; r < m; ++r) {
-        ld_panel[r * w + c] = pc[r];
+        ld_panel[c * m + r] = pc[r];
         pc[r] *= inv;
       }
     }
