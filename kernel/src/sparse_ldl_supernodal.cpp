@@ -82,6 +82,30 @@ void block_times_vector(const double* a, int lda, const double* b, int ldb, int 
   }
 }
 
+// y[r] -= sum over k < kn of a[r + k lda] b[k ldb] for r < len exactly (the
+// panel's own columns: rows past len are another column's); as
+// block_times_vector, the last partial block through a copy
+void subtract_block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+  int r = 0;
+  for (; r + 4 <= len; r += 4) {
+    Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
+    const double* ar = a + r;
+    for (int k = 0; k < kn; ++k) {
+      const Pair bk = {b[k * ldb], b[k * ldb]};
+      s0 += load_pair(ar) * bk;
+      s1 += load_pair(ar + 2) * bk;
+      ar += lda;
+    }
+    store_pair(y + r, load_pair(y + r) - s0);
+    store_pair(y + r + 2, load_pair(y + r + 2) - s1);
+  }
+  if (r < len) {
+    double tail[4];
+    block_times_vector(a + r, lda, b, ldb, kn, len - r, tail);
+    for (int i = 0; r + i < len; ++i) y[r + i] -= tail[i];
+  }
+}
+
 // The same for two coefficient vectors at once (two target columns), each
 // row of a loaded once for both.
 void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
@@ -417,8 +441,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
     for (int c = 0; c < w; ++c) {
       double* const pc = panel + c * m;
       if (c > 0) {
-        block_times_vector(panel + c, m, ld_panel + c, m, c, m - c, acc);
-        for (int r = 0; r < m - c; ++r) pc[c + r] -= acc[r];
+        subtract_block_times_vector(panel + c, m, ld_panel + c, m, c, m - c, pc + c);
       }
       const double dc = pc[c];
       if (dc == 0.0 || !std::isfinite(dc)) {
