@@ -1,5 +1,8 @@
 // SparseLdl against Eigen's dense solvers: random sparse SPD matrices, the KKT
-// matrix of a chain of bodies, pivot failures and the no-allocation promise.
+// matrix of a chain of bodies, KKT matrices shaped like the kernel's vehicles
+// (vehicle_kkt_patterns.h), supernodes of every width, pivot failures, the
+// two-thread split (bitwise the same with and without a team) and the
+// no-allocation promise.
 #include "sparse_ldl.h"
 #include "vehicle_kkt_patterns.h"
 
