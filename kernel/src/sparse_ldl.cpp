@@ -1,6 +1,7 @@
-// Up-looking sparse LDL^T after Davis, ACM TOMS 31(4), 2005 (ldl_symbolic,
-// ldl_numeric), with the row patterns of L kept from the symbolic pass so the
-// numeric pass walks no tree.
+// Symbolic analysis of the sparse LDL^T after Davis, ACM TOMS 31(4), 2005
+// (ldl_symbolic): elimination tree, row and column patterns of L; then either
+// the subtree split (sparse_ldl_split.cpp, up-looking over the row patterns)
+// or the supernodal layout (sparse_ldl_supernodal.cpp).
 #include "sparse_ldl.h"
 
 #include <algorithm>
@@ -45,18 +46,55 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
   }
 
   n_ = n;
-  a_col_ptr_.assign(col_ptr.begin(), col_ptr.end());
-  a_row_.assign(row_idx.begin(), row_idx.end());
+  n_values_ = row_idx.size();
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
+  std::vector<int> parent, col_count;
+  symbolic(n, col_ptr, row_idx, parent, col_count);
+  nnz_l_ = l_row_.size();
+  split_ = Split{};
+  std::vector<int> new_of(n);  // new index of each of the caller's rows
+  order_.clear();
+  if (plan_split(parent)) {
+    split_.on = true;
+    // renumber group 0, group 1, top and analyze the renumbered pattern
+    for (const auto* list : {&split_.rows[0], &split_.rows[1], &split_.top})
+      for (int k : *list) {
+        new_of[k] = static_cast<int>(order_.size());
+        order_.push_back(k);
+      }
+    std::vector<std::vector<int>> cols(n);
+    for (int k = 0; k < n; ++k)
+      for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
+        const int a = new_of[row_idx[p]], b = new_of[k];
+        cols[std::max(a, b)].push_back(std::min(a, b));
+      }
+    std::vector<int> pc(n + 1, 0), pr;
+    pr.reserve(row_idx.size());
+    for (int k = 0; k < n; ++k) {
+      std::sort(cols[k].begin(), cols[k].end());
+      pr.insert(pr.end(), cols[k].begin(), cols[k].end());
+      pc[k + 1] = static_cast<int>(pr.size());
+    }
+    symbolic(n, pc, pr, parent, col_count);
+    if (l_row_.size() != nnz_l_) throw std::logic_error("SparseLdl::analyze: the split's renumbering changed L");
+  } else {
+    for (int k = 0; k < n; ++k) new_of[k] = k;
+  }
+  build_supernodes(parent, col_count, new_of, col_ptr, row_idx);
+}
 
+void SparseLdl::symbolic(int n, std::span<const int> col_ptr, std::span<const int> row_idx, std::vector<int>& parent,
+                         std::vector<int>& col_count) {
   // elimination tree and row patterns in one sweep (ldl_symbolic): the
   // pattern of row k of L is the set of nodes reached from the rows of
   // A(0:k-1, k) walking up the tree until a node already marked for k.
   // Each path is pushed in front of the earlier ones, so descendants come
   // before ancestors (the topological order ldl_numeric builds on a stack).
-  std::vector<int> parent(n, -1), flag(n, -1), col_count(n, 0), path(n), stack(n);
+  parent.assign(n, -1);
+  col_count.assign(n, 0);
+  std::vector<int> flag(n, -1), path(n), stack(n);
   r_ptr_.assign(n + 1, 0);
   std::vector<int> row_cols;  // column indices of the row patterns
   for (int k = 0; k < n; ++k) {
@@ -93,50 +131,17 @@ void SparseLdl::analyze(int n, std::span<const int> col_ptr, std::span<const int
       r_ent_[t] = RowEntry{j, pos};
     }
   }
-
-  l_val_.assign(row_cols.size(), 0.0);
-  d_inv_.assign(n, 0.0);
-  y_.assign(n, 0.0);
-  nnz_l_ = row_cols.size();
-  split_ = Split{};
-  if (plan_split(parent)) build_split();
 }
 
 bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
-  if (values.size() != a_row_.size())
+  if (values.size() != n_values_)
     throw std::invalid_argument("SparseLdl::factorize: " + std::to_string(values.size()) +
-                                " values for a pattern of " + std::to_string(a_row_.size()));
+                                " values for a pattern of " + std::to_string(n_values_));
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
-  if (split_.on) {
-    factorized_ = factorize_split(values, team);
-    return factorized_;
-  }
-  double min_abs = std::numeric_limits<double>::infinity();
-  double* const y = y_.data();
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  double* const lx = l_val_.data();
-
-  // row k of L from the sparse triangular solve L(0:k-1, 0:k-1) y = A(0:k-1, k),
-  // L_kj = y_j / D_jj, D_kk = A_kk - sum_j L_kj y_j (ldl_numeric); y is all
-  // zero between rows, each entry being cleared once it is consumed
-  for (int k = 0; k < n_; ++k) {
-    for (int p = a_col_ptr_[k]; p < a_col_ptr_[k + 1]; ++p) y[a_row_[p]] = values[p];
-    const double a_kk = y[k];
-    y[k] = 0.0;
-    const double dk = eliminate(r_ent_.data() + r_ptr_[k], r_ent_.data() + r_ptr_[k + 1], a_kk, y, lp, li, lx, d_inv_.data());
-    if (dk == 0.0 || !std::isfinite(dk)) {
-      bad_pivot_ = k;
-      return false;
-    }
-    d_inv_[k] = 1.0 / dk;
-    min_abs = std::min(min_abs, std::abs(dk));
-  }
-  min_abs_pivot_ = n_ > 0 ? min_abs : 0.0;
-  factorized_ = true;
-  return true;
+  factorized_ = factorize_supernodal(values, team);
+  return factorized_;
 }
 
 void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
@@ -145,62 +150,16 @@ void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
     throw std::invalid_argument("SparseLdl::solve: right-hand side of size " +
                                 std::to_string(rhs_in_out.size()) + ", matrix of size " +
                                 std::to_string(n_));
-  double* const x = rhs_in_out.data();
-  if (split_.on) {
-    double* const xs[1] = {x};
-    solve_split<1>(xs, team);
-    return;
-  }
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  const double* const lx = l_val_.data();
-  // L z = b by columns, then D, then L^T x = z by rows of L^T (columns of L)
-  for (int j = 0; j < n_; ++j) {
-    const double xj = x[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) x[li[p]] -= lx[p] * xj;
-  }
-  for (int j = 0; j < n_; ++j) x[j] *= d_inv_[j];
-  for (int j = n_ - 1; j >= 0; --j) {
-    double xj = x[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) xj -= lx[p] * x[li[p]];
-    x[j] = xj;
-  }
+  double* const xs[1] = {rhs_in_out.data()};
+  solve_supernodal<1>(xs, team);
 }
 
 void SparseLdl::solve2(std::span<double> a_in_out, std::span<double> b_in_out, ThreadTeam* team) {
   if (!factorized_) throw std::logic_error("SparseLdl::solve2: no successful factorize()");
   if (a_in_out.size() != static_cast<std::size_t>(n_) || b_in_out.size() != static_cast<std::size_t>(n_))
     throw std::invalid_argument("SparseLdl::solve2: right-hand sides must have the matrix size " + std::to_string(n_));
-  double* const x = a_in_out.data();
-  double* const y = b_in_out.data();
-  if (split_.on) {
-    double* const xs[2] = {x, y};
-    solve_split<2>(xs, team);
-    return;
-  }
-  const int* const lp = l_col_ptr_.data();
-  const int* const li = l_row_.data();
-  const double* const lx = l_val_.data();
-  for (int j = 0; j < n_; ++j) {
-    const double xj = x[j], yj = y[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) {
-      x[li[p]] -= lx[p] * xj;
-      y[li[p]] -= lx[p] * yj;
-    }
-  }
-  for (int j = 0; j < n_; ++j) {
-    x[j] *= d_inv_[j];
-    y[j] *= d_inv_[j];
-  }
-  for (int j = n_ - 1; j >= 0; --j) {
-    double xj = x[j], yj = y[j];
-    for (int p = lp[j]; p < lp[j + 1]; ++p) {
-      xj -= lx[p] * x[li[p]];
-      yj -= lx[p] * y[li[p]];
-    }
-    x[j] = xj;
-    y[j] = yj;
-  }
+  double* const xs[2] = {a_in_out.data(), b_in_out.data()};
+  solve_supernodal<2>(xs, team);
 }
 
 }  // namespace motive::detail
