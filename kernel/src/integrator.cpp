@@ -568,7 +568,14 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
         converged = false;
         break;
       }
-      if (it == 0) first_correction = correction;
+      // fast mode's check: a cyclic shaft's angle (cyclic_coordinates.cpp)
+      // enters no element, so however far the iteration moves it, the
+      // linearization stays exact (a gear shift makes the crankshaft's
+      // speed jump: its angle's correction reaches 0.3 rad at 2 ms while
+      // Newton's next correction is 3e-7)
+      if (it == 0)
+        first_correction =
+            fast_check ? std::max(position_correction, beta_p * read_position_norm(residual.data())) : correction;
       last_correction = correction;
       converged = correction < settings.tolerance;
       if (converged) break;
@@ -607,7 +614,8 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
     // the step's ordinary size: kFastCorrectionLimit, in metres (or radians)
     // of position, is far above what a smooth step's correction is (1e-5 m
     // at 2 ms for a wheeled vehicle; a tracked vehicle settling on its shoes
-    // reaches millimetres) and below what an input jump gives
+    // reaches millimetres) and below what an input jump gives; measured
+    // over the positions some element reads (not a cyclic shaft's angle)
     if (!(first_correction < kFastCorrectionLimit)) return false;
   } else if (!converged && !(last_correction < kNewtonRetryCorrection)) {
     // a Newton iteration that stalls short of the tolerance at a small

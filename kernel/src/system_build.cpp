@@ -229,6 +229,7 @@ void SystemImpl::finalize() {
   projection.resize(N);
   fd_plus.resize(m);
   fd_minus.resize(m);
+  find_cyclic_coordinates();
   finalized = true;
 
   check_assembly();

@@ -97,6 +97,9 @@ class SystemImpl {
   std::vector<Quat> q0;
   std::vector<double> angle0;
   Eigen::VectorXd vel0, vdot0, accel0, dq, dq_corr, projection, fd_plus, fd_minus;
+  // per coordinate: 0 for a cyclic shaft angle, which no element reads
+  // (cyclic_coordinates.cpp); fast mode's check ignores its correction
+  std::vector<char> position_is_read;
 
   // ---- building helpers ----
   void require_not_finalized(const char* what) const;
@@ -111,6 +114,9 @@ class SystemImpl {
   void map_elements();
   void check_assembly();
   void compute_initial_accelerations();
+  void find_cyclic_coordinates();
+  // max |increment_i| over the coordinates whose position some element reads
+  double read_position_norm(const double* increment) const;
 
   // ---- evaluation (integrator.cpp) ----
   KinematicsView view() const { return {bodies, shafts, time}; }
