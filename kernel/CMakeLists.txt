@@ -18,6 +18,7 @@ add_library(motive_kernel SHARED
   src/system_state.cpp
   src/integrator.cpp
   src/cyclic_coordinates.cpp
+  src/assembly_lists.cpp
   src/contact_shapes.cpp
   src/contact_geometry.cpp
   src/contact_fcl.cpp

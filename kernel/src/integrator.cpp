@@ -166,8 +166,8 @@ void SystemImpl::evaluate_constraints(bool only_bounded) {
     for (int r = 0; r < map.rows; ++r) {
       const int e = map.first_equation + r;
       double jv = 0;
-      for (int c = 0; c < map.cols; ++c)
-        if (map.coord[c] >= 0) jv += out.jacobian[r * map.cols + c] * velocity[map.coord[c]];
+      for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k)
+        jv += arena[equation_entries[k].arena] * velocity[equation_entries[k].coord];
       constraint_rhs[e] = jv - out.rhs[r];  // velocity-level violation
       constraint_value[e] = out.value[r];
       if (!std::isfinite(jv) || !std::isfinite(out.value[r]))
@@ -193,15 +193,11 @@ void SystemImpl::assemble_matrix(double c_damping, double c_stiffness) {
       }
     k += 36;
   }
-  for (std::size_t f = 0; f < forces.size(); ++f) {
-    if (!forces[f]->has_jacobian()) continue;
-    const ElementMap& map = force_maps[f];
-    const std::size_t cols = map.cols;
-    const double* K = arena.data() + map.data + cols;
-    const double* C = K + cols * cols;
-    for (std::size_t e = 0; e < cols * cols; ++e) {
-      const int s = map.slots[e];
-      if (s >= 0) values[s] += c_stiffness * K[e] + c_damping * C[e];
+  for (const ElementMap& map : force_maps) {
+    const std::size_t damping = static_cast<std::size_t>(map.cols) * map.cols;  // from the stiffness entry
+    for (int k = map.entries_begin; k < map.entries_end; ++k) {
+      const double* K = arena.data() + matrix_entries[k].arena;
+      values[matrix_entries[k].slot] += c_stiffness * K[0] + c_damping * K[damping];
     }
   }
   // Each equation's diagonal gets -eps_e, eps_e = delta (J M^-1 J^T)_ee with
@@ -213,25 +209,21 @@ void SystemImpl::assemble_matrix(double c_damping, double c_stiffness) {
   // the residuals stay those of the exact constraints, so Newton recovers
   // them (the regularization slows convergence by a factor ~delta).
   constexpr double kRelativeRegularization = 1e-8;
-  for (const ElementMap& map : constraint_maps) {
-    const double* J = arena.data() + map.data + map.rows;
-    for (int r = 0; r < map.rows; ++r) {
-      const int e = map.first_equation + r;
-      if (slip[e] != SlipMode::Locked) {
-        values[equation_diag_slots[e]] = -1;  // the multiplier is held at its bound
-        equation_eps[e] = 0;
-        continue;
-      }
-      double scale = 0;
-      for (int c = 0; c < map.cols; ++c) {
-        const int s = map.slots[r * map.cols + c];
-        const double j = J[r * map.cols + c];
-        if (s >= 0) values[s] += j;
-        if (map.coord[c] >= 0) scale += j * j * inverse_mass_diagonal[map.coord[c]];
-      }
-      equation_eps[e] = kRelativeRegularization * scale + 1e-300;
-      values[equation_diag_slots[e]] -= equation_eps[e];
+  for (int e = 0; e < m; ++e) {
+    if (slip[e] != SlipMode::Locked) {
+      values[equation_diag_slots[e]] = -1;  // the multiplier is held at its bound
+      equation_eps[e] = 0;
+      continue;
     }
+    double scale = 0;
+    for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k) {
+      const EquationEntry& entry = equation_entries[k];
+      const double j = arena[entry.arena];
+      values[entry.slot] += j;
+      scale += j * j * entry.inverse_mass;
+    }
+    equation_eps[e] = kRelativeRegularization * scale + 1e-300;
+    values[equation_diag_slots[e]] -= equation_eps[e];
   }
 }
 
@@ -523,14 +515,11 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
       }
       for (const auto& sm : shaft_models)
         if (sm.offset >= 0) r[sm.offset] += sm.inertia * vdot[sm.offset];
-      for (const ElementMap& map : constraint_maps) {
-        const double* J = arena.data() + map.data + map.rows;
-        for (int row = 0; row < map.rows; ++row) {
-          const double l = lambda[map.first_equation + row];
-          if (l == 0) continue;
-          for (int col = 0; col < map.cols; ++col)
-            if (map.coord[col] >= 0) r[map.coord[col]] += J[row * map.cols + col] * l;
-        }
+      for (int e = 0; e < m; ++e) {
+        const double l = lambda[e];
+        if (l == 0) continue;
+        for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k)
+          r[equation_entries[k].coord] += arena[equation_entries[k].arena] * l;
       }
       for (int e = 0; e < m; ++e) {
         if (slip[e] != SlipMode::Locked)

@@ -30,9 +30,8 @@ class RotationalSpringDamper final : public ForceElement {
     const BodyKinematics& A = kin.body(nodes_[0]);
     const BodyKinematics& C = kin.body(nodes_[1]);
     const Vec3 az_W = A.R_WB * U_A_.col(2);
-    Eigen::Matrix<double, 1, 12> J = Eigen::Matrix<double, 1, 12>::Zero();
-    J.segment<3>(3) = -U_A_.col(2).transpose();
-    J.segment<3>(9) = (C.R_WB.transpose() * az_W).transpose();
+    // the angle's Jacobian J = d x / d(v_A, w_A, v_C, w_C) = [0, ja, 0, jc]
+    const Vec3 ja = -U_A_.col(2), jc = C.R_WB.transpose() * az_W;
     const double x = angle(A, C) - spec_.free_angle;
     const double rate = (C.w_W() - A.w_W()).dot(az_W);
     double torque = -spec_.preload, dT_dx = 0, dT_dv = 0;
@@ -51,10 +50,22 @@ class RotationalSpringDamper final : public ForceElement {
       dT_dv = spec_.damping_curve.slope(rate);
     }
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
-    Q = -J.transpose() * torque;
+    Q.setZero();
+    Q.segment<3>(3) = -ja * torque;
+    Q.segment<3>(9) = -jc * torque;
+    // K = J^T J dT/dx and C = J^T J dT/dx': only the rotations' blocks are
+    // non-zero
     Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>> K(out.stiffness), Cm(out.damping);
-    K = J.transpose() * J * std::max(dT_dx, 0.0);
-    Cm = J.transpose() * J * std::max(dT_dv, 0.0);
+    const Mat3 aa = ja * ja.transpose(), ac = ja * jc.transpose(), ca = jc * ja.transpose(), cc = jc * jc.transpose();
+    auto fill = [&](Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>& M, double slope) {
+      M.setZero();
+      M.block<3, 3>(3, 3) = aa * slope;
+      M.block<3, 3>(3, 9) = ac * slope;
+      M.block<3, 3>(9, 3) = ca * slope;
+      M.block<3, 3>(9, 9) = cc * slope;
+    };
+    fill(K, std::max(dT_dx, 0.0));
+    fill(Cm, std::max(dT_dv, 0.0));
   }
 
   double potential_energy(const KinematicsView& kin) const override {

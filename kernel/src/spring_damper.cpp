@@ -73,9 +73,13 @@ class SpringDamper final : public ForceElement, public LineForce {
     // tension pulls the points together: Q = -J^T F
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
     Q = -J.transpose() * f.force;
-    Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>> K(out.stiffness), Cm(out.damping);
-    K.noalias() = (J.transpose() * std::max(f.dF_dl, 0.0)).lazyProduct(J);
-    Cm.noalias() = (J.transpose() * std::max(f.dF_dv, 0.0)).lazyProduct(J);
+    // K = J^T J dF/dl and C = J^T J dF/dl', row by row (each row one
+    // vectorized scaling of J, where Eigen's lazy outer product is not)
+    const double k = std::max(f.dF_dl, 0.0), c = std::max(f.dF_dv, 0.0);
+    for (int i = 0; i < 12; ++i) {
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.stiffness + 12 * i) = (J[i] * k) * J;
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.damping + 12 * i) = (J[i] * c) * J;
+    }
   }
 
   std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {

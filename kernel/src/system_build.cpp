@@ -230,6 +230,7 @@ void SystemImpl::finalize() {
   fd_plus.resize(m);
   fd_minus.resize(m);
   find_cyclic_coordinates();
+  build_assembly_lists();
   finalized = true;
 
   check_assembly();

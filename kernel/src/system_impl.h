@@ -43,6 +43,21 @@ struct ElementMap {
   int rows = 0;               // constraints: number of equations
   std::size_t data = 0;       // offset of the element's blocks in the arena
   std::vector<int> slots;     // constraints: rows*cols Jacobian slots; forces: cols*cols matrix slots
+  int entries_begin = 0, entries_end = 0;  // forces: range in SystemImpl::matrix_entries
+};
+
+// Lists of the hot loops (assembly_lists.cpp): a Jacobian entry of an
+// equation on a free coordinate, and a stored entry of a force element's
+// matrices (the damping entry follows the stiffness one by cols^2).
+struct EquationEntry {
+  int arena;  // index of the Jacobian entry in the arena
+  int coord;  // its velocity coordinate
+  int slot;   // its KKT slot
+  double inverse_mass;  // of the coordinate: the equation's regularization scale
+};
+struct MatrixEntry {
+  int arena;  // index of the stiffness entry in the arena
+  int slot;   // KKT slot (upper triangle)
 };
 
 // Mode of a multiplier-bounded equation (a clutch): locked or slipping at a bound.
@@ -91,6 +106,9 @@ class SystemImpl {
   std::vector<double> base_values, values;  // KKT values, permuted upper CSC
   std::vector<int> mass_slots;          // per body 36 / per shaft 1 slots of the mass blocks
   std::vector<int> equation_diag_slots;
+  std::vector<EquationEntry> equation_entries;  // by equation, then column
+  std::vector<int> equation_entry_begin;        // m + 1 offsets into equation_entries
+  std::vector<MatrixEntry> matrix_entries;      // by force element, then entry
   Eigen::VectorXd inverse_mass_diagonal, equation_eps, kkt_rhs;
   Eigen::VectorXd force, residual, rhs_perm, rhs_perm2, velocity, constraint_rhs, constraint_value;
   std::vector<Vec3> p0;
@@ -115,6 +133,7 @@ class SystemImpl {
   void check_assembly();
   void compute_initial_accelerations();
   void find_cyclic_coordinates();
+  void build_assembly_lists();
   // max |increment_i| over the coordinates whose position some element reads
   double read_position_norm(const double* increment) const;
 

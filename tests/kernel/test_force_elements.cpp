@@ -1,11 +1,14 @@
 // Force elements against closed-form solutions: a damped oscillator on a
 // prismatic joint, a stiff spring's static deflection, a bushing's static
 // deflection, a torsion spring's period, bump stops.
+#include "motive/kernel/element.h"
 #include "motive/kernel/system.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <numbers>
 
 namespace motive {
@@ -237,6 +240,133 @@ TEST(RotationalSpringDamper, TorsionPendulumPeriodAndEnergy) {
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
   EXPECT_NEAR(period, 2 * std::numbers::pi * std::sqrt(J / k), 1e-5);
   EXPECT_NEAR(sys.total_energy(), e0, 1e-6 * e0);
+}
+
+}  // namespace
+}  // namespace motive
+
+namespace motive {
+namespace {
+
+// A line spring-damper's and a rotational spring-damper's matrices, K =
+// J^T J dF/dx and C = J^T J dF/dx' (their files' comments), against J
+// taken independently: central differences of the length between the
+// attachment points, and of the angle of C's marker x axis about A's z axis
+// from A's x axis, computed here from the assembly frames.
+Quat turn(const Vec3& theta) {
+  const double a = theta.norm();
+  return a == 0 ? Quat::Identity() : Quat(Eigen::AngleAxisd(a, theta / a));
+}
+
+struct TwoBodies {
+  System sys;
+  BodyId a, c;
+  std::vector<BodyKinematics> bodies;  // a pose away from assembly, the ground first
+  TwoBodies() {
+    BodySpec s;
+    s.mass = 1;
+    s.name = "A";
+    s.position_W = {0, 0, 0};
+    a = sys.add_body(s);
+    s.name = "C";
+    s.position_W = {0.3, 0.2, 0.6};
+    c = sys.add_body(s);
+  }
+  void move_away() {
+    bodies.assign(sys.num_bodies(), BodyKinematics{});
+    const Vec3 dp[2] = {{0.05, -0.1, 0.02}, {-0.03, 0.08, 0.1}};
+    const Vec3 dr[2] = {{0.1, 0.2, -0.3}, {-0.2, 0.1, 0.25}};
+    for (int k = 0; k < 2; ++k) {
+      BodyKinematics& b = bodies[(k == 0 ? a : c).index];
+      b.p_W = sys.body(k == 0 ? a : c).p_W + dp[k];
+      b.q_WB = turn(dr[k]);
+      b.R_WB = b.q_WB.toRotationMatrix();
+      b.v_W = Vec3(0.3, -0.2, 0.1) * (k + 1);
+      b.w_B = Vec3(-0.5, 0.4, 0.7) * (k + 1);
+    }
+  }
+  // d(measure)/d(v_A, w_A, v_C, w_C) by central differences
+  Eigen::Matrix<double, 12, 1> gradient(const std::function<double(const std::vector<BodyKinematics>&)>& measure) const {
+    Eigen::Matrix<double, 12, 1> g;
+    const double tau = 1e-6;
+    for (int k = 0; k < 12; ++k) {
+      double side[2];
+      for (int s = 0; s < 2; ++s) {
+        std::vector<BodyKinematics> b = bodies;
+        BodyKinematics& bk = b[(k < 6 ? a : c).index];
+        const double step = (s == 0 ? tau : -tau);
+        if (k % 6 < 3) bk.p_W[k % 3] += step;
+        else {
+          bk.q_WB = (bk.q_WB * turn(Vec3::Unit(k % 3) * step)).normalized();
+          bk.R_WB = bk.q_WB.toRotationMatrix();
+        }
+        side[s] = measure(b);
+      }
+      g[k] = (side[0] - side[1]) / (2 * tau);
+    }
+    return g;
+  }
+  void evaluate(const ForceElement& f, std::vector<double>& block) const {
+    block.assign(12 * 25, 0.0);
+    ForceOutput out{block.data(), block.data() + 12, block.data() + 12 + 144, 12};
+    f.evaluate(KinematicsView{bodies, {}, 0.0}, out);
+  }
+};
+
+void expect_matrices(const std::vector<double>& block, const Eigen::Matrix<double, 12, 1>& J, double k, double c) {
+  for (int r = 0; r < 12; ++r)
+    for (int col = 0; col < 12; ++col) {
+      EXPECT_NEAR(block[12 + 12 * r + col], k * J[r] * J[col], 1e-6 * k) << r << ", " << col;
+      EXPECT_NEAR(block[12 + 144 + 12 * r + col], c * J[r] * J[col], 1e-6 * c) << r << ", " << col;
+    }
+}
+
+TEST(SpringDamper, MatricesAreTheLengthsJacobianSquaredTimesTheRates) {
+  TwoBodies t;
+  SpringDamperSpec sd;
+  sd.name = "sd";
+  sd.body_A = t.a;
+  sd.body_C = t.c;
+  sd.point_A_W = {0.1, 0.05, 0.2};
+  sd.point_C_W = {0.25, 0.3, 0.5};
+  sd.stiffness = 3e4;
+  sd.damping = 2e3;
+  const ForceId id = t.sys.add_spring_damper(sd);
+  t.move_away();
+  const Vec3 sA = sd.point_A_W - t.sys.body(t.a).p_W, sC = sd.point_C_W - t.sys.body(t.c).p_W;  // both start unturned
+  const Eigen::Matrix<double, 12, 1> J = t.gradient([&](const std::vector<BodyKinematics>& b) {
+    return (b[t.c.index].point_W(sC) - b[t.a.index].point_W(sA)).norm();
+  });
+  std::vector<double> block;
+  t.evaluate(t.sys.force_element(id), block);
+  expect_matrices(block, J, sd.stiffness, sd.damping);
+}
+
+TEST(RotationalSpringDamper, MatricesAreTheAnglesJacobianSquaredTimesTheRates) {
+  TwoBodies t;
+  RotationalSpringDamperSpec rs;
+  rs.name = "rs";
+  rs.body_A = t.a;
+  rs.body_C = t.c;
+  rs.frame = frame_from_z_axis(Vec3(0.1, 0.1, 0.3), Vec3(0.3, 0.2, 1).normalized());
+  rs.stiffness = 5e3;
+  rs.damping = 40;
+  const ForceId id = t.sys.add_rotational_spring_damper(rs);
+  t.move_away();
+  // the element is meant for bodies joined by a revolute about its axis: C
+  // turned from A about that axis only (both start unturned, so the markers'
+  // axes in their bodies' frames are the frame's)
+  const Mat3 U = rs.frame.R_WF;
+  BodyKinematics& C = t.bodies[t.c.index];
+  C.q_WB = t.bodies[t.a.index].q_WB * Quat(Eigen::AngleAxisd(0.4, U.col(2)));
+  C.R_WB = C.q_WB.toRotationMatrix();
+  const Eigen::Matrix<double, 12, 1> J = t.gradient([&](const std::vector<BodyKinematics>& b) {
+    const Mat3 RA = b[t.a.index].R_WB * U, RC = b[t.c.index].R_WB * U;
+    return std::atan2(RC.col(0).dot(RA.col(1)), RC.col(0).dot(RA.col(0)));
+  });
+  std::vector<double> block;
+  t.evaluate(t.sys.force_element(id), block);
+  expect_matrices(block, J, rs.stiffness, rs.damping);
 }
 
 }  // namespace

@@ -309,3 +309,100 @@ TEST(Joints, DoublePendulumConservesEnergy) {
 
 }  // namespace
 }  // namespace motive
+
+namespace motive {
+namespace {
+
+// Each joint's Jacobian rows against central differences of its own
+// equations (Phi at q +- tau delta, positions moved by delta_p in world and
+// rotations by exp(tau delta_theta) in the body frame, as the integrator
+// moves them), at poses far from assembly, so that every term of the rows
+// (the lever arms, the axes' turned directions) is exercised.
+Quat exp_map_test(const Vec3& theta) {
+  const double a = theta.norm();
+  if (a == 0) return Quat::Identity();
+  return Quat(Eigen::AngleAxisd(a, theta / a));
+}
+
+TEST(Joints, JacobianRowsAreTheDerivativesOfTheirEquations) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto rvec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  Frame f = frame_from_z_axis(Vec3(0.3, -0.2, 0.5), Vec3(0.2, 1, 0.4).normalized());
+  // a universal's frame: A's x and C's y are its cross axes
+  TimeFunction angle = TimeFunction::ramp(0.2, 0.7), shift = TimeFunction::ramp(0.05, 0.3);
+  using Add = std::function<ConstraintId(System&, BodyId, BodyId)>;
+  const std::vector<std::pair<const char*, Add>> cases = {
+      {"lock", [&](System& s, BodyId a, BodyId c) { return s.add_lock("j", a, c, f); }},
+      {"spherical", [&](System& s, BodyId a, BodyId c) { return s.add_spherical("j", a, c, f); }},
+      {"revolute", [&](System& s, BodyId a, BodyId c) { return s.add_revolute("j", a, c, f); }},
+      {"prismatic", [&](System& s, BodyId a, BodyId c) { return s.add_prismatic("j", a, c, f); }},
+      {"cylindrical", [&](System& s, BodyId a, BodyId c) { return s.add_cylindrical("j", a, c, f); }},
+      {"universal", [&](System& s, BodyId a, BodyId c) { return s.add_universal("j", a, c, f); }},
+      {"point-on-plane", [&](System& s, BodyId a, BodyId c) { return s.add_point_on_plane("j", a, c, f); }},
+      {"distance",
+       [&](System& s, BodyId a, BodyId c) { return s.add_distance("j", a, Vec3(0.1, 0.2, 0.3), c, Vec3(-0.4, 0.5, 0.9)); }},
+      {"revolute-spherical",
+       [&](System& s, BodyId a, BodyId c) {
+         return s.add_revolute_spherical("j", a, Vec3(0.1, 0.2, 0.3), Vec3(0, 0, 1), c, Vec3(0.6, 0.2, 0.3));
+       }},
+      {"revolute-translational",
+       [&](System& s, BodyId a, BodyId c) {
+         return s.add_revolute_translational("j", a, Vec3(0.1, 0.2, 0.3), Vec3(0, 0, 1), c, Vec3(0.5, 0.6, 0.3),
+                                             Vec3(1, 0, 0));
+       }},
+      {"rotation actuator", [&](System& s, BodyId a, BodyId c) { return s.add_rotation_actuator("j", a, c, f, angle); }},
+      {"linear actuator", [&](System& s, BodyId a, BodyId c) { return s.add_linear_actuator("j", a, c, f, shift); }},
+  };
+  for (const auto& [name, add] : cases) {
+    System sys;
+    const BodyId a = sys.add_body(box("A", Vec3(0, 0, 0)));
+    const BodyId c = sys.add_body(box("C", Vec3(0.4, 0.3, 0.8)));
+    const ConstraintId id = add(sys, a, c);
+    const Constraint& con = sys.constraint(id);
+    const int rows = con.num_equations(), cols = 12;
+    for (int trial = 0; trial < 5; ++trial) {
+      // a pose away from assembly: both bodies moved and turned
+      std::vector<BodyKinematics> bodies(sys.num_bodies());  // the ground too
+      const int index[2] = {a.index, c.index};
+      for (int k : index) {
+        bodies[k].p_W = sys.body(BodyId{k}).p_W + 0.2 * rvec();
+        bodies[k].q_WB = exp_map_test(0.5 * rvec());
+        bodies[k].R_WB = bodies[k].q_WB.toRotationMatrix();
+      }
+      const double t = 0.4;
+      std::vector<double> block(static_cast<std::size_t>(rows) * (cols + 2));
+      auto evaluate = [&](const std::vector<BodyKinematics>& b, double time) {
+        ConstraintOutput out{block.data(), block.data() + rows, block.data() + rows + rows * cols, cols};
+        con.evaluate(KinematicsView{b, {}, time}, out);
+        return std::vector<double>(block.begin(), block.end());
+      };
+      const std::vector<double> at = evaluate(bodies, t);
+      Eigen::Matrix<double, 12, 1> delta;
+      for (int k = 0; k < 12; ++k) delta[k] = u(rng);
+      const double tau = 1e-6;
+      auto moved = [&](double sgn) {
+        std::vector<BodyKinematics> b = bodies;
+        for (int k = 0; k < 2; ++k) {
+          BodyKinematics& bk = b[index[k]];
+          bk.p_W += sgn * tau * delta.segment<3>(6 * k);
+          bk.q_WB = (bk.q_WB * exp_map_test(sgn * tau * delta.segment<3>(6 * k + 3))).normalized();
+          bk.R_WB = bk.q_WB.toRotationMatrix();
+        }
+        return b;
+      };
+      const std::vector<double> plus = evaluate(moved(1), t), minus = evaluate(moved(-1), t);
+      const std::vector<double> later = evaluate(bodies, t + tau), earlier = evaluate(bodies, t - tau);
+      for (int r = 0; r < rows; ++r) {
+        double jd = 0;
+        for (int k = 0; k < cols; ++k) jd += at[rows + r * cols + k] * delta[k];
+        EXPECT_NEAR(jd, (plus[r] - minus[r]) / (2 * tau), 1e-7) << name << " equation " << r;
+        // rhs = -dPhi/dt of a prescribed motion
+        EXPECT_NEAR(at[rows + rows * cols + r], -(later[r] - earlier[r]) / (2 * tau), 1e-7) << name << " equation " << r;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace motive

@@ -43,6 +43,7 @@ class ChronoTsda final : public ForceElement, public LineForce {
 
   const char* kind() const override { return "Chrono spring-damper"; }
   std::span<const NodeRef> nodes() const override { return nodes_; }
+  bool writes_every_output() const override { return true; }
   std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {
     return {kin.body(nodes_[0]).point_W(sA_), kin.body(nodes_[1]).point_W(sC_)};
   }
@@ -69,9 +70,13 @@ class ChronoTsda final : public ForceElement, public LineForce {
     const TsdaLaw f = axle::evaluate(t_, l, v);
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
     Q = -J.transpose() * f.tension;
-    Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>> K(out.stiffness), Cm(out.damping);
-    K.noalias() = (J.transpose() * std::max(f.dT_dl, 0.0)).lazyProduct(J);
-    Cm.noalias() = (J.transpose() * std::max(f.dT_dv, 0.0)).lazyProduct(J);
+    // K = J^T J dT/dl and C = J^T J dT/dl', row by row (each row one
+    // vectorized scaling of J, where Eigen's lazy outer product is not)
+    const double k = std::max(f.dT_dl, 0.0), c = std::max(f.dT_dv, 0.0);
+    for (int i = 0; i < 12; ++i) {
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.stiffness + 12 * i) = (J[i] * k) * J;
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.damping + 12 * i) = (J[i] * c) * J;
+    }
   }
 
  private:
