@@ -13,10 +13,12 @@ namespace motive {
 void SystemImpl::build_assembly_lists() {
   equation_entries.clear();
   equation_entry_begin.assign(static_cast<std::size_t>(m) + 1, 0);
+  equation_rhs_arena.assign(static_cast<std::size_t>(m), 0);
   for (const ElementMap& map : constraint_maps) {
     const std::size_t jacobian = map.data + map.rows;
     for (int r = 0; r < map.rows; ++r) {
       equation_entry_begin[map.first_equation + r] = static_cast<int>(equation_entries.size());
+      equation_rhs_arena[map.first_equation + r] = static_cast<int>(jacobian + map.rows * map.cols + r);
       for (int c = 0; c < map.cols; ++c) {
         const int coord = map.coord[c];
         if (coord < 0) continue;

@@ -152,7 +152,7 @@ void SystemImpl::evaluate_forces(bool jacobians) {
   }
 }
 
-void SystemImpl::evaluate_constraints(bool only_bounded) {
+void SystemImpl::evaluate_constraints(bool only_bounded, bool velocity_residuals) {
   const KinematicsView kin = view();
   const std::size_t count = only_bounded ? bounded_constraints.size() : constraints.size();
   for (std::size_t k = 0; k < count; ++k) {
@@ -166,9 +166,10 @@ void SystemImpl::evaluate_constraints(bool only_bounded) {
     for (int r = 0; r < map.rows; ++r) {
       const int e = map.first_equation + r;
       double jv = 0;
-      for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k)
-        jv += arena[equation_entries[k].arena] * velocity[equation_entries[k].coord];
-      constraint_rhs[e] = jv - out.rhs[r];  // velocity-level violation
+      if (velocity_residuals)
+        for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k)
+          jv += arena[equation_entries[k].arena] * velocity[equation_entries[k].coord];
+      constraint_rhs[e] = jv - out.rhs[r];  // velocity-level violation (assemble_step's otherwise)
       constraint_value[e] = out.value[r];
       if (!std::isfinite(jv) || !std::isfinite(out.value[r]))
         throw SimulationError(std::string(constraints[i]->kind()) + " '" + constraints[i]->name() +
@@ -178,6 +179,11 @@ void SystemImpl::evaluate_constraints(bool only_bounded) {
 }
 
 void SystemImpl::assemble_matrix(double c_damping, double c_stiffness) {
+  assemble_blocks(c_damping, c_stiffness);
+  for (int e = 0; e < m; ++e) assemble_equation(e);
+}
+
+void SystemImpl::assemble_blocks(double c_damping, double c_stiffness) {
   std::copy(base_values.begin(), base_values.end(), values.begin());
   // symmetric part of the gyroscopic damping, 1/2 ([w]x J - J [w]x)
   int k = 0;
@@ -200,30 +206,76 @@ void SystemImpl::assemble_matrix(double c_damping, double c_stiffness) {
       values[matrix_entries[k].slot] += c_stiffness * K[0] + c_damping * K[damping];
     }
   }
-  // Each equation's diagonal gets -eps_e, eps_e = delta (J M^-1 J^T)_ee with
+}
+
+// Each equation's diagonal gets -eps_e, eps_e = delta (J M^-1 J^T)_ee with
   // M^-1 taken diagonal.  The elimination order puts some equations before
   // (or after more than enough of) the coordinates they touch, so their
   // pivots are -eps_e plus round-off: eps_e must be on the scale of the
   // equation, not a fixed number, or small inertias turn those pivots into
   // noise.  The matrix is then that of a stiff penalty with compliance eps_e;
   // the residuals stay those of the exact constraints, so Newton recovers
-  // them (the regularization slows convergence by a factor ~delta).
-  constexpr double kRelativeRegularization = 1e-8;
+// them (the regularization slows convergence by a factor ~delta).
+namespace {
+constexpr double kRelativeRegularization = 1e-8;
+}
+
+void SystemImpl::assemble_equation(int e) {
+  if (slip[e] != SlipMode::Locked) {
+    values[equation_diag_slots[e]] = -1;  // the multiplier is held at its bound
+    equation_eps[e] = 0;
+    return;
+  }
+  double scale = 0;
+  for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k) {
+    const EquationEntry& entry = equation_entries[k];
+    const double j = arena[entry.arena];
+    values[entry.slot] += j;
+    scale += j * j * entry.inverse_mass;
+  }
+  equation_eps[e] = kRelativeRegularization * scale + 1e-300;
+  values[equation_diag_slots[e]] -= equation_eps[e];
+}
+
+// The iteration's one pass over the Jacobian entries: the matrix (as
+// assemble_matrix), J v (the velocity-level residuals evaluate_constraints
+// left out) and J^T lambda into the residual's head, each sum in the same
+// order as the separate passes it replaces.
+void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
+  assemble_blocks(c_damping, c_stiffness);
+  double* r = residual.data();
   for (int e = 0; e < m; ++e) {
-    if (slip[e] != SlipMode::Locked) {
+    const EquationEntry* first = equation_entries.data() + equation_entry_begin[e];
+    const EquationEntry* last = equation_entries.data() + equation_entry_begin[e + 1];
+    const double l = lambda[e];
+    double jv = 0;
+    if (slip[e] == SlipMode::Locked) {
+      double scale = 0;
+      for (const EquationEntry* p = first; p != last; ++p) {
+        const double j = arena[p->arena];
+        jv += j * velocity[p->coord];
+        if (l != 0) r[p->coord] += j * l;
+        values[p->slot] += j;
+        scale += j * j * p->inverse_mass;
+      }
+      equation_eps[e] = kRelativeRegularization * scale + 1e-300;
+      values[equation_diag_slots[e]] -= equation_eps[e];
+    } else {
+      for (const EquationEntry* p = first; p != last; ++p) {
+        const double j = arena[p->arena];
+        jv += j * velocity[p->coord];
+        if (l != 0) r[p->coord] += j * l;
+      }
       values[equation_diag_slots[e]] = -1;  // the multiplier is held at its bound
       equation_eps[e] = 0;
-      continue;
     }
-    double scale = 0;
-    for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k) {
-      const EquationEntry& entry = equation_entries[k];
-      const double j = arena[entry.arena];
-      values[entry.slot] += j;
-      scale += j * j * entry.inverse_mass;
+    constraint_rhs[e] = jv - arena[equation_rhs_arena[e]];
+    if (!std::isfinite(jv)) {
+      for (std::size_t i = 0; i < constraints.size(); ++i)
+        if (e >= constraint_maps[i].first_equation && e < constraint_maps[i].first_equation + constraint_maps[i].rows)
+          throw SimulationError(std::string(constraints[i]->kind()) + " '" + constraints[i]->name() +
+                                "' has a non-finite equation at t = " + fmt(time) + " s");
     }
-    equation_eps[e] = kRelativeRegularization * scale + 1e-300;
-    values[equation_diag_slots[e]] -= equation_eps[e];
   }
 }
 
@@ -504,8 +556,9 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
     for (int it = 0; it < max_it; ++it) {
       update_kinematics();
       phase(timings.forces, [&] { evaluate_forces(true); });
-      phase(timings.constraints, [&] { evaluate_constraints(); });
-      // residuals of the equations of motion and of the constraints
+      phase(timings.constraints, [&] { evaluate_constraints(false, false); });
+      // residuals of the equations of motion and of the constraints (J^T
+      // lambda and J v in assemble_step's pass)
       Eigen::Ref<Eigen::VectorXd> r = residual.head(n);
       r = -force;
       for (const auto& bm : body_models) {
@@ -515,19 +568,13 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
       }
       for (const auto& sm : shaft_models)
         if (sm.offset >= 0) r[sm.offset] += sm.inertia * vdot[sm.offset];
-      for (int e = 0; e < m; ++e) {
-        const double l = lambda[e];
-        if (l == 0) continue;
-        for (int k = equation_entry_begin[e]; k < equation_entry_begin[e + 1]; ++k)
-          r[equation_entries[k].coord] += arena[equation_entries[k].arena] * l;
-      }
+      phase(timings.assembly, [&] { assemble_step(gamma_p, beta_p); });
       for (int e = 0; e < m; ++e) {
         if (slip[e] != SlipMode::Locked)
           residual[n + e] = (slip[e] == SlipMode::AtUpper ? hi[e] : lo[e]) - lambda[e];
         else
           residual[n + e] = constraint_rhs[e] / gamma_p;
       }
-      phase(timings.assembly, [&] { assemble_matrix(gamma_p, beta_p); });
       residual = -residual;
       phase(timings.factorization, [&] { factor(); });
       // position projection onto Phi = 0 shares the factorization and the pass

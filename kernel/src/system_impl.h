@@ -108,6 +108,7 @@ class SystemImpl {
   std::vector<int> equation_diag_slots;
   std::vector<EquationEntry> equation_entries;  // by equation, then column
   std::vector<int> equation_entry_begin;        // m + 1 offsets into equation_entries
+  std::vector<int> equation_rhs_arena;          // per equation: its rhs in the arena
   std::vector<MatrixEntry> matrix_entries;      // by force element, then entry
   Eigen::VectorXd inverse_mass_diagonal, equation_eps, kkt_rhs;
   Eigen::VectorXd force, residual, rhs_perm, rhs_perm2, velocity, constraint_rhs, constraint_value;
@@ -146,8 +147,13 @@ class SystemImpl {
   void save_positions();
   void evaluate_forces(bool jacobians);
   // all constraints, or only those with bounded equations (clutches, brakes)
-  void evaluate_constraints(bool only_bounded = false);
+  // velocity_residuals false leaves constraint_rhs to assemble_step
+  void evaluate_constraints(bool only_bounded = false, bool velocity_residuals = true);
   void assemble_matrix(double c_damping, double c_stiffness);
+  void assemble_blocks(double c_damping, double c_stiffness);  // masses, gyroscopic, force elements
+  void assemble_equation(int e);
+  // assemble_matrix, J v into constraint_rhs and J^T lambda into the residual
+  void assemble_step(double c_damping, double c_stiffness);
   void factor_and_solve(Eigen::VectorXd& rhs_natural);
   void factor();
   void solve(Eigen::VectorXd& rhs_natural);
