@@ -254,7 +254,7 @@ void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
       for (const EquationEntry* p = first; p != last; ++p) {
         const double j = arena[p->arena];
         jv += j * velocity[p->coord];
-        if (l != 0) r[p->coord] += j * l;
+        r[p->coord] += j * l;
         values[p->slot] += j;
         scale += j * j * p->inverse_mass;
       }
@@ -264,7 +264,7 @@ void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
       for (const EquationEntry* p = first; p != last; ++p) {
         const double j = arena[p->arena];
         jv += j * velocity[p->coord];
-        if (l != 0) r[p->coord] += j * l;
+        r[p->coord] += j * l;
       }
       values[equation_diag_slots[e]] = -1;  // the multiplier is held at its bound
       equation_eps[e] = 0;

@@ -63,10 +63,13 @@ class ChronoTsda final : public ForceElement, public LineForce {
     const Vec3 d = C.point_W(sC_) - A.point_W(sA_);
     const double l = d.norm();
     const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitZ();
+    // J = dl/d(v_A, w_A, v_C, w_C): n^T times the points' Jacobians,
+    // n^T [I, -R [s]x] = [n^T, (s x R^T n)^T] (the kernel's kinematics.cpp)
+    const Vec3 nA = A.R_WB.transpose() * n, nC = C.R_WB.transpose() * n;
     Eigen::Matrix<double, 1, 12> J;
-    J.head<6>() = -n.transpose() * point_jacobian(A, sA_);
-    J.tail<6>() = n.transpose() * point_jacobian(C, sC_);
-    const double v = n.dot(C.point_velocity_W(sC_) - A.point_velocity_W(sA_));
+    J << -n.transpose(), -sA_.cross(nA).transpose(), n.transpose(), sC_.cross(nC).transpose();
+    // dl/dt = J v, the bodies' angular velocities being in their own frames
+    const double v = n.dot(C.v_W - A.v_W) + nC.dot(C.w_B.cross(sC_)) - nA.dot(A.w_B.cross(sA_));
     const TsdaLaw f = axle::evaluate(t_, l, v);
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
     Q = -J.transpose() * f.tension;
