@@ -36,20 +36,39 @@ class Bushing final : public ForceElement {
     const Mat3 R_AM = A.R_WB * UA_;
     const Vec3 pC = C.point_W(sC_);
     const Vec3 sA_at_C = A.R_WB.transpose() * (pC - A.p_W);  // A's material point under C's marker
+    // G = d(deflection)/d(v_A, w_A, v_C, w_C).  Its rows are marker axes m_t
+    // (columns of R_AM) times the points' and rotations' Jacobians, written
+    // in the bodies' frames, m^T [I, -R [s]x] = [m^T, (s x R^T m)^T]
+    // (kinematics.cpp), with R_A^T m_t = UA's column t
+    const Mat3 RC_m = C.R_WB.transpose() * R_AM;  // R_C^T m_t, by columns
     Eigen::Matrix<double, 6, 12> G = Eigen::Matrix<double, 6, 12>::Zero();
-    G.block<3, 6>(0, 0) = -R_AM.transpose() * point_jacobian(A, sA_at_C);
-    G.block<3, 6>(0, 6) = R_AM.transpose() * point_jacobian(C, sC_);
-    G.block<3, 3>(3, 3) = -R_AM.transpose() * A.R_WB;
-    G.block<3, 3>(3, 9) = R_AM.transpose() * C.R_WB;
+    for (int t = 0; t < 3; ++t) {
+      G.block<1, 3>(t, 0) = -R_AM.col(t).transpose();
+      G.block<1, 3>(t, 3) = -sA_at_C.cross(UA_.col(t)).transpose();
+      G.block<1, 3>(t, 6) = R_AM.col(t).transpose();
+      G.block<1, 3>(t, 9) = sC_.cross(RC_m.col(t)).transpose();
+      G.block<1, 3>(3 + t, 3) = -UA_.col(t).transpose();
+      G.block<1, 3>(3 + t, 9) = RC_m.col(t).transpose();
+    }
     Eigen::Matrix<double, 12, 1> v;
     v << A.v_W, A.w_B, C.v_W, C.w_B;
     const Vec6 f = -(k_.cwiseProduct(deflection(A, C)) + c_.cwiseProduct(G * v));
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
     Q = G.transpose() * f;
-    Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>> K(out.stiffness), Cm(out.damping);
-    // small fixed-size products: lazy evaluation avoids Eigen's GEMM kernel
-    K.noalias() = (G.transpose() * k_.asDiagonal()).lazyProduct(G);
-    Cm.noalias() = (G.transpose() * c_.asDiagonal()).lazyProduct(G);
+    // K = G^T diag(k) G and C = G^T diag(c) G row by row, each row a sum of
+    // scaled rows of G (vectorized); the rotation rows of G vanish in the
+    // translation columns
+    const Eigen::Matrix<double, 6, 12> kG = k_.asDiagonal() * G, cG = c_.asDiagonal() * G;
+    for (int i = 0; i < 12; ++i) {
+      const int rows = (i % 6) < 3 ? 3 : 6;
+      Eigen::Matrix<double, 1, 12> kr = G(0, i) * kG.row(0), cr = G(0, i) * cG.row(0);
+      for (int r = 1; r < rows; ++r) {
+        kr += G(r, i) * kG.row(r);
+        cr += G(r, i) * cG.row(r);
+      }
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.stiffness + 12 * i) = kr;
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.damping + 12 * i) = cr;
+    }
   }
 
   double potential_energy(const KinematicsView& kin) const override {

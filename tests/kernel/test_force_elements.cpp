@@ -369,5 +369,44 @@ TEST(RotationalSpringDamper, MatricesAreTheAnglesJacobianSquaredTimesTheRates) {
   expect_matrices(block, J, rs.stiffness, rs.damping);
 }
 
+// A bushing's matrices, K = G^T diag(k) G and C = G^T diag(c) G, against G
+// from central differences of its deflection (C's marker displacement and
+// rotation vector from A's marker, in A's marker frame), at a pose where the
+// two markers are displaced but not turned against each other (where the
+// rotation vector's derivative is the relative angular velocity exactly).
+TEST(Bushing, MatricesAreTheDeflectionsJacobianWeightedByTheRates) {
+  TwoBodies t;
+  BushingSpec bs;
+  bs.name = "b";
+  bs.body_A = t.a;
+  bs.body_C = t.c;
+  bs.frame = frame_from_z_axis(Vec3(0.2, 0.1, 0.4), Vec3(0.1, -0.3, 1).normalized());
+  bs.stiffness << 1e5, 2e5, 3e5, 4e3, 5e3, 6e3;
+  bs.damping << 1e3, 2e3, 3e3, 40, 50, 60;
+  const ForceId id = t.sys.add_bushing(bs);
+  t.move_away();
+  t.bodies[t.c.index].q_WB = t.bodies[t.a.index].q_WB;  // markers parallel (both start unturned)
+  t.bodies[t.c.index].R_WB = t.bodies[t.a.index].R_WB;
+  const Mat3 U = bs.frame.R_WF;
+  const Vec3 sA = bs.frame.origin_W - t.sys.body(t.a).p_W, sC = bs.frame.origin_W - t.sys.body(t.c).p_W;
+  Eigen::Matrix<double, 6, 12> G;
+  for (int row = 0; row < 6; ++row)
+    G.row(row) = t.gradient([&](const std::vector<BodyKinematics>& b) {
+      const Mat3 MA = b[t.a.index].R_WB * U, MC = b[t.c.index].R_WB * U;
+      if (row < 3) return (MA.transpose() * (b[t.c.index].point_W(sC) - b[t.a.index].point_W(sA)))[row];
+      const Eigen::AngleAxisd rel(Mat3(MA.transpose() * MC));
+      return (rel.axis() * rel.angle())[row - 3];
+    }).transpose();
+  std::vector<double> block;
+  t.evaluate(t.sys.force_element(id), block);
+  const Eigen::Matrix<double, 12, 12> K = G.transpose() * bs.stiffness.asDiagonal() * G;
+  const Eigen::Matrix<double, 12, 12> C = G.transpose() * bs.damping.asDiagonal() * G;
+  for (int r = 0; r < 12; ++r)
+    for (int col = 0; col < 12; ++col) {
+      EXPECT_NEAR(block[12 + 12 * r + col], K(r, col), 1e-5 * 3e5) << r << ", " << col;
+      EXPECT_NEAR(block[12 + 144 + 12 * r + col], C(r, col), 1e-5 * 3e3) << r << ", " << col;
+    }
+}
+
 }  // namespace
 }  // namespace motive
