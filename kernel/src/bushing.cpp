@@ -41,7 +41,8 @@ class Bushing final : public ForceElement {
     // in the bodies' frames, m^T [I, -R [s]x] = [m^T, (s x R^T m)^T]
     // (kinematics.cpp), with R_A^T m_t = UA's column t
     const Mat3 RC_m = C.R_WB.transpose() * R_AM;  // R_C^T m_t, by columns
-    Eigen::Matrix<double, 6, 12> G = Eigen::Matrix<double, 6, 12>::Zero();
+    using Rows = Eigen::Matrix<double, 6, 12, Eigen::RowMajor>;  // rows contiguous, for the products below
+    Rows G = Rows::Zero();
     for (int t = 0; t < 3; ++t) {
       G.block<1, 3>(t, 0) = -R_AM.col(t).transpose();
       G.block<1, 3>(t, 3) = -sA_at_C.cross(UA_.col(t)).transpose();
@@ -58,7 +59,7 @@ class Bushing final : public ForceElement {
     // K = G^T diag(k) G and C = G^T diag(c) G row by row, each row a sum of
     // scaled rows of G (vectorized); the rotation rows of G vanish in the
     // translation columns
-    const Eigen::Matrix<double, 6, 12> kG = k_.asDiagonal() * G, cG = c_.asDiagonal() * G;
+    const Rows kG = k_.asDiagonal() * G, cG = c_.asDiagonal() * G;
     for (int i = 0; i < 12; ++i) {
       const int rows = (i % 6) < 3 ? 3 : 6;
       Eigen::Matrix<double, 1, 12> kr = G(0, i) * kG.row(0), cr = G(0, i) * cG.row(0);

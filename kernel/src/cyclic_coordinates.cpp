@@ -9,13 +9,11 @@
 // (the kernel's and the plugins' shaft couplings use speeds only).
 #include "system_impl.h"
 
-#include <algorithm>
-#include <cmath>
 
 namespace motive {
 
 void SystemImpl::find_cyclic_coordinates() {
-  position_is_read.assign(static_cast<std::size_t>(n), 1);
+  position_is_read = Eigen::VectorXd::Ones(n);
   std::vector<char> read(shaft_models.size(), 0);
   for (const auto& f : forces)
     for (const NodeRef& node : f->nodes())
@@ -32,10 +30,9 @@ void SystemImpl::find_cyclic_coordinates() {
 }
 
 double SystemImpl::read_position_norm(const double* increment) const {
-  double norm = 0;
-  for (int i = 0; i < n; ++i)
-    if (position_is_read[i]) norm = std::max(norm, std::abs(increment[i]));
-  return norm;
+  // a finite increment (the caller checked): weights of 0 and 1 select exactly
+  if (n == 0) return 0;
+  return Eigen::Map<const Eigen::VectorXd>(increment, n).cwiseAbs().cwiseProduct(position_is_read).maxCoeff();
 }
 
 }  // namespace motive

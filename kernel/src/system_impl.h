@@ -117,8 +117,8 @@ class SystemImpl {
   std::vector<double> angle0;
   Eigen::VectorXd vel0, vdot0, accel0, dq, dq_corr, projection, fd_plus, fd_minus;
   // per coordinate: 0 for a cyclic shaft angle, which no element reads
-  // (cyclic_coordinates.cpp); fast mode's check ignores its correction
-  std::vector<char> position_is_read;
+  // (cyclic_coordinates.cpp), else 1; fast mode's check ignores its correction
+  Eigen::VectorXd position_is_read;
 
   // ---- building helpers ----
   void require_not_finalized(const char* what) const;
