@@ -45,51 +45,38 @@ class TwoBodyJoint final : public Constraint {
   Level level(int eq) const override { return eqs_[eq].prim == Prim::Spin ? Level::Velocity : Level::Position; }
   Vec3 marker_point_W(const KinematicsView& kin) const { return kin.body(nodes_[1]).point_W(mc_.s_B); }
 
-  // Each row is x^T times a point's or a direction's Jacobian
-  // (kinematics.cpp), taken in the body frame without forming the 3x6 blocks:
-  // x^T [I, -R [s]x] = [x^T, (s x R^T x)^T] and x^T [0, -R [u]x] = [0, (u x R^T x)^T].
   void evaluate(const KinematicsView& kin, ConstraintOutput& out) const override {
     const BodyKinematics& A = kin.body(nodes_[0]);
     const BodyKinematics& C = kin.body(nodes_[1]);
-    const Mat3& RA = A.R_WB;
-    const Mat3& RC = C.R_WB;
-    const Vec3& sA = ma_.s_B;
-    const Vec3& sC = mc_.s_B;
-    const Vec3 d = C.point_W(sC) - A.point_W(sA);
+    const Vec3 pA = A.point_W(ma_.s_B), pC = C.point_W(mc_.s_B);
+    const Vec3 d = pC - pA;
+    const auto JpA = point_jacobian(A, ma_.s_B);
+    const auto JpC = point_jacobian(C, mc_.s_B);
+    auto axis_A = [&](int i) { return Vec3(A.R_WB * ma_.U_B.col(i)); };
+    auto axis_C = [&](int j) { return Vec3(C.R_WB * mc_.U_B.col(j)); };
     for (int r = 0; r < num_equations(); ++r) {
       const Equation& e = eqs_[r];
       Eigen::Map<Eigen::Matrix<double, 1, 12>> row(out.jacobian + r * out.cols);
       double value = 0, rhs = 0;
       switch (e.prim) {
-        case Prim::Point: {
+        case Prim::Point:
           value = d[e.i];
-          const Vec3 unit = Vec3::Unit(e.i);
-          row.head<3>() = -unit.transpose();
-          row.segment<3>(3) = -sA.cross(RA.row(e.i).transpose()).transpose();
-          row.segment<3>(6) = unit.transpose();
-          row.tail<3>() = sC.cross(RC.row(e.i).transpose()).transpose();
+          row.head<6>() = -JpA.row(e.i);
+          row.tail<6>() = JpC.row(e.i);
           break;
-        }
         case Prim::Dot1: {
-          const Vec3& uA = ma_.U_B.col(e.i);
-          const Vec3& uC = mc_.U_B.col(e.j);
-          const Vec3 a = RA * uA, c = RC * uC;
+          const Vec3 a = axis_A(e.i), c = axis_C(e.j);
           value = a.dot(c);
-          row.head<3>().setZero();
-          row.segment<3>(3) = uA.cross(RA.transpose() * c).transpose();
-          row.segment<3>(6).setZero();
-          row.tail<3>() = uC.cross(RC.transpose() * a).transpose();
+          row.head<6>() = c.transpose() * direction_jacobian(A, ma_.U_B.col(e.i));
+          row.tail<6>() = a.transpose() * direction_jacobian(C, mc_.U_B.col(e.j));
           break;
         }
         case Prim::Dot2A:
         case Prim::Displacement: {
-          const Vec3& uA = ma_.U_B.col(e.i);
-          const Vec3 a = RA * uA;
+          const Vec3 a = axis_A(e.i);
           value = d.dot(a);
-          row.head<3>() = -a.transpose();
-          row.segment<3>(3) = (uA.cross(RA.transpose() * d) - sA.cross(uA)).transpose();
-          row.segment<3>(6) = a.transpose();
-          row.tail<3>() = sC.cross(RC.transpose() * a).transpose();
+          row.head<6>() = -a.transpose() * JpA + d.transpose() * direction_jacobian(A, ma_.U_B.col(e.i));
+          row.tail<6>() = a.transpose() * JpC;
           if (e.prim == Prim::Displacement) {
             value -= fn_->value(kin.time);
             rhs = fn_->rate(kin.time);
@@ -97,46 +84,39 @@ class TwoBodyJoint final : public Constraint {
           break;
         }
         case Prim::Dot2C: {
-          const Vec3& uC = mc_.U_B.col(e.j);
-          const Vec3 c = RC * uC;
+          const Vec3 c = axis_C(e.j);
           value = d.dot(c);
-          row.head<3>() = -c.transpose();
-          row.segment<3>(3) = -sA.cross(RA.transpose() * c).transpose();
-          row.segment<3>(6) = c.transpose();
-          row.tail<3>() = (sC.cross(uC) + uC.cross(RC.transpose() * d)).transpose();
+          row.head<6>() = -c.transpose() * JpA;
+          row.tail<6>() = c.transpose() * JpC + d.transpose() * direction_jacobian(C, mc_.U_B.col(e.j));
           break;
         }
         case Prim::Distance: {
           const double l = d.norm();
           const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitX();
           value = l;
-          row.head<3>() = -n.transpose();
-          row.segment<3>(3) = -sA.cross(RA.transpose() * n).transpose();
-          row.segment<3>(6) = n.transpose();
-          row.tail<3>() = sC.cross(RC.transpose() * n).transpose();
+          row.head<6>() = -n.transpose() * JpA;
+          row.tail<6>() = n.transpose() * JpC;
           break;
         }
         case Prim::Angle: {
           // C's x axis at angle f(t) from A's x about A's z:  c_x . (cos f a_y - sin f a_x) = 0
           const double f = fn_->value(kin.time), fdot = fn_->rate(kin.time);
-          const double cf = std::cos(f), sf = std::sin(f);
-          const Vec3 ax = RA * ma_.U_B.col(0), ay = RA * ma_.U_B.col(1), cx = RC * mc_.U_B.col(0);
-          const Vec3 target = cf * ay - sf * ax;
+          const Vec3 ax = axis_A(0), ay = axis_A(1), cx = axis_C(0);
+          const Vec3 target = std::cos(f) * ay - std::sin(f) * ax;
           value = cx.dot(target);
-          row.head<3>().setZero();
-          row.segment<3>(3) = (cf * ma_.U_B.col(1) - sf * ma_.U_B.col(0)).cross(RA.transpose() * cx).transpose();
-          row.segment<3>(6).setZero();
-          row.tail<3>() = mc_.U_B.col(0).cross(RC.transpose() * target).transpose();
-          rhs = -cx.dot(-sf * ay - cf * ax) * fdot;
+          row.head<6>() = cx.transpose() * (std::cos(f) * direction_jacobian(A, ma_.U_B.col(1)) -
+                                            std::sin(f) * direction_jacobian(A, ma_.U_B.col(0)));
+          row.tail<6>() = target.transpose() * direction_jacobian(C, mc_.U_B.col(0));
+          rhs = -cx.dot(-std::sin(f) * ay - std::cos(f) * ax) * fdot;
           break;
         }
         case Prim::Spin: {
           // (w_C - w_A) . a_z = w(t), angular velocities in world
-          const Vec3 az = RA * ma_.U_B.col(2);
+          const Vec3 az = axis_A(2);
           row.head<3>().setZero();
           row.segment<3>(3) = -ma_.U_B.col(2).transpose();
           row.segment<3>(6).setZero();
-          row.tail<3>() = (RC.transpose() * az).transpose();
+          row.tail<3>() = (C.R_WB.transpose() * az).transpose();
           rhs = fn_->value(kin.time);
           break;
         }
