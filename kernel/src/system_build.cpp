@@ -229,6 +229,8 @@ void SystemImpl::finalize() {
   projection.resize(N);
   fd_plus.resize(m);
   fd_minus.resize(m);
+  find_cyclic_coordinates();
+  build_assembly_lists();
   finalized = true;
 
   check_assembly();

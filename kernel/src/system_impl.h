@@ -43,6 +43,21 @@ struct ElementMap {
   int rows = 0;               // constraints: number of equations
   std::size_t data = 0;       // offset of the element's blocks in the arena
   std::vector<int> slots;     // constraints: rows*cols Jacobian slots; forces: cols*cols matrix slots
+  int entries_begin = 0, entries_end = 0;  // forces: range in SystemImpl::matrix_entries
+};
+
+// Lists of the hot loops (assembly_lists.cpp): a Jacobian entry of an
+// equation on a free coordinate, and a stored entry of a force element's
+// matrices (the damping entry follows the stiffness one by cols^2).
+struct EquationEntry {
+  int arena;  // index of the Jacobian entry in the arena
+  int coord;  // its velocity coordinate
+  int slot;   // its KKT slot
+  double inverse_mass;  // of the coordinate: the equation's regularization scale
+};
+struct MatrixEntry {
+  int arena;  // index of the stiffness entry in the arena
+  int slot;   // KKT slot (upper triangle)
 };
 
 // Mode of a multiplier-bounded equation (a clutch): locked or slipping at a bound.
@@ -91,12 +106,19 @@ class SystemImpl {
   std::vector<double> base_values, values;  // KKT values, permuted upper CSC
   std::vector<int> mass_slots;          // per body 36 / per shaft 1 slots of the mass blocks
   std::vector<int> equation_diag_slots;
+  std::vector<EquationEntry> equation_entries;  // by equation, then column
+  std::vector<int> equation_entry_begin;        // m + 1 offsets into equation_entries
+  std::vector<int> equation_rhs_arena;          // per equation: its rhs in the arena
+  std::vector<MatrixEntry> matrix_entries;      // by force element, then entry
   Eigen::VectorXd inverse_mass_diagonal, equation_eps, kkt_rhs;
   Eigen::VectorXd force, residual, rhs_perm, rhs_perm2, velocity, constraint_rhs, constraint_value;
   std::vector<Vec3> p0;
   std::vector<Quat> q0;
   std::vector<double> angle0;
   Eigen::VectorXd vel0, vdot0, accel0, dq, dq_corr, projection, fd_plus, fd_minus;
+  // per coordinate: 0 for a cyclic shaft angle, which no element reads
+  // (cyclic_coordinates.cpp), else 1; fast mode's check ignores its correction
+  Eigen::VectorXd position_is_read;
 
   // ---- building helpers ----
   void require_not_finalized(const char* what) const;
@@ -111,6 +133,10 @@ class SystemImpl {
   void map_elements();
   void check_assembly();
   void compute_initial_accelerations();
+  void find_cyclic_coordinates();
+  void build_assembly_lists();
+  // max |increment_i| over the coordinates whose position some element reads
+  double read_position_norm(const double* increment) const;
 
   // ---- evaluation (integrator.cpp) ----
   KinematicsView view() const { return {bodies, shafts, time}; }
@@ -121,8 +147,13 @@ class SystemImpl {
   void save_positions();
   void evaluate_forces(bool jacobians);
   // all constraints, or only those with bounded equations (clutches, brakes)
-  void evaluate_constraints(bool only_bounded = false);
+  // velocity_residuals false leaves constraint_rhs to assemble_step
+  void evaluate_constraints(bool only_bounded = false, bool velocity_residuals = true);
   void assemble_matrix(double c_damping, double c_stiffness);
+  void assemble_blocks(double c_damping, double c_stiffness);  // masses, gyroscopic, force elements
+  void assemble_equation(int e);
+  // assemble_matrix, J v into constraint_rhs and J^T lambda into the residual
+  void assemble_step(double c_damping, double c_stiffness);
   void factor_and_solve(Eigen::VectorXd& rhs_natural);
   void factor();
   void solve(Eigen::VectorXd& rhs_natural);

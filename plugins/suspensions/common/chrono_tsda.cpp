@@ -43,6 +43,7 @@ class ChronoTsda final : public ForceElement, public LineForce {
 
   const char* kind() const override { return "Chrono spring-damper"; }
   std::span<const NodeRef> nodes() const override { return nodes_; }
+  bool writes_every_output() const override { return true; }
   std::array<Vec3, 2> line_points_W(const KinematicsView& kin) const override {
     return {kin.body(nodes_[0]).point_W(sA_), kin.body(nodes_[1]).point_W(sC_)};
   }
@@ -62,16 +63,23 @@ class ChronoTsda final : public ForceElement, public LineForce {
     const Vec3 d = C.point_W(sC_) - A.point_W(sA_);
     const double l = d.norm();
     const Vec3 n = l > 0 ? Vec3(d / l) : Vec3::UnitZ();
+    // J = dl/d(v_A, w_A, v_C, w_C): n^T times the points' Jacobians,
+    // n^T [I, -R [s]x] = [n^T, (s x R^T n)^T] (the kernel's kinematics.cpp)
+    const Vec3 nA = A.R_WB.transpose() * n, nC = C.R_WB.transpose() * n;
     Eigen::Matrix<double, 1, 12> J;
-    J.head<6>() = -n.transpose() * point_jacobian(A, sA_);
-    J.tail<6>() = n.transpose() * point_jacobian(C, sC_);
-    const double v = n.dot(C.point_velocity_W(sC_) - A.point_velocity_W(sA_));
+    J << -n.transpose(), -sA_.cross(nA).transpose(), n.transpose(), sC_.cross(nC).transpose();
+    // dl/dt = J v, the bodies' angular velocities being in their own frames
+    const double v = n.dot(C.v_W - A.v_W) + nC.dot(C.w_B.cross(sC_)) - nA.dot(A.w_B.cross(sA_));
     const TsdaLaw f = axle::evaluate(t_, l, v);
     Eigen::Map<Eigen::Matrix<double, 12, 1>> Q(out.force);
     Q = -J.transpose() * f.tension;
-    Eigen::Map<Eigen::Matrix<double, 12, 12, Eigen::RowMajor>> K(out.stiffness), Cm(out.damping);
-    K.noalias() = (J.transpose() * std::max(f.dT_dl, 0.0)).lazyProduct(J);
-    Cm.noalias() = (J.transpose() * std::max(f.dT_dv, 0.0)).lazyProduct(J);
+    // K = J^T J dT/dl and C = J^T J dT/dl', row by row (each row one
+    // vectorized scaling of J, where Eigen's lazy outer product is not)
+    const double k = std::max(f.dT_dl, 0.0), c = std::max(f.dT_dv, 0.0);
+    for (int i = 0; i < 12; ++i) {
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.stiffness + 12 * i) = (J[i] * k) * J;
+      Eigen::Map<Eigen::Matrix<double, 1, 12>>(out.damping + 12 * i) = (J[i] * c) * J;
+    }
   }
 
  private:
