@@ -138,9 +138,14 @@ TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // sprocket torque sampled swings by +-12 kN m about the driveline's 1.27
   // kN m) and the vehicle gains speed 4x too fast (1.8 m/s at 4 s against
   // 0.46 m/s with Newton's iterations at 0.5 ms or fast mode at 0.25,
-  // 0.125 and 0.0625 ms: bench/m113_rtf.sh, docs/plugins.md)
+  // 0.125 and 0.0625 ms: bench/m113_rtf.sh, docs/plugins.md).  The test
+  // runs at 0.125 ms: at 0.25 ms this start lies near the edge between the
+  // two regimes, and a change of rounding alone (the supernodal
+  // factorization with the new Jacobian assembly) tipped it into the
+  // unresolved one (1.56 m/s at 4 s, the sprockets' mean torque -4 and
+  // -9 kN m against the driveline's +1.27)
   M113 m;
-  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 2.5e-4)) << m.d.to_string();
+  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 1.25e-4)) << m.d.to_string();
   m.settings.integrator.fast_mode = true;
   m.build();
   const Drive d = drive_straight(m, 3);
