@@ -133,7 +133,7 @@ Drive drive_straight(M113& m, double seconds) {
 TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // 1 s braked, then 3 s of full throttle (the 10 s run is the
   // scenario configs/scenarios/m113_accel.yaml; a test of that length costs
-  // minutes), one linearized iteration a step of 0.25 ms: at 0.5 ms that
+  // minutes), one linearized iteration a step: at 0.5 ms that
   // one iteration leaves the pin-gear contacts far from balance (the
   // sprocket torque sampled swings by +-12 kN m about the driveline's 1.27
   // kN m) and the vehicle gains speed 4x too fast (1.8 m/s at 4 s against
