@@ -16,7 +16,12 @@ Initial Yaw (deg): 0
 Initial Forward Speed [m/s]: 0
 
 Duration [s]: 11
-Vehicle Step [s]: 2.5e-4
+# 1.25e-4 s: its 1 s mean speeds stay within 0.52 % of a 6.25e-5 s run's
+# over 2-11 s.  At 2.5e-4 s the one linearized iteration a step sits on the
+# edge of resolving the pin-gear contacts: a change of rounding alone tipped
+# that run into the unresolved regime at about 5 s (2.4 m/s at 10 s against
+# 0.69; docs/plugins.md, step convergence)
+Vehicle Step [s]: 1.25e-4
 
 Output:
   File: m113_accel.csv
