@@ -354,6 +354,39 @@ TEST(Sprocket, EngageTurnsTheTeethSoThatWrappedPinsSitInTheGaps) {
   EXPECT_NEAR((on_pin.head<3>() - 2 * fn * Vec3(std::cos(a), 0, std::sin(a))).norm(), 0, 1e-6 * fn);
 }
 
+// A free, weightless gear of the M113's sprocket mass and one shoe pin
+// (radius 0.015 m, half length 0.15 m) at pin_W, and the single-pin contact
+// spec between them (10 teeth, Chrono's M113 profile, plates 0.225 m apart).
+struct GearAndPin {
+  System sys;
+  BodyId gear, pin;
+  plugins::tracks::SprocketContactSpec spec;
+  explicit GearAndPin(const Vec3& pin_W, const Quat& pin_orientation_W = Quat::Identity(), double radius = 0.015,
+                      double half_length = 0.15) {
+    using namespace plugins::tracks;
+    sys.set_gravity(Vec3::Zero());
+    BodySpec g;
+    g.name = "gear";
+    g.mass = 27.68;
+    g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
+    gear = sys.add_body(g);
+    BodySpec s;
+    s.name = "pin";
+    s.mass = 2;
+    s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
+    s.position_W = pin_W;
+    s.orientation_WB = pin_orientation_W;
+    pin = sys.add_body(s);
+    spec.name = "c";
+    spec.gear = gear;
+    spec.body = pin;
+    spec.pins.push_back({pin, Vec3::Zero(), radius, half_length});
+    spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
+    spec.separation = 0.225;
+    spec.material = detail::combine(shoe_material(), shoe_material());
+  }
+};
+
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
   using namespace plugins::tracks;
   System sys;
@@ -402,27 +435,10 @@ TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
 
 TEST(SprocketContact, JacobianMatchesFiniteDifferences) {
   using namespace plugins::tracks;
-  System sys;
-  sys.set_gravity(Vec3::Zero());
-  BodySpec g;
-  g.name = "gear";
-  g.mass = 27.68;
-  g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
-  const BodyId gear = sys.add_body(g);
-  BodySpec s;
-  s.name = "pin";
-  s.mass = 2;
-  s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
-  s.position_W = Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001);  // 1 mm into gap 0, off centre
-  const BodyId pin = sys.add_body(s);
-  SprocketContactSpec spec;
-  spec.name = "c";
-  spec.gear = gear;
-  spec.body = pin;
-  spec.pins.push_back({pin, Vec3::Zero(), 0.015, 0.15});
-  spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
-  spec.separation = 0.225;
-  spec.material = detail::combine(shoe_material(), shoe_material());
+  GearAndPin rig(Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001));  // 1 mm into gap 0, off centre
+  System& sys = rig.sys;
+  const BodyId pin = rig.pin;
+  SprocketContactSpec& spec = rig.spec;
   spec.effective_mass = 1.86;
   const SprocketContact c(spec);
   sys.finalize();
@@ -442,7 +458,7 @@ TEST(SprocketContact, JacobianMatchesFiniteDifferences) {
   // -dF/dx along n is the normal stiffness alone, which the block holds
   // (the normal's turning under sideways motion is left out of the
   // iteration matrix, as the kernel's contact does)
-  const Vec3 n = (Vec3(0, 0, -0.3) - s.position_W).normalized();
+  const Vec3 n = (Vec3(0, 0, -0.3) - sys.body(pin).p_W).normalized();
   const double eps = 1e-9;
   std::vector<BodyKinematics> moved = bodies;
   moved[pin.index].p_W += eps * n;
@@ -464,27 +480,10 @@ TEST(SprocketContact, JacobianMatchesFiniteDifferences) {
 // the blocks of a contact equal those written into fresh zero blocks.
 TEST(SprocketContact, BlocksAreZeroOutOfContactWhateverTheyHeldBefore) {
   using namespace plugins::tracks;
-  System sys;
-  sys.set_gravity(Vec3::Zero());
-  BodySpec g;
-  g.name = "gear";
-  g.mass = 27.68;
-  g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
-  const BodyId gear = sys.add_body(g);
-  BodySpec s;
-  s.name = "pin";
-  s.mass = 2;
-  s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
-  s.position_W = Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001);  // 1 mm into gap 0
-  const BodyId pin = sys.add_body(s);
-  SprocketContactSpec spec;
-  spec.name = "c";
-  spec.gear = gear;
-  spec.body = pin;
-  spec.pins.push_back({pin, Vec3::Zero(), 0.015, 0.15});
-  spec.profile = std::make_shared<const GearProfile>(GearProfile::single_pin(10, 0.2605, 0.089, 0.3));
-  spec.separation = 0.225;
-  spec.material = detail::combine(shoe_material(), shoe_material());
+  GearAndPin rig(Vec3(0.01, 0, -(0.3 - 0.089) - 0.015 + 0.001));  // 1 mm into gap 0
+  System& sys = rig.sys;
+  const BodyId pin = rig.pin;
+  SprocketContactSpec& spec = rig.spec;
   spec.effective_mass = 1.86;
   const SprocketContact c(spec);
   ASSERT_TRUE(c.writes_every_output());
@@ -522,38 +521,22 @@ TEST(SprocketContact, FarPinsAreSkippedOnlyWhereNoPlateCanTouch) {
   std::uniform_real_distribution<double> unit(-1, 1);
   int touching = 0, near_but_apart = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    System sys;
-    sys.set_gravity(Vec3::Zero());
-    BodySpec g;
-    g.name = "gear";
-    g.mass = 27.68;
-    g.inertia_B = Vec3(0.646, 0.883, 0.646).asDiagonal();
-    const BodyId gear = sys.add_body(g);
-    BodySpec s;
-    s.name = "pin";
-    s.mass = 2;
-    s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
     // centres up to 0.7 m from the gear's (the bound is 0.65 m), axes
     // tilted about x and z
-    s.position_W = 0.4 * Vec3(unit(rng), unit(rng), unit(rng));
+    const Vec3 a = 0.4 * Vec3(unit(rng), unit(rng), unit(rng));
     const Mat3 R = (Eigen::AngleAxisd(0.5 * unit(rng), Vec3::UnitX()) * Eigen::AngleAxisd(0.5 * unit(rng), Vec3::UnitZ()))
                        .toRotationMatrix();
-    s.orientation_WB = Quat(R);
-    const BodyId pin = sys.add_body(s);
-    SprocketContactSpec spec;
-    spec.name = "c";
-    spec.gear = gear;
-    spec.body = pin;
-    spec.pins.push_back({pin, Vec3::Zero(), radius, half_length});
+    GearAndPin rig(a, Quat(R), radius, half_length);
+    System& sys = rig.sys;
+    SprocketContactSpec& spec = rig.spec;
     spec.profile = profile;
     spec.full_profile = true;
     spec.separation = separation;
-    spec.material = detail::combine(shoe_material(), shoe_material());
     const SprocketContact c(spec);
     sys.finalize();
     // the reference: the pin's axis cut with each plate y = +-s/2 (gear
     // frame = world), kept where the cut lies on the pin, then the profile
-    const Vec3 a = s.position_W, d = R.col(1);
+    const Vec3 d = R.col(1);
     int expected = 0;
     for (double y : {0.5 * separation, -0.5 * separation}) {
       const double along = (y - a.y()) / d.y();
