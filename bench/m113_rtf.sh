@@ -9,7 +9,7 @@
 #   bench/m113_rtf.sh [STEP]      (after building the motive target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-step=${1:-2.5e-4}
+step=${1:-5e-4}
 quarter=$(python3 -c "print($step / 4)")
 cli=build/release/bin/motive
 out=$(mktemp -d)

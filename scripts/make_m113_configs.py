@@ -93,6 +93,15 @@ def rename_inputs(v):
             rename_inputs(x)
 
 
+# Motive's own keys in Motive's M113: the pin-gear friction of Chrono's SMC
+# one-step law at a fixed 5e-4 s, the step of Chrono's M113 demo, instead of
+# the step the scenario runs at (docs/plugins.md, step convergence)
+MOTIVE_SPROCKET_KEYS = [
+    "# Motive's opt-in: the SMC friction of Chrono's M113 demo (5e-4 s steps) at any step",
+    "Tangential Displacement Time: 5.0e-4",
+]
+
+
 def main(corpus, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     for src, dst in FILES.items():
@@ -103,6 +112,8 @@ def main(corpus, out_dir):
         lines = [f"# {d.get('Name', dst)}: the numbers of Chrono's M113/{src}",
                  "# (Chrono::Vehicle data, BSD-3); written by scripts/make_m113_configs.py."]
         emit(d, 0, lines)
+        if d.get("Type") == "Sprocket":
+            lines += MOTIVE_SPROCKET_KEYS
         with open(os.path.join(out_dir, dst), "w") as f:
             f.write("\n".join(lines) + "\n")
 

@@ -16,12 +16,13 @@ Initial Yaw (deg): 0
 Initial Forward Speed [m/s]: 0
 
 Duration [s]: 11
-# 1.25e-4 s: its 1 s mean speeds stay within 0.52 % of a 6.25e-5 s run's
-# over 2-11 s.  At 2.5e-4 s the one linearized iteration a step sits on the
-# edge of resolving the pin-gear contacts: a change of rounding alone tipped
-# that run into the unresolved regime at about 5 s (2.4 m/s at 10 s against
-# 0.69; docs/plugins.md, step convergence)
-Vehicle Step [s]: 1.25e-4
+# 5e-4 s, the step of Chrono's M113 demo.  The pin-gear friction is
+# Chrono's SMC one-step law, held by Motive's M113 sprocket files at that
+# step's 5e-4 s whatever the step ("Tangential Displacement Time"), so the
+# step changes only the integration: the 1 s mean speeds of a 1.25e-4 s run
+# differ by at most 1.5 % (2-3 s after the start), under 1 % from 4 s on
+# (docs/plugins.md, step convergence)
+Vehicle Step [s]: 5.0e-4
 
 Output:
   File: m113_accel.csv

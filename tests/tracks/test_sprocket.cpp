@@ -362,7 +362,7 @@ struct GearAndPin {
   BodyId gear, pin;
   plugins::tracks::SprocketContactSpec spec;
   explicit GearAndPin(const Vec3& pin_W, const Quat& pin_orientation_W = Quat::Identity(), double radius = 0.015,
-                      double half_length = 0.15) {
+                      double half_length = 0.15, const Vec3& pin_velocity_W = Vec3::Zero()) {
     using namespace plugins::tracks;
     sys.set_gravity(Vec3::Zero());
     BodySpec g;
@@ -376,6 +376,7 @@ struct GearAndPin {
     s.inertia_B = Vec3(0.01, 0.002, 0.01).asDiagonal();
     s.position_W = pin_W;
     s.orientation_WB = pin_orientation_W;
+    s.velocity_W = pin_velocity_W;
     pin = sys.add_body(s);
     spec.name = "c";
     spec.gear = gear;
@@ -386,6 +387,105 @@ struct GearAndPin {
     spec.material = detail::combine(shoe_material(), shoe_material());
   }
 };
+
+// Chrono's SMC one-step tangential law, by hand (Fleischmann, SBEL
+// TR-2015-06; Chrono's ChDefaultContactForceTorqueSMC): for two M113
+// cylinder materials (E = 1e9 Pa, nu = 0.3, restitution 0.75) at depth
+// delta, with Chrono's R* = 0.1 m and mass m*, the viscous coefficient of the
+// tangential force below the Coulomb cap over a displacement time h:
+// G = E / (2 (1 + nu)), G* = 1 / (2 (2 - nu) / G), k_t = 8 G* sqrt(R* delta),
+// g_t = -2 sqrt(5/6) beta sqrt(k_t m*), beta = ln e / sqrt(ln^2 e + pi^2).
+double smc_tangential_by_hand(double delta, double mass, double h) {
+  const double G = 1e9 / (2 * 1.3), Gstar = 1 / (2 * (2 - 0.3) / G);
+  const double kt = 8 * Gstar * std::sqrt(kRStar * delta);
+  const double beta = std::log(0.75) / std::sqrt(std::pow(std::log(0.75), 2) + kPi * kPi);
+  const double gt = -2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(kt * mass);
+  return kt * h + gt;
+}
+
+// The pin-gear friction is Chrono's SMC one-step law when the materials ask
+// for it (the tracked-vehicle files' do): a pin 1 mm into the bottom of gap
+// 0, sliding along x at 0.01 m/s, feels on each plate the viscous force of
+// the law below the Coulomb cap.
+TEST(SprocketContact, FrictionIsChronosSmcOneStepLaw) {
+  const double delta = 0.001, v = 0.01, h = 5e-4;
+  GearAndPin rig(Vec3(0, 0, -(0.3 - 0.089) - 0.015 + delta), Quat::Identity(), 0.015, 0.15, Vec3(v, 0, 0));
+  ContactMaterial m = shoe_material(0.4);
+  m.friction_law = FrictionLaw::SmcOneStep;
+  rig.spec.material = detail::combine(m, m);
+  rig.spec.effective_mass = 27.68 * 2 / (27.68 + 2);
+  rig.spec.step = std::make_shared<const double>(h);
+  const plugins::tracks::SprocketContact c(rig.spec);
+  rig.sys.finalize();
+  const auto points = c.points(rig.sys.kinematics());
+  ASSERT_EQ(points.size(), 2u);  // one a plate
+  const double ft = smc_tangential_by_hand(delta, rig.spec.effective_mass, h) * v;
+  const double fn = 4.0 / 3.0 * kEStar * std::sqrt(kRStar) * std::pow(delta, 1.5);
+  ASSERT_LT(ft, 0.4 * fn);  // below the cap: the viscous branch
+  for (const auto& p : points) {
+    EXPECT_NEAR(p.depth, delta, 1e-9);
+    EXPECT_NEAR(p.force_W.x(), -ft, 1e-6 * ft);
+    EXPECT_NEAR(-p.force_W.z(), fn, 1e-6 * fn);  // out of the gear: down
+  }
+  // without a step only the damping acts (the first step of a run)
+  rig.spec.step = nullptr;
+  const auto damped = plugins::tracks::SprocketContact(rig.spec).points(rig.sys.kinematics());
+  ASSERT_EQ(damped.size(), 2u);
+  const double gt_v = smc_tangential_by_hand(delta, rig.spec.effective_mass, 0) * v;
+  EXPECT_NEAR(damped[0].force_W.x(), -gt_v, 1e-6 * gt_v);
+  // past the cap, Coulomb: mu f_n against the sliding
+  GearAndPin fast(Vec3(0, 0, -(0.3 - 0.089) - 0.015 + delta), Quat::Identity(), 0.015, 0.15, Vec3(100, 0, 0));
+  fast.spec = rig.spec;
+  fast.spec.gear = fast.gear;
+  fast.spec.body = fast.pin;
+  fast.spec.pins.front().body = fast.pin;
+  fast.spec.step = std::make_shared<const double>(h);
+  fast.sys.finalize();
+  const auto sliding = plugins::tracks::SprocketContact(fast.spec).points(fast.sys.kinematics());
+  ASSERT_EQ(sliding.size(), 2u);
+  EXPECT_NEAR(sliding[0].force_W.x(), -0.4 * fn, 1e-6 * fn);
+}
+
+// The sprocket file's law over the vehicle's step (advance(h), Chrono's
+// ChSystem::GetStep), or over Motive's opt-in "Tangential Displacement
+// Time" whatever the step: the pin's contact force on a rig built from the
+// file, against the hand law.
+TEST(Sprocket, TangentialDisplacementTimeHoldsThePinFrictionAtEveryStep) {
+  const double delta = 0.001, v = 0.01, T = 5e-4;
+  auto pin_force_x = [&](const std::string& extra, double step) {
+    SprocketRig rig;
+    std::string text = single_pin();
+    text.insert(text.rfind('}'), extra);
+    rig.build(text);
+    ContactMaterial m = shoe_material(0.8);
+    m.friction_law = FrictionLaw::SmcOneStep;
+    rig.add_pin(Vec3(0, 0, -(0.3 - 0.089) - 0.015 + delta), 0.015, m, 2.0, false, Vec3(v, 0, 0));
+    rig.system.finalize();
+    EXPECT_TRUE(rig.subsystem->advance(step).ok);
+    for (int f = 0; f < rig.system.num_force_elements(); ++f)
+      if (std::string(rig.system.force_element(ForceId{f}).kind()) == "SprocketContact")
+        return rig.system.force_on_node(ForceId{f}, 1)[0];
+    ADD_FAILURE() << "no SprocketContact";
+    return 0.0;
+  };
+  const double m_star = 27.68 * 2 / (27.68 + 2);
+  // two plates, each below the cap (mu 0.4 of the file against the pin's 0.8)
+  const double at_T = -2 * smc_tangential_by_hand(delta, m_star, T) * v;
+  const double at_1ms = -2 * smc_tangential_by_hand(delta, m_star, 1e-3) * v;
+  EXPECT_NEAR(pin_force_x("", 1e-3), at_1ms, 1e-6 * std::abs(at_1ms));
+  EXPECT_NEAR(pin_force_x("", T), at_T, 1e-6 * std::abs(at_T));
+  const std::string fixed = ", \"Tangential Displacement Time\": 5e-4\n";
+  EXPECT_NEAR(pin_force_x(fixed, 1e-3), at_T, 1e-6 * std::abs(at_T));
+  EXPECT_NEAR(pin_force_x(fixed, 1.25e-4), at_T, 1e-6 * std::abs(at_T));
+}
+
+TEST(Sprocket, NonPositiveTangentialDisplacementTimeIsRefusedNamingFileAndKey) {
+  std::string text = single_pin();
+  text.insert(text.rfind('}'), ", \"Tangential Displacement Time\": 0\n");
+  const std::string m = test::refusal("zero_time.json", text);
+  EXPECT_EQ(m.rfind("zero_time.json:", 0), 0u) << m;
+  EXPECT_NE(m.find("/Tangential Displacement Time: expected a number > 0"), std::string::npos) << m;
+}
 
 TEST(SprocketContact, LateralStopIsTheHertzForceOfChronosStopMaterial) {
   using namespace plugins::tracks;

@@ -57,38 +57,27 @@ TEST(TrackedVehicle, WrappedTracksCloseAtAssembly) {
 TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
   M113 m;
   ASSERT_TRUE(m.load("parked")) << m.d.to_string();
-  // Newton's iterations: fast mode's one iteration leaves the settling
-  // chassis 0.7 % light on its shoes after 2 s (seen), Newton 0.2 %
+  m.settings.integrator.fast_mode = true;
   m.build();
-  DriverInputs braked;
-  braked.braking = 1;
-  const double settle = 2.0, measure = 0.5;
-  Vec3 start = Vec3::Zero();
-  std::array<double, 2> sum{0, 0};
-  int samples = 0;
-  while (m.a.system.time() < settle + measure - 1e-9) {
-    m.step(braked);
-    if (HasFatalFailure()) return;
-    if (std::abs(m.a.system.time() - settle) < 0.5 * m.settings.step) start = m.a.system.body(m.a.chassis).p_W;
-    if (m.a.system.time() > settle) {
-      const auto f = m.ground_normal_forces();
-      sum[0] += f[0], sum[1] += f[1];
-      ++samples;
-    }
-  }
-  const double left = sum[0] / samples, right = sum[1] / samples, W = m.weight();
-  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N\n", W, left, right);
-  EXPECT_NEAR(left + right, W, 0.005 * W);
+  // 4 s after the drop the braked chassis still rocks in pitch and surge
+  // (period about 1.5 s, range halving every 2-3 s: bench/m113_checks.sh
+  // parked), so the support is averaged over two of those periods and
+  // compared with the weight plus the mean rate of change of the vertical
+  // momentum over the span (Newton's second law for the whole vehicle)
+  const test::Parked p = test::park(m, 4.0, 3.0);
+  if (HasFatalFailure()) return;
+  const double left = p.on_side[0], right = p.on_side[1], W = p.weight;
+  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N; momentum rate %.1f N\n", W, left,
+              right, p.momentum_rate);
+  EXPECT_NEAR(left + right, W + p.momentum_rate, 0.005 * W);
+  EXPECT_NEAR(p.on_others, 0, 1e-9 * W);  // only the shoes touch the ground
   // left = right within 1 % of a side's load, but for the right track's
   // 64th shoe (18.02 kg: Chrono's right running gear is 8.5 cm longer)
   EXPECT_NEAR(right - left, 18.02 * 9.81, 0.01 * 0.5 * W);
-  // reported, not checked: 2 s after the drop the braked chassis still
-  // rocks in pitch and surge (period about 1.3 s, its amplitude halving
-  // every 2 s; its mean position holds within 0.4 mm over 2-12 s:
-  // bench/m113_checks.sh parked), the shoes sliding on the SMC law, which
-  // is viscous below its Coulomb cap
-  std::printf("chassis moved %.4f m over the measured %.1f s\n",
-              (m.a.system.body(m.a.chassis).p_W - start).head<2>().norm(), measure);
+  // reported, not checked (TrackedVehicleParked checks the creep once the
+  // rocking has died out): the shoes slide on the SMC law, which is viscous
+  // below its Coulomb cap
+  std::printf("chassis moved %.4f m over the measured 3 s, heave %.4f m\n", p.creep, p.heave);
   for (int side = 0; side < 2; ++side) {
     const TrackAssemblySubsystem::Report r = m.track(side)->report();
     EXPECT_GT(r.shoes_in_ground_contact, 10) << side;
@@ -102,13 +91,18 @@ TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
 // output sample (every 0.1 s).
 struct Drive {
   std::vector<double> t, speed, lateral, gear;
-  std::vector<double> torque_L, torque_R;  // the shoes' torque on each sprocket (the assembly's report), N m
+  // the mean of every step's sprocket torques (the shoes' torque on each
+  // sprocket, the assembly's report, N m) from `mean_from` s: the
+  // torque ripples at the shoe-passing frequency (0.154 m pitch: 10 Hz at
+  // 1.5 m/s), which the 0.1 s samples would alias
+  double mean_from = 2.5;
+  std::array<double, 2> mean_torque{0, 0};
 };
 Drive drive_straight(M113& m, double seconds) {
   Drive out;
   const double h = m.settings.step;
   const long every = std::lround(0.1 / h);
-  long i = 0;
+  long i = 0, in_mean = 0;
   const Vec3 start = m.a.system.body(m.a.chassis).p_W;
   while (m.a.system.time() < 1 + seconds - 1e-9) {
     DriverInputs in;
@@ -117,35 +111,33 @@ Drive drive_straight(M113& m, double seconds) {
     in.throttle = t < 1 ? 0 : 1;
     m.step(in);
     if (::testing::Test::HasFatalFailure()) return out;
+    if (m.a.system.time() > out.mean_from + 0.5 * h) {
+      out.mean_torque[0] += m.track(0)->report().sprocket_torque;
+      out.mean_torque[1] += m.track(1)->report().sprocket_torque;
+      ++in_mean;
+    }
     if (++i % every == 0) {
       const BodyKinematics& c = m.a.system.body(m.a.chassis);
       out.t.push_back(m.a.system.time());
       out.speed.push_back(c.v_W.dot(c.R_WB.col(0)));
       out.lateral.push_back(c.p_W.y() - start.y());
       out.gear.push_back(static_cast<TransmissionSubsystem*>(m.a.transmission.get())->current_gear());
-      out.torque_L.push_back(m.track(0)->report().sprocket_torque);
-      out.torque_R.push_back(m.track(1)->report().sprocket_torque);
     }
   }
+  if (in_mean) out.mean_torque[0] /= in_mean, out.mean_torque[1] /= in_mean;
   return out;
 }
 
 TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   // 1 s braked, then 3 s of full throttle (the 10 s run is the
   // scenario configs/scenarios/m113_accel.yaml; a test of that length costs
-  // minutes), one linearized iteration a step: at 0.5 ms that
-  // one iteration leaves the pin-gear contacts far from balance (the
-  // sprocket torque sampled swings by +-12 kN m about the driveline's 1.27
-  // kN m) and the vehicle gains speed 4x too fast (1.8 m/s at 4 s against
-  // 0.46 m/s with Newton's iterations at 0.5 ms or fast mode at 0.25,
-  // 0.125 and 0.0625 ms: bench/m113_rtf.sh, docs/plugins.md).  The test
-  // runs at 0.125 ms: at 0.25 ms this start lies near the edge between the
-  // two regimes, and a change of rounding alone (the supernodal
-  // factorization with the new Jacobian assembly) tipped it into the
-  // unresolved one (1.56 m/s at 4 s, the sprockets' mean torque -4 and
-  // -9 kN m against the driveline's +1.27)
+  // minutes), one linearized iteration a step of 0.5 ms, the scenario's.
+  // (With the pin-gear friction regularized at v_s, before Chrono's SMC law
+  // replaced it, that one iteration left the pin-gear contacts far from
+  // balance at 0.5 ms and the vehicle gained speed 4x too fast; the test
+  // then ran at 0.125 ms: docs/plugins.md, step convergence)
   M113 m;
-  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 1.25e-4)) << m.d.to_string();
+  ASSERT_TRUE(m.load("straight", "vehicles/m113/M113_Vehicle_SinglePin.yaml", 5e-4)) << m.d.to_string();
   m.settings.integrator.fast_mode = true;
   m.build();
   const Drive d = drive_straight(m, 3);
@@ -161,18 +153,14 @@ TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   EXPECT_GT(d.speed.back(), d.speed[at(2.5)] + 0.05);
   // the shoes' torque on each sprocket against the hand calculation from
   // the files: in first gear far below the engine's power limit (156597 W /
-  // 610.12 N m = 257 rad/s; the engine turns at about 7 rad/s here) the
+  // 610.12 N m = 257 rad/s; the engine turns at 15-30 rad/s here) the
   // simple engine gives its 610.12 N m, the simple-map gear box's first
   // ratio 0.24 multiplies it by 1 / 0.24, the simple driveline splits it
   // evenly (Max Bias 1): 1271 N m a side, less the gear and axle inertia's
   // share (1.28 kg m2 x about 1 rad/s2); the mean over 2.5-4 s within 3 %
   const double expected = 610.12 / 0.24 / 2;
-  for (const auto* torque : {&d.torque_L, &d.torque_R}) {
-    double sum = 0;
-    int n = 0;
-    for (std::size_t k = at(2.5); k < torque->size(); ++k) sum += (*torque)[k], ++n;
-    EXPECT_NEAR(sum / n, expected, 0.03 * expected) << (torque == &d.torque_L ? "left" : "right");
-  }
+  EXPECT_NEAR(d.mean_torque[0], expected, 0.03 * expected) << "left";
+  EXPECT_NEAR(d.mean_torque[1], expected, 0.03 * expected) << "right";
   // gears only go up, one at a time
   for (std::size_t k = 1; k < d.gear.size(); ++k) {
     EXPECT_GE(d.gear[k], d.gear[k - 1]) << "down-shift at t = " << d.t[k];
@@ -182,8 +170,9 @@ TEST(TrackedVehicle, FullThrottleSpeedRisesAndGearsOnlyShiftUp) {
   for (double y : d.lateral) worst = std::max(worst, std::abs(y));
   // reported, not checked: Chrono's M113 is not symmetric (its right
   // running gear is 8.5 cm longer, 64 shoes against 63)
-  std::printf("speed %.2f m/s at 2.5 s, %.2f m/s at 4 s, gear %g; largest lateral drift %.3f m\n", d.speed[at(2.5)],
-              d.speed.back(), d.gear.back(), worst);
+  std::printf("speed %.2f m/s at 2.5 s, %.2f m/s at 4 s, gear %g; largest lateral drift %.3f m; sprocket torques "
+              "%.1f / %.1f N m\n",
+              d.speed[at(2.5)], d.speed.back(), d.gear.back(), worst, d.mean_torque[0], d.mean_torque[1]);
 }
 
 // Full throttle, steering `steering` from 1.5 s: the mean yaw rate (rad/s)

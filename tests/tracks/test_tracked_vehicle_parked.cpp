@@ -12,8 +12,10 @@
 //   - the symmetric variant (M113_Vehicle_SinglePin_Symmetric.yaml, the
 //     right track the left one mirrored) parked and braked: the ground's
 //     normal forces on all shoes sum to the weight within 0.5 % and the two
-//     sides carry the same within 1 %; the chassis travel over the measured
-//     0.5 s is printed;
+//     sides carry the same within 1 %, averaged over 3 s from 4 s (two
+//     periods of the rocking below; the sum against the weight plus the
+//     vertical momentum's mean rate of change); the chassis travel over
+//     those 3 s is printed;
 //   - the M113 parked and braked stays put: once the transient of the
 //     wrapped chain snapping taut has died out, the chassis moves less than
 //     1 mm in 10 s (issue 12).  That transient is a pitch-surge rocking of
@@ -49,34 +51,20 @@ TEST(TrackedVehicleParked, TensionerStartsAtTheFilesSpringLaw) {
 TEST(TrackedVehicleParked, SymmetricVariantLoadsBothTracksEqually) {
   M113 m;
   ASSERT_TRUE(m.load("parked-symmetric", "vehicles/m113/M113_Vehicle_SinglePin_Symmetric.yaml")) << m.d.to_string();
-  // Newton's iterations: in fast mode the braked sprockets slip far longer
-  // as the wrapped chain snaps taut (the pins load the teeth with +-40 kN m
-  // against the 10 kN m brake, and one linearized iteration chatters on the
-  // stiff pin contact), and the settling chassis sits 0.7 % light after 2 s
+  m.settings.integrator.fast_mode = true;
   m.build();
   ASSERT_EQ(m.track(0)->num_shoes(), m.track(1)->num_shoes());
-  DriverInputs braked;
-  braked.braking = 1;
-  const double settle = 2.0, measure = 0.5;
-  Vec3 start = Vec3::Zero();
-  std::array<double, 2> sum{0, 0};
-  int samples = 0;
-  while (m.a.system.time() < settle + measure - 1e-9) {
-    m.step(braked);
-    if (HasFatalFailure()) return;
-    if (std::abs(m.a.system.time() - settle) < 0.5 * m.settings.step) start = m.a.system.body(m.a.chassis).p_W;
-    if (m.a.system.time() > settle) {
-      const auto f = m.ground_normal_forces();
-      sum[0] += f[0], sum[1] += f[1];
-      ++samples;
-    }
-  }
-  const double left = sum[0] / samples, right = sum[1] / samples, W = m.weight();
-  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N\n", W, left, right);
-  EXPECT_NEAR(left + right, W, 0.005 * W);
+  // averaged over two periods of the rocking that follows the drop, against
+  // the weight plus the vertical momentum's mean rate of change (as
+  // TrackedVehicle.ParkedItsShoesCarryItsWeight)
+  const test::Parked p = test::park(m, 4.0, 3.0);
+  if (HasFatalFailure()) return;
+  const double left = p.on_side[0], right = p.on_side[1], W = p.weight;
+  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N; momentum rate %.1f N\n", W, left,
+              right, p.momentum_rate);
+  EXPECT_NEAR(left + right, W + p.momentum_rate, 0.005 * W);
   EXPECT_NEAR(left, right, 0.01 * 0.5 * W);
-  std::printf("chassis moved %.4f m over the measured %.1f s\n",
-              (m.a.system.body(m.a.chassis).p_W - start).head<2>().norm(), measure);
+  std::printf("chassis moved %.4f m over the measured 3 s\n", p.creep);
   for (int side = 0; side < 2; ++side)
     std::printf("side %d: tensioner %.1f N (file preload 20000 N at its free length)\n", side,
                 m.track(side)->report().idler_tension);

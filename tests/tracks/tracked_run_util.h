@@ -165,6 +165,7 @@ struct TrackedRun {
 // vehicle): `momentum_rate` is that rate, (P_z(end) - P_z(start)) / span.
 struct Parked {
   double weight = 0, on_shoes = 0, on_others = 0;
+  std::array<double, 2> on_side{0, 0};  // N, on each track's shoes (ground_normal_forces)
   double momentum_rate = 0;  // N
   double heave = 0;          // m, the chassis' largest minus smallest height over the span
   double creep = 0;          // m, the chassis' horizontal travel over the measured span
@@ -188,12 +189,15 @@ inline Parked park(TrackedRun& r, double settle, double measure) {
       // trapezoid sum's, within a step's change
       const auto f = r.ground_support();
       out.on_shoes += f[0], out.on_others += f[1];
+      const auto side = r.ground_normal_forces();
+      out.on_side[0] += side[0], out.on_side[1] += side[1];
       ++samples;
       const double z = r.a.system.body(r.a.chassis).p_W.z();
       z_lo = std::min(z_lo, z), z_hi = std::max(z_hi, z);
     }
   }
   out.on_shoes /= samples, out.on_others /= samples;
+  out.on_side[0] /= samples, out.on_side[1] /= samples;
   out.weight = r.weight();
   out.momentum_rate = (r.vertical_momentum() - p0) / (samples * r.settings.step);
   out.heave = z_hi - z_lo;

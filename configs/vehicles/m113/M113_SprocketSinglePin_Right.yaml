@@ -25,3 +25,5 @@ Contact Material:
     Normal Damping: 40.0
     Tangential Stiffness: 200000.0
     Tangential Damping: 20.0
+# Motive's opt-in: the SMC friction of Chrono's M113 demo (5e-4 s steps) at any step
+Tangential Displacement Time: 5.0e-4

@@ -42,6 +42,11 @@ SprocketParams read_sprocket_params(const ConfigValue& config, const std::string
   p.material = read_contact_material(require(config, "Contact Material"), context).material;
   p.lateral_contact = read_bool(config, "Lateral Contact", true);
   p.full_profile = read_bool(config, "Full Profile Contact", false);
+  if (const ConfigValue* t = config.find("Tangential Displacement Time")) {
+    p.tangential_time = read_number(config, "Tangential Displacement Time");
+    if (!(p.tangential_time > 0) || !std::isfinite(p.tangential_time))
+      throw ConfigError(t->where, "expected a number > 0 s, got " + t->describe() + context);
+  }
   const ConfigValue& profile = require(config, "Profile");
   p.assembly_radius = read_number(profile, "Assembly Radius");
   if (!(p.assembly_radius > 0))
@@ -121,6 +126,7 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
           spec.separation = params_.separation;
           spec.material = detail::combine(params_.material, e.material);
           spec.settings = system.contact_settings();
+          spec.step = params_.tangential_time > 0 ? std::make_shared<const double>(params_.tangential_time) : step_;
           const double m_body = system.body_mass(b);
           spec.effective_mass = system.body_fixed(b) ? m_gear : m_gear * m_body / (m_gear + m_body);
           spec.backlash = params_.lateral_backlash;

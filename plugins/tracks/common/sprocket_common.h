@@ -46,6 +46,12 @@ namespace motive::plugins::tracks {
       param::boolean("Full Profile Contact", "Motive's opt-in: the pins also touch the tooth tops and corners that " \
                      "Chrono's test leaves out (a pin riding over a tooth is stopped, not passed through)")        \
           .optional("false"),                                                                                       \
+      param::number("Tangential Displacement Time", "s",                                                          \
+                    "Motive's opt-in: the time T over which the pin-gear contacts' SMC one-step friction takes "  \
+                    "its tangential displacement |v_t| T; Chrono takes the step, so that its friction, and the "   \
+                    "vehicle's speed, change with the step; a fixed T is one model at every step")               \
+          .greater_than(0)                                                                                          \
+          .optional("the vehicle's step"),                                                                          \
       param::any("Visualization", "for display: its \"Mesh\" (Chrono's vehicle data folder, the gear's frame) "    \
                  "is drawn when the file exists, else the gear plates of the \"Profile\", 0.03 m thick at "     \
                  "+-Gear Separation/2").optional()
@@ -62,6 +68,7 @@ struct SprocketParams {
   ContactMaterial material;              // the gear's "Contact Material"
   bool lateral_contact = true;           // Chrono's default (ChSprocket::DisableLateralContact turns it off)
   bool full_profile = false;             // Motive's opt-in: tooth tops and corners too
+  double tangential_time = 0;            // s, Motive's opt-in fixed SMC displacement time; 0: the step
   bool has_mesh = false;                 // "Visualization" names a "Mesh"
   VisualMesh mesh;                       // that mesh (body and pose set once built)
 };
@@ -98,7 +105,12 @@ class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
 
   Status initialize(const BuildContext& ctx) noexcept override;
   Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
-  Status advance(double) noexcept override { return {}; }
+  // the vehicle's step, which the contacts' SMC one-step tangential law
+  // takes as its displacement time (Chrono's ChSystem::GetStep)
+  Status advance(double step) noexcept override {
+    *step_ = step;
+    return {};
+  }
   BuildSummary built() const noexcept override { return summary_; }
 
   BodyId gear() const noexcept override { return gear_; }
@@ -129,6 +141,7 @@ class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
   ShaftId axle_{-1};
   BuildSummary summary_;
   std::vector<ForceId> contacts_;
+  std::shared_ptr<double> step_ = std::make_shared<double>(0.0);  // s, the last advance's
   double alignment_ = 0;
 
   // Turns the profile so that the pins (or band teeth) near the gear sit,

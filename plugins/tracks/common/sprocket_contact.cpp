@@ -46,7 +46,13 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
     if (!(nf.force > 0)) return;
     const Vec3 v_t = v_rel - vn * n_W;
     const detail::FrictionForce ff =
-        detail::friction_force(mat.friction, nf.force, v_t, n_W, spec_.settings.slip_speed);
+        mat.friction_law == FrictionLaw::SmcOneStep
+            ? detail::smc_friction_force(mat.friction, nf.force,
+                                         detail::smc_tangential_coefficient(spec_.settings, mat, spec_.effective_radius,
+                                                                            spec_.effective_mass, depth,
+                                                                            spec_.step ? *spec_.step : 0.0),
+                                         v_t, n_W)
+            : detail::friction_force(mat.friction, nf.force, v_t, n_W, spec_.settings.slip_speed);
     const Vec3 F = nf.force * n_W + ff.force_W;  // on the pins' body
     if (points) points->push_back({x_W, n_W, depth, F, lateral});
     if (!out) return;

@@ -18,9 +18,14 @@
 //   - each touching point carries Chrono's smooth (SMC) contact force, with
 //     the kernel's force laws (motive/kernel/contact_force.h): a normal
 //     force f_n = k_n(delta) delta + g_n delta_dot (Hertz by default, the
-//     system's ContactSettings), and Coulomb friction regularized by the
-//     settings' slip speed; the pair's material combines the sprocket's and
-//     the shoe's "Contact Material" (E*, min friction, min restitution).
+//     system's ContactSettings), and the pair's tangential law: Chrono's
+//     SMC one-step law (FrictionLaw::SmcOneStep, which the tracked
+//     vehicles' materials ask for: Chrono's sprocket callbacks add these
+//     contacts to its SMC container, so ChDefaultContactForceTorqueSMC
+//     computes them like every other contact) over the vehicle's step, else
+//     Coulomb friction regularized by the settings' slip speed; the pair's
+//     material combines the sprocket's and the shoe's "Contact Material"
+//     (E*, min friction, min restitution).
 //     Chrono gives these custom contacts its default effective radius of
 //     curvature, 0.1 m (ChCollisionInfo::GetDefaultEffectiveCurvatureRadius),
 //     and the effective mass m_gear m_shoe / (m_gear + m_shoe);
@@ -69,6 +74,10 @@ struct SprocketContactSpec {
   ContactSettings settings;
   double effective_radius = 0.1;  // m, Hertz R*
   double effective_mass = 1;      // kg, m*
+  // s, the step over which the SMC one-step law takes its tangential
+  // displacement |v_t| h (the sprocket's advance(h) writes it: 0 in the
+  // first step, where only the law's damping acts; null: always 0)
+  std::shared_ptr<const double> step;
   // lateral stop (off when lateral is false)
   bool lateral = false;
   Vec3 guide_point_B = Vec3::Zero();  // on `body`
