@@ -66,18 +66,16 @@ TEST(TrackedVehicle, ParkedItsShoesCarryItsWeight) {
   // momentum over the span (Newton's second law for the whole vehicle)
   const test::Parked p = test::park(m, 4.0, 3.0);
   if (HasFatalFailure()) return;
+  p.print();
   const double left = p.on_side[0], right = p.on_side[1], W = p.weight;
-  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N; momentum rate %.1f N\n", W, left,
-              right, p.momentum_rate);
   EXPECT_NEAR(left + right, W + p.momentum_rate, 0.005 * W);
   EXPECT_NEAR(p.on_others, 0, 1e-9 * W);  // only the shoes touch the ground
   // left = right within 1 % of a side's load, but for the right track's
   // 64th shoe (18.02 kg: Chrono's right running gear is 8.5 cm longer)
   EXPECT_NEAR(right - left, 18.02 * 9.81, 0.01 * 0.5 * W);
-  // reported, not checked (TrackedVehicleParked checks the creep once the
-  // rocking has died out): the shoes slide on the SMC law, which is viscous
-  // below its Coulomb cap
-  std::printf("chassis moved %.4f m over the measured 3 s, heave %.4f m\n", p.creep, p.heave);
+  // the creep is reported, not checked (TrackedVehicleParked checks it once
+  // the rocking has died out): the shoes slide on the SMC law, which is
+  // viscous below its Coulomb cap
   for (int side = 0; side < 2; ++side) {
     const TrackAssemblySubsystem::Report r = m.track(side)->report();
     EXPECT_GT(r.shoes_in_ground_contact, 10) << side;

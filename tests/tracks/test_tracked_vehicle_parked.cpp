@@ -59,12 +59,10 @@ TEST(TrackedVehicleParked, SymmetricVariantLoadsBothTracksEqually) {
   // TrackedVehicle.ParkedItsShoesCarryItsWeight)
   const test::Parked p = test::park(m, 4.0, 3.0);
   if (HasFatalFailure()) return;
+  p.print();
   const double left = p.on_side[0], right = p.on_side[1], W = p.weight;
-  std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N; momentum rate %.1f N\n", W, left,
-              right, p.momentum_rate);
   EXPECT_NEAR(left + right, W + p.momentum_rate, 0.005 * W);
   EXPECT_NEAR(left, right, 0.01 * 0.5 * W);
-  std::printf("chassis moved %.4f m over the measured 3 s\n", p.creep);
   for (int side = 0; side < 2; ++side)
     std::printf("side %d: tensioner %.1f N (file preload 20000 N at its free length)\n", side,
                 m.track(side)->report().idler_tension);

@@ -16,6 +16,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -169,6 +170,11 @@ struct Parked {
   double momentum_rate = 0;  // N
   double heave = 0;          // m, the chassis' largest minus smallest height over the span
   double creep = 0;          // m, the chassis' horizontal travel over the measured span
+  void print() const {
+    std::printf("weight %.1f N, ground on the shoes: left %.1f N, right %.1f N (others %.1f N); momentum rate "
+                "%.1f N; the chassis moved %.4f m, heave %.4f m over the span\n",
+                weight, on_side[0], on_side[1], on_others, momentum_rate, creep, heave);
+  }
 };
 inline Parked park(TrackedRun& r, double settle, double measure) {
   Parked out;
