@@ -462,6 +462,10 @@ void SystemImpl::step(double h) {
   if (!finalized) throw ModelError("step: finalize() the system first");
   if (!(h > 0) || !std::isfinite(h)) throw ModelError("step: the step size must be > 0 s, got " + fmt(h));
   ++step_statistics.steps;
+  // the SMC one-step friction law's displacement time is the step asked
+  // for, not a halved retry's: Chrono's ChContactSMC takes the system's
+  // step, which its integrator does not subdivide
+  if (contact) contact->step = h;
   step_adaptively(h, 0);
 }
 
@@ -525,7 +529,6 @@ bool SystemImpl::attempt_step(double h, int max_it, bool fast_check, bool last_r
   const double c = (1 - ac.af) / (1 - ac.am);
   const double beta_p = ac.beta * h * h * c, gamma_p = ac.gamma * h * c;
 
-  if (contact) contact->step = h;
   save_positions();
   gather_velocity(vel0);
   vdot0 = vdot;
