@@ -1,7 +1,12 @@
 // Cost of the kernel's smooth contact (kernel/src/contact_*): per step of a
 // pile of bodies on a plane, serial vs TBB pair loop, over the number of
 // candidate pairs; and per contact point, detection (narrow phase) vs force
-// law.  Figures go to notes, never into tests.
+// law; and a wheel half sunk into a track shoe's plate (the M113's usual
+// cylinder-box contact past the face path), libccd's MPR through FCL
+// against the separating-axis minimum translation (contact_cylinder_box.h).
+// Figures go to notes, never into tests.
+#include "contact_cylinder_box.h"
+#include "contact_fcl.h"
 #include "contact_force.h"
 #include "contact_geometry.h"
 #include "motive/kernel/system.h"
@@ -103,6 +108,31 @@ void BM_ForceLawPerPoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ForceLawPerPoint);
+
+// An M113 road wheel half (r 0.305 m, half length 0.0325 m) 17 mm into a
+// shoe's plate (half extents 0.05 x 0.09 x 0.015 m), deeper than the
+// plate's half thickness, so the face path finds no rim point: arg 0 MPR
+// (fcl_collide), arg 1 the separating axes.
+void BM_CylinderBoxDeep(benchmark::State& state) {
+  const bool sat = state.range(0) != 0;
+  const ContactShape wheel = ContactShape::cylinder(0.305, 0.0325), plate = ContactShape::box(Vec3(0.05, 0.09, 0.015));
+  const auto g_wheel = detail::make_fcl_geometry(wheel, "wheel"), g_plate = detail::make_fcl_geometry(plate, "plate");
+  const Mat3 along_y = Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()).toRotationMatrix();
+  // a small yaw and pitch of the shoe, as on a running track
+  const Mat3 R = (Eigen::AngleAxisd(1e-4, Vec3::UnitZ()) * Eigen::AngleAxisd(0.02, Vec3::UnitY())).toRotationMatrix();
+  const detail::PlacedShape pw{&wheel, Vec3(0.01, 0.058, 0.015 + 0.305 - 0.017), along_y, g_wheel.get()};
+  const detail::PlacedShape pb{&plate, Vec3::Zero(), R, g_plate.get()};
+  std::vector<detail::RawContact> out;
+  out.reserve(16);
+  for (auto _ : state) {
+    out.clear();
+    if (sat) detail::cylinder_box_min_translation(pw, pb, out);
+    else detail::fcl_collide(pw, pb, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["depth_mm"] = out.empty() ? 0.0 : 1e3 * out[0].depth;
+}
+BENCHMARK(BM_CylinderBoxDeep)->Arg(0)->Arg(1)->ArgName("sat");
 
 }  // namespace
 

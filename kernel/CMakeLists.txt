@@ -22,6 +22,7 @@ add_library(motive_kernel SHARED
   src/assembly_lists.cpp
   src/contact_shapes.cpp
   src/contact_geometry.cpp
+  src/contact_cylinder_box.cpp
   src/contact_fcl.cpp
   src/contact_force.cpp
   src/contact_broad_phase.cpp

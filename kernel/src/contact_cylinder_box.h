@@ -1,0 +1,29 @@
+// Cylinder against box when no face of the box holds a rim point of the
+// cylinder nearest to it (contact_geometry.cpp's cylinder_vs_box covers that
+// case): the minimum translation of the separating-axis test, in closed
+// form, as one contact.
+#pragma once
+
+#include "contact_geometry.h"
+
+#include <vector>
+
+namespace motive::detail {
+
+enum class CylinderBoxResult {
+  Apart,      // an axis separates them
+  Touching,   // one contact appended to `out`
+  Undecided,  // no axis separates them, yet no box edge reaches into the
+              // cylinder nor the cylinder's deepest point into the box (a
+              // safeguard: the rim-against-edge axes are sampled)
+};
+
+// Cylinder A against box C by the separating-axis test over the axes where
+// their features meet (contact_cylinder_box.cpp); the axis of least overlap
+// is the contact normal (from C towards A), its overlap the depth, the point
+// midway between the two solids' deepest points along it; curvature radii
+// the cylinder's radius and the box's contact radius.
+CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const PlacedShape& box,
+                                               std::vector<RawContact>& out);
+
+}  // namespace motive::detail
