@@ -117,9 +117,12 @@ CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const Pla
                             h.z() * std::abs(u.dot(box.R_WS.col(2)));
     return cyl_half + box_half - std::abs(u.dot(d));
   };
-  // (an axis replaces the least so far only when clearly less: of equals
-  // the first, the one in closed form before a refined one of the family)
-  const double tie = 1e-12 * (r + hl + h.maxCoeff());
+  // (an axis replaces the least so far only when less by more than a
+  // micron: of nearly equal axes the first, a box face before the
+  // cylinder's features and those before the rim's; where a wheel sinks
+  // deep into a plate, a rim axis a hair less than the face's would move
+  // the point to the rim and tilt the normal from step to step)
+  const double tie = 1e-6;
   auto test = [&](const Vec3& u, AxisKind k) {
     const double overlap = overlap_along(u);
     if (!(overlap > 0)) apart = true;

@@ -20,7 +20,8 @@ enum class CylinderBoxResult {
 
 // Cylinder A against box C by the separating-axis test over the axes where
 // their features meet (contact_cylinder_box.cpp); the axis of least overlap
-// is the contact normal (from C towards A), its overlap the depth, the point
+// (to a micron) is the contact normal (from C towards A), its overlap the
+// depth, the point
 // midway between the two solids' deepest points along it; curvature radii
 // the cylinder's radius and the box's contact radius.
 CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const PlacedShape& box,

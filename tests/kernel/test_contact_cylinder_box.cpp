@@ -310,8 +310,9 @@ TEST(ContactCylinderBox, MinTranslationMatchesBruteForceOnRandomPlacements) {
     ++touching;
     ASSERT_EQ(out.size(), 1u);
     // never shallower than the least overlap over all directions (its axis
-    // is one of them), and equal to it unless a box edge meets a rim circle
-    EXPECT_GT(out[0].depth, ref.depth - 1e-6) << "placement " << i;
+    // is one of them), and equal to it within the micron by which a later
+    // axis must beat an earlier one
+    EXPECT_GT(out[0].depth, ref.depth - 1e-6) << "placement " << i;  // (the search's own precision)
     // a box edge within 0.01 rad of along or square to the axis: an upper
     // bound within (r + h) sin(angle) (contact_cylinder_box.cpp)
     double square = 1;
@@ -320,9 +321,9 @@ TEST(ContactCylinderBox, MinTranslationMatchesBruteForceOnRandomPlacements) {
       square = std::min(square, std::min(ea, std::sqrt(1 - ea * ea)));
     }
     if (square < 1e-2) {
-      EXPECT_LT(out[0].depth, ref.depth + 1e-6 + (0.305 + 0.0325) * square) << "placement " << i;
+      EXPECT_LT(out[0].depth, ref.depth + 2e-6 + (0.305 + 0.0325) * square) << "placement " << i;
       ++exact;
-    } else if (std::abs(out[0].depth - ref.depth) < 1e-6) {
+    } else if (std::abs(out[0].depth - ref.depth) < 2e-6) {
       ++exact;
       // (the least overlap can lie in a shallow valley of directions: the
       // sampled direction is the less precise)
