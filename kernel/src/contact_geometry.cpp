@@ -6,6 +6,7 @@
 // a box; sec. 5.1.2 for the closest point of a segment).
 #include "contact_geometry.h"
 
+#include "contact_cylinder_box.h"
 #include "contact_fcl.h"
 
 #include <algorithm>
@@ -473,7 +474,21 @@ void collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>
   }
   const std::size_t before = out.size();
   collide_fast(a, c, out);
-  if (out.size() == before && a.fcl && c.fcl && fcl_fallback_pair(ka, kc)) fcl_collide(a, c, out);
+  if (out.size() != before) return;
+  // a cylinder and a box with no rim point in a face: the separating-axis
+  // test's minimum translation, the general solver only where it cannot
+  // decide (contact_cylinder_box.h)
+  if (ka == ShapeKind::Cylinder && kc == ShapeKind::Box) {
+    if (cylinder_box_min_translation(a, c, out) != CylinderBoxResult::Undecided) return;
+  } else if (ka == ShapeKind::Box && kc == ShapeKind::Cylinder) {
+    const CylinderBoxResult result = cylinder_box_min_translation(c, a, out);
+    if (result == CylinderBoxResult::Touching) {
+      out.back().normal_W = -out.back().normal_W;
+      std::swap(out.back().radius_A, out.back().radius_C);
+    }
+    if (result != CylinderBoxResult::Undecided) return;
+  }
+  if (a.fcl && c.fcl && fcl_fallback_pair(ka, kc)) fcl_collide(a, c, out);
 }
 
 void collide_fast(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>& out) {
