@@ -29,12 +29,17 @@ class ChannelTable {
   std::size_t num_rows() const { return rows_.size(); }
   // The column of `name`, or an empty one when there is none.
   std::vector<double> column(const std::string& name) const;
+  // One CSV line of `row` (comma-separated, '\n'-terminated), each value
+  // with max_digits10 significant digits as printf's "%.17g" writes it.
+  static void format_row(const std::vector<double>& row, std::string& line);
 
  private:
   std::vector<std::string> names_;
   std::vector<std::vector<double>> rows_;
   std::ostream* csv_ = nullptr;
   std::vector<long long> row_offsets_;  // where each row starts in the CSV
+  long long written_ = 0;               // bytes of the CSV so far
+  std::string line_;                    // the row being written
   static constexpr std::size_t kFlushEvery = 50;  // rows
 };
 

@@ -21,6 +21,9 @@ motive_add_test(test_output_hdf5_divergence apps/test_output_hdf5_divergence.cpp
   ${PROJECT_SOURCE_DIR}/apps/motive/output_hdf5.cpp ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
 target_include_directories(test_output_hdf5_divergence PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 target_link_libraries(test_output_hdf5_divergence PRIVATE motive_hdf5 motive_plugin_api motive_registry)
+# the CSV rows' bytes against an ostream's (apps/motive/channel_table.cpp)
+motive_add_test(test_channel_table apps/test_channel_table.cpp ${PROJECT_SOURCE_DIR}/apps/motive/channel_table.cpp)
+target_include_directories(test_channel_table PRIVATE ${PROJECT_SOURCE_DIR}/apps/motive)
 # the same file through h5py (python3-h5py), when the Python that has it is found
 find_program(MOTIVE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(MOTIVE_PYTHON3)
