@@ -15,6 +15,7 @@ add_library(motive_kernel SHARED
   src/sparse_ldl_supernodal.cpp
   src/thread_team.cpp
   src/kkt_structure.cpp
+  src/min_fill_order.cpp
   src/system_build.cpp
   src/system_state.cpp
   src/integrator.cpp

@@ -1,5 +1,6 @@
 #include "kkt_structure.h"
 
+#include "min_fill_order.h"
 #include "sparse_ldl.h"
 
 #include <Eigen/OrderingMethods>
@@ -26,6 +27,15 @@ void KktStructure::build(int num_coords, int num_equations, const std::vector<st
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;  // k-th eliminated
     amd(graph, order);
     for (int k = 0; k < N; ++k) perm_[order.indices()[k]] = k;
+    // the minimum-fill order instead where it saves a good part of the
+    // factorization's work; where the two are within kMinGain of each other
+    // AMD's stays (the supernodal layout, not the count, decides at that
+    // level, and the order of such models stays what it was)
+    constexpr double kMinGain = 0.05;
+    const std::vector<int> min_fill = detail::min_fill_order(N, entries);
+    if (detail::count_elimination(N, entries, min_fill).multiply_adds <
+        (1 - kMinGain) * detail::count_elimination(N, entries, perm_).multiply_adds)
+      perm_ = min_fill;
   }
 
   build_pattern(entries);

@@ -11,6 +11,15 @@
 // eps, whose effect on the solution (relative ~1e-8) the Newton residuals,
 // which are exact, remove.  Letting AMD place the equations freely gave 10 %
 // less fill on a vehicle-sized model than ordering them after body blocks.
+// A greedy minimum-fill order on the supervariables (min_fill_order.h)
+// replaces AMD's where it cuts the factorization's multiply-adds by 5 % or
+// more: by 23 % on the UAZ SAE's KKT matrix (its leaf springs' chains of
+// links: nnz(L) 4752 -> 4131) and 25 % on the HMMWV's; the M113's stays.
+// It eliminates more equations before their coordinates (a joint between
+// bodies a force element already couples costs no fill: 86 of the UAZ's 187
+// equations against AMD's 41), so more penalty-like pivots: the solves'
+// rounding grows towards u / eps ~ 1e-8 relative, the regularization's own
+// level; results moved by ~3e-8 relative (the UAZ's wheel loads, 12 s).
 // On a model large enough for SparseLdl's two-thread split, the order is then
 // rearranged so that the split's groups are disjoint subtrees (kkt_structure.cpp).
 #pragma once

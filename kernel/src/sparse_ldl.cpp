@@ -144,6 +144,17 @@ bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
   return factorized_;
 }
 
+double SparseLdl::pivot(int j) const {
+  if (!factorized_) throw std::logic_error("SparseLdl::pivot: no successful factorize()");
+  if (j < 0 || j >= n_) throw std::invalid_argument("SparseLdl::pivot: row " + std::to_string(j) + " of " + std::to_string(n_));
+  // the new index of row j, then its place among the pivots (xi)
+  int k = j;
+  if (!order_.empty()) k = static_cast<int>(std::find(order_.begin(), order_.end(), j) - order_.begin());
+  int g = 0;
+  while (g + 1 < kRegions && k >= region_[g + 1]) ++g;
+  return 1.0 / d_inv_[k + x_region_[g]];
+}
+
 void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {
   if (!factorized_) throw std::logic_error("SparseLdl::solve: no successful factorize()");
   if (rhs_in_out.size() != static_cast<std::size_t>(n_))

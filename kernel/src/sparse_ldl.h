@@ -80,6 +80,9 @@ class SparseLdl {
   std::size_t nnz_L() const { return nnz_l_; }
   // Smallest |D_kk| of the last factorize(); 0 if it failed.
   double min_abs_pivot() const { return min_abs_pivot_; }
+  // D_jj of the caller's row j after a successful factorize() (for tests:
+  // O(n) with a split).
+  double pivot(int j) const;
   // Rows in each group of the split, and in the top (all rows when the
   // matrix is not split); estimated work of the longest path through the
   // split over the work of the whole factorization (1 when not split).
@@ -126,9 +129,10 @@ class SparseLdl {
   //
   // Two threads writing neighbouring stretches of one array slowed each by
   // 40 % on the 2-vCPU EPYC machine, so each region's panels, pivots and
-  // unknowns sit kPad doubles (4 KB) apart; the solves' unknowns live in
-  // x_[q] at xi = new index + region offset, followed by each group's
-  // partial sums for the top rows.
+  // unknowns sit kPad doubles (4 KB) or more apart; the solves' unknowns
+  // live in xw_ at xi = new index + region offset (split only), followed by
+  // each group's partial sums for the top rows, interleaved by right-hand
+  // side (x[xi R + q]).
   static constexpr int kPad = 512;
   static constexpr int kRegions = kGroups + 1;  // the groups, then the top
   struct Update {
@@ -152,9 +156,9 @@ class SparseLdl {
   void factorize_region(int g, std::span<const double> values);
   bool factorize_supernodal(std::span<const double> values, ThreadTeam* team);
   template <int R>
-  void forward_region(int g, double* const (&xs)[R], double* work) const;
+  void forward_region(int g, double* x, double* work) const;
   template <int R>
-  void backward_region(int g, double* const (&xs)[R], double* work) const;
+  void backward_region(int g, double* x, double* work) const;
   template <int R>
   void solve_supernodal(double* const (&x)[R], ThreadTeam* team);
 
@@ -173,7 +177,7 @@ class SparseLdl {
   std::vector<int> a_ptr_;                 // supernode s's values of A: a_src_/a_dst_[a_ptr_[s] .. a_ptr_[s+1])
   std::vector<int> a_src_, a_dst_;         // index in `values`, panel slot
   std::vector<double> sn_val_, ld_val_, d_inv_;  // L and L D panels, 1 / D_kk (by xi)
-  std::vector<double> x_[2];
+  std::vector<double> xw_;                 // the solves' unknowns, x[xi R + q] for R right-hand sides
   Worker worker_[kRegions];
   int sn_max_rows_ = 0;
 

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -129,41 +130,60 @@ void block_times_two_vectors(const double* a, int lda, const double* b, const do
   }
 }
 
-// out[q][r] = sum over k < kn of a[r + k lda] x[q][first + k] for R
-// vectors, r < len rounded up to a multiple of 2 (the solves' product of the
-// rows below a supernode's diagonal block with its unknowns)
+// The solves keep their unknowns interleaved by right-hand side, x[xi R + q]
+// (xw_), so that with two right-hand sides each operation on an unknown is
+// one SSE2 operation on both: a lane is a Pair for R = 2, a double for R = 1.
+// Each lane's arithmetic is that of the scalar loops, in their order.
 template <int R>
-void block_times_vectors(const double* a, int lda, double* const (&x)[R], int first, int kn, int len, double* (&out)[R]) {
+using Lane = std::conditional_t<R == 2, Pair, double>;
+template <int R>
+inline Lane<R> load_lane(const double* p) {
+  if constexpr (R == 2) return load_pair(p);
+  else return *p;
+}
+template <int R>
+inline void store_lane(double* p, Lane<R> v) {
+  if constexpr (R == 2) store_pair(p, v);
+  else *p = v;
+}
+template <int R>
+inline Lane<R> splat(double a) {
+  if constexpr (R == 2) return Pair{a, a};
+  else return a;
+}
+
+// out[r R + q] = sum over k < kn of a[r + k lda] x[k R + q], r < len rounded
+// up to a multiple of 2 (the rows below a supernode's diagonal block times
+// its unknowns; out holds 2 (len + 1) lanes)
+template <int R>
+void block_times_lanes(const double* a, int lda, const double* x, int kn, int len, double* out) {
   for (int r = 0; r < len; r += 2) {
-    Pair s[R];
-    for (int q = 0; q < R; ++q) s[q] = Pair{0.0, 0.0};
+    Lane<R> s0 = splat<R>(0.0), s1 = splat<R>(0.0);
     const double* ar = a + r;
     for (int k = 0; k < kn; ++k) {
-      const Pair ak = load_pair(ar);
-      for (int q = 0; q < R; ++q) {
-        const double xk = x[q][first + k];
-        s[q] += ak * Pair{xk, xk};
-      }
+      const Lane<R> xk = load_lane<R>(x + k * R);
+      s0 += splat<R>(ar[0]) * xk;
+      s1 += splat<R>(ar[1]) * xk;
       ar += lda;
     }
-    for (int q = 0; q < R; ++q) store_pair(out[q] + r, s[q]);
+    store_lane<R>(out + r * R, s0);
+    store_lane<R>(out + (r + 1) * R, s1);
   }
 }
 
-// v[q] = sum over r < len of a[r] g[q][r], for R vectors
+// sum over r < len of a[r] g[r R + q], the even rows and the odd rows summed
+// apart, then together, then the last odd one
 template <int R>
-void dots(const double* a, double* const (&g)[R], int len, double (&v)[R]) {
-  Pair s[R];
-  for (int q = 0; q < R; ++q) s[q] = Pair{0.0, 0.0};
+Lane<R> dot_lanes(const double* a, const double* g, int len) {
+  Lane<R> even = splat<R>(0.0), odd = splat<R>(0.0);
   int r = 0;
   for (; r + 2 <= len; r += 2) {
-    const Pair ar = load_pair(a + r);
-    for (int q = 0; q < R; ++q) s[q] += ar * load_pair(g[q] + r);
+    even += splat<R>(a[r]) * load_lane<R>(g + r * R);
+    odd += splat<R>(a[r + 1]) * load_lane<R>(g + (r + 1) * R);
   }
-  for (int q = 0; q < R; ++q) {
-    v[q] = s[q][0] + s[q][1];
-    if (r < len) v[q] += a[r] * g[q][r];
-  }
+  Lane<R> v = even + odd;
+  if (r < len) v += splat<R>(a[r]) * load_lane<R>(g + r * R);
+  return v;
 }
 
 }  // namespace
@@ -347,7 +367,7 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
-  for (auto& x : x_) x.assign(split ? static_cast<std::size_t>(x_part_[kGroups - 1] + top_count + kPad) : 0, 0.0);
+  xw_.assign(2 * static_cast<std::size_t>(split ? x_part_[kGroups - 1] + top_count + kPad : n + kPad), 0.0);
   // each region's scratch (two columns' updates, or the rows below a
   // supernode for each of two right-hand sides) and, for a group, its
   // updates of the top's panels, kPad doubles from any other's
@@ -497,99 +517,91 @@ bool SparseLdl::factorize_supernodal(std::span<const double> values, ThreadTeam*
 
 // L z = b over one region's supernodes (the diagonal block's triangle, then
 // the rows below as one dense product scattered: a group's top rows into
-// its partial sums), then D for the region's rows.
+// its partial sums), then D for the region's rows; x interleaved (xw_).
 template <int R>
-void SparseLdl::forward_region(int g, double* const (&xs)[R], double* work) const {
+void SparseLdl::forward_region(int g, double* x, double* work) const {
   const double* const lx = sn_val_.data();
-  const int stride = sn_max_rows_ + 8;
   for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
     const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
+    double* const xf = x + f * R;
     for (int c = 0; c < w; ++c) {
       const double* const pc = panel + c * m;
-      double xc[R];
-      for (int q = 0; q < R; ++q) xc[q] = xs[q][f + c];
-      for (int r = c + 1; r < w; ++r)
-        for (int q = 0; q < R; ++q) xs[q][f + r] -= pc[r] * xc[q];
+      const Lane<R> xc = load_lane<R>(xf + c * R);
+      for (int r = c + 1; r < w; ++r) store_lane<R>(xf + r * R, load_lane<R>(xf + r * R) - splat<R>(pc[r]) * xc);
     }
     if (below == 0) continue;
-    double* acc[R];
-    for (int q = 0; q < R; ++q) acc[q] = work + q * stride;
-    block_times_vectors<R>(panel + w, m, xs, f, w, below, acc);
+    block_times_lanes<R>(panel + w, m, xf, w, below, work);
     const int* const ri = sn_row_fwd_.data() + r0 + w;
     for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) xs[q][ri[r]] -= acc[q][r];
+      store_lane<R>(x + ri[r] * R, load_lane<R>(x + ri[r] * R) - load_lane<R>(work + r * R));
   }
   const int x0 = region_[g] + x_region_[g], x1 = region_[g + 1] + x_region_[g];
-  for (int q = 0; q < R; ++q)
-    for (int j = x0; j < x1; ++j) xs[q][j] *= d_inv_[j];
+  for (int j = x0; j < x1; ++j) store_lane<R>(x + j * R, load_lane<R>(x + j * R) * splat<R>(d_inv_[j]));
 }
 
 // L^T x = z over one region's supernodes, last first, the rows below each
 // gathered once
 template <int R>
-void SparseLdl::backward_region(int g, double* const (&xs)[R], double* work) const {
+void SparseLdl::backward_region(int g, double* x, double* work) const {
   const double* const lx = sn_val_.data();
-  const int stride = sn_max_rows_ + 8;
   for (int s = sn_region_[g + 1] - 1; s >= sn_region_[g]; --s) {
     const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
     const int* const ri = sn_row_bwd_.data() + r0 + w;
-    double* gathered[R];
-    for (int q = 0; q < R; ++q) gathered[q] = work + q * stride;
-    for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) gathered[q][r] = xs[q][ri[r]];
+    for (int r = 0; r < below; ++r) store_lane<R>(work + r * R, load_lane<R>(x + ri[r] * R));
+    double* const xf = x + f * R;
     for (int c = w - 1; c >= 0; --c) {
       const double* const pc = panel + c * m;
-      double v[R];
-      dots<R>(pc + w, gathered, below, v);
-      for (int q = 0; q < R; ++q) {
-        double xv = xs[q][f + c] - v[q];
-        for (int r = c + 1; r < w; ++r) xv -= pc[r] * xs[q][f + r];
-        xs[q][f + c] = xv;
-      }
+      Lane<R> xv = load_lane<R>(xf + c * R) - dot_lanes<R>(pc + w, work, below);
+      for (int r = c + 1; r < w; ++r) xv -= splat<R>(pc[r]) * load_lane<R>(xf + r * R);
+      store_lane<R>(xf + c * R, xv);
     }
   }
 }
 
-// Unsplit: in place.  Split: the groups' forward passes concurrently (each
-// copying its rows in), the top's rows gathered with the groups' partial
-// sums (group 0's, then group 1's), the top's passes, then the groups'
-// backward passes concurrently (each copying its rows out).
+// Unsplit: copied in, both passes, copied out.  Split: the groups' forward
+// passes concurrently (each copying its rows in), the top's rows gathered
+// with the groups' partial sums (group 0's, then group 1's), the top's
+// passes, then the groups' backward passes concurrently (each copying its
+// rows out).  The scratch of each region's worker (acc, acc2: 2 (rows + 8)
+// doubles) holds R lanes of a supernode's rows below.
 template <int R>
 void SparseLdl::solve_supernodal(double* const (&x)[R], ThreadTeam* team) {
   constexpr int kTop = kGroups;
+  double* const xw = xw_.data();
   if (!split_.on) {
-    forward_region<R>(kTop, x, worker_[kTop].acc);
-    backward_region<R>(kTop, x, worker_[kTop].acc);
+    for (int i = 0; i < n_; ++i)
+      for (int q = 0; q < R; ++q) xw[i * R + q] = x[q][i];
+    forward_region<R>(kTop, xw, worker_[kTop].acc);
+    backward_region<R>(kTop, xw, worker_[kTop].acc);
+    for (int i = 0; i < n_; ++i)
+      for (int q = 0; q < R; ++q) x[q][i] = xw[i * R + q];
     return;
   }
-  double* xs[R];
-  for (int q = 0; q < R; ++q) xs[q] = x_[q].data();
-  double* const(&cxs)[R] = xs;
   const int top_count = region_[kTop + 1] - region_[kTop];
   each_group(team, [&](int g) {
-    for (int q = 0; q < R; ++q) {
-      std::fill(xs[q] + x_part_[g], xs[q] + x_part_[g] + top_count, 0.0);
-      for (int j = region_[g]; j < region_[g + 1]; ++j) xs[q][j + x_region_[g]] = x[q][order_[j]];
-    }
-    forward_region<R>(g, cxs, worker_[g].acc);
+    std::fill(xw + x_part_[g] * R, xw + (x_part_[g] + top_count) * R, 0.0);
+    for (int j = region_[g]; j < region_[g + 1]; ++j)
+      for (int q = 0; q < R; ++q) xw[(j + x_region_[g]) * R + q] = x[q][order_[j]];
+    forward_region<R>(g, xw, worker_[g].acc);
   });
-  for (int q = 0; q < R; ++q)
-    for (int t = 0; t < top_count; ++t) {
-      const int j = region_[kTop] + t;
-      xs[q][j + x_region_[kTop]] = x[q][order_[j]] + xs[q][x_part_[0] + t] + xs[q][x_part_[1] + t];
-    }
-  forward_region<R>(kTop, cxs, worker_[kTop].acc);
-  backward_region<R>(kTop, cxs, worker_[kTop].acc);
-  for (int q = 0; q < R; ++q)
-    for (int j = region_[kTop]; j < region_[kTop + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[kTop]];
-  each_group(team, [&](int g) {
-    backward_region<R>(g, cxs, worker_[g].acc);
+  for (int t = 0; t < top_count; ++t) {
+    const int j = region_[kTop] + t;
     for (int q = 0; q < R; ++q)
-      for (int j = region_[g]; j < region_[g + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[g]];
+      xw[(j + x_region_[kTop]) * R + q] =
+          x[q][order_[j]] + xw[(x_part_[0] + t) * R + q] + xw[(x_part_[1] + t) * R + q];
+  }
+  forward_region<R>(kTop, xw, worker_[kTop].acc);
+  backward_region<R>(kTop, xw, worker_[kTop].acc);
+  for (int j = region_[kTop]; j < region_[kTop + 1]; ++j)
+    for (int q = 0; q < R; ++q) x[q][order_[j]] = xw[(j + x_region_[kTop]) * R + q];
+  each_group(team, [&](int g) {
+    backward_region<R>(g, xw, worker_[g].acc);
+    for (int j = region_[g]; j < region_[g + 1]; ++j)
+      for (int q = 0; q < R; ++q) x[q][order_[j]] = xw[(j + x_region_[g]) * R + q];
   });
 }
 

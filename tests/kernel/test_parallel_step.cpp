@@ -1,7 +1,8 @@
 // The kernel's step on two threads (IntegratorSettings::threads): a model
-// big enough for the factorization's subtree split, a free hub carrying four
-// 20-link chains, steps bitwise the same on one and two threads, and its
-// centre of mass falls as a particle does (the joints' forces are internal:
+// big enough for the factorization's subtree split, a free hub carrying
+// eight 20-link chains (four were, until the minimum-fill order made their
+// factorization too cheap to split), steps bitwise the same on one and two
+// threads, and its centre of mass falls as a particle does (the joints' forces are internal:
 // z_com(t) = z_com(0) + vz_com(0) t - g t^2 / 2, exactly for the
 // generalized-alpha recurrences at constant acceleration).
 #include "motive/kernel/system.h"
@@ -17,6 +18,7 @@ namespace {
 
 constexpr double kG = 9.81;
 constexpr int kLinks = 20;
+constexpr int kLegs = 8;
 constexpr double kLink = 0.2;  // m
 
 struct Star {
@@ -33,8 +35,8 @@ void build(Star& s, int threads) {
   hub.angular_velocity_B = {1.0, 0.5, 1.5};  // tumbling: the chains bend
   hub.velocity_W = {0.3, 0, 1.0};
   s.bodies.push_back(s.sys.add_body(hub));
-  for (int leg = 0; leg < 4; ++leg) {
-    const double a = leg * M_PI / 2;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double a = leg * 2 * M_PI / kLegs;
     const Vec3 along(std::cos(a), std::sin(a), 0), hinge(-std::sin(a), std::cos(a), 0);
     BodyId previous = s.bodies[0];
     for (int i = 0; i < kLinks; ++i) {

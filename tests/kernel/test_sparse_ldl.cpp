@@ -401,6 +401,18 @@ TEST(SparseLdl, SupernodalPivotFailuresNameTheirColumn) {
   ldl.analyze(m.n, m.col_ptr, m.row);
   ASSERT_EQ(ldl.top_rows(), m.n);  // not split
   ASSERT_TRUE(ldl.factorize(m.val));
+  // the pivots are those of a dense LDL^T in the same order: D_jj is the
+  // Schur complement a_jj - a_j^T A_11^-1 a_j, up to rounding of the size of
+  // L D L^T's entries: an equation eliminated before its coordinates (pivot
+  // -eps, eps = 1e-9) makes them ~1/eps times the matrix's (the penalty's),
+  // so u / eps ~ 1e-7 of the terms
+  for (int j : {3, m.n / 2, m.n - 1}) {
+    const MatrixXd a11 = a.topLeftCorner(j, j);
+    const VectorXd aj = a.col(j).head(j);
+    const double coupling = aj.dot(a11.partialPivLu().solve(aj));
+    EXPECT_NEAR(ldl.pivot(j), a(j, j) - coupling, 1e-7 * (std::abs(a(j, j)) + std::abs(coupling)) + 1e-12)
+        << "column " << j;
+  }
   // D_jj = a_jj - a_j^T A_11^-1 a_j with A_11 the leading j x j block (the
   // Schur complement, from Eigen's dense LU): a_jj := a_j^T A_11^-1 a_j
   // makes the j-th pivot vanish up to rounding.
@@ -421,7 +433,9 @@ TEST(SparseLdl, SupernodalPivotFailuresNameTheirColumn) {
       bad[diag] = aj.dot(a11.partialPivLu().solve(aj));
       const bool ok = ldl.factorize(bad);
       if (ok) {
-        EXPECT_LT(ldl.min_abs_pivot(), 1e-9 * std::abs(bad[diag]) + 1e-12);
+        // rounding as above, ~1e-7 of the terms (a_jj := the coupling)
+        EXPECT_LT(std::abs(ldl.pivot(j)), 2e-7 * std::abs(bad[diag]) + 1e-12);
+        EXPECT_LE(ldl.min_abs_pivot(), std::abs(ldl.pivot(j)));
       } else {
         EXPECT_EQ(ldl.bad_pivot(), j);
       }
