@@ -294,10 +294,12 @@ void SystemImpl::solve(Eigen::VectorXd& x) {
 // the one-shot solves of finalize() that no Newton iteration corrects.
 void SystemImpl::solve_refined(Eigen::VectorXd& x) {
   kkt_rhs = x;
+  refine_values = values;  // factor() takes `values` (SparseLdl::factorize_layout)
   factor();
   solve(x);
   const auto& cp = kkt.col_ptr();
   const auto& ri = kkt.row_idx();
+  const std::vector<int>& layout = ldl.layout_slots();  // where `values` keeps entry p
   for (int pass = 0; pass < 3; ++pass) {
     // r = b - A x in elimination order, A = stored upper triangle + eps back on equations
     for (int i = 0; i < kkt.size(); ++i) {
@@ -307,8 +309,9 @@ void SystemImpl::solve_refined(Eigen::VectorXd& x) {
     for (int c = 0; c < kkt.size(); ++c)
       for (int p = cp[c]; p < cp[c + 1]; ++p) {
         const int r = ri[p];
-        rhs_perm[r] -= values[p] * rhs_perm2[c];
-        if (r != c) rhs_perm[c] -= values[p] * rhs_perm2[r];
+        const double a = refine_values[layout[p]];
+        rhs_perm[r] -= a * rhs_perm2[c];
+        if (r != c) rhs_perm[c] -= a * rhs_perm2[r];
       }
     for (int e = 0; e < m; ++e) rhs_perm[kkt.permuted(n + e)] -= equation_eps[e] * x[n + e];
     ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()), team.get());
@@ -330,7 +333,7 @@ void SystemImpl::solve2(Eigen::VectorXd& a, Eigen::VectorXd& b) {
 }
 
 void SystemImpl::factor() {
-  if (!ldl.factorize(values, team.get())) {
+  if (!ldl.factorize_layout(values, team.get())) {
     const int bad = ldl.bad_pivot();
     int natural = -1;
     for (int i = 0; i < kkt.size(); ++i)

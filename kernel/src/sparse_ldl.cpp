@@ -137,10 +137,25 @@ bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
   if (values.size() != n_values_)
     throw std::invalid_argument("SparseLdl::factorize: " + std::to_string(values.size()) +
                                 " values for a pattern of " + std::to_string(n_values_));
+  // into the layout: A's entries in their slots, zeros elsewhere
+  std::fill(layout_scratch_.begin(), layout_scratch_.end(), 0.0);
+  for (std::size_t p = 0; p < values.size(); ++p) layout_scratch_[layout_slot_[p]] = values[p];
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
-  factorized_ = factorize_supernodal(values, team);
+  factorized_ = factorize_supernodal(layout_scratch_.data(), team);
+  return factorized_;
+}
+
+bool SparseLdl::factorize_layout(std::vector<double>& layout_values, ThreadTeam* team) {
+  if (layout_values.size() != sn_val_.size())
+    throw std::invalid_argument("SparseLdl::factorize_layout: " + std::to_string(layout_values.size()) +
+                                " values for a layout of " + std::to_string(sn_val_.size()));
+  sn_val_.swap(layout_values);
+  factorized_ = false;
+  bad_pivot_ = -1;
+  min_abs_pivot_ = 0.0;
+  factorized_ = factorize_supernodal(sn_val_.data(), team);
   return factorized_;
 }
 

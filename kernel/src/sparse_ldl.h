@@ -58,6 +58,17 @@ class SparseLdl {
   // With a team, the groups of the split (if analyze() made one) run
   // concurrently; the numbers are the same with or without a team.
   bool factorize(std::span<const double> values, ThreadTeam* team = nullptr);
+  // The factor's own layout of the matrix (its panels, see below): the slot
+  // of each entry of the pattern (in the order of the row_idx given to
+  // analyze()) and the layout's size.  factorize_layout() takes the values
+  // in their slots, zeros in every other slot, by swapping the vector with
+  // its storage and factorizing in place: no copy, no scatter (the kernel
+  // assembles its matrix there).  layout_values comes back holding the
+  // storage of the previous factor, of the same size: to be overwritten.
+  // Throws std::invalid_argument unless its size is layout_size().
+  const std::vector<int>& layout_slots() const { return layout_slot_; }
+  std::size_t layout_size() const { return sn_val_.size(); }
+  bool factorize_layout(std::vector<double>& layout_values, ThreadTeam* team = nullptr);
 
   // Overwrites b with x solving L D L^T x = b.  Throws std::logic_error
   // unless the last factorize() succeeded, std::invalid_argument if the size
@@ -153,8 +164,8 @@ class SparseLdl {
   void build_supernodes(const std::vector<int>& parent, const std::vector<int>& col_count,
                         const std::vector<int>& new_of, std::span<const int> col_ptr, std::span<const int> row_idx);
   void apply_update(const Update& up, double* target, int m, double* acc, double* acc2) const;
-  void factorize_region(int g, std::span<const double> values);
-  bool factorize_supernodal(std::span<const double> values, ThreadTeam* team);
+  void factorize_region(int g, const double* layout_values);
+  bool factorize_supernodal(const double* layout_values, ThreadTeam* team);
   template <int R>
   void forward_region(int g, double* x, double* work) const;
   template <int R>
@@ -174,8 +185,8 @@ class SparseLdl {
                                               // top rows: its partial sums), for the backward gather
   std::vector<int> upd_ptr_, upd_cut_, upd_map_;  // upd_cut_[s * (kRegions + 1) + g]: first from region g
   std::vector<Update> upd_;
-  std::vector<int> a_ptr_;                 // supernode s's values of A: a_src_/a_dst_[a_ptr_[s] .. a_ptr_[s+1])
-  std::vector<int> a_src_, a_dst_;         // index in `values`, panel slot
+  std::vector<int> layout_slot_;           // panel slot of each entry of A (in `values` order)
+  std::vector<double> layout_scratch_;     // factorize()'s values in the layout
   std::vector<double> sn_val_, ld_val_, d_inv_;  // L and L D panels, 1 / D_kk (by xi)
   std::vector<double> xw_;                 // the solves' unknowns, x[xi R + q] for R right-hand sides
   Worker worker_[kRegions];

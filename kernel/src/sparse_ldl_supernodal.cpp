@@ -300,26 +300,14 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
     return static_cast<int>(std::lower_bound(first, last, i) - first);
   };
   // A's upper entry (i, k) is L's lower (max, min) in the new numbering:
-  // column min's supernode; listed by supernode, so region by region
-  {
-    std::vector<std::vector<std::pair<int, int>>> by_sn(ns);
-    for (int k = 0; k < n; ++k) {
-      for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
-        const int a = new_of[row_idx[p]], b = new_of[k];
-        const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
-        const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
-        by_sn[s].emplace_back(p, sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r));
-      }
-    }
-    a_ptr_.assign(1, 0);
-    a_src_.clear();
-    a_dst_.clear();
-    for (const auto& list : by_sn) {
-      for (auto [p, slot] : list) {
-        a_src_.push_back(p);
-        a_dst_.push_back(slot);
-      }
-      a_ptr_.push_back(static_cast<int>(a_src_.size()));
+  // column min's supernode, its panel's slot of that row
+  layout_slot_.assign(row_idx.size(), 0);
+  for (int k = 0; k < n; ++k) {
+    for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
+      const int a = new_of[row_idx[p]], b = new_of[k];
+      const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
+      const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
+      layout_slot_[p] = sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r);
     }
   }
 
@@ -366,6 +354,7 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
   // kernels' reads past a panel's end
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
+  layout_scratch_.assign(sn_val_.size(), 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
   xw_.assign(2 * static_cast<std::size_t>(split ? x_part_[kGroups - 1] + top_count + kPad : n + kPad), 0.0);
   // each region's scratch (two columns' updates, or the rows below a
@@ -430,7 +419,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
 // division by D_cc, and it is what both kinds of update multiply by.  The
 // top first adds the groups' updates of its panels (group 0's, then group
 // 1's); a group ends with its updates of the top's panels, into its buffer.
-void SparseLdl::factorize_region(int g, std::span<const double> values) {
+void SparseLdl::factorize_region(int g, const double* layout_values) {
   constexpr int kTop = kGroups;
   Worker& wk = worker_[g];
   wk.bad = -1;
@@ -440,14 +429,17 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
   double* const d_inv = d_inv_.data();
   double* const acc = wk.acc;
   double min_abs = std::numeric_limits<double>::infinity();
+  // the region's panels: A's entries, zeros elsewhere (the layout), in one
+  // copy unless they are there (factorize_layout); a supernode's panel is
+  // only written while it is processed
+  if (layout_values != lx)
+    std::copy(layout_values + val_region_[g], layout_values + val_region_[g + 1], lx + val_region_[g]);
   for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
     const int w = sn_col_[s + 1] - sn_col_[s], xf = sn_xi_[s];
     const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
     double* const panel = lx + sn_val_ptr_[s];
     double* const ld_panel = ldx + sn_val_ptr_[s];
-    // the panel: A's entries, zeros elsewhere, then (top) the groups' updates
-    std::fill(panel, panel + m * w, 0.0);
-    for (int a = a_ptr_[s]; a < a_ptr_[s + 1]; ++a) lx[a_dst_[a]] = values[a_src_[a]];
+    // then (top) the groups' updates
     if (add_groups) {
       for (int q = 0; q < kGroups; ++q) {
         const double* const buf = worker_[q].top_buf + (sn_val_ptr_[s] - val_region_[kTop]);
@@ -491,7 +483,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
   }
 }
 
-bool SparseLdl::factorize_supernodal(std::span<const double> values, ThreadTeam* team) {
+bool SparseLdl::factorize_supernodal(const double* values, ThreadTeam* team) {
   constexpr int kTop = kGroups;
   if (split_.on) {
     each_group(team, [&](int g) { factorize_region(g, values); });

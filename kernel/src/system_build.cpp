@@ -147,29 +147,33 @@ void SystemImpl::finalize() {
   kkt.build(n, m, entries);
   ldl.analyze(kkt.size(), kkt.col_ptr(), kkt.row_idx());
 
-  // slots
+  // slots: where each entry lives in the factor's layout (SparseLdl's
+  // panels), so that the factorization copies the assembled matrix in whole
+  const std::vector<int>& layout = ldl.layout_slots();
+  auto in_layout = [&](int kkt_slot) { return kkt_slot < 0 ? -1 : layout[kkt_slot]; };
   for (std::size_t f = 0; f < forces.size(); ++f) {
     ElementMap& map = force_maps[f];
     map.slots.assign(static_cast<std::size_t>(map.cols) * map.cols, -1);
     if (!forces[f]->has_jacobian()) continue;
     for (int r = 0; r < map.cols; ++r)
       for (int c = 0; c < map.cols; ++c)
-        if (map.coord[r] >= 0 && map.coord[c] >= 0) map.slots[r * map.cols + c] = kkt.upper_slot(map.coord[r], map.coord[c]);
+        if (map.coord[r] >= 0 && map.coord[c] >= 0)
+          map.slots[r * map.cols + c] = in_layout(kkt.upper_slot(map.coord[r], map.coord[c]));
   }
   for (ElementMap& map : constraint_maps) {
     map.slots.assign(static_cast<std::size_t>(map.rows) * map.cols, -1);
     for (int r = 0; r < map.rows; ++r)
       for (int c = 0; c < map.cols; ++c)
-        if (map.coord[c] >= 0) map.slots[r * map.cols + c] = kkt.slot(n + map.first_equation + r, map.coord[c]);
+        if (map.coord[c] >= 0) map.slots[r * map.cols + c] = in_layout(kkt.slot(n + map.first_equation + r, map.coord[c]));
   }
-  base_values.assign(kkt.row_idx().size(), 0.0);
+  base_values.assign(ldl.layout_size(), 0.0);
   values = base_values;
   mass_slots.clear();
   for (const auto& b : body_models) {
     if (b.offset < 0) continue;
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
-        const int s = kkt.upper_slot(b.offset + r, b.offset + c);
+        const int s = in_layout(kkt.upper_slot(b.offset + r, b.offset + c));
         mass_slots.push_back(s);
         if (s < 0) continue;
         if (r < 3 && c < 3 && r == c) base_values[s] += b.mass;
@@ -177,9 +181,9 @@ void SystemImpl::finalize() {
       }
   }
   for (const auto& s : shaft_models)
-    if (s.offset >= 0) base_values[kkt.slot(s.offset, s.offset)] += s.inertia;
+    if (s.offset >= 0) base_values[in_layout(kkt.slot(s.offset, s.offset))] += s.inertia;
   equation_diag_slots.resize(m);
-  for (int e = 0; e < m; ++e) equation_diag_slots[e] = kkt.slot(n + e, n + e);
+  for (int e = 0; e < m; ++e) equation_diag_slots[e] = in_layout(kkt.slot(n + e, n + e));
   // inverse of the mass matrix diagonal, to scale each equation's regularization
   inverse_mass_diagonal.resize(n);
   for (const auto& b : body_models)

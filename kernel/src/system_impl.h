@@ -103,7 +103,10 @@ class SystemImpl {
   KktStructure kkt;
   detail::SparseLdl ldl;
   std::unique_ptr<ThreadTeam> team;  // settings.threads > 1 only
-  std::vector<double> base_values, values;  // KKT values, permuted upper CSC
+  // KKT values, in the factor's layout (SparseLdl::layout_slots): the
+  // assembly's, which factor() hands to the factorization (values then holds
+  // garbage until the next assembly), and solve_refined()'s copy of them
+  std::vector<double> base_values, values, refine_values;
   std::vector<int> mass_slots;          // per body 36 / per shaft 1 slots of the mass blocks
   std::vector<int> equation_diag_slots;
   std::vector<EquationEntry> equation_entries;  // by equation, then column

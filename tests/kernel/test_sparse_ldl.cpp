@@ -509,6 +509,41 @@ TEST(SparseLdl, RejectsMalformedPatterns) {
   EXPECT_EQ(ldl.nnz_L(), 0u);
 }
 
+// The kernel's path: the matrix assembled in the factor's own layout
+// (layout_slots) and handed over by swapping, on one thread and split on a
+// team: the factor and the solutions bitwise those of factorize() from the
+// compressed columns; the vector comes back of the layout's size, and a
+// vector of another size is refused.
+TEST(SparseLdl, TheLayoutPathIsBitwiseTheCompressedColumnsPath) {
+  for (const test::KktModel::Assembled& m : {test::wheeled_kkt(2, 12), test::tracked_kkt(63, 4)}) {
+    SparseLdl a, b;
+    a.analyze(m.n, m.col_ptr, m.row);
+    b.analyze(m.n, m.col_ptr, m.row);
+    ThreadTeam team(2);
+    ASSERT_TRUE(a.factorize(m.val, &team));
+    std::vector<double> layout(b.layout_size(), 0.0);
+    ASSERT_EQ(b.layout_slots().size(), m.val.size());
+    for (std::size_t p = 0; p < m.val.size(); ++p) layout[b.layout_slots()[p]] = m.val[p];
+    ASSERT_TRUE(b.factorize_layout(layout, &team));
+    EXPECT_EQ(layout.size(), b.layout_size());
+    VectorXd xa(m.n), xb(m.n);
+    for (int i = 0; i < m.n; ++i) xa[i] = xb[i] = std::sin(0.7 * i) + 0.1;
+    a.solve(std::span<double>(xa.data(), m.n), &team);
+    b.solve(std::span<double>(xb.data(), m.n), &team);
+    for (int i = 0; i < m.n; ++i) ASSERT_EQ(xa[i], xb[i]) << "row " << i;
+    for (int j = 0; j < m.n; j += 7) ASSERT_EQ(a.pivot(j), b.pivot(j)) << "row " << j;
+    // again, from the vector that came back (refilled as the kernel does)
+    std::fill(layout.begin(), layout.end(), 0.0);
+    for (std::size_t p = 0; p < m.val.size(); ++p) layout[b.layout_slots()[p]] = m.val[p];
+    ASSERT_TRUE(b.factorize_layout(layout));
+    for (int i = 0; i < m.n; ++i) xb[i] = std::sin(0.7 * i) + 0.1;
+    b.solve(std::span<double>(xb.data(), m.n));
+    for (int i = 0; i < m.n; ++i) ASSERT_EQ(xa[i], xb[i]) << "row " << i;
+    std::vector<double> wrong(b.layout_size() + 1, 0.0);
+    EXPECT_THROW(b.factorize_layout(wrong), std::invalid_argument);
+  }
+}
+
 TEST(SparseLdl, FactorizeAndSolveDoNotAllocate) {
   std::mt19937 rng(31);
   const ChainKkt kkt = chain_kkt(19, 1e-10, rng);
@@ -518,12 +553,16 @@ TEST(SparseLdl, FactorizeAndSolveDoNotAllocate) {
   VectorXd x = VectorXd::Ones(m.n);
   const std::span<double> rhs(x.data(), static_cast<std::size_t>(x.size()));
 
+  std::vector<double> layout(ldl.layout_size(), 0.0);
+  for (std::size_t p = 0; p < m.val.size(); ++p) layout[ldl.layout_slots()[p]] = m.val[p];
   const std::size_t before = g_allocations.load();
   bool ok = true;
   for (int repeat = 0; repeat < 3; ++repeat) {
     ok = ldl.factorize(m.val) && ok;
     ldl.solve(rhs);
   }
+  ok = ldl.factorize_layout(layout) && ok;  // a swap: no allocation either
+  ldl.solve(rhs);
   const std::size_t after = g_allocations.load();
   EXPECT_TRUE(ok);
   EXPECT_EQ(after - before, 0u);
