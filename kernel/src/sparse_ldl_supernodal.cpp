@@ -63,20 +63,45 @@ inline Pair load_pair(const double* p) {
 }
 inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
 
+// The dense kernels below take their inner dimension kn as a template
+// argument KN when it is small (a body's 6 columns, a joint's 5 rows: the
+// common source widths), so the loop over k unrolls and the broadcast
+// coefficients stay in registers across the rows; KN = 0 is the general
+// loop.  Either way each sum runs over k ascending from zero: the same
+// numbers.
+constexpr int kMaxUnrolled = 8;
+
+template <int KN>
+struct Coefficients {
+  // b[k ldb] broadcast, for KN > 0 loaded once
+  Pair held[KN > 0 ? KN : 1];
+  const double* b;
+  int ldb;
+  Coefficients(const double* b_, int ldb_) : b(b_), ldb(ldb_) {
+    if constexpr (KN > 0)
+      for (int k = 0; k < KN; ++k) held[k] = Pair{b[k * ldb], b[k * ldb]};
+  }
+  Pair operator[](int k) const {
+    if constexpr (KN > 0) return held[k];
+    else return Pair{b[k * ldb], b[k * ldb]};
+  }
+};
+
 // out[r] = sum over k < kn of a[r + k lda] b[k ldb], r < len rounded up to a
 // multiple of 4: a dense block times a vector.  The sum over k runs in
 // registers, four rows at a time; the rows
 // past len read whatever follows in the panel storage (padded at its end)
 // and their sums are dropped.  Every row sums in the same order.
-void block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
+template <int KN>
+void block_times_vector_n(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb);
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]};
-      s0 += load_pair(ar) * bk;
-      s1 += load_pair(ar + 2) * bk;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      s0 += load_pair(ar + k * lda) * bk[k];
+      s1 += load_pair(ar + k * lda + 2) * bk[k];
     }
     store_pair(out + r, s0);
     store_pair(out + r + 2, s1);
@@ -86,42 +111,44 @@ void block_times_vector(const double* a, int lda, const double* b, int ldb, int 
 // y[r] -= sum over k < kn of a[r + k lda] b[k ldb] for r < len exactly (the
 // panel's own columns: rows past len are another column's); as
 // block_times_vector, the last partial block through a copy
-void subtract_block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+template <int KN>
+void subtract_block_times_vector_n(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb);
   int r = 0;
   for (; r + 4 <= len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]};
-      s0 += load_pair(ar) * bk;
-      s1 += load_pair(ar + 2) * bk;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      s0 += load_pair(ar + k * lda) * bk[k];
+      s1 += load_pair(ar + k * lda + 2) * bk[k];
     }
     store_pair(y + r, load_pair(y + r) - s0);
     store_pair(y + r + 2, load_pair(y + r + 2) - s1);
   }
   if (r < len) {
     double tail[4];
-    block_times_vector(a + r, lda, b, ldb, kn, len - r, tail);
+    block_times_vector_n<KN>(a + r, lda, b, ldb, kn, len - r, tail);
     for (int i = 0; r + i < len; ++i) y[r + i] -= tail[i];
   }
 }
 
 // The same for two coefficient vectors at once (two target columns), each
 // row of a loaded once for both.
-void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
-                             double* out_b, double* out_c) {
+template <int KN>
+void block_times_two_vectors_n(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
+                               double* out_b, double* out_c) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb), ck(c, ldb);
   for (int r = 0; r < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]}, ck = {c[k * ldb], c[k * ldb]};
-      const Pair a0 = load_pair(ar), a1 = load_pair(ar + 2);
-      s0 += a0 * bk;
-      s1 += a1 * bk;
-      t0 += a0 * ck;
-      t1 += a1 * ck;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      const Pair a0 = load_pair(ar + k * lda), a1 = load_pair(ar + k * lda + 2);
+      s0 += a0 * bk[k];
+      s1 += a1 * bk[k];
+      t0 += a0 * ck[k];
+      t1 += a1 * ck[k];
     }
     store_pair(out_b + r, s0);
     store_pair(out_b + r + 2, s1);
@@ -129,6 +156,33 @@ void block_times_two_vectors(const double* a, int lda, const double* b, const do
     store_pair(out_c + r + 2, t1);
   }
 }
+
+// f<KN>(args...) with KN = kn when 1 <= kn <= kMaxUnrolled, else f<0>
+#define MOTIVE_DISPATCH_KN(f, kn, ...)            \
+  switch (kn) {                                  \
+    case 1: return f<1>(__VA_ARGS__);            \
+    case 2: return f<2>(__VA_ARGS__);            \
+    case 3: return f<3>(__VA_ARGS__);            \
+    case 4: return f<4>(__VA_ARGS__);            \
+    case 5: return f<5>(__VA_ARGS__);            \
+    case 6: return f<6>(__VA_ARGS__);            \
+    case 7: return f<7>(__VA_ARGS__);            \
+    case 8: return f<8>(__VA_ARGS__);            \
+    default: return f<0>(__VA_ARGS__);           \
+  }
+static_assert(kMaxUnrolled == 8, "MOTIVE_DISPATCH_KN lists the unrolled widths");
+
+void block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
+  MOTIVE_DISPATCH_KN(block_times_vector_n, kn, a, lda, b, ldb, kn, len, out)
+}
+void subtract_block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+  MOTIVE_DISPATCH_KN(subtract_block_times_vector_n, kn, a, lda, b, ldb, kn, len, y)
+}
+void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
+                             double* out_b, double* out_c) {
+  MOTIVE_DISPATCH_KN(block_times_two_vectors_n, kn, a, lda, b, c, ldb, kn, len, out_b, out_c)
+}
+#undef MOTIVE_DISPATCH_KN
 
 // The solves keep their unknowns interleaved by right-hand side, x[xi R + q]
 // (xw_), so that with two right-hand sides each operation on an unknown is
@@ -464,8 +518,17 @@ void SparseLdl::factorize_region(int g, const double* layout_values) {
       const double inv = 1.0 / dc;
       d_inv[xf + c] = inv;
       min_abs = std::min(min_abs, std::abs(dc));
-      for (int r = c; r < m; ++r) {
-        ld_panel[c * m + r] = pc[r];
+      // column c of L D is the column before its division; two rows at a time
+      double* const ldc = ld_panel + c * m;
+      const Pair inv2 = {inv, inv};
+      int r = c;
+      for (; r + 2 <= m; r += 2) {
+        const Pair v = load_pair(pc + r);
+        store_pair(ldc + r, v);
+        store_pair(pc + r, v * inv2);
+      }
+      if (r < m) {
+        ldc[r] = pc[r];
         pc[r] *= inv;
       }
     }
