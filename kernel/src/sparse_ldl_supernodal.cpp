@@ -88,15 +88,16 @@ struct Coefficients {
 };
 
 // out[r] = sum over k < kn of a[r + k lda] b[k ldb], r < len rounded up to a
-// multiple of 4: a dense block times a vector.  The sum over k runs in
-// registers, four rows at a time; the rows
-// past len read whatever follows in the panel storage (padded at its end)
-// and their sums are dropped.  Every row sums in the same order.
+// multiple of 2: a dense block times a vector.  The sum over k runs in
+// registers, four rows at a time, the last one or two rows as two; the row
+// past len reads whatever follows in the panel storage (padded at its end)
+// and its sum is dropped.  Every row sums in the same order.
 template <int KN>
 void block_times_vector_n(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
   const int n = KN > 0 ? KN : kn;
   const Coefficients<KN> bk(b, ldb);
-  for (int r = 0; r < len; r += 4) {
+  int r = 0;
+  for (; r + 2 < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < n; ++k) {
@@ -105,6 +106,12 @@ void block_times_vector_n(const double* a, int lda, const double* b, int ldb, in
     }
     store_pair(out + r, s0);
     store_pair(out + r + 2, s1);
+  }
+  if (r < len) {
+    Pair s0 = {0.0, 0.0};
+    const double* ar = a + r;
+    for (int k = 0; k < n; ++k) s0 += load_pair(ar + k * lda) * bk[k];
+    store_pair(out + r, s0);
   }
 }
 
@@ -134,13 +141,14 @@ void subtract_block_times_vector_n(const double* a, int lda, const double* b, in
 }
 
 // The same for two coefficient vectors at once (two target columns), each
-// row of a loaded once for both.
+// row of a loaded once for both; out_b and out_c hold len rounded up to 2.
 template <int KN>
 void block_times_two_vectors_n(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
                                double* out_b, double* out_c) {
   const int n = KN > 0 ? KN : kn;
   const Coefficients<KN> bk(b, ldb), ck(c, ldb);
-  for (int r = 0; r < len; r += 4) {
+  int r = 0;
+  for (; r + 2 < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
     for (int k = 0; k < n; ++k) {
@@ -154,6 +162,18 @@ void block_times_two_vectors_n(const double* a, int lda, const double* b, const 
     store_pair(out_b + r + 2, s1);
     store_pair(out_c + r, t0);
     store_pair(out_c + r + 2, t1);
+  }
+  if (r < len) {
+    // the last one or two rows: two
+    Pair s0 = {0.0, 0.0}, t0 = {0.0, 0.0};
+    const double* ar = a + r;
+    for (int k = 0; k < n; ++k) {
+      const Pair a0 = load_pair(ar + k * lda);
+      s0 += a0 * bk[k];
+      t0 += a0 * ck[k];
+    }
+    store_pair(out_b + r, s0);
+    store_pair(out_c + r, t0);
   }
 }
 
