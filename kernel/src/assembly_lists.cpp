@@ -23,8 +23,7 @@ void SystemImpl::build_assembly_lists() {
         const int coord = map.coord[c];
         if (coord < 0) continue;
         const int local = r * map.cols + c;
-        equation_entries.push_back({static_cast<int>(jacobian + local), coord, map.slots[local],
-                                    inverse_mass_diagonal[coord]});
+        equation_entries.push_back({static_cast<int>(jacobian + local), coord, map.slots[local]});
       }
     }
   }

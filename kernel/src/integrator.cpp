@@ -231,7 +231,7 @@ void SystemImpl::assemble_equation(int e) {
     const EquationEntry& entry = equation_entries[k];
     const double j = arena[entry.arena];
     values[entry.slot] += j;
-    scale += j * j * entry.inverse_mass;
+    scale += j * j * inverse_mass_diagonal[entry.coord];
   }
   equation_eps[e] = kRelativeRegularization * scale + 1e-300;
   values[equation_diag_slots[e]] -= equation_eps[e];
@@ -244,6 +244,7 @@ void SystemImpl::assemble_equation(int e) {
 void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
   assemble_blocks(c_damping, c_stiffness);
   double* r = residual.data();
+  const double* const inverse_mass = inverse_mass_diagonal.data();
   for (int e = 0; e < m; ++e) {
     const EquationEntry* first = equation_entries.data() + equation_entry_begin[e];
     const EquationEntry* last = equation_entries.data() + equation_entry_begin[e + 1];
@@ -256,7 +257,7 @@ void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
         jv += j * velocity[p->coord];
         r[p->coord] += j * l;
         values[p->slot] += j;
-        scale += j * j * p->inverse_mass;
+        scale += j * j * inverse_mass[p->coord];
       }
       equation_eps[e] = kRelativeRegularization * scale + 1e-300;
       values[equation_diag_slots[e]] -= equation_eps[e];

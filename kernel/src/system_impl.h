@@ -51,9 +51,8 @@ struct ElementMap {
 // matrices (the damping entry follows the stiffness one by cols^2).
 struct EquationEntry {
   int arena;  // index of the Jacobian entry in the arena
-  int coord;  // its velocity coordinate
+  int coord;  // its velocity coordinate (inverse_mass_diagonal[coord]: the regularization's scale)
   int slot;   // its KKT slot
-  double inverse_mass;  // of the coordinate: the equation's regularization scale
 };
 struct MatrixEntry {
   int arena;  // index of the stiffness entry in the arena
