@@ -260,6 +260,22 @@ Lane<R> dot_lanes(const double* a, const double* g, int len) {
   return v;
 }
 
+// the same for two right-hand sides gathered apart, g0[r] and g1[r]: a pair
+// of rows of a loaded once for both (the even and odd rows are a Pair's
+// lanes: the same sums)
+inline Pair dot_two(const double* a, const double* g0, const double* g1, int len) {
+  Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
+  int r = 0;
+  for (; r + 2 <= len; r += 2) {
+    const Pair ar = load_pair(a + r);
+    s0 += ar * load_pair(g0 + r);
+    s1 += ar * load_pair(g1 + r);
+  }
+  Pair v = {s0[0] + s0[1], s1[0] + s1[1]};
+  if (r < len) v += Pair{a[r], a[r]} * Pair{g0[r], g1[r]};
+  return v;
+}
+
 }  // namespace
 
 void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vector<int>& col_count,
@@ -626,11 +642,23 @@ void SparseLdl::backward_region(int g, double* x, double* work) const {
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
     const int* const ri = sn_row_bwd_.data() + r0 + w;
-    for (int r = 0; r < below; ++r) store_lane<R>(work + r * R, load_lane<R>(x + ri[r] * R));
+    // the rows below, gathered (two right-hand sides apart: dot_two)
+    double* const g1 = work + sn_max_rows_ + 8;
+    if constexpr (R == 2) {
+      for (int r = 0; r < below; ++r) {
+        work[r] = x[2 * ri[r]];
+        g1[r] = x[2 * ri[r] + 1];
+      }
+    } else {
+      for (int r = 0; r < below; ++r) work[r] = x[ri[r]];
+    }
     double* const xf = x + f * R;
     for (int c = w - 1; c >= 0; --c) {
       const double* const pc = panel + c * m;
-      Lane<R> xv = load_lane<R>(xf + c * R) - dot_lanes<R>(pc + w, work, below);
+      Lane<R> dot;
+      if constexpr (R == 2) dot = dot_two(pc + w, work, g1, below);
+      else dot = dot_lanes<R>(pc + w, work, below);
+      Lane<R> xv = load_lane<R>(xf + c * R) - dot;
       for (int r = c + 1; r < w; ++r) xv -= splat<R>(pc[r]) * load_lane<R>(xf + r * R);
       store_lane<R>(xf + c * R, xv);
     }
