@@ -151,6 +151,7 @@ class SparseLdl {
     int first;  // its rows [first, last) fall in the target's columns
     int last;
     int map;    // upd_map_[map + i - first]: target row of source row i >= first
+    bool contiguous;  // those target rows are consecutive (a plain subtraction)
   };
   // What one region's pass writes besides L: its first failed pivot (a
   // caller's row) and smallest pivot, its scratch and, for a group, its

@@ -412,7 +412,7 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
       const int t = sn_of[sn_row_[r0 + i]];
       int last = i;
       while (last < m && sn_row_[r0 + last] < sn_col_[t + 1]) ++last;
-      into[t].push_back(Update{d, i, last, static_cast<int>(upd_map_.size())});
+      const int map = static_cast<int>(upd_map_.size());
       const int t0 = sn_row_ptr_[t], tm = sn_row_ptr_[t + 1] - t0;
       int q = 0;
       for (int r = i; r < m; ++r) {
@@ -421,6 +421,9 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
           throw std::logic_error("SparseLdl: a supernode's rows are not in its ancestor's");
         upd_map_.push_back(q);
       }
+      bool contiguous = true;
+      for (int r = i; r < m; ++r) contiguous &= upd_map_[map + r - i] == upd_map_[map] + (r - i);
+      into[t].push_back(Update{d, i, last, map, contiguous});
       i = last;
     }
   }
@@ -491,6 +494,22 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
     if (i + 1 < up.last) {
       block_times_two_vectors(src + i, sm, ld_src + i, ld_src + i + 1, sm, sw, len, acc, acc2);
       double* const target1 = target_panel + map[1] * m;
+      if (up.contiguous) {
+        // target rows map[0] + r: the same subtractions, two rows at a time
+        double* const y = target + map[0];
+        double* const z = target1 + map[0];
+        y[0] -= acc[0];
+        int r = 1;
+        for (; r + 2 <= len; r += 2) {
+          store_pair(y + r, load_pair(y + r) - load_pair(acc + r));
+          store_pair(z + r, load_pair(z + r) - load_pair(acc2 + r));
+        }
+        if (r < len) {
+          y[r] -= acc[r];
+          z[r] -= acc2[r];
+        }
+        continue;
+      }
       target[map[0]] -= acc[0];
       for (int r = 1; r < len; ++r) {
         target[map[r]] -= acc[r];
