@@ -27,6 +27,7 @@
 // iteration matrix; the residuals are exact, so this only affects the
 // convergence rate.
 #include "system_impl.h"
+#include "exp_map.h"
 #include "format_number.h"
 
 #include "contact_stage.h"
@@ -38,17 +39,6 @@
 namespace motive {
 
 namespace {
-
-Quat exp_map(const Vec3& theta) {
-  const double a = theta.norm();
-  if (a < 1e-8) {
-    // second-order series keeps the unit norm to round-off
-    Quat q(1 - a * a / 8, theta.x() / 2, theta.y() / 2, theta.z() / 2);
-    return q.normalized();
-  }
-  const double s = std::sin(a / 2) / a;
-  return Quat(std::cos(a / 2), theta.x() * s, theta.y() * s, theta.z() * s);
-}
 
 Mat3 skew(const Vec3& v) {
   Mat3 m;
@@ -110,7 +100,7 @@ void SystemImpl::set_positions_from(const Eigen::VectorXd& inc) {
     if (o < 0) continue;
     BodyKinematics& b = bodies[i];
     b.p_W = p0[i] + inc.segment<3>(o);
-    b.q_WB = (q0[i] * exp_map(inc.segment<3>(o + 3))).normalized();
+    b.q_WB = (q0[i] * detail::exp_map(inc.segment<3>(o + 3))).normalized();
     b.R_WB = b.q_WB.toRotationMatrix();
   }
   for (std::size_t i = 0; i < shaft_models.size(); ++i)

@@ -1,5 +1,6 @@
 motive_add_test(test_sparse_ldl kernel/test_sparse_ldl.cpp)
 motive_add_test(test_min_fill_order kernel/test_min_fill_order.cpp)
+motive_add_test(test_exp_map kernel/test_exp_map.cpp)
 motive_add_test(test_thread_team kernel/test_thread_team.cpp)
 motive_add_test(test_parallel_step kernel/test_parallel_step.cpp)
 motive_add_test(test_joints kernel/test_joints.cpp)
