@@ -27,6 +27,7 @@
 // iteration matrix; the residuals are exact, so this only affects the
 // convergence rate.
 #include "system_impl.h"
+#include "exp_map.h"
 #include "format_number.h"
 
 #include "contact_stage.h"
@@ -38,17 +39,6 @@
 namespace motive {
 
 namespace {
-
-Quat exp_map(const Vec3& theta) {
-  const double a = theta.norm();
-  if (a < 1e-8) {
-    // second-order series keeps the unit norm to round-off
-    Quat q(1 - a * a / 8, theta.x() / 2, theta.y() / 2, theta.z() / 2);
-    return q.normalized();
-  }
-  const double s = std::sin(a / 2) / a;
-  return Quat(std::cos(a / 2), theta.x() * s, theta.y() * s, theta.z() * s);
-}
 
 Mat3 skew(const Vec3& v) {
   Mat3 m;
@@ -110,7 +100,7 @@ void SystemImpl::set_positions_from(const Eigen::VectorXd& inc) {
     if (o < 0) continue;
     BodyKinematics& b = bodies[i];
     b.p_W = p0[i] + inc.segment<3>(o);
-    b.q_WB = (q0[i] * exp_map(inc.segment<3>(o + 3))).normalized();
+    b.q_WB = (q0[i] * detail::exp_map(inc.segment<3>(o + 3))).normalized();
     b.R_WB = b.q_WB.toRotationMatrix();
   }
   for (std::size_t i = 0; i < shaft_models.size(); ++i)
@@ -231,7 +221,7 @@ void SystemImpl::assemble_equation(int e) {
     const EquationEntry& entry = equation_entries[k];
     const double j = arena[entry.arena];
     values[entry.slot] += j;
-    scale += j * j * entry.inverse_mass;
+    scale += j * j * inverse_mass_diagonal[entry.coord];
   }
   equation_eps[e] = kRelativeRegularization * scale + 1e-300;
   values[equation_diag_slots[e]] -= equation_eps[e];
@@ -244,6 +234,7 @@ void SystemImpl::assemble_equation(int e) {
 void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
   assemble_blocks(c_damping, c_stiffness);
   double* r = residual.data();
+  const double* const inverse_mass = inverse_mass_diagonal.data();
   for (int e = 0; e < m; ++e) {
     const EquationEntry* first = equation_entries.data() + equation_entry_begin[e];
     const EquationEntry* last = equation_entries.data() + equation_entry_begin[e + 1];
@@ -256,7 +247,7 @@ void SystemImpl::assemble_step(double c_damping, double c_stiffness) {
         jv += j * velocity[p->coord];
         r[p->coord] += j * l;
         values[p->slot] += j;
-        scale += j * j * p->inverse_mass;
+        scale += j * j * inverse_mass[p->coord];
       }
       equation_eps[e] = kRelativeRegularization * scale + 1e-300;
       values[equation_diag_slots[e]] -= equation_eps[e];
@@ -294,10 +285,12 @@ void SystemImpl::solve(Eigen::VectorXd& x) {
 // the one-shot solves of finalize() that no Newton iteration corrects.
 void SystemImpl::solve_refined(Eigen::VectorXd& x) {
   kkt_rhs = x;
+  refine_values = values;  // factor() takes `values` (SparseLdl::factorize_layout)
   factor();
   solve(x);
   const auto& cp = kkt.col_ptr();
   const auto& ri = kkt.row_idx();
+  const std::vector<int>& layout = ldl.layout_slots();  // where `values` keeps entry p
   for (int pass = 0; pass < 3; ++pass) {
     // r = b - A x in elimination order, A = stored upper triangle + eps back on equations
     for (int i = 0; i < kkt.size(); ++i) {
@@ -307,8 +300,9 @@ void SystemImpl::solve_refined(Eigen::VectorXd& x) {
     for (int c = 0; c < kkt.size(); ++c)
       for (int p = cp[c]; p < cp[c + 1]; ++p) {
         const int r = ri[p];
-        rhs_perm[r] -= values[p] * rhs_perm2[c];
-        if (r != c) rhs_perm[c] -= values[p] * rhs_perm2[r];
+        const double a = refine_values[layout[p]];
+        rhs_perm[r] -= a * rhs_perm2[c];
+        if (r != c) rhs_perm[c] -= a * rhs_perm2[r];
       }
     for (int e = 0; e < m; ++e) rhs_perm[kkt.permuted(n + e)] -= equation_eps[e] * x[n + e];
     ldl.solve(std::span<double>(rhs_perm.data(), rhs_perm.size()), team.get());
@@ -330,7 +324,7 @@ void SystemImpl::solve2(Eigen::VectorXd& a, Eigen::VectorXd& b) {
 }
 
 void SystemImpl::factor() {
-  if (!ldl.factorize(values, team.get())) {
+  if (!ldl.factorize_layout(values, team.get())) {
     const int bad = ldl.bad_pivot();
     int natural = -1;
     for (int i = 0; i < kkt.size(); ++i)

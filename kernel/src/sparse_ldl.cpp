@@ -137,11 +137,37 @@ bool SparseLdl::factorize(std::span<const double> values, ThreadTeam* team) {
   if (values.size() != n_values_)
     throw std::invalid_argument("SparseLdl::factorize: " + std::to_string(values.size()) +
                                 " values for a pattern of " + std::to_string(n_values_));
+  // into the layout: A's entries in their slots, zeros elsewhere
+  std::fill(layout_scratch_.begin(), layout_scratch_.end(), 0.0);
+  for (std::size_t p = 0; p < values.size(); ++p) layout_scratch_[layout_slot_[p]] = values[p];
   factorized_ = false;
   bad_pivot_ = -1;
   min_abs_pivot_ = 0.0;
-  factorized_ = factorize_supernodal(values, team);
+  factorized_ = factorize_supernodal(layout_scratch_.data(), team);
   return factorized_;
+}
+
+bool SparseLdl::factorize_layout(std::vector<double>& layout_values, ThreadTeam* team) {
+  if (layout_values.size() != sn_val_.size())
+    throw std::invalid_argument("SparseLdl::factorize_layout: " + std::to_string(layout_values.size()) +
+                                " values for a layout of " + std::to_string(sn_val_.size()));
+  sn_val_.swap(layout_values);
+  factorized_ = false;
+  bad_pivot_ = -1;
+  min_abs_pivot_ = 0.0;
+  factorized_ = factorize_supernodal(sn_val_.data(), team);
+  return factorized_;
+}
+
+double SparseLdl::pivot(int j) const {
+  if (!factorized_) throw std::logic_error("SparseLdl::pivot: no successful factorize()");
+  if (j < 0 || j >= n_) throw std::invalid_argument("SparseLdl::pivot: row " + std::to_string(j) + " of " + std::to_string(n_));
+  // the new index of row j, then its place among the pivots (xi)
+  int k = j;
+  if (!order_.empty()) k = static_cast<int>(std::find(order_.begin(), order_.end(), j) - order_.begin());
+  int g = 0;
+  while (g + 1 < kRegions && k >= region_[g + 1]) ++g;
+  return 1.0 / d_inv_[k + x_region_[g]];
 }
 
 void SparseLdl::solve(std::span<double> rhs_in_out, ThreadTeam* team) {

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -62,108 +63,217 @@ inline Pair load_pair(const double* p) {
 }
 inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
 
+// The dense kernels below take their inner dimension kn as a template
+// argument KN when it is small (a body's 6 columns, a joint's 5 rows: the
+// common source widths), so the loop over k unrolls and the broadcast
+// coefficients stay in registers across the rows; KN = 0 is the general
+// loop.  Either way each sum runs over k ascending from zero: the same
+// numbers.
+constexpr int kMaxUnrolled = 8;
+
+template <int KN>
+struct Coefficients {
+  // b[k ldb] broadcast, for KN > 0 loaded once
+  Pair held[KN > 0 ? KN : 1];
+  const double* b;
+  int ldb;
+  Coefficients(const double* b_, int ldb_) : b(b_), ldb(ldb_) {
+    if constexpr (KN > 0)
+      for (int k = 0; k < KN; ++k) held[k] = Pair{b[k * ldb], b[k * ldb]};
+  }
+  Pair operator[](int k) const {
+    if constexpr (KN > 0) return held[k];
+    else return Pair{b[k * ldb], b[k * ldb]};
+  }
+};
+
 // out[r] = sum over k < kn of a[r + k lda] b[k ldb], r < len rounded up to a
-// multiple of 4: a dense block times a vector.  The sum over k runs in
-// registers, four rows at a time; the rows
-// past len read whatever follows in the panel storage (padded at its end)
-// and their sums are dropped.  Every row sums in the same order.
-void block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
-  for (int r = 0; r < len; r += 4) {
+// multiple of 2: a dense block times a vector.  The sum over k runs in
+// registers, four rows at a time, the last one or two rows as two; the row
+// past len reads whatever follows in the panel storage (padded at its end)
+// and its sum is dropped.  Every row sums in the same order.
+template <int KN>
+void block_times_vector_n(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb);
+  int r = 0;
+  for (; r + 2 < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]};
-      s0 += load_pair(ar) * bk;
-      s1 += load_pair(ar + 2) * bk;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      s0 += load_pair(ar + k * lda) * bk[k];
+      s1 += load_pair(ar + k * lda + 2) * bk[k];
     }
     store_pair(out + r, s0);
     store_pair(out + r + 2, s1);
+  }
+  if (r < len) {
+    Pair s0 = {0.0, 0.0};
+    const double* ar = a + r;
+    for (int k = 0; k < n; ++k) s0 += load_pair(ar + k * lda) * bk[k];
+    store_pair(out + r, s0);
   }
 }
 
 // y[r] -= sum over k < kn of a[r + k lda] b[k ldb] for r < len exactly (the
 // panel's own columns: rows past len are another column's); as
 // block_times_vector, the last partial block through a copy
-void subtract_block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+template <int KN>
+void subtract_block_times_vector_n(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb);
   int r = 0;
   for (; r + 4 <= len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]};
-      s0 += load_pair(ar) * bk;
-      s1 += load_pair(ar + 2) * bk;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      s0 += load_pair(ar + k * lda) * bk[k];
+      s1 += load_pair(ar + k * lda + 2) * bk[k];
     }
     store_pair(y + r, load_pair(y + r) - s0);
     store_pair(y + r + 2, load_pair(y + r + 2) - s1);
   }
   if (r < len) {
     double tail[4];
-    block_times_vector(a + r, lda, b, ldb, kn, len - r, tail);
+    block_times_vector_n<KN>(a + r, lda, b, ldb, kn, len - r, tail);
     for (int i = 0; r + i < len; ++i) y[r + i] -= tail[i];
   }
 }
 
 // The same for two coefficient vectors at once (two target columns), each
-// row of a loaded once for both.
-void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
-                             double* out_b, double* out_c) {
-  for (int r = 0; r < len; r += 4) {
+// row of a loaded once for both; out_b and out_c hold len rounded up to 2.
+template <int KN>
+void block_times_two_vectors_n(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
+                               double* out_b, double* out_c) {
+  const int n = KN > 0 ? KN : kn;
+  const Coefficients<KN> bk(b, ldb), ck(c, ldb);
+  int r = 0;
+  for (; r + 2 < len; r += 4) {
     Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0}, t0 = {0.0, 0.0}, t1 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair bk = {b[k * ldb], b[k * ldb]}, ck = {c[k * ldb], c[k * ldb]};
-      const Pair a0 = load_pair(ar), a1 = load_pair(ar + 2);
-      s0 += a0 * bk;
-      s1 += a1 * bk;
-      t0 += a0 * ck;
-      t1 += a1 * ck;
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      const Pair a0 = load_pair(ar + k * lda), a1 = load_pair(ar + k * lda + 2);
+      s0 += a0 * bk[k];
+      s1 += a1 * bk[k];
+      t0 += a0 * ck[k];
+      t1 += a1 * ck[k];
     }
     store_pair(out_b + r, s0);
     store_pair(out_b + r + 2, s1);
     store_pair(out_c + r, t0);
     store_pair(out_c + r + 2, t1);
   }
-}
-
-// out[q][r] = sum over k < kn of a[r + k lda] x[q][first + k] for R
-// vectors, r < len rounded up to a multiple of 2 (the solves' product of the
-// rows below a supernode's diagonal block with its unknowns)
-template <int R>
-void block_times_vectors(const double* a, int lda, double* const (&x)[R], int first, int kn, int len, double* (&out)[R]) {
-  for (int r = 0; r < len; r += 2) {
-    Pair s[R];
-    for (int q = 0; q < R; ++q) s[q] = Pair{0.0, 0.0};
+  if (r < len) {
+    // the last one or two rows: two
+    Pair s0 = {0.0, 0.0}, t0 = {0.0, 0.0};
     const double* ar = a + r;
-    for (int k = 0; k < kn; ++k) {
-      const Pair ak = load_pair(ar);
-      for (int q = 0; q < R; ++q) {
-        const double xk = x[q][first + k];
-        s[q] += ak * Pair{xk, xk};
-      }
-      ar += lda;
+    for (int k = 0; k < n; ++k) {
+      const Pair a0 = load_pair(ar + k * lda);
+      s0 += a0 * bk[k];
+      t0 += a0 * ck[k];
     }
-    for (int q = 0; q < R; ++q) store_pair(out[q] + r, s[q]);
+    store_pair(out_b + r, s0);
+    store_pair(out_c + r, t0);
   }
 }
 
-// v[q] = sum over r < len of a[r] g[q][r], for R vectors
+// f<KN>(args...) with KN = kn when 1 <= kn <= kMaxUnrolled, else f<0>
+#define MOTIVE_DISPATCH_KN(f, kn, ...)            \
+  switch (kn) {                                  \
+    case 1: return f<1>(__VA_ARGS__);            \
+    case 2: return f<2>(__VA_ARGS__);            \
+    case 3: return f<3>(__VA_ARGS__);            \
+    case 4: return f<4>(__VA_ARGS__);            \
+    case 5: return f<5>(__VA_ARGS__);            \
+    case 6: return f<6>(__VA_ARGS__);            \
+    case 7: return f<7>(__VA_ARGS__);            \
+    case 8: return f<8>(__VA_ARGS__);            \
+    default: return f<0>(__VA_ARGS__);           \
+  }
+static_assert(kMaxUnrolled == 8, "MOTIVE_DISPATCH_KN lists the unrolled widths");
+
+void block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* out) {
+  MOTIVE_DISPATCH_KN(block_times_vector_n, kn, a, lda, b, ldb, kn, len, out)
+}
+void subtract_block_times_vector(const double* a, int lda, const double* b, int ldb, int kn, int len, double* y) {
+  MOTIVE_DISPATCH_KN(subtract_block_times_vector_n, kn, a, lda, b, ldb, kn, len, y)
+}
+void block_times_two_vectors(const double* a, int lda, const double* b, const double* c, int ldb, int kn, int len,
+                             double* out_b, double* out_c) {
+  MOTIVE_DISPATCH_KN(block_times_two_vectors_n, kn, a, lda, b, c, ldb, kn, len, out_b, out_c)
+}
+#undef MOTIVE_DISPATCH_KN
+
+// The solves keep their unknowns interleaved by right-hand side, x[xi R + q]
+// (xw_), so that with two right-hand sides each operation on an unknown is
+// one SSE2 operation on both: a lane is a Pair for R = 2, a double for R = 1.
+// Each lane's arithmetic is that of the scalar loops, in their order.
 template <int R>
-void dots(const double* a, double* const (&g)[R], int len, double (&v)[R]) {
-  Pair s[R];
-  for (int q = 0; q < R; ++q) s[q] = Pair{0.0, 0.0};
+using Lane = std::conditional_t<R == 2, Pair, double>;
+template <int R>
+inline Lane<R> load_lane(const double* p) {
+  if constexpr (R == 2) return load_pair(p);
+  else return *p;
+}
+template <int R>
+inline void store_lane(double* p, Lane<R> v) {
+  if constexpr (R == 2) store_pair(p, v);
+  else *p = v;
+}
+template <int R>
+inline Lane<R> splat(double a) {
+  if constexpr (R == 2) return Pair{a, a};
+  else return a;
+}
+
+// out[r R + q] = sum over k < kn of a[r + k lda] x[k R + q], r < len rounded
+// up to a multiple of 2 (the rows below a supernode's diagonal block times
+// its unknowns; out holds 2 (len + 1) lanes)
+template <int R>
+void block_times_lanes(const double* a, int lda, const double* x, int kn, int len, double* out) {
+  for (int r = 0; r < len; r += 2) {
+    Lane<R> s0 = splat<R>(0.0), s1 = splat<R>(0.0);
+    const double* ar = a + r;
+    for (int k = 0; k < kn; ++k) {
+      const Lane<R> xk = load_lane<R>(x + k * R);
+      s0 += splat<R>(ar[0]) * xk;
+      s1 += splat<R>(ar[1]) * xk;
+      ar += lda;
+    }
+    store_lane<R>(out + r * R, s0);
+    store_lane<R>(out + (r + 1) * R, s1);
+  }
+}
+
+// sum over r < len of a[r] g[r R + q], the even rows and the odd rows summed
+// apart, then together, then the last odd one
+template <int R>
+Lane<R> dot_lanes(const double* a, const double* g, int len) {
+  Lane<R> even = splat<R>(0.0), odd = splat<R>(0.0);
+  int r = 0;
+  for (; r + 2 <= len; r += 2) {
+    even += splat<R>(a[r]) * load_lane<R>(g + r * R);
+    odd += splat<R>(a[r + 1]) * load_lane<R>(g + (r + 1) * R);
+  }
+  Lane<R> v = even + odd;
+  if (r < len) v += splat<R>(a[r]) * load_lane<R>(g + r * R);
+  return v;
+}
+
+// the same for two right-hand sides gathered apart, g0[r] and g1[r]: a pair
+// of rows of a loaded once for both (the even and odd rows are a Pair's
+// lanes: the same sums)
+inline Pair dot_two(const double* a, const double* g0, const double* g1, int len) {
+  Pair s0 = {0.0, 0.0}, s1 = {0.0, 0.0};
   int r = 0;
   for (; r + 2 <= len; r += 2) {
     const Pair ar = load_pair(a + r);
-    for (int q = 0; q < R; ++q) s[q] += ar * load_pair(g[q] + r);
+    s0 += ar * load_pair(g0 + r);
+    s1 += ar * load_pair(g1 + r);
   }
-  for (int q = 0; q < R; ++q) {
-    v[q] = s[q][0] + s[q][1];
-    if (r < len) v[q] += a[r] * g[q][r];
-  }
+  Pair v = {s0[0] + s0[1], s1[0] + s1[1]};
+  if (r < len) v += Pair{a[r], a[r]} * Pair{g0[r], g1[r]};
+  return v;
 }
 
 }  // namespace
@@ -280,26 +390,14 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
     return static_cast<int>(std::lower_bound(first, last, i) - first);
   };
   // A's upper entry (i, k) is L's lower (max, min) in the new numbering:
-  // column min's supernode; listed by supernode, so region by region
-  {
-    std::vector<std::vector<std::pair<int, int>>> by_sn(ns);
-    for (int k = 0; k < n; ++k) {
-      for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
-        const int a = new_of[row_idx[p]], b = new_of[k];
-        const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
-        const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
-        by_sn[s].emplace_back(p, sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r));
-      }
-    }
-    a_ptr_.assign(1, 0);
-    a_src_.clear();
-    a_dst_.clear();
-    for (const auto& list : by_sn) {
-      for (auto [p, slot] : list) {
-        a_src_.push_back(p);
-        a_dst_.push_back(slot);
-      }
-      a_ptr_.push_back(static_cast<int>(a_src_.size()));
+  // column min's supernode, its panel's slot of that row
+  layout_slot_.assign(row_idx.size(), 0);
+  for (int k = 0; k < n; ++k) {
+    for (int p = col_ptr[k]; p < col_ptr[k + 1]; ++p) {
+      const int a = new_of[row_idx[p]], b = new_of[k];
+      const int c = std::min(a, b), r = std::max(a, b), s = sn_of[c];
+      const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
+      layout_slot_[p] = sn_val_ptr_[s] + (c - sn_col_[s]) * m + row_pos(s, r);
     }
   }
 
@@ -314,7 +412,7 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
       const int t = sn_of[sn_row_[r0 + i]];
       int last = i;
       while (last < m && sn_row_[r0 + last] < sn_col_[t + 1]) ++last;
-      into[t].push_back(Update{d, i, last, static_cast<int>(upd_map_.size())});
+      const int map = static_cast<int>(upd_map_.size());
       const int t0 = sn_row_ptr_[t], tm = sn_row_ptr_[t + 1] - t0;
       int q = 0;
       for (int r = i; r < m; ++r) {
@@ -323,6 +421,9 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
           throw std::logic_error("SparseLdl: a supernode's rows are not in its ancestor's");
         upd_map_.push_back(q);
       }
+      bool contiguous = true;
+      for (int r = i; r < m; ++r) contiguous &= upd_map_[map + r - i] == upd_map_[map] + (r - i);
+      into[t].push_back(Update{d, i, last, map, contiguous});
       i = last;
     }
   }
@@ -346,8 +447,9 @@ void SparseLdl::build_supernodes(const std::vector<int>& parent, const std::vect
   // kernels' reads past a panel's end
   sn_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
   ld_val_.assign(static_cast<std::size_t>(slots) + kPad, 0.0);
+  layout_scratch_.assign(sn_val_.size(), 0.0);
   d_inv_.assign(static_cast<std::size_t>(n) + kRegions * kPad, 0.0);
-  for (auto& x : x_) x.assign(split ? static_cast<std::size_t>(x_part_[kGroups - 1] + top_count + kPad) : 0, 0.0);
+  xw_.assign(2 * static_cast<std::size_t>(split ? x_part_[kGroups - 1] + top_count + kPad : n + kPad), 0.0);
   // each region's scratch (two columns' updates, or the rows below a
   // supernode for each of two right-hand sides) and, for a group, its
   // updates of the top's panels, kPad doubles from any other's
@@ -392,6 +494,22 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
     if (i + 1 < up.last) {
       block_times_two_vectors(src + i, sm, ld_src + i, ld_src + i + 1, sm, sw, len, acc, acc2);
       double* const target1 = target_panel + map[1] * m;
+      if (up.contiguous) {
+        // target rows map[0] + r: the same subtractions, two rows at a time
+        double* const y = target + map[0];
+        double* const z = target1 + map[0];
+        y[0] -= acc[0];
+        int r = 1;
+        for (; r + 2 <= len; r += 2) {
+          store_pair(y + r, load_pair(y + r) - load_pair(acc + r));
+          store_pair(z + r, load_pair(z + r) - load_pair(acc2 + r));
+        }
+        if (r < len) {
+          y[r] -= acc[r];
+          z[r] -= acc2[r];
+        }
+        continue;
+      }
       target[map[0]] -= acc[0];
       for (int r = 1; r < len; ++r) {
         target[map[r]] -= acc[r];
@@ -410,7 +528,7 @@ void SparseLdl::apply_update(const Update& up, double* target_panel, int m, doub
 // division by D_cc, and it is what both kinds of update multiply by.  The
 // top first adds the groups' updates of its panels (group 0's, then group
 // 1's); a group ends with its updates of the top's panels, into its buffer.
-void SparseLdl::factorize_region(int g, std::span<const double> values) {
+void SparseLdl::factorize_region(int g, const double* layout_values) {
   constexpr int kTop = kGroups;
   Worker& wk = worker_[g];
   wk.bad = -1;
@@ -420,14 +538,17 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
   double* const d_inv = d_inv_.data();
   double* const acc = wk.acc;
   double min_abs = std::numeric_limits<double>::infinity();
+  // the region's panels: A's entries, zeros elsewhere (the layout), in one
+  // copy unless they are there (factorize_layout); a supernode's panel is
+  // only written while it is processed
+  if (layout_values != lx)
+    std::copy(layout_values + val_region_[g], layout_values + val_region_[g + 1], lx + val_region_[g]);
   for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
     const int w = sn_col_[s + 1] - sn_col_[s], xf = sn_xi_[s];
     const int m = sn_row_ptr_[s + 1] - sn_row_ptr_[s];
     double* const panel = lx + sn_val_ptr_[s];
     double* const ld_panel = ldx + sn_val_ptr_[s];
-    // the panel: A's entries, zeros elsewhere, then (top) the groups' updates
-    std::fill(panel, panel + m * w, 0.0);
-    for (int a = a_ptr_[s]; a < a_ptr_[s + 1]; ++a) lx[a_dst_[a]] = values[a_src_[a]];
+    // then (top) the groups' updates
     if (add_groups) {
       for (int q = 0; q < kGroups; ++q) {
         const double* const buf = worker_[q].top_buf + (sn_val_ptr_[s] - val_region_[kTop]);
@@ -452,8 +573,17 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
       const double inv = 1.0 / dc;
       d_inv[xf + c] = inv;
       min_abs = std::min(min_abs, std::abs(dc));
-      for (int r = c; r < m; ++r) {
-        ld_panel[c * m + r] = pc[r];
+      // column c of L D is the column before its division; two rows at a time
+      double* const ldc = ld_panel + c * m;
+      const Pair inv2 = {inv, inv};
+      int r = c;
+      for (; r + 2 <= m; r += 2) {
+        const Pair v = load_pair(pc + r);
+        store_pair(ldc + r, v);
+        store_pair(pc + r, v * inv2);
+      }
+      if (r < m) {
+        ldc[r] = pc[r];
         pc[r] *= inv;
       }
     }
@@ -471,7 +601,7 @@ void SparseLdl::factorize_region(int g, std::span<const double> values) {
   }
 }
 
-bool SparseLdl::factorize_supernodal(std::span<const double> values, ThreadTeam* team) {
+bool SparseLdl::factorize_supernodal(const double* values, ThreadTeam* team) {
   constexpr int kTop = kGroups;
   if (split_.on) {
     each_group(team, [&](int g) { factorize_region(g, values); });
@@ -497,99 +627,103 @@ bool SparseLdl::factorize_supernodal(std::span<const double> values, ThreadTeam*
 
 // L z = b over one region's supernodes (the diagonal block's triangle, then
 // the rows below as one dense product scattered: a group's top rows into
-// its partial sums), then D for the region's rows.
+// its partial sums), then D for the region's rows; x interleaved (xw_).
 template <int R>
-void SparseLdl::forward_region(int g, double* const (&xs)[R], double* work) const {
+void SparseLdl::forward_region(int g, double* x, double* work) const {
   const double* const lx = sn_val_.data();
-  const int stride = sn_max_rows_ + 8;
   for (int s = sn_region_[g]; s < sn_region_[g + 1]; ++s) {
     const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
+    double* const xf = x + f * R;
     for (int c = 0; c < w; ++c) {
       const double* const pc = panel + c * m;
-      double xc[R];
-      for (int q = 0; q < R; ++q) xc[q] = xs[q][f + c];
-      for (int r = c + 1; r < w; ++r)
-        for (int q = 0; q < R; ++q) xs[q][f + r] -= pc[r] * xc[q];
+      const Lane<R> xc = load_lane<R>(xf + c * R);
+      for (int r = c + 1; r < w; ++r) store_lane<R>(xf + r * R, load_lane<R>(xf + r * R) - splat<R>(pc[r]) * xc);
     }
     if (below == 0) continue;
-    double* acc[R];
-    for (int q = 0; q < R; ++q) acc[q] = work + q * stride;
-    block_times_vectors<R>(panel + w, m, xs, f, w, below, acc);
+    block_times_lanes<R>(panel + w, m, xf, w, below, work);
     const int* const ri = sn_row_fwd_.data() + r0 + w;
     for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) xs[q][ri[r]] -= acc[q][r];
+      store_lane<R>(x + ri[r] * R, load_lane<R>(x + ri[r] * R) - load_lane<R>(work + r * R));
   }
   const int x0 = region_[g] + x_region_[g], x1 = region_[g + 1] + x_region_[g];
-  for (int q = 0; q < R; ++q)
-    for (int j = x0; j < x1; ++j) xs[q][j] *= d_inv_[j];
+  for (int j = x0; j < x1; ++j) store_lane<R>(x + j * R, load_lane<R>(x + j * R) * splat<R>(d_inv_[j]));
 }
 
 // L^T x = z over one region's supernodes, last first, the rows below each
 // gathered once
 template <int R>
-void SparseLdl::backward_region(int g, double* const (&xs)[R], double* work) const {
+void SparseLdl::backward_region(int g, double* x, double* work) const {
   const double* const lx = sn_val_.data();
-  const int stride = sn_max_rows_ + 8;
   for (int s = sn_region_[g + 1] - 1; s >= sn_region_[g]; --s) {
     const int f = sn_xi_[s], w = sn_col_[s + 1] - sn_col_[s];
     const int r0 = sn_row_ptr_[s], m = sn_row_ptr_[s + 1] - r0, below = m - w;
     const double* const panel = lx + sn_val_ptr_[s];
     const int* const ri = sn_row_bwd_.data() + r0 + w;
-    double* gathered[R];
-    for (int q = 0; q < R; ++q) gathered[q] = work + q * stride;
-    for (int r = 0; r < below; ++r)
-      for (int q = 0; q < R; ++q) gathered[q][r] = xs[q][ri[r]];
+    // the rows below, gathered (two right-hand sides apart: dot_two)
+    double* const g1 = work + sn_max_rows_ + 8;
+    if constexpr (R == 2) {
+      for (int r = 0; r < below; ++r) {
+        work[r] = x[2 * ri[r]];
+        g1[r] = x[2 * ri[r] + 1];
+      }
+    } else {
+      for (int r = 0; r < below; ++r) work[r] = x[ri[r]];
+    }
+    double* const xf = x + f * R;
     for (int c = w - 1; c >= 0; --c) {
       const double* const pc = panel + c * m;
-      double v[R];
-      dots<R>(pc + w, gathered, below, v);
-      for (int q = 0; q < R; ++q) {
-        double xv = xs[q][f + c] - v[q];
-        for (int r = c + 1; r < w; ++r) xv -= pc[r] * xs[q][f + r];
-        xs[q][f + c] = xv;
-      }
+      Lane<R> dot;
+      if constexpr (R == 2) dot = dot_two(pc + w, work, g1, below);
+      else dot = dot_lanes<R>(pc + w, work, below);
+      Lane<R> xv = load_lane<R>(xf + c * R) - dot;
+      for (int r = c + 1; r < w; ++r) xv -= splat<R>(pc[r]) * load_lane<R>(xf + r * R);
+      store_lane<R>(xf + c * R, xv);
     }
   }
 }
 
-// Unsplit: in place.  Split: the groups' forward passes concurrently (each
-// copying its rows in), the top's rows gathered with the groups' partial
-// sums (group 0's, then group 1's), the top's passes, then the groups'
-// backward passes concurrently (each copying its rows out).
+// Unsplit: copied in, both passes, copied out.  Split: the groups' forward
+// passes concurrently (each copying its rows in), the top's rows gathered
+// with the groups' partial sums (group 0's, then group 1's), the top's
+// passes, then the groups' backward passes concurrently (each copying its
+// rows out).  The scratch of each region's worker (acc, acc2: 2 (rows + 8)
+// doubles) holds R lanes of a supernode's rows below.
 template <int R>
 void SparseLdl::solve_supernodal(double* const (&x)[R], ThreadTeam* team) {
   constexpr int kTop = kGroups;
+  double* const xw = xw_.data();
   if (!split_.on) {
-    forward_region<R>(kTop, x, worker_[kTop].acc);
-    backward_region<R>(kTop, x, worker_[kTop].acc);
+    for (int i = 0; i < n_; ++i)
+      for (int q = 0; q < R; ++q) xw[i * R + q] = x[q][i];
+    forward_region<R>(kTop, xw, worker_[kTop].acc);
+    backward_region<R>(kTop, xw, worker_[kTop].acc);
+    for (int i = 0; i < n_; ++i)
+      for (int q = 0; q < R; ++q) x[q][i] = xw[i * R + q];
     return;
   }
-  double* xs[R];
-  for (int q = 0; q < R; ++q) xs[q] = x_[q].data();
-  double* const(&cxs)[R] = xs;
   const int top_count = region_[kTop + 1] - region_[kTop];
   each_group(team, [&](int g) {
-    for (int q = 0; q < R; ++q) {
-      std::fill(xs[q] + x_part_[g], xs[q] + x_part_[g] + top_count, 0.0);
-      for (int j = region_[g]; j < region_[g + 1]; ++j) xs[q][j + x_region_[g]] = x[q][order_[j]];
-    }
-    forward_region<R>(g, cxs, worker_[g].acc);
+    std::fill(xw + x_part_[g] * R, xw + (x_part_[g] + top_count) * R, 0.0);
+    for (int j = region_[g]; j < region_[g + 1]; ++j)
+      for (int q = 0; q < R; ++q) xw[(j + x_region_[g]) * R + q] = x[q][order_[j]];
+    forward_region<R>(g, xw, worker_[g].acc);
   });
-  for (int q = 0; q < R; ++q)
-    for (int t = 0; t < top_count; ++t) {
-      const int j = region_[kTop] + t;
-      xs[q][j + x_region_[kTop]] = x[q][order_[j]] + xs[q][x_part_[0] + t] + xs[q][x_part_[1] + t];
-    }
-  forward_region<R>(kTop, cxs, worker_[kTop].acc);
-  backward_region<R>(kTop, cxs, worker_[kTop].acc);
-  for (int q = 0; q < R; ++q)
-    for (int j = region_[kTop]; j < region_[kTop + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[kTop]];
-  each_group(team, [&](int g) {
-    backward_region<R>(g, cxs, worker_[g].acc);
+  for (int t = 0; t < top_count; ++t) {
+    const int j = region_[kTop] + t;
     for (int q = 0; q < R; ++q)
-      for (int j = region_[g]; j < region_[g + 1]; ++j) x[q][order_[j]] = xs[q][j + x_region_[g]];
+      xw[(j + x_region_[kTop]) * R + q] =
+          x[q][order_[j]] + xw[(x_part_[0] + t) * R + q] + xw[(x_part_[1] + t) * R + q];
+  }
+  forward_region<R>(kTop, xw, worker_[kTop].acc);
+  backward_region<R>(kTop, xw, worker_[kTop].acc);
+  for (int j = region_[kTop]; j < region_[kTop + 1]; ++j)
+    for (int q = 0; q < R; ++q) x[q][order_[j]] = xw[(j + x_region_[kTop]) * R + q];
+  each_group(team, [&](int g) {
+    backward_region<R>(g, xw, worker_[g].acc);
+    for (int j = region_[g]; j < region_[g + 1]; ++j)
+      for (int q = 0; q < R; ++q) x[q][order_[j]] = xw[(j + x_region_[g]) * R + q];
   });
 }
 
