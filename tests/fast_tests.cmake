@@ -5,7 +5,9 @@
 set(MOTIVE_FAST_TESTS
   # kernel: the factorization, shafts and model checks (its simulations of
   # joints and force elements take minutes under ASan in Debug: left out)
-  test_sparse_ldl test_shafts test_model_errors
+  test_sparse_ldl test_min_fill_order test_exp_map test_contact_cylinder_box test_shafts test_model_errors
+  # the CSV rows' number formatting
+  test_channel_table
   # config reading and the registry's parameter checks
   test_registry_plugin_api test_registry_config_reader test_registry_config_tree test_registry_validate
   # tire models and the .tir reader

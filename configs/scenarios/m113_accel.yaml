@@ -20,9 +20,8 @@ Duration [s]: 11
 # Chrono's SMC one-step law, held by Motive's M113 sprocket files at that
 # step's 5e-4 s whatever the step ("Tangential Displacement Time"), so the
 # step changes only the integration: the 1 s mean speeds of a 1.25e-4 s run
-# differ by at most 1.5 % (2-3 s after the start), under 1 % from 5 s on;
-# 1.25e-4 s is within 0.47 % of its own quarter step (docs/plugins.md, step
-# convergence)
+# differ by at most 0.9 % (a 3.125e-5 s run's by 2.3 %: docs/plugins.md,
+# step convergence)
 Vehicle Step [s]: 5.0e-4
 
 Output:
