@@ -452,7 +452,9 @@ TEST(SprocketContact, FrictionIsChronosSmcOneStepLaw) {
 // file, against the hand law.
 TEST(Sprocket, TangentialDisplacementTimeHoldsThePinFrictionAtEveryStep) {
   const double delta = 0.001, v = 0.01, T = 5e-4;
-  auto pin_force_x = [&](const std::string& extra, double step) {
+  // step: the one advance(step) before; restored: the state saved by a rig
+  // that took that step instead (a checkpoint's restart)
+  auto pin_force_x = [&](const std::string& extra, double step, bool restored = false) {
     SprocketRig rig;
     std::string text = single_pin();
     text.insert(text.rfind('}'), extra);
@@ -461,7 +463,17 @@ TEST(Sprocket, TangentialDisplacementTimeHoldsThePinFrictionAtEveryStep) {
     m.friction_law = FrictionLaw::SmcOneStep;
     rig.add_pin(Vec3(0, 0, -(0.3 - 0.089) - 0.015 + delta), 0.015, m, 2.0, false, Vec3(v, 0, 0));
     rig.system.finalize();
-    EXPECT_TRUE(rig.subsystem->advance(step).ok);
+    if (restored) {
+      SprocketRig before;
+      before.build(text);
+      EXPECT_TRUE(before.subsystem->advance(step).ok);
+      std::vector<double> state(before.subsystem->num_states());
+      EXPECT_EQ(state.size(), 1u);
+      before.subsystem->save_state(state.data());
+      rig.subsystem->restore_state(state.data());
+    } else {
+      EXPECT_TRUE(rig.subsystem->advance(step).ok);
+    }
     for (int f = 0; f < rig.system.num_force_elements(); ++f)
       if (std::string(rig.system.force_element(ForceId{f}).kind()) == "SprocketContact")
         return rig.system.force_on_node(ForceId{f}, 1)[0];
@@ -473,6 +485,7 @@ TEST(Sprocket, TangentialDisplacementTimeHoldsThePinFrictionAtEveryStep) {
   const double at_T = -2 * smc_tangential_by_hand(delta, m_star, T) * v;
   const double at_1ms = -2 * smc_tangential_by_hand(delta, m_star, 1e-3) * v;
   EXPECT_NEAR(pin_force_x("", 1e-3), at_1ms, 1e-6 * std::abs(at_1ms));
+  EXPECT_NEAR(pin_force_x("", 1e-3, true), at_1ms, 1e-6 * std::abs(at_1ms));
   EXPECT_NEAR(pin_force_x("", T), at_T, 1e-6 * std::abs(at_T));
   const std::string fixed = ", \"Tangential Displacement Time\": 5e-4\n";
   EXPECT_NEAR(pin_force_x(fixed, 1e-3), at_T, 1e-6 * std::abs(at_T));

@@ -111,6 +111,11 @@ class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
     *step_ = step;
     return {};
   }
+  // that step is state: a run restarted from a checkpoint takes its first
+  // step with the law of the step before, as the uninterrupted run does
+  int num_states() const noexcept override { return 1; }
+  void save_state(double* out) const noexcept override { out[0] = *step_; }
+  void restore_state(const double* in) noexcept override { *step_ = in[0]; }
   BuildSummary built() const noexcept override { return summary_; }
 
   BodyId gear() const noexcept override { return gear_; }
