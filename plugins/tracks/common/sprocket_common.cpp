@@ -62,7 +62,8 @@ SprocketBase::SprocketBase(std::string name, SprocketParams params, std::shared_
     : SprocketSubsystem(std::move(name)),
       params_(std::move(params)),
       profile_(std::move(profile)),
-      context_(std::move(context)) {}
+      context_(std::move(context)),
+      law_time_(std::make_shared<double>(params_.tangential_time)) {}
 
 Status SprocketBase::initialize(const BuildContext& ctx) noexcept {
   return guarded([&] {
@@ -126,7 +127,7 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
           spec.separation = params_.separation;
           spec.material = detail::combine(params_.material, e.material);
           spec.settings = system.contact_settings();
-          spec.step = params_.tangential_time > 0 ? std::make_shared<const double>(params_.tangential_time) : step_;
+          spec.step = law_time_;
           const double m_body = system.body_mass(b);
           spec.effective_mass = system.body_fixed(b) ? m_gear : m_gear * m_body / (m_gear + m_body);
           spec.backlash = params_.lateral_backlash;

@@ -106,16 +106,17 @@ class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
   Status initialize(const BuildContext& ctx) noexcept override;
   Status synchronize(double, const DriverInputs&) noexcept override { return {}; }
   // the vehicle's step, which the contacts' SMC one-step tangential law
-  // takes as its displacement time (Chrono's ChSystem::GetStep)
+  // takes as its displacement time (Chrono's ChSystem::GetStep), unless the
+  // file fixes that time ("Tangential Displacement Time")
   Status advance(double step) noexcept override {
-    *step_ = step;
+    if (!(params_.tangential_time > 0)) *law_time_ = step;
     return {};
   }
-  // that step is state: a run restarted from a checkpoint takes its first
+  // that time is state: a run restarted from a checkpoint takes its first
   // step with the law of the step before, as the uninterrupted run does
   int num_states() const noexcept override { return 1; }
-  void save_state(double* out) const noexcept override { out[0] = *step_; }
-  void restore_state(const double* in) noexcept override { *step_ = in[0]; }
+  void save_state(double* out) const noexcept override { out[0] = *law_time_; }
+  void restore_state(const double* in) noexcept override { *law_time_ = in[0]; }
   BuildSummary built() const noexcept override { return summary_; }
 
   BodyId gear() const noexcept override { return gear_; }
@@ -146,7 +147,9 @@ class SprocketBase : public SprocketSubsystem, public VisualShapesPort {
   ShaftId axle_{-1};
   BuildSummary summary_;
   std::vector<ForceId> contacts_;
-  std::shared_ptr<double> step_ = std::make_shared<double>(0.0);  // s, the last advance's
+  // s, the time every contact's SMC law reads: the file's fixed time, else
+  // the last advance's step (0 before the first)
+  std::shared_ptr<double> law_time_;
   double alignment_ = 0;
 
   // Turns the profile so that the pins (or band teeth) near the gear sit,
