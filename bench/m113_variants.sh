@@ -6,13 +6,11 @@
 # speed at 2, 3, 4 and 5 s and the step control's retries.  The M113s use
 # Motive's M113 engine and transmission (configs/vehicles/m113), the Marder
 # its corpus files.  The band-bushing M113 (105 + 106 treads with bushed web
-# segments) runs only with BAND=1: it needs steps of 1.25e-4 s (at 5e-4 s
-# nearly every step is retried and halved, Chrono's demo_VEH_M113_Band uses
-# 5e-5 s); measured: 698 s wall for the 5 s (RTF 140, 24129 of 40000 steps
-# still halved), 0.82 m/s at 5 s.
+# segments) runs at the same 5e-4 s step (Chrono's demo_VEH_M113_Band uses
+# 5e-5 s).
 # Timings on a shared machine are noisy: repeat.
 #   bench/m113_variants.sh          (after building the motive target)
-#   DURATION=0.3 BAND=1 bench/m113_variants.sh
+#   DURATION=0.3 bench/m113_variants.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 corpus=${CORPUS:-../shared/chrono-vehicle-data}
@@ -24,8 +22,8 @@ pin=()
 command -v taskset >/dev/null && pin=(taskset -c 0)
 runs=("single-pin|M113/vehicle/M113_Vehicle_SinglePin.json|vehicles/m113/M113_EngineSimple.yaml|vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml|0.6|5e-4"
       "double-pin|M113/vehicle/M113_Vehicle_DoublePin.json|vehicles/m113/M113_EngineSimple.yaml|vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml|0.6|5e-4"
+      "band-bushing|M113/vehicle/M113_Vehicle_BandBushing.json|vehicles/m113/M113_EngineSimple.yaml|vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml|0.6|5e-4"
       "Marder|Marder/vehicle/marder_sp_joints_shafts.json|Marder/powertrain/Marder_EngineSimple.json|Marder/powertrain/Marder_AutomaticTransmissionSimpleMap.json|0.9|5e-4")
-[ "${BAND:-0}" = 1 ] && runs+=("band-bushing|M113/vehicle/M113_Vehicle_BandBushing.json|vehicles/m113/M113_EngineSimple.yaml|vehicles/m113/M113_AutomaticTransmissionSimpleMap.yaml|0.6|1.25e-4")
 for r in "${runs[@]}"; do
   IFS='|' read -r name vehicle engine transmission z step <<<"$r"
   cat > "$out/$name.yaml" <<YAML

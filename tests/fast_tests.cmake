@@ -6,6 +6,8 @@ set(MOTIVE_FAST_TESTS
   # kernel: the factorization, shafts and model checks (its simulations of
   # joints and force elements take minutes under ASan in Debug: left out)
   test_sparse_ldl test_min_fill_order test_exp_map test_contact_cylinder_box test_shafts test_model_errors
+  # the band sprocket's tooth-notch geometry
+  test_tracks_band_tooth_contact
   # the CSV rows' number formatting
   test_channel_table
   # config reading and the registry's parameter checks

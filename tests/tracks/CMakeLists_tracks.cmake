@@ -55,11 +55,18 @@ motive_add_tracked_vehicle_test(tracked_vehicle_drive)
 motive_add_test(test_tracks_sprocket_profile tracks/test_sprocket_profile.cpp
   ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
 target_include_directories(test_tracks_sprocket_profile PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
+# the band tooth against the notches (plugins/tracks/common/band_tooth_contact), compiled in directly
+motive_add_test(test_tracks_band_tooth_contact tracks/test_band_tooth_contact.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/band_tooth_contact.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
+target_include_directories(test_tracks_band_tooth_contact PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
+target_link_libraries(test_tracks_band_tooth_contact PRIVATE motive_plugin_api)
 # the sprockets (gear, axle, contact with pins) through the registry
 motive_add_tracks_test(sprocket motive_sprocket_single_pin motive_sprocket_double_pin motive_sprocket_band)
 # and their drawing (VisualShapesPort: the gear plates of the profile) against the files' geometry
 target_sources(test_tracks_sprocket PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tracks/test_sprocket_visual.cpp
   ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_contact.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/tracks/common/band_tooth_contact.cpp
   ${PROJECT_SOURCE_DIR}/plugins/tracks/common/sprocket_profile.cpp)
 target_include_directories(test_tracks_sprocket PRIVATE ${PROJECT_SOURCE_DIR}/plugins/tracks/common)
 

@@ -321,6 +321,42 @@ TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
   EXPECT_NEAR(rig.sprocket().contact_torque(), T, 1e-3 * T);
 }
 
+TEST(Sprocket, BandTeethSideBySideTouchTheNotchesAsOne) {
+  // Chrono's band contact is 2-D, in the gear's mid-plane, and tests a
+  // tread once: the M113 tread's two teeth (at y = +-0.1334 m) must load
+  // the gear as its one outline does
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketBand_Left.json");
+  auto settle = [&](int teeth) {
+    SprocketRig rig;
+    rig.build(config);
+    BodySpec b;
+    b.name = "tread";
+    b.fixed = true;
+    const double h = std::asin(0.0275 / 0.24);
+    b.position_W = Vec3(0.24 * std::cos(h) + 0.005, 0, 0);
+    Mat3 R;
+    R.col(0) = Vec3(0, 0, 1);
+    R.col(1) = Vec3(0, 1, 0);
+    R.col(2) = Vec3(-1, 0, 0);
+    b.orientation_WB = Quat(R);
+    const BodyId tread = rig.system.add_body(b);
+    SprocketEngagement e;
+    for (int i = 0; i < teeth; ++i)
+      e.teeth.push_back({tread, Vec3(0, teeth == 1 ? 0.0 : (i ? -0.1334 : 0.1334), 0), 0.055016, 0.013104, 0.04004,
+                         0.0508, 0.05616});
+    e.material = shoe_material(0.0);
+    EXPECT_TRUE(rig.sprocket().engage({e}, rig.system).ok);
+    rig.system.add_shaft_torque(rig.sprocket().axle(), 2000);
+    rig.system.finalize();
+    for (int i = 0; i < 2000; ++i) rig.system.step(2.5e-4);
+    return rig.gear_angle();
+  };
+  const double one = settle(1), two = settle(2);
+  EXPECT_GT(std::abs(one), 1e-4);  // the flank met the tooth
+  EXPECT_EQ(one, two);
+}
+
 TEST(Sprocket, EngageTurnsTheTeethSoThatWrappedPinsSitInTheGaps) {
   SprocketRig rig;
   rig.build(single_pin());

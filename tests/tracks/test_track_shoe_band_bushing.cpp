@@ -110,6 +110,10 @@ TEST(TrackShoeBandBushing, BodiesShapesAndTeethWhereTheFileSays) {
     EXPECT_NEAR(tooth.height, kToothHeight, 1e-15);
     EXPECT_NEAR(tooth.width, kToothWidth, 1e-15);
     EXPECT_NEAR(tooth.arc_radius, kArc, 1e-15);
+    // Chrono's sprocket contact takes the tip at Tooth Height + Tread
+    // Thickness / 2 from the tread's centre: 0.04004 + 0.008164 - 0.009776
+    // above the base
+    EXPECT_NEAR(tooth.tip_contact_height, 0.038428, 1e-15);
   }
   EXPECT_NE(e.teeth[0].base_center_B.y(), e.teeth[1].base_center_B.y());
 }

@@ -13,9 +13,10 @@
 //     reported: the single-pin M113 reaches 2.31 m/s at 5 s on the same run,
 //     bench/m113_variants.sh);
 //   - the band-bushing M113 (M113_Vehicle_BandBushing.json, 105 + 106
-//     treads, each with a bushed web segment) is too costly for a test (its
-//     stiff light segments need steps of ~1e-4 s, as Chrono's demo's
-//     5e-5 s): bench/m113_variants.sh runs it.
+//     treads, each with a bushed web segment, the teeth meeting the
+//     sprocket's notches as Chrono's band contact has them) the same, at
+//     the single-pin's step of 5e-4 s (Chrono's demo_VEH_M113_Band uses
+//     5e-5 s).
 // Skipped without the corpus (../shared/chrono-vehicle-data).
 #include "tracks/tracked_run_util.h"
 
@@ -29,10 +30,16 @@ using test::TrackedRun;
 struct Variant {
   const char* name;
   TrackedRun::Scenario scenario;
+  // parked in fast mode; the band's is parked with Newton's iterations:
+  // fast mode's one linearized iteration leaves its treads' pad contacts,
+  // evaluated at each step's predicted state, 15 % above the weight that the
+  // linearized forces carry (the treads chatter on their soft pads, whose
+  // Hertz force is convex in the depth)
+  bool fast_parked = true;
 };
 
 Variant double_pin() {
-  Variant v{"double-pin", {}};
+  Variant v{"double-pin", {}, true};
   v.scenario.vehicle = "M113/vehicle/M113_Vehicle_DoublePin.json";
   v.scenario.x = -100;
   return v;
@@ -48,11 +55,19 @@ Variant marder() {
   return v;
 }
 
+Variant band_bushing() {
+  Variant v{"band-bushing", {}};
+  v.scenario.vehicle = "M113/vehicle/M113_Vehicle_BandBushing.json";
+  v.scenario.x = -100;
+  v.fast_parked = false;
+  return v;
+}
+
 void parks_on_its_shoes(const Variant& v) {
   if (!test::track_corpus_present()) GTEST_SKIP() << "no corpus at " << test::kTrackCorpus;
   TrackedRun r;
   ASSERT_TRUE(r.load(std::string("park-") + v.name, v.scenario)) << r.d.to_string();
-  r.settings.integrator.fast_mode = true;
+  r.settings.integrator.fast_mode = v.fast_parked;
   r.build();
   // 2 s to settle from the drop (the chassis starts a few cm off its rest
   // height), then the support averaged over 0.5 s
@@ -93,6 +108,8 @@ void drives_at_full_throttle(const Variant& v) {
 
 TEST(TrackedVariants, DoublePinParksOnItsShoes) { parks_on_its_shoes(double_pin()); }
 TEST(TrackedVariants, DoublePinDrivesAtFullThrottle) { drives_at_full_throttle(double_pin()); }
+TEST(TrackedVariants, BandBushingParksOnItsShoes) { parks_on_its_shoes(band_bushing()); }
+TEST(TrackedVariants, BandBushingDrivesAtFullThrottle) { drives_at_full_throttle(band_bushing()); }
 TEST(TrackedVariants, MarderParksOnItsShoes) { parks_on_its_shoes(marder()); }
 TEST(TrackedVariants, MarderDrivesAtFullThrottle) { drives_at_full_throttle(marder()); }
 

@@ -1,8 +1,8 @@
 #include "sprocket_common.h"
 
 #include "sprocket_visual.h"
-#include "track_tooth.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -142,8 +142,25 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
                                    " has a pin of radius <= 0");
         spec_for(pin.body).pins.push_back(pin);
       }
-      for (const TrackTooth& tooth : e.teeth)
-        for (const Vec3& p : tooth_outline(tooth, 6)) spec_for(tooth.body).tooth_points_B.push_back(p);
+      for (const TrackTooth& tooth : e.teeth) {
+        BandTooth2D outline;
+        try {
+          outline = BandTooth2D::from(tooth);
+        } catch (const std::invalid_argument&) {
+          throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
+                                   " has a tooth whose flank arcs cannot join its base and tip");
+        }
+        if (!profile_->band_shape())
+          throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
+                                   " has band teeth, which this gear's profile has no notches for");
+        SprocketContactSpec& spec = spec_for(tooth.body);
+        spec.band_gear = BandGear2D::from(*profile_);
+        // two teeth side by side meet the notches at the same points of
+        // the 2-D test: Chrono tests the tread once
+        if (std::none_of(spec.band_teeth.begin(), spec.band_teeth.end(),
+                         [&](const BandTooth2D& t) { return t.same_outline(outline); }))
+          spec.band_teeth.push_back(outline);
+      }
       if (params_.lateral_contact && e.guide_body.index >= 0) {
         SprocketContactSpec& spec = spec_for(e.guide_body);
         spec.lateral = true;

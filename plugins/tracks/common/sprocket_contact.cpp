@@ -108,14 +108,18 @@ double SprocketContact::accumulate(const KinematicsView& kin, ForceOutput* out,
     }
   }
 
-  // band teeth's outline points in the gear's mid-plane
-  for (const Vec3& t_B : spec_.tooth_points_B) {
-    const Vec3 p_G = R_WG.transpose() * (S.point_W(t_B) - G.p_W);
-    spec_.profile->contacts(Vec2(p_G.x(), p_G.z()), 0.0, true, found);
-    for (const ProfileContact& pc : found) {
-      const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
-      const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), p_G.y(), pc.point.y());
-      add(on_gear_W - 0.5 * pc.depth * n_W, n_W, pc.depth, spec_.material, false);
+  // band teeth against the notches, in the gear's mid-plane (y_G = 0)
+  if (!spec_.band_teeth.empty()) {
+    const Vec3 o_G = R_WG.transpose() * (S.p_W - G.p_W);
+    const Mat3 R_GS = R_WG.transpose() * S.R_WB;
+    const Vec2 origin(o_G.x(), o_G.z()), x_axis(R_GS(0, 0), R_GS(2, 0)), z_axis(R_GS(0, 2), R_GS(2, 2));
+    for (const BandTooth2D& tooth : spec_.band_teeth) {
+      band_tooth_contacts(spec_.band_gear, tooth, origin, x_axis, z_axis, found);
+      for (const ProfileContact& pc : found) {
+        const Vec3 n_W = R_WG * Vec3(pc.normal.x(), 0, pc.normal.y());
+        const Vec3 on_gear_W = G.p_W + R_WG * Vec3(pc.point.x(), 0, pc.point.y());
+        add(on_gear_W - 0.5 * pc.depth * n_W, n_W, pc.depth, spec_.material, false);
+      }
     }
   }
 

@@ -29,10 +29,10 @@
 //     Chrono gives these custom contacts its default effective radius of
 //     curvature, 0.1 m (ChCollisionInfo::GetDefaultEffectiveCurvatureRadius),
 //     and the effective mass m_gear m_shoe / (m_gear + m_shoe);
-//   - a band's teeth (SprocketBand) are sampled along their outline, each
-//     point pushed out of the gear's 2-D profile in its mid-plane (Chrono's
-//     ChSprocketBand tests the teeth's flank arcs against the gear's notch
-//     arcs and the tooth tips against its rim, all in that plane);
+//   - a band's teeth (SprocketBand) meet the notches as Chrono's
+//     ChSprocketBand tests them, in the gear's mid-plane: each tooth flank
+//     arc against the nearest notch's flank arc on its side, the tooth's
+//     tip against the rim (band_tooth_contact.h);
 //   - the lateral stop against detracking: when the shoe's guide point
 //     (SprocketEngagement::guide_*) lies within the gear's outer radius and
 //     more than the "Lateral Backlash" b off the gear's mid-plane, a contact
@@ -45,6 +45,7 @@
 // J = [-J_gear, J_pin].
 #pragma once
 
+#include "band_tooth_contact.h"
 #include "sprocket_profile.h"
 
 #include "motive/kernel/contact_force.h"
@@ -63,10 +64,11 @@ struct SprocketContactSpec {
   BodyId gear;
   BodyId body;                  // the pins' body
   std::vector<TrackPin> pins;   // all on `body` (their own body index is not read)
-  // Points of band teeth's outlines on `body` (a band sprocket): each, cast
-  // along y_G onto the gear's mid-plane, is tested as a circle of zero
-  // radius against the whole profile.
-  std::vector<Vec3> tooth_points_B;
+  // Band teeth on `body` (a band sprocket), one per distinct outline,
+  // tested against band_gear's notches in the gear's mid-plane
+  // (band_tooth_contact.h).
+  std::vector<BandTooth2D> band_teeth;
+  BandGear2D band_gear;
   std::shared_ptr<const GearProfile> profile;
   bool full_profile = false;    // also the tooth tops and corners (Motive's opt-in)
   double separation = 0;        // m, between the two gear plates

@@ -286,6 +286,7 @@ GearProfile GearProfile::band(int n, double OR, double BW, double TW, double dep
   GearProfile g;
   g.num_teeth_ = n;
   g.pitch_ = beta;
+  g.band_shape_ = BandShape{OR, BW, TW, depth, AR};
   for (int k = 0; k < n; ++k) {
     g.first_.push_back(static_cast<int>(g.features_.size()));
     const double rot = k * beta;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -113,6 +114,14 @@ class GearProfile {
   static GearProfile band(int num_teeth, double outer_radius, double base_width, double tip_width,
                           double tooth_depth, double arc_radius);
 
+  // A band gear's dimensions, as its builder got them (empty for the other
+  // gears): band_tooth_contact.h tests a band's teeth against the notches
+  // as Chrono's SprocketBandContactCB does, from these.
+  struct BandShape {
+    double outer_radius = 0, base_width = 0, tip_width = 0, tooth_depth = 0, arc_radius = 0;  // m
+  };
+  const std::optional<BandShape>& band_shape() const { return band_shape_; }
+
   // The same profile turned by `angle` (rad) about the gear's centre,
   // counter-clockwise in (u, v): gap k then centred at phase + angle + k pitch.
   GearProfile rotated(double angle) const;
@@ -143,6 +152,7 @@ class GearProfile {
   double pitch_ = 0;
   double phase_ = 0;         // angle of gap 0's centre
   double outer_radius_ = 0;  // no contact beyond it plus the circle's radius
+  std::optional<BandShape> band_shape_;
   double engage_radius_ = 0; // Chrono's test only: no contact for a centre beyond it (0: none)
   // features in traversal order, period by period (the features of period
   // k are [first_[k], first_[k + 1]))

@@ -251,6 +251,10 @@ class TrackShoeBandBushing final : public TrackShoeSubsystem, public VisualShape
       t.height = p_.tooth_height;
       t.width = p_.tooth_width;
       t.arc_radius = p_.tooth_arc;
+      // Chrono's band sprocket takes the tip at Tooth Height + Tread
+      // Thickness / 2 from the tread's centre (the base is at Web
+      // Thickness / 2): ChSprocketBand.cpp, m_tread_tip_height
+      t.tip_contact_height = p_.tooth_height + 0.5 * (p_.tread_thickness - p_.web_thickness);
       e.teeth.push_back(t);
     }
     return e;

@@ -499,6 +499,11 @@ struct TrackTooth {
   double height = 0;                  // m, along z_B (into the loop)
   double width = 0;                   // m, along y_B
   double arc_radius = 0;              // m, of the flanks
+  // m above the base, where a band sprocket's contact takes the tip's edge:
+  // Chrono's SprocketBandContactCB puts it at "Tooth Height" + "Tread
+  // Thickness" / 2 from the tread's centre, while the flanks end at "Tooth
+  // Height" + "Web Thickness" / 2; < 0: where the flanks end (`height`)
+  double tip_contact_height = -1;
 };
 
 // What of one shoe a sprocket engages, and with which material.
