@@ -284,16 +284,10 @@ TEST(Sprocket, DoublePinConnectorEndSettlesOnTheRootAtTheHertzDepth) {
   EXPECT_LT(pin.v_W.norm(), 1e-4);
 }
 
-TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
-  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
-  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketBand_Left.json");
-  SprocketRig rig;
-  rig.build(config);
-  if (HasFatalFailure()) return;
-  // a fixed tread tooth (the M113 band shoe's: base 0.055016, tip 0.013104,
-  // height 0.04004, flank radius 0.05616) standing in notch 0 (along +x),
-  // its base 5 mm outside the notch's mouth: its frame's z points to the
-  // gear centre (-x), its x along the belt (+z)
+// A fixed tread over the M113 band gear's notch 0 (along +x), its origin
+// (the teeth's base) 5 mm outside the notch's mouth: its frame's z points
+// to the gear centre (-x), its x along the belt (+z).
+BodyId add_tread_over_notch_0(System& sys) {
   BodySpec b;
   b.name = "tread";
   b.fixed = true;
@@ -304,7 +298,18 @@ TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
   R.col(1) = Vec3(0, 1, 0);
   R.col(2) = Vec3(-1, 0, 0);
   b.orientation_WB = Quat(R);
-  const BodyId tread = rig.system.add_body(b);
+  return sys.add_body(b);
+}
+
+TEST(Sprocket, BandToothInANotchTakesTheAxleTorqueAndBalances) {
+  if (!test::corpus_present()) GTEST_SKIP() << "no Chrono vehicle data at " << test::corpus_dir();
+  const LoadedConfig config(test::corpus_dir(), "M113/sprocket/M113_SprocketBand_Left.json");
+  SprocketRig rig;
+  rig.build(config);
+  if (HasFatalFailure()) return;
+  // a fixed tread tooth (the M113 band shoe's: base 0.055016, tip 0.013104,
+  // height 0.04004, flank radius 0.05616) standing in notch 0
+  const BodyId tread = add_tread_over_notch_0(rig.system);
   SprocketEngagement e;
   e.teeth.push_back({tread, Vec3::Zero(), 0.055016, 0.013104, 0.04004, 0.0508, 0.05616});
   e.material = shoe_material(0.0);
@@ -330,17 +335,7 @@ TEST(Sprocket, BandTeethSideBySideTouchTheNotchesAsOne) {
   auto settle = [&](int teeth) {
     SprocketRig rig;
     rig.build(config);
-    BodySpec b;
-    b.name = "tread";
-    b.fixed = true;
-    const double h = std::asin(0.0275 / 0.24);
-    b.position_W = Vec3(0.24 * std::cos(h) + 0.005, 0, 0);
-    Mat3 R;
-    R.col(0) = Vec3(0, 0, 1);
-    R.col(1) = Vec3(0, 1, 0);
-    R.col(2) = Vec3(-1, 0, 0);
-    b.orientation_WB = Quat(R);
-    const BodyId tread = rig.system.add_body(b);
+    const BodyId tread = add_tread_over_notch_0(rig.system);
     SprocketEngagement e;
     for (int i = 0; i < teeth; ++i)
       e.teeth.push_back({tread, Vec3(0, teeth == 1 ? 0.0 : (i ? -0.1334 : 0.1334), 0), 0.055016, 0.013104, 0.04004,

@@ -1,5 +1,7 @@
 #include "band_tooth_contact.h"
 
+#include "plane_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,19 +11,11 @@ namespace motive::plugins::tracks {
 
 namespace {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
-
-double angle_of(const Vec2& p) { return std::atan2(p.y(), p.x()); }
-// x mod 2 pi in [0, 2 pi)
-double wrap(double x) {
-  x = std::fmod(x, kTwoPi);
-  return x < 0 ? x + kTwoPi : x;
-}
-Vec2 rotate(const Vec2& p, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * p.x() - s * p.y(), s * p.x() + c * p.y()};
-}
-Vec2 polar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
+using plane::angle_of;
+using plane::kTwoPi;
+using plane::polar;
+using plane::rotate;
+using plane::wrap;
 
 // The centre of the circle of radius r through a and b on the side of the
 // chord a -> b that `side` points to (a vector off the chord).

@@ -1,5 +1,7 @@
 #include "sprocket_profile.h"
 
+#include "plane_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,21 +12,13 @@ namespace motive::plugins::tracks {
 
 namespace {
 
+using plane::angle_of;
+using plane::cross;
+using plane::kTwoPi;
+using plane::polar;
+using plane::rotate;
+using plane::wrap;
 constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2 * std::numbers::pi;
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-Vec2 polar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
-double angle_of(const Vec2& p) { return std::atan2(p.y(), p.x()); }
-// x mod 2 pi in [0, 2 pi)
-double wrap(double x) {
-  x = std::fmod(x, kTwoPi);
-  return x < 0 ? x + kTwoPi : x;
-}
-Vec2 rotate(const Vec2& p, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * p.x() - s * p.y(), s * p.x() + c * p.y()};
-}
 
 std::string num(double x) {
   std::ostringstream s;
