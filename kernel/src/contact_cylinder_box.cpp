@@ -9,7 +9,8 @@
 // than half its thickness into an idler, where the rim point is nearer the
 // plate's far face), the contact is the minimum translation that separates
 // the two solids, as a general convex solver estimates it: one point a pair,
-// the normal the direction of that translation, the depth its length.
+// the normal the direction of that translation, the depth its length (two
+// points where the cylinder's side lies along the box: below).
 //
 // Chrono::Vehicle (release 9/10) collides a track wheel's cylinders with a
 // shoe's boxes through Bullet's convex-convex algorithm (GJK, then EPA for
@@ -230,6 +231,12 @@ CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const Pla
   const Vec3& n = normal;
   bool witnessed = false;
   Vec3 point;
+  // where the cylinder's side lies along the box (a wheel on a plate): the
+  // two ends of the generator line's stretch over the box, each as deep as
+  // the line is there
+  bool pair = false;
+  Vec3 second;
+  double first_depth = 0, second_depth = 0;
   if (kind == AxisKind::BoxFace || kind == AxisKind::RimAgainstBox) {
     // the cylinder's deepest point along -n: on an end circle, or where a
     // generator line lies flat on the face, the middle of its stretch over
@@ -238,16 +245,17 @@ CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const Pla
     const double va = -n.dot(a);
     const Vec3 v_perp = -n - va * a;
     double z = va > 0 ? hl : -hl;
-    if (std::abs(va) <= 1e-9) {
-      // the middle of the stretch of the axis over which the box lies: the
-      // box spans -a.d -+ its half width along a
-      const double c = -a.dot(d), half = h.x() * std::abs(a.dot(box.R_WS.col(0))) +
-                                         h.y() * std::abs(a.dot(box.R_WS.col(1))) + h.z() * std::abs(a.dot(box.R_WS.col(2)));
-      z = 0.5 * (std::max(-hl, c - half) + std::min(hl, c + half));
-    }
+    // the stretch of the axis over which the box lies: the box spans
+    // -a.d -+ its half width along a
+    const double c = -a.dot(d), half = h.x() * std::abs(a.dot(box.R_WS.col(0))) +
+                                       h.y() * std::abs(a.dot(box.R_WS.col(1))) + h.z() * std::abs(a.dot(box.R_WS.col(2)));
+    const double lo = std::max(-hl, c - half), hi = std::min(hl, c + half);
+    if (std::abs(va) <= 1e-9) z = 0.5 * (lo + hi);
     Vec3 p = cyl.p_WS + z * a;
+    Vec3 side = Vec3::Zero();
     if (v_perp.norm() > 1e-9) {
-      p += (r / v_perp.norm()) * v_perp;
+      side = (r / v_perp.norm()) * v_perp;
+      p += side;
     } else {
       const Vec3 w = -d - a.dot(-d) * a;  // towards the box's centre
       p += w.norm() > r ? Vec3((r / w.norm()) * w) : w;
@@ -255,10 +263,33 @@ CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const Pla
     const Vec3 local = box.R_WS.transpose() * (p - box.p_WS);
     witnessed = (local.cwiseAbs() - h).maxCoeff() <= 1e-12 * (1 + h.maxCoeff());
     point = p + 0.5 * least * n;
+    // A generator line near square to n (its tilt |va| below the stretch's
+    // depth over its length) meets the box along its stretch: one point,
+    // which jumped from one end of the stretch to the other as the tilt
+    // changed sign, gave a wheel on a plate a rolling moment that flipped
+    // with it (a band track's treads and webs, pressed past half their
+    // thickness into the wheels, chattered in roll and Newton stalled).
+    // Instead both ends of the stretch, each with its own depth along n:
+    // the rim points' model (contact_geometry.cpp's cylinder_vs_box), into
+    // which the pair passes continuously where a rim point enters a face.
+    if (side.squaredNorm() > 0 && hi > lo) {
+      // the line's height along n above its deepest point (at z) grows as
+      // va (z - z'): its depth at z' is least minus that
+      const double d_lo = least - va * (z - lo), d_hi = least - va * (z - hi);
+      if (d_lo > 0 && d_hi > 0) {
+        pair = true;
+        first_depth = d_lo;
+        point = cyl.p_WS + lo * a + side + 0.5 * d_lo * n;
+        second_depth = d_hi;
+        second = cyl.p_WS + hi * a + side + 0.5 * d_hi * n;
+      }
+    }
   } else {
     // the box's deepest point along n: a vertex, or where an edge or a
     // face is square to n, the middle of its stretch over the cylinder
     Vec3 q = box.p_WS;
+    int square = -1, squares = 0;  // the box axes square to n
+    double lo = 0, hi = 0;         // the stretch along the square one
     for (int i = 0; i < 3; ++i) {
       const Vec3 u = box.R_WS.col(i);
       const double un = u.dot(n);
@@ -268,19 +299,46 @@ CylinderBoxResult cylinder_box_min_translation(const PlacedShape& cyl, const Pla
         // cylinder lies: it spans u.d -+ its half width along u
         const double ua = std::abs(u.dot(a));
         const double half = hl * ua + r * std::sqrt(std::max(0.0, 1 - ua * ua));
-        x = 0.5 * (std::max(-h[i], u.dot(d) - half) + std::min(h[i], u.dot(d) + half));
+        lo = std::max(-h[i], u.dot(d) - half), hi = std::min(h[i], u.dot(d) + half);
+        x = 0.5 * (lo + hi);
+        square = i, ++squares;
       }
       q += x * u;
     }
     const double z = a.dot(q - cyl.p_WS);
     witnessed = std::abs(z) <= hl && (q - cyl.p_WS - z * a).squaredNorm() <= r * r;
     point = q - 0.5 * least * n;
+    // A box edge along the cylinder's side (a plate's end under a wheel)
+    // meets it along a stretch: as for the side on a face above, both ends
+    // of the stretch, each as deep as it lies inside the cylinder (its
+    // distance in from the side), where both are inside; the single middle
+    // point had no rolling moment where the rim points on the face next to
+    // it had one.
+    if (squares == 1 && hi > lo) {
+      const Vec3 u = box.R_WS.col(square);
+      auto inside_by = [&](const Vec3& p) {
+        const Vec3 rel = p - cyl.p_WS;
+        const double along = a.dot(rel);
+        if (std::abs(along) > hl * (1 + 1e-9) + 1e-12) return 0.0;  // (the stretch ends on the end faces)
+        return r - (rel - along * a).norm();
+      };
+      const Vec3 q_lo = q + (lo - 0.5 * (lo + hi)) * u, q_hi = q + (hi - 0.5 * (lo + hi)) * u;
+      const double d_lo = inside_by(q_lo), d_hi = inside_by(q_hi);
+      if (d_lo > 0 && d_hi > 0) {
+        pair = true;
+        first_depth = d_lo;
+        point = q_lo - 0.5 * d_lo * n;
+        second_depth = d_hi;
+        second = q_hi - 0.5 * d_hi * n;
+      }
+    }
   }
   if (!witnessed && !box_edges_reach_into_cylinder(cyl, box)) return CylinderBoxResult::Undecided;
   // the curvature radii for the Hertz law as the general solver's points
   // had them here (contact_fcl.cpp): the cylinder's radius and the box's
   // contact radius
-  out.push_back({point, n, least, r, box.shape->contact_radius});
+  out.push_back({point, n, pair ? first_depth : least, r, box.shape->contact_radius});
+  if (pair) out.push_back({second, n, second_depth, r, box.shape->contact_radius});
   return CylinderBoxResult::Touching;
 }
 

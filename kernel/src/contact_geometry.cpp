@@ -482,10 +482,11 @@ void collide(const PlacedShape& a, const PlacedShape& c, std::vector<RawContact>
     if (cylinder_box_min_translation(a, c, out) != CylinderBoxResult::Undecided) return;
   } else if (ka == ShapeKind::Box && kc == ShapeKind::Cylinder) {
     const CylinderBoxResult result = cylinder_box_min_translation(c, a, out);
-    if (result == CylinderBoxResult::Touching) {
-      out.back().normal_W = -out.back().normal_W;
-      std::swap(out.back().radius_A, out.back().radius_C);
-    }
+    if (result == CylinderBoxResult::Touching)
+      for (std::size_t k = before; k < out.size(); ++k) {
+        out[k].normal_W = -out[k].normal_W;
+        std::swap(out[k].radius_A, out[k].radius_C);
+      }
     if (result != CylinderBoxResult::Undecided) return;
   }
   if (a.fcl && c.fcl && fcl_fallback_pair(ka, kc)) fcl_collide(a, c, out);

@@ -145,6 +145,72 @@ TEST(ContactCylinderBox, FaceRejectionDropsNoRimPoint) {
   EXPECT_GT(with_points, 1000);  // not vacuous
 }
 
+TEST(ContactCylinderBox, AWheelSideAlongAPlatePastHalfItsThicknessTouchesAtBothEnds) {
+  // a wheel half of the M113 (r 0.305 m, half length 0.0325 m, axis along y)
+  // 17 mm into a shoe's plate 3 cm thick (the face path's rim points are
+  // nearer the far face: the minimum translation decides), turned by a
+  // roll angle t about x: two points, at the ends of its stretch over the
+  // plate (y = -+0.0325), as deep as the side is there: 0.017 -+ 0.0325 t
+  // (to first order in t), so the rolling moment changes smoothly with t
+  const Vec3 h(0.05, 0.09, 0.015);
+  const Placed box(ContactShape::box(h), Vec3::Zero());
+  double last_moment = -std::numeric_limits<double>::infinity();
+  for (double t : {-2e-3, -1e-3, 0.0, 1e-3, 2e-3}) {
+    const Mat3 R = Eigen::AngleAxisd(t, Vec3::UnitX()).toRotationMatrix() *
+                   Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+    const Vec3 centre(0, 0, h.z() + 0.305 - 0.017);
+    const Placed cyl(ContactShape::cylinder(0.305, 0.0325), centre, R);
+    std::vector<RawContact> out;
+    ASSERT_EQ(detail::cylinder_box_min_translation(cyl.placed(), box.placed(), out), detail::CylinderBoxResult::Touching);
+    ASSERT_EQ(out.size(), 2u) << t;
+    // by hand: the axis a = (0, cos t, sin t), the side's lowest line
+    // centre + s a + r (0, sin t, -cos t), s = -+0.0325: 0.017 - r (1 - cos t)
+    // - s sin t below the plate's top
+    const Vec3 a(0, std::cos(t), std::sin(t));
+    double moment = 0;  // of the depths about x
+    for (const RawContact& c : out) {
+      EXPECT_LT((c.normal_W - Vec3::UnitZ()).norm(), 1e-9) << t;
+      const Vec3 deep = c.point_W - 0.5 * c.depth * c.normal_W;  // on the cylinder
+      const double s_axis = (deep - centre).dot(a);
+      EXPECT_NEAR(std::abs(s_axis), 0.0325, 1e-12) << t;
+      EXPECT_NEAR(c.depth, 0.017 - 0.305 * (1 - std::cos(t)) - s_axis * std::sin(t), 1e-12) << t;
+      moment += c.point_W.y() * c.depth;
+    }
+    EXPECT_GT(moment, last_moment) << t;  // monotonic in t, through t = 0
+    last_moment = moment;
+  }
+}
+
+TEST(ContactCylinderBox, AWheelOverAPlatesEndTouchesItsEdgeAtBothEnds) {
+  // the same wheel half, its lowest line 1 cm beyond the plate's end (x =
+  // 0.05 m) and 4 mm below its top: no rim point in the top face; the end's
+  // edge, along the axis, lies sqrt(0.01^2 + 0.301^2) = 0.301166 m from it,
+  // 3.834 mm inside the side, along its whole length: the two ends of that
+  // stretch (y = -+0.0325 m), each that deep, pushed along the radial
+  // direction from the edge
+  const Vec3 h(0.05, 0.09, 0.015);
+  const Placed box(ContactShape::box(h), Vec3::Zero());
+  const Vec3 centre(0.06, 0, h.z() + 0.305 - 0.004);
+  const Placed cyl(ContactShape::cylinder(0.305, 0.0325), centre,
+                   Mat3(Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX())));
+  std::vector<RawContact> none;
+  detail::collide_fast(cyl.placed(), box.placed(), none);
+  EXPECT_TRUE(none.empty());
+  std::vector<RawContact> out;
+  ASSERT_EQ(detail::cylinder_box_min_translation(cyl.placed(), box.placed(), out), detail::CylinderBoxResult::Touching);
+  ASSERT_EQ(out.size(), 2u);
+  const double dist = std::hypot(0.01, 0.301), depth = 0.305 - dist;
+  const Vec3 radial = Vec3(0.01, 0, 0.301) / dist;
+  for (const RawContact& c : out) {
+    EXPECT_NEAR(c.depth, depth, 1e-9);
+    EXPECT_LT((c.normal_W - radial).norm(), 1e-6);
+    const Vec3 on_edge = c.point_W + 0.5 * c.depth * c.normal_W;  // the box's point
+    EXPECT_NEAR(on_edge.x(), 0.05, 1e-9);
+    EXPECT_NEAR(on_edge.z(), h.z(), 1e-9);
+    EXPECT_NEAR(std::abs(on_edge.y()), 0.0325, 1e-9);
+  }
+}
+
 // --- the minimum translation against brute force ---
 
 // The overlap of the projections of cylinder A and box C on the unit
@@ -308,7 +374,9 @@ TEST(ContactCylinderBox, MinTranslationMatchesBruteForceOnRandomPlacements) {
       continue;
     }
     ++touching;
-    ASSERT_EQ(out.size(), 1u);
+    ASSERT_GE(out.size(), 1u);
+    ASSERT_LE(out.size(), 2u);
+    if (out.size() == 2 && out[1].depth > out[0].depth) std::swap(out[0], out[1]);  // the deeper first
     // never shallower than the least overlap over all directions (its axis
     // is one of them), and equal to it within the micron by which a later
     // axis must beat an earlier one

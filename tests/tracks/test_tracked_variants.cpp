@@ -30,16 +30,10 @@ using test::TrackedRun;
 struct Variant {
   const char* name;
   TrackedRun::Scenario scenario;
-  // parked in fast mode; the band's is parked with Newton's iterations:
-  // fast mode's one linearized iteration leaves its treads' pad contacts,
-  // evaluated at each step's predicted state, 15 % above the weight that the
-  // linearized forces carry (the treads chatter on their soft pads, whose
-  // Hertz force is convex in the depth)
-  bool fast_parked = true;
 };
 
 Variant double_pin() {
-  Variant v{"double-pin", {}, true};
+  Variant v{"double-pin", {}};
   v.scenario.vehicle = "M113/vehicle/M113_Vehicle_DoublePin.json";
   v.scenario.x = -100;
   return v;
@@ -59,7 +53,6 @@ Variant band_bushing() {
   Variant v{"band-bushing", {}};
   v.scenario.vehicle = "M113/vehicle/M113_Vehicle_BandBushing.json";
   v.scenario.x = -100;
-  v.fast_parked = false;
   return v;
 }
 
@@ -67,7 +60,7 @@ void parks_on_its_shoes(const Variant& v) {
   if (!test::track_corpus_present()) GTEST_SKIP() << "no corpus at " << test::kTrackCorpus;
   TrackedRun r;
   ASSERT_TRUE(r.load(std::string("park-") + v.name, v.scenario)) << r.d.to_string();
-  r.settings.integrator.fast_mode = v.fast_parked;
+  r.settings.integrator.fast_mode = true;
   r.build();
   // 2 s to settle from the drop (the chassis starts a few cm off its rest
   // height), then the support averaged over 0.5 s
