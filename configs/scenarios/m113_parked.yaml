@@ -3,7 +3,7 @@
 # settles onto its shoes, rocks in pitch and surge as the wrapped chain
 # snaps taut (a ~1.3 s rocking whose range decays with a ~3.5 s time
 # constant), and then stays put: less than 1 mm of travel over the last
-# 10 s (bench/m113_checks.sh; measured 0.60 mm over 12-22 s; the test
+# 10 s (bench/m113_checks.sh; measured 0.49 mm over 12-22 s; the test
 # TrackedVehicleParked.BrakedStaysWithin... checks the same).
 # Newton's iterations: in fast mode the braked sprockets slip for about a
 # second as the wrapped chain snaps taut (docs/plugins.md, issue 12's checks).
