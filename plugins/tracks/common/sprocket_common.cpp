@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace motive::plugins::tracks {
@@ -103,6 +104,9 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
   return guarded([&] {
     if (gear_.index < 0) throw std::runtime_error(context_.substr(1) + " '" + name_ + "': engage before initialize");
     align_profile(shoes, system);
+    // the notches as the band teeth's contact reads them, once (a band gear only)
+    std::optional<BandGear2D> notches;
+    if (profile_->band_shape()) notches = BandGear2D::from(*profile_);
     const detail::PairMaterial lateral =
         detail::combine(lateral_stop_material(), lateral_stop_material());
     const double m_gear = system.body_mass(gear_);
@@ -150,11 +154,11 @@ Status SprocketBase::engage(const std::vector<SprocketEngagement>& shoes, System
           throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
                                    " has a tooth whose flank arcs cannot join its base and tip");
         }
-        if (!profile_->band_shape())
+        if (!notches)
           throw std::runtime_error(context_.substr(1) + " '" + name_ + "': shoe " + std::to_string(s) +
                                    " has band teeth, which this gear's profile has no notches for");
         SprocketContactSpec& spec = spec_for(tooth.body);
-        spec.band_gear = BandGear2D::from(*profile_);
+        spec.band_gear = *notches;
         // two teeth side by side meet the notches at the same points of
         // the 2-D test: Chrono tests the tread once
         if (std::none_of(spec.band_teeth.begin(), spec.band_teeth.end(),
